@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(chanfrac VERSION 0.1.0 LANGUAGES C CXX)
+
+# chanfrac: channel-fracturing design (see README.md and the design document in ../shared/DESIGN.md).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CHANFRAC_WERROR "Treat warnings as errors" OFF)
+option(CHANFRAC_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(CHANFRAC_WITH_MPI "Build the MPI campaign runner" ON)
+option(CHANFRAC_BUILD_TESTS "Build the doctest unit tests" ON)
+option(CHANFRAC_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+
+include(cmake/warnings.cmake)
+include(cmake/dependencies.cmake)
+
+# Provenance: the git commit baked into every table the campaign writes.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE CHANFRAC_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CHANFRAC_GIT_COMMIT)
+  set(CHANFRAC_GIT_COMMIT "unknown")
+endif()
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/chanfrac_version.hpp @ONLY)
+add_library(chanfrac_version INTERFACE)
+target_include_directories(chanfrac_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
+add_subdirectory(dem_engine)
+add_subdirectory(surrogate)
+add_subdirectory(src)
+
+if(CHANFRAC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,4 @@
+# dem_engine: the bonded-particle DEM library. Standard library only (OpenMP allowed).
+add_library(dem_engine STATIC version.cpp)
+target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE chanfrac_warnings chanfrac_options)

@@ -1,0 +1,52 @@
+#pragma once
+// One campaign point: a channel-cell DEM run at fixed (mesh, concentration, E, τ, seed), loaded through
+// the closure-stress stages (DESIGN.md §5, §8). The campaign expands a plan into PointSpecs, runs them
+// with a PointRunner and assembles the StageRecords into the response table.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace chanfrac::campaign {
+
+struct PointSpec {
+  std::string mesh;                 ///< label, e.g. "20/40"
+  double d_min_m = 0, d_max_m = 0;  ///< proppant diameter range of the mesh
+  double concentration_kg_m2 = 0;
+  double modulus_Pa = 0;            ///< target rock E
+  double tau = 0;                   ///< nominal τ from the plan
+  std::uint64_t seed = 0;
+  std::vector<double> stages_Pa;    ///< closure stresses at which to record, increasing
+  std::map<std::string, double> resolution;  ///< DEM resolution settings from the plan, by name
+  std::string key() const;          ///< stable file-name-safe identity, e.g. "m20-40_c8_E32_t0.75_s1"
+};
+
+/// What the DEM records at one stress stage (SI).
+struct StageRecord {
+  double stress_Pa = 0;
+  double porosity = 0;
+  double channel_aperture_m = 0;
+  double pillar_aperture_m = 0;
+  double pillar_height_m = 0;
+  double pillar_radius_m = 0;
+  double tensile_failures = 0;
+  double shear_failures = 0;
+  double unbalanced_ratio = 0;
+  double steps = 0;
+  bool converged = false;
+};
+
+struct PointResult {
+  PointSpec spec;
+  double tau_actual = 0;       ///< τ of the cell actually built (adjusted to the rock lattice)
+  double initial_bonds = 0;
+  std::vector<StageRecord> stages;
+  double wall_seconds = 0;
+};
+
+/// Progress of one point: fraction done in [0, 1] and a short status text.
+using Progress = std::function<void(double fraction, const std::string& status)>;
+using PointRunner = std::function<PointResult(const PointSpec&, const Progress&)>;
+
+}  // namespace chanfrac::campaign

@@ -1,0 +1,25 @@
+#pragma once
+// Every subcommand registers itself on the root app: an options struct, setup_x and run_x in its own
+// file (cmd_x.cpp). main.cpp only wires them and maps exceptions to exit codes.
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace chanfrac::cli {
+
+void setup_conductivity(CLI::App& app);
+void setup_table(CLI::App& app);
+void setup_design(CLI::App& app);
+void setup_campaign(CLI::App& app);
+void setup_report(CLI::App& app);
+void setup_dem(CLI::App& app);
+
+/// Thrown by a command for a user error: main prints the message and exits with `code`.
+struct UserError {
+  std::string message;
+  int code = 2;
+};
+
+}  // namespace chanfrac::cli

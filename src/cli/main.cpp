@@ -1,0 +1,36 @@
+// chanfrac: channel-fracturing design tool. Wires the subcommands; maps exceptions to exit codes:
+// 0 ok, 1 a result with problems (e.g. some wells rejected), 2 bad input, 3 internal error.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <exception>
+
+#include "chanfrac_version.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"chanfrac: design channel-fracturing treatments (optimal time ratio τ = t_p/t_f)"};
+  app.set_version_flag("--version", std::string(chanfrac::version) + " (" + chanfrac::git_commit + ")");
+  app.require_subcommand(1);
+  chanfrac::cli::setup_conductivity(app);
+  chanfrac::cli::setup_table(app);
+  chanfrac::cli::setup_design(app);
+  chanfrac::cli::setup_campaign(app);
+  chanfrac::cli::setup_report(app);
+  chanfrac::cli::setup_dem(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const chanfrac::cli::UserError& e) {
+    fmt::print(stderr, "chanfrac: {}\n", e.message);
+    return e.code;
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "chanfrac: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "chanfrac: error: {}\n", e.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,83 @@
+#pragma once
+// The DEM response table (DESIGN.md §6): axes, fields of shape [mesh, conc, E, τ, σ], provenance.
+// In memory everything is SI; HDF5 I/O is in table_io.hpp (the only place that includes HDF5).
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace chanfrac::surrogate {
+
+inline constexpr int schema_version = 1;
+
+/// A proppant size class such as "20/40": diameters in m.
+struct Mesh {
+  std::string label;
+  double d_min_m;
+  double d_max_m;
+  double d_ave_m;
+};
+
+/// The table's five axes, each strictly increasing (mesh by d_ave).
+struct Axes {
+  std::vector<Mesh> mesh;
+  std::vector<double> concentration_kg_m2;  ///< areal proppant mass over the pillar footprint
+  std::vector<double> modulus_Pa;           ///< rock Young's modulus E
+  std::vector<double> tau;                  ///< time ratio t_p/t_f (actual cell value)
+  std::vector<double> stress_Pa;            ///< closure stress σ
+
+  std::array<std::size_t, 5> shape() const {
+    return {mesh.size(), concentration_kg_m2.size(), modulus_Pa.size(), tau.size(), stress_Pa.size()};
+  }
+  std::size_t size() const;
+  /// Row-major flat index of node (im, ic, ie, it, is).
+  std::size_t index(std::size_t im, std::size_t ic, std::size_t ie, std::size_t it, std::size_t is) const;
+};
+
+/// Fields stored per node. Names are the HDF5 dataset names under /fields.
+enum class Field : int {
+  porosity,            ///< pillar porosity φ [-]
+  channel_aperture,    ///< w_f midway between pillars [m]
+  pillar_aperture,     ///< aperture at the pillar [m]
+  pillar_height,       ///< [m]
+  pillar_radius,       ///< mean pillar radius (spreading) [m]
+  tensile_failures,    ///< cumulative tensile bond failures [-]
+  shear_failures,      ///< cumulative shear bond failures [-]
+  initial_bonds,       ///< bonds installed in the pillar before loading [-]
+};
+inline constexpr std::size_t field_count = 8;
+const char* field_name(Field f);   ///< "porosity", "channel_aperture", ...
+const char* field_units(Field f);  ///< "1", "m", ...
+Field field_from_name(const std::string& name);  ///< throws std::invalid_argument listing valid names
+
+/// Free-form provenance written as root attributes.
+struct Provenance {
+  std::string generator_version;
+  std::string git_commit;
+  std::string created_utc;       ///< ISO 8601
+  std::string plan_text;         ///< the campaign plan, verbatim
+  std::string rock_model;        ///< e.g. "BCC bonded, R=0.5 mm, calibrated E_c"
+  std::string geometry;          ///< e.g. "periodic square cell, r=5 mm, h0=6 mm"
+};
+
+struct Table {
+  Axes axes;
+  /// values[f] has axes.size() entries, row-major [mesh, conc, E, τ, σ]; mean over seeds.
+  std::array<std::vector<double>, field_count> values;
+  /// spread[f]: standard deviation over packing seeds (0 where one seed ran).
+  std::array<std::vector<double>, field_count> spread;
+  std::vector<unsigned char> valid;  ///< 1 where the node holds a finished DEM result
+  std::vector<int> seeds;            ///< number of seeds averaged per node
+  Provenance provenance;
+
+  /// Allocate every field for the given axes (NaN values, zero spread, invalid mask).
+  static Table allocate(Axes axes);
+  double& at(Field f, std::size_t flat) { return values[static_cast<int>(f)][flat]; }
+  double at(Field f, std::size_t flat) const { return values[static_cast<int>(f)][flat]; }
+};
+
+/// Check axes are non-empty and strictly increasing, sizes match, values finite where valid.
+/// Throws std::invalid_argument naming the axis/field and index.
+void validate(const Table& t);
+
+}  // namespace chanfrac::surrogate

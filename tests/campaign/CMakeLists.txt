@@ -1,0 +1,1 @@
+# tests for campaign (chanfrac_add_test(...) per file)

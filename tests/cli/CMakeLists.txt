@@ -1,0 +1,1 @@
+# tests for cli (chanfrac_add_test(...) per file)

@@ -1,0 +1,1 @@
+# tests for dem (chanfrac_add_test(...) per file)

@@ -1,0 +1,1 @@
+# tests for design (chanfrac_add_test(...) per file)

@@ -1,0 +1,1 @@
+# tests for model (chanfrac_add_test(...) per file)

@@ -1,0 +1,1 @@
+# tests for report (chanfrac_add_test(...) per file)

@@ -1,0 +1,1 @@
+# tests for surrogate (chanfrac_add_test(...) per file)

@@ -1,0 +1,1 @@
+# tests for wells (chanfrac_add_test(...) per file)

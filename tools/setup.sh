@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs every Debian package chanfrac needs (build, tests, report, MPI campaign) and builds it.
+# Usage: tools/setup.sh [preset]   (preset: release (default), ci, dev, asan-ubsan)
+# Debian 12. Runs as root or with sudo. Nothing is downloaded from outside Debian's archive.
+set -euo pipefail
+preset=${1:-release}
+here=$(cd "$(dirname "$0")/.." && pwd)
+packages=(build-essential cmake ninja-build pkg-config git
+  libnlopt-cxx-dev libeigen3-dev libgsl-dev libhdf5-dev libcli11-dev libfmt-dev doctest-dev
+  libtomlplusplus-dev libopenmpi-dev openmpi-bin gnuplot-nox)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""; [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "setup: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+cd "$here"
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset" -j "$(nproc)"
+echo "setup: built build/$preset/src/cli/chanfrac"

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The README's test command: install dependencies, build with -Werror (preset ci), run every test.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+"$here"/tools/setup.sh ci
+cd "$here"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+ctest --preset ci -j 2
