@@ -32,6 +32,7 @@ target_include_directories(chanfrac_version INTERFACE ${PROJECT_BINARY_DIR}/gene
 add_subdirectory(dem_engine)
 add_subdirectory(surrogate)
 add_subdirectory(src)
+add_subdirectory(tools)
 
 if(CHANFRAC_BUILD_TESTS)
   enable_testing()
