@@ -1,1 +1,142 @@
-// placeholder: implemented by its issue
+// Response-table model: flat indexing, field names/units, allocation and validation.
+#include "surrogate/table.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace chanfrac::surrogate {
+
+namespace {
+
+struct FieldInfo {
+  const char* name;
+  const char* units;
+};
+
+constexpr std::array<FieldInfo, field_count> field_info{{
+    {"porosity", "1"},
+    {"channel_aperture", "m"},
+    {"pillar_aperture", "m"},
+    {"pillar_height", "m"},
+    {"pillar_radius", "m"},
+    {"tensile_failures", "1"},
+    {"shear_failures", "1"},
+    {"initial_bonds", "1"},
+}};
+
+std::size_t field_slot(Field f) {
+  const auto i = static_cast<std::size_t>(f);
+  if (i >= field_count)
+    throw std::invalid_argument("surrogate: field id " + std::to_string(i) + " out of range");
+  return i;
+}
+
+void check_increasing(const std::vector<double>& v, const char* axis) {
+  if (v.empty()) throw std::invalid_argument(std::string("table axis ") + axis + " is empty");
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) {
+      throw std::invalid_argument(std::string("table axis ") + axis + "[" + std::to_string(i) +
+                                  "] is not finite");
+    }
+    if (i > 0 && !(v[i] > v[i - 1])) {
+      throw std::invalid_argument(std::string("table axis ") + axis +
+                                  " is not strictly increasing at index " + std::to_string(i) + " (" +
+                                  std::to_string(v[i - 1]) + " then " + std::to_string(v[i]) + ")");
+    }
+  }
+}
+
+}  // namespace
+
+std::size_t Axes::size() const {
+  const auto s = shape();
+  return s[0] * s[1] * s[2] * s[3] * s[4];
+}
+
+std::size_t Axes::index(std::size_t im, std::size_t ic, std::size_t ie, std::size_t it,
+                        std::size_t is) const {
+  return (((im * concentration_kg_m2.size() + ic) * modulus_Pa.size() + ie) * tau.size() + it) *
+             stress_Pa.size() +
+         is;
+}
+
+const char* field_name(Field f) { return field_info[field_slot(f)].name; }
+const char* field_units(Field f) { return field_info[field_slot(f)].units; }
+
+Field field_from_name(const std::string& name) {
+  std::string valid;
+  for (std::size_t i = 0; i < field_count; ++i) {
+    if (name == field_info[i].name) return static_cast<Field>(i);
+    valid += (i ? ", " : "") + std::string(field_info[i].name);
+  }
+  throw std::invalid_argument("unknown table field '" + name + "' (valid: " + valid + ")");
+}
+
+Table Table::allocate(Axes axes) {
+  Table t;
+  t.axes = std::move(axes);
+  const std::size_t n = t.axes.size();
+  for (std::size_t i = 0; i < field_count; ++i) {
+    t.values[i].assign(n, std::numeric_limits<double>::quiet_NaN());
+    t.spread[i].assign(n, 0.0);
+  }
+  t.valid.assign(n, 0);
+  t.seeds.assign(n, 0);
+  return t;
+}
+
+void validate(const Table& t) {
+  const Axes& a = t.axes;
+  if (a.mesh.empty()) throw std::invalid_argument("table axis mesh is empty");
+  std::vector<double> d_ave;
+  for (std::size_t i = 0; i < a.mesh.size(); ++i) {
+    const Mesh& m = a.mesh[i];
+    if (m.label.empty())
+      throw std::invalid_argument("table axis mesh[" + std::to_string(i) + "] has no label");
+    if (!(m.d_min_m > 0.0 && m.d_min_m <= m.d_ave_m && m.d_ave_m <= m.d_max_m && std::isfinite(m.d_max_m))) {
+      throw std::invalid_argument("table axis mesh[" + std::to_string(i) + "] '" + m.label +
+                                  "' needs 0 < d_min <= d_ave <= d_max (finite)");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (a.mesh[j].label == m.label) {
+        throw std::invalid_argument("table axis mesh has the label '" + m.label + "' twice");
+      }
+    }
+    d_ave.push_back(m.d_ave_m);
+  }
+  check_increasing(d_ave, "mesh (d_ave)");
+  check_increasing(a.concentration_kg_m2, "concentration");
+  check_increasing(a.modulus_Pa, "modulus");
+  check_increasing(a.tau, "tau");
+  check_increasing(a.stress_Pa, "stress");
+
+  const std::size_t n = a.size();
+  if (t.valid.size() != n) {
+    throw std::invalid_argument("table mask 'valid' has " + std::to_string(t.valid.size()) +
+                                " entries, axes need " + std::to_string(n));
+  }
+  if (t.seeds.size() != n) {
+    throw std::invalid_argument("table 'seeds' has " + std::to_string(t.seeds.size()) +
+                                " entries, axes need " + std::to_string(n));
+  }
+  for (std::size_t fi = 0; fi < field_count; ++fi) {
+    const char* name = field_info[fi].name;
+    if (t.values[fi].size() != n || t.spread[fi].size() != n) {
+      throw std::invalid_argument(
+          std::string("table field ") + name + " has " + std::to_string(t.values[fi].size()) +
+          " values and " + std::to_string(t.spread[fi].size()) + " spreads, axes need " + std::to_string(n));
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      if (t.valid[k] && !(std::isfinite(t.values[fi][k]) && std::isfinite(t.spread[fi][k]))) {
+        throw std::invalid_argument(std::string("table field ") + name + " is not finite at valid node " +
+                                    std::to_string(k));
+      }
+    }
+  }
+}
+
+}  // namespace chanfrac::surrogate
