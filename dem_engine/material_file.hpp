@@ -1,0 +1,28 @@
+// A std-only reader for material files (data/materials/*.mat).
+//
+// Format: '#' starts a comment; `[name]` opens a material; inside, lines `key = value` with a number
+// value. Keys are the Material fields: density, contact_modulus, kn_factor, ks_factor, friction,
+// bond_modulus, bond_kn_factor, bond_ks_factor, bond_tensile_strength, bond_shear_strength,
+// bond_radius_multiplier (SI units; every key required once per material).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dem_engine/material.hpp"
+
+namespace chanfrac::dem {
+
+/// Parses material text; `source_name` is used in messages. Throws std::invalid_argument with
+/// "<source>:<line>: key '<key>' ..." for unknown keys, duplicates, missing keys (line of the section),
+/// non-numeric values and values outside the allowed range (the message states the range).
+std::vector<Material> parse_materials(std::string_view text, const std::string& source_name);
+
+/// Reads and parses a material file (throws std::invalid_argument if it cannot be read).
+std::vector<Material> load_materials(const std::string& path);
+
+/// The material called `name` in `set`; throws std::invalid_argument listing the available names.
+const Material& find_material(const std::vector<Material>& set, std::string_view name);
+
+}  // namespace chanfrac::dem
