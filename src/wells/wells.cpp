@@ -1,1 +1,385 @@
-// placeholder: implemented by its issue
+// Well CSV reader: a table of column specs drives parsing, unit conversion and range checks.
+#include "wells/wells.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "model/conductivity.hpp"
+#include "model/units.hpp"
+
+namespace chanfrac::wells {
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+/// Allowed interval of a numeric column; open or closed at each end.
+struct Range {
+  double lo;
+  double hi;
+  bool lo_closed;
+  bool hi_closed;
+
+  bool contains(double v) const {
+    const bool above = lo_closed ? v >= lo : v > lo;
+    const bool below = hi_closed ? v <= hi : v < hi;
+    return above && below;
+  }
+  std::string text() const {
+    auto num = [](double v) {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    };
+    if (hi == inf) return std::string(lo_closed ? ">= " : "> ") + num(lo);
+    return std::string(lo_closed ? "[" : "(") + num(lo) + ", " + num(hi) + (hi_closed ? "]" : ")");
+  }
+};
+
+constexpr Range positive{0.0, inf, false, false};
+constexpr Range non_negative{0.0, inf, true, false};
+constexpr Range unit_open{0.0, 1.0, false, false};
+
+enum class Kind { id, type, mesh, required_number, number };
+
+struct Column {
+  ColumnSpec spec;
+  Kind kind;
+  Range range{positive};
+  double to_si = 1.0;                       ///< multiply the file's value by this
+  double Well::*required = nullptr;         ///< for Kind::required_number
+  std::optional<double> Well::*optional = nullptr;  ///< for Kind::number
+};
+
+const std::vector<Column>& columns() {
+  using namespace chanfrac::units;
+  static const std::vector<Column> cols = {
+      {{"id", true, "well name, non-empty"}, Kind::id},
+      {{"type", true, "fracturing type: channel or conventional (case-insensitive)"}, Kind::type},
+      {{"min_horizontal_stress_MPa", true, "minimum horizontal stress = closure stress sigma [MPa], > 0"},
+       Kind::required_number, positive, MPa, &Well::min_horizontal_stress_Pa},
+      {{"modulus_GPa", true, "rock Young's modulus E [GPa], > 0"}, Kind::required_number, positive, GPa,
+       &Well::modulus_Pa},
+      {{"mesh", true, "proppant mesh: 20/40, 30/50 or 40/70"}, Kind::mesh},
+      {{"concentration_kg_m2", false,
+        "proppant areal concentration over the pillar footprint [kg/m^2], > 0; empty => 8"},
+       Kind::number, positive, 1.0, nullptr, &Well::concentration_kg_m2},
+      {{"poisson_ratio", false, "rock Poisson ratio [-], in (-1, 0.5)"}, Kind::number,
+       Range{-1.0, 0.5, false, false}, 1.0, nullptr, &Well::poisson_ratio},
+      {{"depth_top_m", false, "top of the treated interval [m], >= 0"}, Kind::number, non_negative, 1.0,
+       nullptr, &Well::depth_top_m},
+      {{"depth_bottom_m", false, "bottom of the treated interval [m], >= depth_top_m"}, Kind::number,
+       non_negative, 1.0, nullptr, &Well::depth_bottom_m},
+      {{"pay_zone_m", false, "pay-zone thickness [m], > 0"}, Kind::number, positive, 1.0, nullptr,
+       &Well::pay_zone_m},
+      {{"pressure_coefficient_lo_g_cm3", false, "reservoir pressure coefficient, low end [g/cm^3], > 0"},
+       Kind::number, positive, 1.0, nullptr, &Well::pressure_coefficient_lo_g_cm3},
+      {{"pressure_coefficient_hi_g_cm3", false, "pressure coefficient, high end [g/cm^3], >= low end"},
+       Kind::number, positive, 1.0, nullptr, &Well::pressure_coefficient_hi_g_cm3},
+      {{"permeability_mD", false, "reservoir permeability [mD], > 0"}, Kind::number, positive, millidarcy,
+       nullptr, &Well::permeability_m2},
+      {{"porosity_lo_fraction", false, "reservoir porosity, low end [-], in (0, 1)"}, Kind::number,
+       unit_open, 1.0, nullptr, &Well::porosity_lo},
+      {{"porosity_hi_fraction", false, "reservoir porosity, high end [-], in (0, 1), >= low end"},
+       Kind::number, unit_open, 1.0, nullptr, &Well::porosity_hi},
+      {{"t_p_min", false, "pumped pulse time with proppant t_p [min], > 0 (needs t_f_min)"}, Kind::number,
+       positive, minute, nullptr, &Well::t_p_s},
+      {{"t_f_min", false, "pumped pulse time of clean fluid t_f [min], > 0 (needs t_p_min)"},
+       Kind::number, positive, minute, nullptr, &Well::t_f_s},
+      {{"proppant_volume_m3", false, "proppant volume pumped [m^3], > 0"}, Kind::number, positive, 1.0,
+       nullptr, &Well::proppant_volume_m3},
+      {{"lambda_reported", false, "lambda = E/sigma as the source reports it [-], > 0"}, Kind::number,
+       positive, 1.0, nullptr, &Well::lambda_reported},
+      {{"tau_reported", false, "time ratio t_p/t_f as the source reports it [-], in (0, 3.66)"},
+       Kind::number, Range{0.0, model::tau_max, false, false}, 1.0, nullptr, &Well::tau_reported},
+      {{"pump_rate_m3_min", false, "total pump rate Q for the pulse schedule [m^3/min], > 0"},
+       Kind::number, positive, 1.0 / minute, nullptr, &Well::pump_rate_m3_per_s},
+      {{"pump_rate_lo_m3_min", false, "reported pump rate, low end [m^3/min], > 0 (informational)"},
+       Kind::number, positive, 1.0 / minute, nullptr, &Well::pump_rate_lo_m3_per_s},
+      {{"pump_rate_hi_m3_min", false, "reported pump rate, high end [m^3/min], >= low end"},
+       Kind::number, positive, 1.0 / minute, nullptr, &Well::pump_rate_hi_m3_per_s},
+      {{"perforations", false, "number of perforations (clusters) taking fluid N [-], >= 1"},
+       Kind::number, Range{1.0, inf, true, false}, 1.0, nullptr, &Well::perforations},
+      {{"perforation_efficiency", false, "effective perforation rate eta [-], in (0, 1]"}, Kind::number,
+       Range{0.0, 1.0, false, true}, 1.0, nullptr, &Well::perforation_efficiency},
+      {{"initial_aperture_mm", false, "fracture aperture when the pillar is placed w0 [mm], > 0"},
+       Kind::number, positive, units::mm, nullptr, &Well::initial_aperture_m},
+      {{"pillar_radius_mm", false, "target pillar radius r [mm], > 0 (or pulse_period_min, not both)"},
+       Kind::number, positive, units::mm, nullptr, &Well::pillar_radius_m},
+      {{"pulse_period_min", false, "target pulse period t_p + t_f [min], > 0 (or pillar_radius_mm)"},
+       Kind::number, positive, minute, nullptr, &Well::pulse_period_s},
+  };
+  return cols;
+}
+
+std::string trim(std::string_view s) {
+  std::size_t b = 0;
+  std::size_t e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return std::string(s.substr(b, e - b));
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  return s;
+}
+
+/// Split one CSV line into trimmed cells; double quotes group commas, "" inside quotes is a quote.
+/// Returns false on an unterminated quote.
+bool split_csv(std::string_view line, std::vector<std::string>& cells) {
+  cells.clear();
+  std::string cur;
+  bool quoted = false;
+  bool was_quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted) {
+      if (ch == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          cur += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        cur += ch;
+      }
+    } else if (ch == '"') {
+      quoted = true;
+      was_quoted = true;
+    } else if (ch == ',') {
+      cells.push_back(was_quoted ? cur : trim(cur));
+      cur.clear();
+      was_quoted = false;
+    } else {
+      cur += ch;
+    }
+  }
+  cells.push_back(was_quoted ? cur : trim(cur));
+  return !quoted;
+}
+
+/// Strict number: the whole cell must be a finite decimal number.
+std::optional<double> to_number(const std::string& cell) {
+  double v = 0.0;
+  const char* first = cell.data();
+  const char* last = cell.data() + cell.size();
+  if (first != last && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec != std::errc{} || ptr != last || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+struct RowParser {
+  const std::string& name;
+  int line;
+  std::string id;
+  std::vector<WellError> errors;
+
+  void error(const std::string& column, const std::string& value, const std::string& problem) {
+    std::string msg = name + ":" + std::to_string(line) + ":";
+    if (!id.empty()) msg += " well '" + id + "':";
+    if (!column.empty()) msg += " column '" + column + "'";
+    if (!column.empty() || !value.empty()) msg += " value '" + value + "':";
+    msg += " " + problem;
+    errors.push_back(WellError{line, column, value, msg, id});
+  }
+};
+
+std::string joined_meshes() {
+  std::string s;
+  for (const auto& m : known_meshes()) s += (s.empty() ? "" : ", ") + m;
+  return s;
+}
+
+/// Cross-column checks once every cell of a row is read.
+void check_row(RowParser& p, const Well& w) {
+  auto pair_order = [&](const std::optional<double>& lo, const std::optional<double>& hi, const char* lo_col,
+                        const char* hi_col, double to_si) {
+    if (lo && hi && *hi < *lo) {
+      std::ostringstream v;
+      v << *hi / to_si;
+      p.error(hi_col, v.str(), std::string("must be >= ") + lo_col + " (allowed: >= the low end)");
+    }
+  };
+  pair_order(w.depth_top_m, w.depth_bottom_m, "depth_top_m", "depth_bottom_m", 1.0);
+  pair_order(w.pressure_coefficient_lo_g_cm3, w.pressure_coefficient_hi_g_cm3,
+             "pressure_coefficient_lo_g_cm3", "pressure_coefficient_hi_g_cm3", 1.0);
+  pair_order(w.porosity_lo, w.porosity_hi, "porosity_lo_fraction", "porosity_hi_fraction", 1.0);
+  pair_order(w.pump_rate_lo_m3_per_s, w.pump_rate_hi_m3_per_s, "pump_rate_lo_m3_min", "pump_rate_hi_m3_min",
+             1.0 / units::minute);
+  if (w.t_p_s.has_value() != w.t_f_s.has_value()) {
+    p.error(w.t_p_s ? "t_f_min" : "t_p_min", "", "required when the other pulse time is given");
+  } else if (w.t_p_s && w.t_f_s) {
+    const double tau = *w.t_p_s / *w.t_f_s;
+    if (!(tau > 0.0 && tau < model::tau_max)) {
+      std::ostringstream v;
+      v << tau;
+      p.error("t_p_min/t_f_min", v.str(),
+              "pumped tau = t_p/t_f outside the allowed range (0, " + std::to_string(model::tau_max) + ")");
+    }
+  }
+  if (w.pillar_radius_m && w.pulse_period_s) {
+    p.error("pulse_period_min", "", "give pillar_radius_mm or pulse_period_min, not both");
+  }
+}
+
+}  // namespace
+
+std::optional<double> Well::tau_pumped() const {
+  if (t_p_s && t_f_s) return *t_p_s / *t_f_s;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& known_meshes() {
+  static const std::vector<std::string> m = {"20/40", "30/50", "40/70"};
+  return m;
+}
+
+const std::vector<ColumnSpec>& well_columns() {
+  static const std::vector<ColumnSpec> specs = [] {
+    std::vector<ColumnSpec> s;
+    for (const auto& c : columns()) s.push_back(c.spec);
+    return s;
+  }();
+  return specs;
+}
+
+WellFile parse_wells(std::string_view text, const std::string& name) {
+  WellFile out;
+  std::vector<std::string> cells;
+  std::vector<const Column*> header;  // column of each cell position
+  bool have_header = false;
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    std::string_view raw = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    pos = (nl == std::string_view::npos) ? text.size() + 1 : nl + 1;
+    ++line_no;
+    if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+    if (line_no == 1 && raw.size() >= 3 && raw.substr(0, 3) == "\xEF\xBB\xBF") raw.remove_prefix(3);
+    const std::string trimmed = trim(raw);
+    if (trimmed.empty() || trimmed[0] == '#') continue;
+
+    const bool closed = split_csv(raw, cells);
+    if (!have_header) {
+      if (!closed) throw std::runtime_error(name + ":" + std::to_string(line_no) + ": unterminated quote");
+      std::map<std::string, int> seen;
+      for (const auto& cell : cells) {
+        const auto& cols = columns();
+        auto it = std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return c.spec.name == cell; });
+        if (it == cols.end()) {
+          std::string known;
+          for (const auto& c : cols) known += (known.empty() ? "" : ", ") + std::string(c.spec.name);
+          throw std::runtime_error(name + ":" + std::to_string(line_no) + ": unknown column '" + cell +
+                                   "' (known columns: " + known + "; see data/wells/README.md)");
+        }
+        if (seen[cell]++) {
+          throw std::runtime_error(name + ":" + std::to_string(line_no) + ": column '" + cell +
+                                   "' appears twice");
+        }
+        header.push_back(&*it);
+      }
+      for (const auto& c : columns()) {
+        if (c.spec.required && !seen.count(std::string(c.spec.name))) {
+          throw std::runtime_error(name + ":" + std::to_string(line_no) + ": missing required column '" +
+                                   std::string(c.spec.name) + "' (" + std::string(c.spec.meaning) + ")");
+        }
+      }
+      have_header = true;
+      continue;
+    }
+
+    RowParser p{name, line_no, {}, {}};
+    // The id first, so every message of the row can name the well.
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) {
+      if (header[i]->kind == Kind::id) p.id = cells[i];
+    }
+    if (!closed) {
+      p.error("", "", "unterminated quote");
+      out.errors.insert(out.errors.end(), p.errors.begin(), p.errors.end());
+      continue;
+    }
+    if (cells.size() != header.size()) {
+      p.error("", "", "expected " + std::to_string(header.size()) + " cells (one per header column), found " +
+                          std::to_string(cells.size()));
+      out.errors.insert(out.errors.end(), p.errors.begin(), p.errors.end());
+      continue;
+    }
+    Well w{};
+    w.line = line_no;
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      const Column& c = *header[i];
+      const std::string col(c.spec.name);
+      const std::string& cell = cells[i];
+      if (cell.empty()) {
+        if (c.spec.required) p.error(col, "", "required value is empty (" + std::string(c.spec.meaning) + ")");
+        continue;
+      }
+      switch (c.kind) {
+        case Kind::id:
+          w.id = cell;
+          break;
+        case Kind::type: {
+          const std::string t = lower(cell);
+          if (t != "channel" && t != "conventional") {
+            p.error(col, cell, "unknown fracturing type (allowed: channel, conventional)");
+          }
+          w.fracturing_type = t;
+          break;
+        }
+        case Kind::mesh: {
+          const auto& m = known_meshes();
+          if (std::find(m.begin(), m.end(), cell) == m.end()) {
+            p.error(col, cell, "unknown mesh (allowed: " + joined_meshes() + ")");
+          }
+          w.mesh = cell;
+          break;
+        }
+        case Kind::required_number:
+        case Kind::number: {
+          const auto v = to_number(cell);
+          if (!v) {
+            p.error(col, cell, "not a number (allowed: " + c.range.text() + ")");
+          } else if (!c.range.contains(*v)) {
+            p.error(col, cell, "out of range (allowed: " + c.range.text() + ")");
+          } else if (c.kind == Kind::required_number) {
+            w.*(c.required) = *v * c.to_si;
+          } else {
+            w.*(c.optional) = *v * c.to_si;
+          }
+          break;
+        }
+      }
+    }
+    check_row(p, w);
+    if (p.errors.empty()) {
+      out.wells.push_back(std::move(w));
+    } else {
+      out.errors.insert(out.errors.end(), p.errors.begin(), p.errors.end());
+    }
+  }
+  if (!have_header) throw std::runtime_error(name + ": no header line (file is empty)");
+  return out;
+}
+
+WellFile read_wells(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open well file");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  return parse_wells(buf.str(), file.string());
+}
+
+}  // namespace chanfrac::wells

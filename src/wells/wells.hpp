@@ -1,8 +1,15 @@
 #pragma once
 // Well files: CSV with the unit in every column name (format documented in data/wells/README.md).
+//
+// One header line naming the columns (any order), then one well per line. Lines starting with '#' and
+// blank lines are ignored; cells may be double-quoted; an empty cell means "not given". Required columns:
+// id, type, min_horizontal_stress_MPa, modulus_GPa, mesh. Every other column of `well_columns()` is
+// optional. Values are converted to SI on reading (MPa → Pa, GPa → Pa, min → s, mm → m, mD → m²,
+// m³/min → m³/s).
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace chanfrac::wells {
@@ -31,9 +38,13 @@ struct Well {
   std::optional<double> pillar_radius_m;       ///< r, or
   std::optional<double> pulse_period_s;        ///< t_tot
   int line = 0;                                ///< 1-based line in the file
+  /// Reported range of the pump rate (informational; the pulse schedule needs the single value Q above).
+  std::optional<double> pump_rate_lo_m3_per_s, pump_rate_hi_m3_per_s;
 
   /// Pumped τ = t_p / t_f if both are given.
   std::optional<double> tau_pumped() const;
+  /// True for fracturing_type == "conventional".
+  bool conventional() const { return fracturing_type == "conventional"; }
 };
 
 /// One rejected line: file, line, column, value and what was allowed.
@@ -42,6 +53,7 @@ struct WellError {
   std::string column;
   std::string value;
   std::string message;   ///< full text, e.g. "wells.csv:4: column 'sigma_MPa' value '-3': must be > 0"
+  std::string id;        ///< well id of the line if it could be read, else empty
 };
 
 struct WellFile {
@@ -49,8 +61,24 @@ struct WellFile {
   std::vector<WellError> errors;  ///< the bad rows (a bad row never stops the good ones)
 };
 
+/// Proppant mesh labels a well may name (the paper's three size classes).
+const std::vector<std::string>& known_meshes();
+
+/// One column of the format: name (unit in the name), whether it is required, and its meaning.
+struct ColumnSpec {
+  std::string_view name;
+  bool required;
+  std::string_view meaning;  ///< includes the allowed range
+};
+/// Every column the reader accepts, in the documented order.
+const std::vector<ColumnSpec>& well_columns();
+
 /// Parse a well CSV. Header problems (missing required or unknown columns) throw std::runtime_error
-/// naming the file and column; row problems are collected in WellFile::errors.
+/// naming the file and column; row problems are collected in WellFile::errors (all problems of a row,
+/// one WellError each; the row is then left out of WellFile::wells).
 WellFile read_wells(const std::filesystem::path& file);
+
+/// As read_wells, from text already in memory; `name` is used in messages in place of the file name.
+WellFile parse_wells(std::string_view text, const std::string& name);
 
 }  // namespace chanfrac::wells
