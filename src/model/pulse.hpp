@@ -8,17 +8,17 @@
 namespace chanfrac::model {
 
 struct PumpSetup {
-  double rate_m3_per_s;      ///< Q, total pump rate
-  double perforations;       ///< N, number of perforations (clusters) taking fluid
-  double efficiency;         ///< η, effective perforation rate in (0, 1]
-  double initial_aperture_m; ///< w0, fracture aperture when the pillar is placed
+  double rate_m3_per_s;       ///< Q, total pump rate
+  double perforations;        ///< N, number of perforations (clusters) taking fluid
+  double efficiency;          ///< η, effective perforation rate in (0, 1]
+  double initial_aperture_m;  ///< w0, fracture aperture when the pillar is placed
 };
 
 struct PulseSchedule {
-  double tau;           ///< t_p / t_f
-  double r_over_l;      ///< from Eq. 5
+  double tau;       ///< t_p / t_f
+  double r_over_l;  ///< from Eq. 5
   double pillar_radius_m;
-  double spacing_m;     ///< l
+  double spacing_m;  ///< l
   double t_p_s;
   double t_f_s;
   double t_tot_s;

@@ -4,16 +4,16 @@
 
 namespace chanfrac::units {
 
-inline constexpr double mm = 1e-3;               // m
-inline constexpr double MPa = 1e6;               // Pa
-inline constexpr double GPa = 1e9;               // Pa
-inline constexpr double psi = 6894.757293168361; // Pa
-inline constexpr double darcy = 9.869233e-13;    // m²
+inline constexpr double mm = 1e-3;                // m
+inline constexpr double MPa = 1e6;                // Pa
+inline constexpr double GPa = 1e9;                // Pa
+inline constexpr double psi = 6894.757293168361;  // Pa
+inline constexpr double darcy = 9.869233e-13;     // m²
 inline constexpr double millidarcy = darcy * 1e-3;
-inline constexpr double foot = 0.3048;           // m
-inline constexpr double um2_cm = 1e-12 * 1e-2;   // µm²·cm in m³
-inline constexpr double mD_ft = millidarcy * foot; // mD·ft in m³
-inline constexpr double minute = 60.0;           // s
+inline constexpr double foot = 0.3048;              // m
+inline constexpr double um2_cm = 1e-12 * 1e-2;      // µm²·cm in m³
+inline constexpr double mD_ft = millidarcy * foot;  // mD·ft in m³
+inline constexpr double minute = 60.0;              // s
 
 constexpr double m_from_mm(double v_mm) { return v_mm * mm; }
 constexpr double mm_from_m(double v_m) { return v_m / mm; }
@@ -30,5 +30,6 @@ constexpr double m3_from_mD_ft(double K) { return K * mD_ft; }
 constexpr double darcy_from_m2(double k_m2) { return k_m2 / darcy; }
 constexpr double m2_from_darcy(double k_D) { return k_D * darcy; }
 constexpr double um2_from_m2(double k_m2) { return k_m2 * 1e12; }
+constexpr double m2_from_um2(double k_um2) { return k_um2 * 1e-12; }
 
 }  // namespace chanfrac::units
