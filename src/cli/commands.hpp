@@ -15,6 +15,8 @@ void setup_design(CLI::App& app);
 void setup_campaign(CLI::App& app);
 void setup_report(CLI::App& app);
 void setup_dem(CLI::App& app);
+/// `chanfrac dem cell`: registered on the `dem` subcommand by setup_dem (file cmd_dem_cell.cpp).
+void setup_dem_cell(CLI::App& dem);
 
 /// Thrown by a command for a user error: main prints the message and exits with `code`.
 struct UserError {
