@@ -1,4 +1,12 @@
 # dem_engine: the bonded-particle DEM library. Standard library only (OpenMP allowed).
-add_library(dem_engine STATIC version.cpp)
+add_library(dem_engine STATIC
+  particles.cpp
+  material.cpp
+  material_file.cpp
+  neighbours.cpp
+  step.cpp
+  world.cpp
+  vtk.cpp)
+# Specimen builders, measurements and scenarios (one line each):
 target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE chanfrac_warnings chanfrac_options)

@@ -1,1 +1,5 @@
-# tests for dem (chanfrac_add_test(...) per file)
+# tests for dem_engine: one executable, closed-form physics checks (each test case well under a second).
+chanfrac_add_test(test_dem
+  SOURCES test_contact.cpp
+  LIBS dem_engine
+  LABELS dem)

@@ -1,0 +1,163 @@
+#include "dem_engine/material_file.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace chanfrac::dem {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// One key of the format: where it goes in Material and which values it accepts.
+struct KeySpec {
+  const char* key;
+  double Material::* field;
+  double lo;
+  bool lo_open;  ///< lo excluded
+  double hi;
+  bool hi_open;
+  const char* unit;
+};
+
+constexpr std::array<KeySpec, 11> kKeys{{
+    {"density", &Material::density, 0.0, true, kInf, true, "kg/m^3"},
+    {"contact_modulus", &Material::contact_modulus, 0.0, true, kInf, true, "Pa"},
+    {"kn_factor", &Material::kn_factor, 0.0, true, kInf, true, "-"},
+    {"ks_factor", &Material::ks_factor, 0.0, false, kInf, true, "-"},
+    {"friction", &Material::friction, 0.0, false, kInf, true, "-"},
+    {"bond_modulus", &Material::bond_modulus, 0.0, false, kInf, true, "Pa"},
+    {"bond_kn_factor", &Material::bond_kn_factor, 0.0, false, kInf, true, "-"},
+    {"bond_ks_factor", &Material::bond_ks_factor, 0.0, false, kInf, true, "-"},
+    {"bond_tensile_strength", &Material::bond_tensile_strength, 0.0, false, kInf, true, "Pa"},
+    {"bond_shear_strength", &Material::bond_shear_strength, 0.0, false, kInf, true, "Pa"},
+    {"bond_radius_multiplier", &Material::bond_radius_multiplier, 0.0, true, 1.0, false, "-"},
+}};
+
+std::string range_text(const KeySpec& k) {
+  std::ostringstream s;
+  s << (k.lo_open ? "(" : "[") << k.lo << ", " << (std::isinf(k.hi) ? std::string("inf") : std::to_string(k.hi))
+    << (k.hi_open ? ")" : "]") << " " << k.unit;
+  return s.str();
+}
+
+std::string_view trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+[[noreturn]] void fail(const std::string& src, std::size_t line, const std::string& what) {
+  throw std::invalid_argument(src + ":" + std::to_string(line) + ": " + what);
+}
+
+struct Section {
+  Material m;
+  std::size_t line = 0;
+  std::array<bool, kKeys.size()> seen{};
+};
+
+void finish(const Section& s, const std::string& src) {
+  for (std::size_t k = 0; k < kKeys.size(); ++k) {
+    if (!s.seen[k]) {
+      fail(src, s.line,
+           "material '" + s.m.name + "': key '" + kKeys[k].key + "' is missing (allowed range " +
+               range_text(kKeys[k]) + ")");
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Material> parse_materials(std::string_view text, const std::string& source_name) {
+  std::vector<Material> out;
+  Section cur;
+  bool open = false;
+  std::size_t line_no = 0;
+  while (!text.empty()) {
+    ++line_no;
+    const auto nl = text.find('\n');
+    std::string_view line = text.substr(0, nl);
+    text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
+    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) continue;
+    if (line.front() == '[') {
+      if (line.back() != ']' || line.size() < 3) fail(source_name, line_no, "malformed section header, expected [name]");
+      if (open) {
+        finish(cur, source_name);
+        out.push_back(cur.m);
+      }
+      cur = Section{};
+      cur.m.name = std::string(trim(line.substr(1, line.size() - 2)));
+      cur.line = line_no;
+      for (const auto& m : out) {
+        if (m.name == cur.m.name) fail(source_name, line_no, "material '" + cur.m.name + "' defined twice");
+      }
+      open = true;
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string_view::npos) fail(source_name, line_no, "expected 'key = value' or '[name]'");
+    const std::string key(trim(line.substr(0, eq)));
+    const std::string_view value = trim(line.substr(eq + 1));
+    if (!open) fail(source_name, line_no, "key '" + key + "' before any [material] section");
+    std::size_t idx = kKeys.size();
+    for (std::size_t k = 0; k < kKeys.size(); ++k) {
+      if (key == kKeys[k].key) idx = k;
+    }
+    if (idx == kKeys.size()) {
+      std::string names;
+      for (const auto& k : kKeys) names += std::string(names.empty() ? "" : ", ") + k.key;
+      fail(source_name, line_no, "unknown key '" + key + "' (known keys: " + names + ")");
+    }
+    const KeySpec& spec = kKeys[idx];
+    if (cur.seen[idx]) fail(source_name, line_no, "key '" + key + "' given twice in material '" + cur.m.name + "'");
+    double v = 0.0;
+    const auto res = std::from_chars(value.data(), value.data() + value.size(), v);
+    if (res.ec != std::errc{} || res.ptr != value.data() + value.size()) {
+      fail(source_name, line_no,
+           "key '" + key + "': value '" + std::string(value) + "' is not a number (allowed range " +
+               range_text(spec) + ")");
+    }
+    const bool ok = std::isfinite(v) && (spec.lo_open ? v > spec.lo : v >= spec.lo) &&
+                    (spec.hi_open ? v < spec.hi : v <= spec.hi);
+    if (!ok) {
+      fail(source_name, line_no,
+           "key '" + key + "' = " + std::string(value) + " is outside the allowed range " + range_text(spec));
+    }
+    cur.m.*(spec.field) = v;
+    cur.seen[idx] = true;
+  }
+  if (open) {
+    finish(cur, source_name);
+    out.push_back(cur.m);
+  }
+  if (out.empty()) fail(source_name, line_no, "no [material] section found");
+  return out;
+}
+
+std::vector<Material> load_materials(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("material file '" + path + "' cannot be read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_materials(ss.str(), path);
+}
+
+const Material& find_material(const std::vector<Material>& set, std::string_view name) {
+  std::string names;
+  for (const auto& m : set) {
+    if (m.name == name) return m;
+    names += (names.empty() ? "" : ", ") + m.name;
+  }
+  throw std::invalid_argument("material '" + std::string(name) + "' not found (available: " + names + ")");
+}
+
+}  // namespace chanfrac::dem

@@ -1,0 +1,507 @@
+// World: the public API over World::Impl (construction, particles, bonds, walls, measurements).
+#include "dem_engine/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "dem_engine/world_impl.hpp"
+
+namespace chanfrac::dem {
+namespace {
+
+void check_settings(const WorldSettings& s) {
+  if (!(s.timestep >= 0.0) || !std::isfinite(s.timestep)) {
+    throw std::invalid_argument("WorldSettings.timestep = " + std::to_string(s.timestep) + " s must be in [0, inf)");
+  }
+  if (!(s.local_damping >= 0.0 && s.local_damping < 1.0)) {
+    throw std::invalid_argument("WorldSettings.local_damping = " + std::to_string(s.local_damping) +
+                                " must be in [0, 1)");
+  }
+  if (!(s.damping.gamma_n >= 0.0)) {
+    throw std::invalid_argument("ContactDamping.gamma_n = " + std::to_string(s.damping.gamma_n) +
+                                " 1/s must be in [0, inf)");
+  }
+  if (!(s.neighbour.skin >= 0.0)) {
+    throw std::invalid_argument("NeighbourSettings.skin = " + std::to_string(s.neighbour.skin) +
+                                " m must be in [0, inf) (0 = automatic)");
+  }
+  const double lo[3] = {s.box.lo.x, s.box.lo.y, s.box.lo.z};
+  const double hi[3] = {s.box.hi.x, s.box.hi.y, s.box.hi.z};
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (s.box.periodic[a] && !(hi[a] > lo[a])) {
+      throw std::invalid_argument("Box: periodic axis " + std::to_string(a) + " needs hi > lo (got [" +
+                                  std::to_string(lo[a]) + ", " + std::to_string(hi[a]) + "])");
+    }
+  }
+}
+
+}  // namespace
+
+World::World(WorldSettings settings, std::vector<Material> materials) : impl_(std::make_unique<Impl>()) {
+  check_settings(settings);
+  if (materials.empty() || materials.size() > 65535) {
+    throw std::invalid_argument("World: number of materials = " + std::to_string(materials.size()) +
+                                " must be in [1, 65535]");
+  }
+  for (const auto& m : materials) validate(m);
+  impl_->settings = settings;
+  impl_->materials = std::move(materials);
+  impl_->update_shifts();
+}
+
+World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+World World::clone() const { return World(std::make_unique<Impl>(*impl_)); }
+
+const WorldSettings& World::settings() const { return impl_->settings; }
+void World::set_timestep(double dt) {
+  WorldSettings s = impl_->settings;
+  s.timestep = dt;
+  check_settings(s);
+  impl_->settings.timestep = dt;
+}
+void World::set_local_damping(double alpha) {
+  WorldSettings s = impl_->settings;
+  s.local_damping = alpha;
+  check_settings(s);
+  impl_->settings.local_damping = alpha;
+}
+void World::set_gravity(const Vec3& g) { impl_->settings.gravity = g; }
+void World::set_contact_damping(const ContactDamping& d) {
+  WorldSettings s = impl_->settings;
+  s.damping = d;
+  check_settings(s);
+  impl_->settings.damping = d;
+  impl_->need_rebuild = true;
+}
+void World::set_threads(int threads) { impl_->settings.threads = std::max(0, threads); }
+const std::vector<Material>& World::materials() const { return impl_->materials; }
+
+std::size_t World::add_particle(const Vec3& position, double radius, std::uint16_t material, std::uint8_t flags) {
+  if (!(radius > 0.0) || !std::isfinite(radius)) {
+    throw std::invalid_argument("add_particle: radius = " + std::to_string(radius) + " m must be in (0, inf)");
+  }
+  if (material >= impl_->materials.size()) {
+    throw std::invalid_argument("add_particle: material = " + std::to_string(material) + " must be in [0, " +
+                                std::to_string(impl_->materials.size() - 1) + "]");
+  }
+  if (impl_->p.size() >= std::numeric_limits<std::uint32_t>::max() / 2) {
+    throw std::invalid_argument("add_particle: too many particles");
+  }
+  const double m = sphere_mass(impl_->materials[material].density, radius);
+  const std::size_t i = impl_->p.push_back(position, radius, m, sphere_inertia(m, radius), material);
+  impl_->p.flags[i] = flags;
+  impl_->need_rebuild = true;
+  return i;
+}
+
+void World::set_radius(std::size_t i, double radius) {
+  if (i >= impl_->p.size()) throw std::invalid_argument("set_radius: index out of range");
+  if (!(radius > 0.0) || !std::isfinite(radius)) {
+    throw std::invalid_argument("set_radius: radius = " + std::to_string(radius) + " m must be in (0, inf)");
+  }
+  auto& p = impl_->p;
+  p.radius[i] = radius;
+  p.mass[i] = sphere_mass(impl_->materials[p.material[i]].density, radius);
+  p.inertia[i] = sphere_inertia(p.mass[i], radius);
+  impl_->need_rebuild = true;
+}
+
+ParticleState& World::particles() { return impl_->p; }
+const ParticleState& World::particles() const { return impl_->p; }
+void World::invalidate_neighbours() { impl_->need_rebuild = true; }
+
+std::size_t World::remove_particles(const std::function<bool(std::size_t)>& remove) {
+  auto& im = *impl_;
+  auto& p = im.p;
+  const std::size_t n = p.size();
+  std::vector<std::int64_t> map(n, -1);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!remove(i)) map[i] = static_cast<std::int64_t>(kept++);
+  }
+  if (kept == n) return 0;
+  const auto compact = [&](auto& v) {
+    std::size_t o = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (map[i] >= 0) v[o++] = v[i];
+    }
+    v.resize(kept);
+  };
+  for (auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx, &p.ty,
+                  &p.tz, &p.ext_fx, &p.ext_fy, &p.ext_fz, &p.ext_tx, &p.ext_ty, &p.ext_tz, &p.radius, &p.mass,
+                  &p.inertia, &p.density_scale, &p.x0, &p.y0, &p.z0}) {
+    compact(*v);
+  }
+  compact(p.material);
+  compact(p.flags);
+  compact(p.driver);
+  compact(p.image_x);
+  compact(p.image_y);
+  compact(p.image_z);
+  // Bonds: drop those touching removed particles; failures keep their original indices.
+  BondArrays nb;
+  auto& b = im.bonds;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (map[b.a[k]] < 0 || map[b.b[k]] < 0) continue;
+    nb.a.push_back(static_cast<std::uint32_t>(map[b.a[k]]));
+    nb.b.push_back(static_cast<std::uint32_t>(map[b.b[k]]));
+    nb.state.push_back(b.state[k]);
+    nb.fn.push_back(b.fn[k]);
+    nb.fsx.push_back(b.fsx[k]);
+    nb.fsy.push_back(b.fsy[k]);
+    nb.fsz.push_back(b.fsz[k]);
+    nb.twist.push_back(b.twist[k]);
+    nb.bendx.push_back(b.bendx[k]);
+    nb.bendy.push_back(b.bendy[k]);
+    nb.bendz.push_back(b.bendz[k]);
+    nb.params.push_back(b.params[k]);
+  }
+  b = std::move(nb);
+  // Pair and wall histories: remap (monotone, so the sorted order is preserved).
+  std::vector<PairSlot> np;
+  for (const auto& s : im.pairs) {
+    if (map[s.i] < 0 || map[s.j] < 0) continue;
+    PairSlot t = s;
+    t.i = static_cast<std::uint32_t>(map[s.i]);
+    t.j = static_cast<std::uint32_t>(map[s.j]);
+    np.push_back(t);
+  }
+  im.pairs.swap(np);
+  std::vector<WallSlot> nw;
+  for (const auto& s : im.wall_slots) {
+    if (map[s.particle] < 0) continue;
+    WallSlot t = s;
+    t.particle = static_cast<std::uint32_t>(map[s.particle]);
+    nw.push_back(t);
+  }
+  im.wall_slots.swap(nw);
+  im.need_rebuild = true;
+  return n - kept;
+}
+
+void World::reset_displacement_reference() {
+  auto& p = impl_->p;
+  const Box& b = impl_->settings.box;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x0[i] = p.x[i] + p.image_x[i] * (b.hi.x - b.lo.x);
+    p.y0[i] = p.y[i] + p.image_y[i] * (b.hi.y - b.lo.y);
+    p.z0[i] = p.z[i] + p.image_z[i] * (b.hi.z - b.lo.z);
+  }
+}
+
+Vec3 World::displacement(std::size_t i) const {
+  const auto& p = impl_->p;
+  const Box& b = impl_->settings.box;
+  return {p.x[i] + p.image_x[i] * (b.hi.x - b.lo.x) - p.x0[i], p.y[i] + p.image_y[i] * (b.hi.y - b.lo.y) - p.y0[i],
+          p.z[i] + p.image_z[i] * (b.hi.z - b.lo.z) - p.z0[i]};
+}
+
+std::size_t World::add_bond(std::size_t a, std::size_t b) {
+  auto& im = *impl_;
+  const std::size_t n = im.p.size();
+  if (a >= n || b >= n || a == b) {
+    throw std::invalid_argument("add_bond: particles (" + std::to_string(a) + ", " + std::to_string(b) +
+                                ") must be two different indices in [0, " + std::to_string(n) + ")");
+  }
+  if (a > b) std::swap(a, b);
+  auto& bd = im.bonds;
+  bd.a.push_back(static_cast<std::uint32_t>(a));
+  bd.b.push_back(static_cast<std::uint32_t>(b));
+  bd.state.push_back(BondFailureMode::kIntact);
+  for (auto* v : {&bd.fn, &bd.fsx, &bd.fsy, &bd.fsz, &bd.twist, &bd.bendx, &bd.bendy, &bd.bendz}) v->push_back(0.0);
+  const auto& p = im.p;
+  bd.params.push_back(
+      make_bond_params(im.materials[p.material[a]], p.radius[a], im.materials[p.material[b]], p.radius[b]));
+  im.need_rebuild = true;
+  return bd.size() - 1;
+}
+
+std::size_t World::bond_neighbours(double gap_tolerance, const std::function<bool(std::size_t, std::size_t)>& accept) {
+  if (!(gap_tolerance >= 0.0)) {
+    throw std::invalid_argument("bond_neighbours: gap_tolerance = " + std::to_string(gap_tolerance) +
+                                " m must be in [0, inf)");
+  }
+  auto& im = *impl_;
+  im.update_shifts();
+  im.wrap_positions();
+  std::vector<PairSlot> cand;
+  im.find_pairs(gap_tolerance, cand);
+  // Existing bonds are not duplicated.
+  std::vector<std::uint64_t> have;
+  have.reserve(im.bonds.size());
+  for (std::size_t k = 0; k < im.bonds.size(); ++k) {
+    have.push_back((static_cast<std::uint64_t>(im.bonds.a[k]) << 32U) | im.bonds.b[k]);
+  }
+  std::sort(have.begin(), have.end());
+  std::size_t added = 0;
+  for (const auto& s : cand) {
+    const bool ok = accept ? accept(s.i, s.j) : im.p.material[s.i] == im.p.material[s.j];
+    if (!ok) continue;
+    const std::uint64_t key = (static_cast<std::uint64_t>(s.i) << 32U) | s.j;
+    if (std::binary_search(have.begin(), have.end(), key)) continue;
+    add_bond(s.i, s.j);
+    ++added;
+  }
+  return added;
+}
+
+const BondArrays& World::bonds() const { return impl_->bonds; }
+const std::vector<BondFailure>& World::bond_failures() const { return impl_->failures; }
+std::size_t World::intact_bond_count() const {
+  return static_cast<std::size_t>(
+      std::count(impl_->bonds.state.begin(), impl_->bonds.state.end(), BondFailureMode::kIntact));
+}
+std::size_t World::tensile_failure_count() const { return impl_->tensile_failures; }
+std::size_t World::shear_failure_count() const { return impl_->shear_failures; }
+
+std::size_t World::add_wall(const Wall& wall) {
+  const double nn = norm(wall.normal);
+  if (!(nn > 0.0) || !std::isfinite(nn)) throw std::invalid_argument("add_wall: normal must be a non-zero vector");
+  if (!(wall.kn > 0.0) || !(wall.ks >= 0.0)) {
+    throw std::invalid_argument("add_wall: kn = " + std::to_string(wall.kn) + " N/m must be in (0, inf], ks = " +
+                                std::to_string(wall.ks) + " N/m in [0, inf]");
+  }
+  if (wall.servo.enabled && (!(wall.servo.area > 0.0) || !(wall.servo.relaxation > 0.0 && wall.servo.relaxation <= 1.0) ||
+                             !(wall.servo.max_speed > 0.0))) {
+    throw std::invalid_argument("add_wall: servo needs area > 0 m^2, relaxation in (0, 1] and max_speed > 0 m/s");
+  }
+  Wall w = wall;
+  w.normal = wall.normal * (1.0 / nn);
+  impl_->walls.push_back(w);
+  impl_->wall_states.emplace_back();
+  impl_->need_rebuild = true;
+  return impl_->walls.size() - 1;
+}
+std::size_t World::wall_count() const { return impl_->walls.size(); }
+Wall& World::wall(std::size_t w) { return impl_->walls.at(w); }
+const Wall& World::wall(std::size_t w) const { return impl_->walls.at(w); }
+const WallState& World::wall_state(std::size_t w) const { return impl_->wall_states.at(w); }
+
+void World::step() { impl_->step_once(); }
+void World::step(std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) impl_->step_once();
+}
+
+std::size_t World::run(std::size_t steps, const ProgressCallback& progress, std::size_t report_every) {
+  const std::size_t every = std::max<std::size_t>(1, report_every);
+  for (std::size_t k = 0; k < steps; ++k) {
+    impl_->step_once();
+    const std::size_t done = k + 1;
+    if (progress && (done % every == 0 || done == steps)) {
+      if (!progress(Progress{impl_->steps, impl_->time, done, steps})) return done;
+    }
+  }
+  return steps;
+}
+
+double World::time() const { return impl_->time; }
+std::uint64_t World::step_count() const { return impl_->steps; }
+std::size_t World::neighbour_rebuilds() const { return impl_->rebuilds; }
+
+World::Impl::StiffSums World::Impl::stiffness_sums() {
+  Impl& im = *this;
+  if (im.need_rebuild) im.rebuild();
+  StiffSums s{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
+  for (const auto& q : im.pairs) {
+    const double ra = p.radius[q.i], rb = p.radius[q.j];
+    s.k[q.i] += q.kn;
+    s.k[q.j] += q.kn;
+    s.krot[q.i] += q.ks * ra * ra;
+    s.krot[q.j] += q.ks * rb * rb;
+  }
+  for (std::size_t m = 0; m < im.bonds.size(); ++m) {
+    if (im.bonds.state[m] != BondFailureMode::kIntact) continue;
+    const BondParams& b = im.bonds.params[m];
+    const std::uint32_t a = im.bonds.a[m], c = im.bonds.b[m];
+    const double ra = p.radius[a], rc = p.radius[c];
+    s.k[a] += b.kn * b.area;
+    s.k[c] += b.kn * b.area;
+    s.krot[a] += b.ks * b.area * ra * ra + b.kn * b.inertia + b.ks * b.polar;
+    s.krot[c] += b.ks * b.area * rc * rc + b.kn * b.inertia + b.ks * b.polar;
+  }
+  for (const auto& w : im.wall_slots) {
+    const Material& mat = im.materials[p.material[w.particle]];
+    const double r = p.radius[w.particle];
+    s.k[w.particle] += series_stiffness(particle_normal_stiffness(mat, r), im.walls[w.wall].kn);
+    s.krot[w.particle] += series_stiffness(particle_shear_stiffness(mat, r), im.walls[w.wall].ks) * r * r;
+  }
+  return s;
+}
+
+double World::critical_timestep() {
+  auto& im = *impl_;
+  const Impl::StiffSums s = im.stiffness_sums();
+  const auto& p = im.p;
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.has(i, kFlagFixed) || p.has(i, kFlagDriven)) continue;
+    if (s.k[i] > 0.0) dt = std::min(dt, std::sqrt(p.mass[i] * p.density_scale[i] / s.k[i]));
+    if (s.krot[i] > 0.0) dt = std::min(dt, std::sqrt(p.inertia[i] * p.density_scale[i] / s.krot[i]));
+  }
+  return dt;
+}
+
+double World::apply_density_scaling(double target_dt) {
+  if (!(target_dt > 0.0)) {
+    throw std::invalid_argument("apply_density_scaling: target_dt = " + std::to_string(target_dt) +
+                                " s must be in (0, inf)");
+  }
+  auto& im = *impl_;
+  const Impl::StiffSums s = im.stiffness_sums();
+  auto& p = im.p;
+  double fmax = 1.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double f = 1.0;
+    if (s.k[i] > 0.0) f = std::max(f, target_dt * target_dt * s.k[i] / p.mass[i]);
+    if (s.krot[i] > 0.0) f = std::max(f, target_dt * target_dt * s.krot[i] / p.inertia[i]);
+    p.density_scale[i] = f;
+    fmax = std::max(fmax, f);
+  }
+  im.need_rebuild = true;
+  return fmax;
+}
+
+double World::unbalanced_force_ratio() const {
+  const auto& im = *impl_;
+  const auto& p = im.p;
+  double fsum = 0.0;
+  std::size_t nfree = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.has(i, kFlagFixed) || p.has(i, kFlagDriven)) continue;
+    fsum += std::sqrt(p.fx[i] * p.fx[i] + p.fy[i] * p.fy[i] + p.fz[i] * p.fz[i]);
+    ++nfree;
+  }
+  double csum = 0.0;
+  std::size_t nc = 0;
+  const auto add = [&](const double* f) {
+    const double m = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    if (m > 0.0) {
+      csum += m;
+      ++nc;
+    }
+  };
+  for (const auto& o : im.pair_out) add(o.f);
+  for (const auto& o : im.bond_out) add(o.f);
+  for (const auto& w : im.wall_slots) {
+    const double f[3] = {w.fx, w.fy, w.fz};
+    add(f);
+  }
+  if (nc == 0 || nfree == 0 || csum == 0.0) return 0.0;
+  return (fsum / static_cast<double>(nfree)) / (csum / static_cast<double>(nc));
+}
+
+Vec3 World::separation(std::size_t a, std::size_t b) const {
+  const auto& im = *impl_;
+  const Box& box = im.settings.box;
+  Vec3 d = im.p.position(b) - im.p.position(a);
+  double* c[3] = {&d.x, &d.y, &d.z};
+  const double len[3] = {box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z};
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (box.periodic[k]) *c[k] -= len[k] * std::round(*c[k] / len[k]);
+  }
+  return d;
+}
+
+std::size_t World::contact_count() const {
+  const auto& im = *impl_;
+  std::size_t c = 0;
+  for (const auto& s : im.pairs) {
+    const Vec3 d = im.p.position(s.j) + im.shift[s.code] - im.p.position(s.i);
+    const double rs = im.p.radius[s.i] + im.p.radius[s.j];
+    if (dot(d, d) < rs * rs) ++c;
+  }
+  return c;
+}
+
+void World::for_each_contact(const std::function<void(const ContactInfo&)>& visit) const {
+  const auto& im = *impl_;
+  const auto& p = im.p;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> bond_of;
+  for (std::size_t k = 0; k < im.bonds.size(); ++k) {
+    if (im.bonds.state[k] != BondFailureMode::kIntact) continue;
+    bond_of.emplace_back((static_cast<std::uint64_t>(im.bonds.a[k]) << 32U) | im.bonds.b[k],
+                         static_cast<std::uint32_t>(k));
+  }
+  std::sort(bond_of.begin(), bond_of.end());
+  std::vector<bool> bond_seen(im.bonds.size(), false);
+  const bool outs_valid = im.pair_out.size() == im.pairs.size() && im.bond_out.size() == im.bonds.size();
+  const auto info = [&](std::size_t a, std::size_t b) {
+    ContactInfo c;
+    c.a = a;
+    c.b = b;
+    c.branch = separation(a, b);
+    const double r = norm(c.branch);
+    c.normal = r > 0.0 ? c.branch * (1.0 / r) : Vec3{};
+    c.overlap = p.radius[a] + p.radius[b] - r;
+    c.touching = c.overlap > 0.0;
+    return c;
+  };
+  for (std::size_t k = 0; k < im.pairs.size(); ++k) {
+    const auto& s = im.pairs[k];
+    ContactInfo c = info(s.i, s.j);
+    if (outs_valid) c.force = {im.pair_out[k].f[0], im.pair_out[k].f[1], im.pair_out[k].f[2]};
+    const std::uint64_t key = (static_cast<std::uint64_t>(s.i) << 32U) | s.j;
+    const auto it = std::lower_bound(bond_of.begin(), bond_of.end(), std::make_pair(key, std::uint32_t{0}));
+    if (it != bond_of.end() && it->first == key) {
+      c.bonded = true;
+      bond_seen[it->second] = true;
+      if (outs_valid) {
+        const auto& o = im.bond_out[it->second];
+        c.force += Vec3{o.f[0], o.f[1], o.f[2]};
+      }
+    }
+    visit(c);
+  }
+  for (const auto& [key, k] : bond_of) {
+    if (bond_seen[k]) continue;
+    ContactInfo c = info(im.bonds.a[k], im.bonds.b[k]);
+    c.bonded = true;
+    if (outs_valid) c.force = {im.bond_out[k].f[0], im.bond_out[k].f[1], im.bond_out[k].f[2]};
+    visit(c);
+  }
+}
+
+void World::for_each_wall_contact(const std::function<void(const WallContactInfo&)>& visit) const {
+  const auto& im = *impl_;
+  for (const auto& s : im.wall_slots) {
+    if (s.overlap <= 0.0) continue;
+    const Wall& w = im.walls[s.wall];
+    const Vec3 x = im.p.position(s.particle);
+    const Vec3 point = x - dot(x - w.point, w.normal) * w.normal;
+    visit({s.wall, s.particle, point, {s.fx, s.fy, s.fz}, s.overlap});
+  }
+}
+
+Vec3 World::linear_momentum() const {
+  const auto& p = impl_->p;
+  Vec3 m{};
+  for (std::size_t i = 0; i < p.size(); ++i) m += p.mass[i] * p.velocity(i);
+  return m;
+}
+
+Vec3 World::angular_momentum() const {
+  const auto& p = impl_->p;
+  Vec3 l{};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    l += p.mass[i] * cross(p.position(i), p.velocity(i)) + p.inertia[i] * p.spin(i);
+  }
+  return l;
+}
+
+double World::kinetic_energy() const {
+  const auto& p = impl_->p;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    e += 0.5 * (p.mass[i] * dot(p.velocity(i), p.velocity(i)) + p.inertia[i] * dot(p.spin(i), p.spin(i)));
+  }
+  return e;
+}
+
+}  // namespace chanfrac::dem

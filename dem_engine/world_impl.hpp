@@ -1,0 +1,88 @@
+// Internal state of World (not part of the public API; included only by dem_engine sources).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "dem_engine/world.hpp"
+
+namespace chanfrac::dem {
+
+/// Per-pair hot data of the half neighbour list (one cache line with the history).
+struct PairSlot {
+  std::uint32_t i = 0, j = 0;  ///< i < j
+  std::uint32_t code = 13;     ///< periodic image code of j seen from i: (ox+1) + 3(oy+1) + 9(oz+1)
+  std::uint32_t pad = 0;
+  double kn = 0.0, ks = 0.0, mu = 0.0;
+  double damp_n = 0.0, damp_t = 0.0;  ///< m* γ_n, m* γ_t [kg/s]
+  double hx = 0.0, hy = 0.0, hz = 0.0; ///< shear spring force on j [N]
+};
+
+/// Per-pair (or per-bond) output of the force kernel: force on j, torque on i and on j.
+struct PairOut {
+  double f[3];
+  double ti[3];
+  double tj[3];
+};
+
+/// One wall–particle entry of the wall contact list.
+struct WallSlot {
+  std::uint32_t wall = 0, particle = 0;
+  double hx = 0.0, hy = 0.0, hz = 0.0;  ///< shear spring force on the particle [N]
+  double fx = 0.0, fy = 0.0, fz = 0.0;  ///< total force on the particle, last step [N]
+  double overlap = 0.0;
+};
+
+struct World::Impl {
+  WorldSettings settings;
+  std::vector<Material> materials;
+  ParticleState p;
+  BondArrays bonds;
+  std::vector<std::uint8_t> bond_code;  ///< periodic image code of b seen from a
+  std::vector<BondFailure> failures;
+  std::size_t tensile_failures = 0, shear_failures = 0;
+  std::vector<Wall> walls;
+  std::vector<WallState> wall_states;
+  std::vector<Vec3> wall_ref;  ///< wall point at the last neighbour build
+
+  double time = 0.0;
+  std::uint64_t steps = 0;
+  std::size_t rebuilds = 0;
+  bool need_rebuild = true;
+  double skin_used = 0.0;
+
+  // Neighbour list (sorted by (i, j)), outputs and per-particle incidence lists (CSR).
+  std::vector<PairSlot> pairs;
+  std::vector<PairOut> pair_out;
+  std::vector<std::uint32_t> pair_start, pair_inc;  ///< incidences k<<1 | (0: as i, 1: as j)
+  std::vector<PairOut> bond_out;
+  std::vector<std::uint32_t> bond_start, bond_inc;
+  std::vector<WallSlot> wall_slots;
+  std::vector<std::uint32_t> driven;  ///< indices of driven particles
+  bool any_wall_contact_force = false;
+  std::vector<double> wall_f;  ///< per particle 6 values (force, torque) from walls, only if walls exist
+  std::vector<double> rx, ry, rz;  ///< positions at the last build
+  std::array<Vec3, 27> shift{};    ///< image code → shift vector
+  std::vector<std::vector<std::uint32_t>> thread_failed;  ///< per-thread broken bond indices
+
+  int threads() const;
+  void rebuild();
+  void update_shifts();
+  void wrap_positions();
+  /// Candidate pairs (i < j) closer than R_i + R_j + extra, sorted by (i, j), with image codes.
+  void find_pairs(double extra, std::vector<PairSlot>& out) const;
+  std::uint32_t image_code(std::size_t a, std::size_t b) const;
+  Vec3 image_shift(std::uint32_t code) const { return shift[code]; }
+  void compute_pair_params(PairSlot& s) const;
+  void step_once();
+  /// Per-particle translational and rotational stiffness sums (critical step, density scaling).
+  struct StiffSums {
+    std::vector<double> k, krot;
+  };
+  StiffSums stiffness_sums();
+  void wall_forces();
+  void update_walls();
+};
+
+}  // namespace chanfrac::dem
