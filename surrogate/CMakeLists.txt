@@ -1,5 +1,7 @@
 # surrogate: response-table model, HDF5 schema + I/O (the only place that includes HDF5), interpolator.
-# GSL is used privately for the 1-D Steffen (monotone) interpolation, as DESIGN.md §2 assigns it.
+# The interpolator evaluates Steffen's monotone cubic (the scheme of GSL's gsl_interp_steffen) on local
+# 4-node windows without allocating; GSL's own spline is the reference in tests/surrogate. Calling GSL
+# per 1-D evaluation would cost ~170 ns (alloc + init + eval) × ~190 evaluations per 5-D query.
 add_library(surrogate STATIC table.cpp table_io.cpp interpolator.cpp)
 target_include_directories(surrogate PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(surrogate PRIVATE chanfrac_warnings chanfrac_options chanfrac_hdf5 GSL::gsl)
+target_link_libraries(surrogate PRIVATE chanfrac_warnings chanfrac_options chanfrac_hdf5)

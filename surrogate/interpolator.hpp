@@ -1,9 +1,24 @@
 #pragma once
 // Surrogate over the response table (DESIGN.md §7): tensor-product monotone (Steffen) interpolation,
 // exact at nodes, C¹ along each axis, never outside the range of the data it interpolates.
+//
+// Along each axis, nested from σ outwards (σ, τ, E, c, mesh):
+//   ≥ 3 nodes: Steffen's monotone cubic (M. Steffen, A&A 239, 443 (1990); the scheme and end-slope rule
+//              of GSL's gsl_interp_steffen): on [x_i, x_{i+1}] a cubic Hermite with node slopes
+//              y'_i = (sgn s_{i-1} + sgn s_i)·min(|s_{i-1}|, |s_i|, |p_i|/2),
+//              p_i = (s_{i-1} h_i + s_i h_{i-1})/(h_{i-1} + h_i), s = secants, h = spacings, and the end
+//              slopes equal to the end secants. No overshoot: each interval's cubic is monotone, so
+//              values stay between the interval's end values. Linear data are reproduced exactly.
+//   2 nodes:   linear.   1 node: the query must equal the node (else outside the table).
+// Only nodes i−1..i+2 influence [x_i, x_{i+1}], so the evaluation reads a ≤ 4-node window per axis
+// (1 node when the query is a node, within a relative 1e-12), which equals the full-axis spline.
+// The mesh axis' coordinate is d_ave; a mesh label selects its node exactly. With λ given,
+// E = λ·σ_query. Cost: ~5 µs per evaluate() for a [3, 3, 4, 10, 25] table (test_surrogate_interpolator).
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "surrogate/table.hpp"
 
@@ -13,7 +28,7 @@ namespace chanfrac::surrogate {
 struct Query {
   std::variant<std::string, double> mesh;  ///< label, or d_ave in m
   double concentration_kg_m2;
-  std::optional<double> modulus_Pa;        ///< give exactly one of modulus_Pa / lambda
+  std::optional<double> modulus_Pa;  ///< give exactly one of modulus_Pa / lambda
   std::optional<double> lambda;
   double tau;
   double stress_Pa;
@@ -21,8 +36,8 @@ struct Query {
 
 struct Value {
   double value;
-  bool extrapolated;       ///< true if any coordinate lay outside its axis (clamped to the edge)
-  std::string note;        ///< which axes were outside and by how much; empty otherwise
+  bool extrapolated;  ///< true if any coordinate lay outside its axis (clamped to the edge)
+  std::string note;   ///< which axes were outside and by how much; empty otherwise
 };
 
 class OutOfTable : public std::runtime_error {
@@ -45,6 +60,7 @@ class Surrogate {
 
  private:
   Table table_;
+  std::vector<double> mesh_d_ave_;  ///< d_ave of each mesh, the mesh axis's coordinate
 };
 
 }  // namespace chanfrac::surrogate
