@@ -1,0 +1,126 @@
+#pragma once
+// Helpers for the report tests: read files, check PNG and SVG structure, parse the figure CSVs.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace report_checks {
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(p, ec);
+  if (ec) return {};
+  std::string out(static_cast<std::size_t>(size), '\0');
+  std::ifstream f(p, std::ios::binary);
+  f.read(out.data(), static_cast<std::streamsize>(size));
+  return out;
+}
+
+struct PngInfo {
+  bool signature = false;
+  bool ihdr = false;
+  std::uint32_t width = 0, height = 0;
+};
+
+/// PNG: 8-byte signature, then the IHDR chunk (length 13) with big-endian width and height.
+inline PngInfo png_info(const std::string& bytes) {
+  PngInfo info;
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+  if (bytes.size() < 24) return info;
+  info.signature = true;
+  for (int i = 0; i < 8; ++i)
+    info.signature = info.signature && static_cast<unsigned char>(bytes[i]) == sig[i];
+  const auto u32 = [&bytes](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  info.ihdr = u32(8) == 13 && bytes.compare(12, 4, "IHDR") == 0;
+  info.width = u32(16);
+  info.height = u32(20);
+  return info;
+}
+
+/// A light well-formedness check of an SVG document: tags balance (ignoring <?…?>, <!…> and
+/// self-closing tags) and the root element is <svg>.
+inline bool svg_well_formed(const std::string& s, std::string& why) {
+  std::vector<std::string> stack;
+  std::string root;
+  std::size_t i = 0;
+  while ((i = s.find('<', i)) != std::string::npos) {
+    if (s.compare(i, 4, "<!--") == 0) {
+      const auto e = s.find("-->", i);
+      if (e == std::string::npos) return why = "unterminated comment", false;
+      i = e + 3;
+      continue;
+    }
+    if (s.compare(i, 9, "<![CDATA[") == 0) {
+      const auto e = s.find("]]>", i);
+      if (e == std::string::npos) return why = "unterminated CDATA", false;
+      i = e + 3;
+      continue;
+    }
+    const auto e = s.find('>', i);
+    if (e == std::string::npos) return why = "unterminated tag", false;
+    const std::string tag = s.substr(i + 1, e - i - 1);
+    i = e + 1;
+    if (tag.empty() || tag[0] == '?' || tag[0] == '!') continue;
+    if (tag[0] == '/') {
+      const std::string name = tag.substr(1, tag.find_first_of(" \t\n>") - 1);
+      if (stack.empty() || stack.back() != name) return why = "mismatched </" + name + ">", false;
+      stack.pop_back();
+      continue;
+    }
+    const std::string name = tag.substr(0, tag.find_first_of(" \t\n/"));
+    if (root.empty()) root = name;
+    if (tag.back() != '/') stack.push_back(name);
+  }
+  if (!stack.empty()) return why = "unclosed <" + stack.back() + ">", false;
+  if (root != "svg") return why = "root element is <" + root + ">", false;
+  return true;
+}
+
+/// CSV with a header row; fields may be double-quoted. Each row maps column name → text.
+inline std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& p) {
+  const std::string text = slurp(p);
+  std::vector<std::vector<std::string>> lines;
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        field += '"', ++i;
+      else if (ch == '"')
+        quoted = false;
+      else
+        field += ch;
+    } else if (ch == '"') {
+      quoted = true;
+    } else if (ch == ',') {
+      fields.push_back(field), field.clear();
+    } else if (ch == '\n') {
+      fields.push_back(field), field.clear();
+      lines.push_back(fields), fields.clear();
+    } else {
+      field += ch;
+    }
+  }
+  std::vector<std::map<std::string, std::string>> rows;
+  if (lines.empty()) return rows;
+  for (std::size_t r = 1; r < lines.size(); ++r) {
+    std::map<std::string, std::string> row;
+    for (std::size_t c = 0; c < lines[0].size() && c < lines[r].size(); ++c) row[lines[0][c]] = lines[r][c];
+    row["#columns"] = std::to_string(lines[r].size());
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace report_checks
