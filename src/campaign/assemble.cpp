@@ -1,1 +1,188 @@
-// placeholder: implemented by its issue
+// Assembly: store → surrogate::Table (mean and spread over seeds, validity mask, provenance).
+#include "campaign/assemble.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "chanfrac_version.hpp"
+#include "surrogate/table_io.hpp"
+
+namespace chanfrac::campaign {
+namespace {
+
+using surrogate::Field;
+
+bool close_rel(double a, double b, double rel) {
+  return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b));
+}
+
+std::array<double, surrogate::field_count> stage_fields(const StageRecord& r, double initial_bonds) {
+  std::array<double, surrogate::field_count> v{};
+  v[static_cast<int>(Field::porosity)] = r.porosity;
+  v[static_cast<int>(Field::channel_aperture)] = r.channel_aperture_m;
+  v[static_cast<int>(Field::pillar_aperture)] = r.pillar_aperture_m;
+  v[static_cast<int>(Field::pillar_height)] = r.pillar_height_m;
+  v[static_cast<int>(Field::pillar_radius)] = r.pillar_radius_m;
+  v[static_cast<int>(Field::tensile_failures)] = r.tensile_failures;
+  v[static_cast<int>(Field::shear_failures)] = r.shear_failures;
+  v[static_cast<int>(Field::initial_bonds)] = initial_bonds;
+  return v;
+}
+
+}  // namespace
+
+Assembly assemble(const Plan& plan, const Store& store) {
+  constexpr double rel_tol = 1e-9;
+  const auto points = expand(plan);
+  const std::size_t nm = plan.meshes.size(), nc = plan.concentration_kg_m2.size(),
+                    ne = plan.modulus_Pa.size(), nt = plan.tau.size(), ns = plan.seeds.size(),
+                    nk = plan.stages_Pa.size();
+
+  Assembly out;
+  // Read every point once, in expansion order (mesh, c, E, τ, seed).
+  std::vector<std::optional<PointResult>> results(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Lookup l = store.lookup(points[i]);
+    if (l.state == Lookup::State::ok) {
+      results[i] = l.point.result;
+      ++out.points_ok;
+    } else if (l.state == Lookup::State::failed) {
+      out.failed_keys.push_back(points[i].key());
+      ++out.points_failed;
+    } else {
+      out.missing_keys.push_back(points[i].key());
+      ++out.points_missing;
+    }
+  }
+
+  // τ axis: the actual cell τ, identical for every finished point sharing a nominal τ.
+  std::vector<double> tau_axis = plan.tau;
+  for (std::size_t it = 0; it < nt; ++it) {
+    std::optional<std::size_t> first;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if ((i / ns) % nt != it || !results[i]) continue;
+      const double ta = results[i]->tau_actual;
+      if (!std::isfinite(ta) || !(ta > 0)) {
+        throw std::runtime_error(
+            fmt::format("point {}: tau_actual = {} is not a positive finite number", points[i].key(), ta));
+      }
+      if (!first) {
+        first = i;
+        tau_axis[it] = ta;
+      } else if (!close_rel(ta, tau_axis[it], rel_tol)) {
+        throw std::runtime_error(
+            fmt::format("nominal tau {}: point {} built a cell with tau_actual = {:.17g} but point {} built "
+                        "{:.17g} (they must "
+                        "agree within {} relative)",
+                        plan.tau[it], points[i].key(), ta, points[*first].key(), tau_axis[it], rel_tol));
+      }
+    }
+  }
+  for (std::size_t it = 1; it < nt; ++it) {
+    if (!(tau_axis[it] > tau_axis[it - 1])) {
+      throw std::runtime_error(
+          fmt::format("the actual tau values are not increasing: tau[{}] = {} after tau[{}] = {}", it,
+                      tau_axis[it], it - 1, tau_axis[it - 1]));
+    }
+  }
+
+  surrogate::Axes axes;
+  for (const auto& m : plan.meshes) {
+    axes.mesh.push_back(surrogate::Mesh{
+        .label = m.label, .d_min_m = m.d_min_m, .d_max_m = m.d_max_m, .d_ave_m = m.d_ave_m()});
+  }
+  axes.concentration_kg_m2 = plan.concentration_kg_m2;
+  axes.modulus_Pa = plan.modulus_Pa;
+  axes.tau = tau_axis;
+  axes.stress_Pa = plan.stages_Pa;
+  surrogate::Table t = surrogate::Table::allocate(axes);
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::size_t group = 0;  // index of the first seed of the current (mesh, c, E, τ) in `points`
+  for (std::size_t im = 0; im < nm; ++im) {
+    for (std::size_t ic = 0; ic < nc; ++ic) {
+      for (std::size_t ie = 0; ie < ne; ++ie) {
+        for (std::size_t it = 0; it < nt; ++it, group += ns) {
+          // Check stage stresses once per point.
+          for (std::size_t s = 0; s < ns; ++s) {
+            const auto& r = results[group + s];
+            if (!r) continue;
+            if (r->stages.size() > nk) {
+              throw std::runtime_error(fmt::format("point {}: {} stages recorded but the plan has {}",
+                                                   points[group + s].key(), r->stages.size(), nk));
+            }
+            for (std::size_t k = 0; k < r->stages.size(); ++k) {
+              if (!close_rel(r->stages[k].stress_Pa, plan.stages_Pa[k], rel_tol)) {
+                throw std::runtime_error(
+                    fmt::format("point {}: stage {} was recorded at {} Pa, the plan asks {} Pa",
+                                points[group + s].key(), k, r->stages[k].stress_Pa, plan.stages_Pa[k]));
+              }
+            }
+          }
+          for (std::size_t k = 0; k < nk; ++k) {
+            const std::size_t flat = t.axes.index(im, ic, ie, it, k);
+            std::vector<std::array<double, surrogate::field_count>> samples;
+            bool valid = true;
+            for (std::size_t s = 0; s < ns; ++s) {
+              const auto& r = results[group + s];
+              if (!r || k >= r->stages.size()) {
+                valid = false;
+                continue;
+              }
+              valid = valid && r->stages[k].converged;
+              samples.push_back(stage_fields(r->stages[k], r->initial_bonds));
+            }
+            const auto n = static_cast<double>(samples.size());
+            for (std::size_t f = 0; f < surrogate::field_count; ++f) {
+              double mean = nan, spread = 0;
+              if (!samples.empty()) {
+                double sum = 0;
+                for (const auto& v : samples) sum += v[f];
+                mean = sum / n;
+                if (samples.size() > 1) {
+                  double ss = 0;
+                  for (const auto& v : samples) ss += (v[f] - mean) * (v[f] - mean);
+                  spread = std::sqrt(ss / (n - 1.0));
+                }
+              }
+              valid = valid && std::isfinite(mean) && std::isfinite(spread);
+              t.values[f][flat] = mean;
+              t.spread[f][flat] = spread;
+            }
+            t.seeds[flat] = static_cast<int>(samples.size());
+            if (!valid) {
+              // Keep the seeds' data for inspection but never let a non-finite spread through.
+              for (std::size_t f = 0; f < surrogate::field_count; ++f) {
+                if (!std::isfinite(t.spread[f][flat])) t.spread[f][flat] = 0;
+              }
+            }
+            t.valid[flat] = valid ? 1 : 0;
+            out.valid_nodes += valid ? 1 : 0;
+          }
+        }
+      }
+    }
+  }
+  out.nodes = t.axes.size();
+  t.provenance = surrogate::Provenance{.generator_version = std::string("chanfrac ") + chanfrac::version,
+                                       .git_commit = chanfrac::git_commit,
+                                       .created_utc = utc_now(),
+                                       .plan_text = plan.text,
+                                       .rock_model = plan.rock_model,
+                                       .geometry = plan.geometry};
+  out.table = std::move(t);
+  return out;
+}
+
+Assembly assemble_and_write(const Plan& plan, const Store& store) {
+  Assembly a = assemble(plan, store);
+  if (plan.output.has_parent_path()) std::filesystem::create_directories(plan.output.parent_path());
+  surrogate::write_table(plan.output, a.table);
+  return a;
+}
+
+}  // namespace chanfrac::campaign

@@ -1,1 +1,144 @@
-// placeholder: implemented by its issue
+// MPI campaign: rank 0 scans the store and broadcasts the pending indices; static round-robin over ranks.
+#include "campaign/mpi_runner.hpp"
+
+// The C++ bindings are deprecated and not linked; only the C API is used.
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+
+#include <fmt/format.h>
+#include <cstdint>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+namespace chanfrac::campaign::mpi {
+namespace {
+
+long env_long(const char* name) {
+  const char* v = std::getenv(name);
+  if (v == nullptr || *v == '\0') return 0;
+  char* end = nullptr;
+  const long n = std::strtol(v, &end, 10);
+  return (end != nullptr && *end == '\0') ? n : 0;
+}
+
+void check(int rc, const char* what) {
+  if (rc != MPI_SUCCESS) throw std::runtime_error(fmt::format("MPI error {} in {}", rc, what));
+}
+
+/// Finalises MPI on every exit path of run_campaign_mpi.
+struct Session {
+  Session() {
+    int provided = 0;
+    check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+  }
+  ~Session() {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (finalized == 0) MPI_Finalize();
+  }
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+};
+
+}  // namespace
+
+bool launched_by_mpi() {
+  if (env_long("OMPI_COMM_WORLD_SIZE") > 1 || env_long("PMI_SIZE") > 1 || env_long("PMIX_SIZE") > 1)
+    return true;
+  return std::getenv("SLURM_STEP_ID") != nullptr && env_long("SLURM_NTASKS") > 1;
+}
+
+RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const RunOptions& options) {
+  Session session;
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size == 1) {
+    RunOptions local = options;
+    local.use_mpi = false;
+    return run_local(plan, runner, local);
+  }
+
+  const Store store(plan.store);
+  const auto all = expand(plan);
+  RunSummary summary;
+  summary.total = all.size();
+  summary.ranks = size;
+  summary.root = rank == 0;
+
+  // Rank 0 decides what is pending; everyone gets the same list, so the split cannot disagree.
+  std::vector<std::uint64_t> pending_index;
+  std::uint64_t already_done = 0;
+  if (rank == 0) {
+    try {
+      store.create();
+      store.remove_temporaries();
+      Pending p = pending_points(plan, store, options.retry_failed);
+      clear_old_markers(store, p);
+      already_done = p.already_done;
+      summary.recomputed = std::move(p.recomputed);
+      std::size_t j = 0;
+      for (std::size_t i = 0; i < all.size() && j < p.todo.size(); ++i) {
+        if (all[i].key() == p.todo[j].key()) {
+          pending_index.push_back(i);
+          ++j;
+        }
+      }
+      if (options.on_event) {
+        for (const auto& why : summary.recomputed) {
+          RunEvent e;
+          e.kind = RunEvent::Kind::recompute;
+          e.message = why;
+          e.todo = p.todo.size();
+          e.ranks = size;
+          options.on_event(e);
+        }
+      }
+    } catch (const std::exception&) {
+      MPI_Abort(MPI_COMM_WORLD, 3);
+      throw;
+    }
+  }
+  std::uint64_t header[2] = {pending_index.size(), already_done};
+  check(MPI_Bcast(header, 2, MPI_UINT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  pending_index.resize(header[0]);
+  if (header[0] > 0) {
+    check(MPI_Bcast(pending_index.data(), static_cast<int>(header[0]), MPI_UINT64_T, 0, MPI_COMM_WORLD),
+          "MPI_Bcast");
+  }
+  summary.already_done = header[1];
+
+  std::vector<PointSpec> mine;
+  for (std::size_t j = static_cast<std::size_t>(rank); j < pending_index.size();
+       j += static_cast<std::size_t>(size)) {
+    mine.push_back(all[pending_index[j]]);
+  }
+  PoolCounts counts;
+  try {
+    counts = run_pool(mine, runner, store, plan.name, options.jobs, rank, size, options.on_event);
+  } catch (const std::exception&) {
+    MPI_Abort(MPI_COMM_WORLD, 3);
+    throw;
+  }
+  std::uint64_t local[2] = {counts.finished, counts.failed}, total[2] = {0, 0};
+  check(MPI_Reduce(local, total, 2, MPI_UINT64_T, MPI_SUM, 0, MPI_COMM_WORLD), "MPI_Reduce");
+  summary.computed = total[0];
+  summary.failed = total[1];
+  // Every rank's files are renamed into place (and fsync'ed) before it reaches the barrier.
+  check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
+  std::exception_ptr assembly_error;
+  if (rank == 0) {
+    try {
+      summary.assembly = assemble_and_write(plan, store);
+    } catch (...) {
+      assembly_error = std::current_exception();  // rethrown after the barrier so no rank waits forever
+    }
+  }
+  check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
+  if (assembly_error) std::rethrow_exception(assembly_error);
+  return summary;
+}
+
+}  // namespace chanfrac::campaign::mpi

@@ -1,1 +1,241 @@
-// placeholder: implemented by its issue
+// Local thread pool, pending-point selection, campaign driver and status.
+#include "campaign/runner.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#ifdef CHANFRAC_HAVE_MPI
+#include "campaign/mpi_runner.hpp"
+#endif
+
+namespace chanfrac::campaign {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+RunEvent event(RunEvent::Kind kind, std::string key, std::string message = {}, double fraction = 0) {
+  RunEvent e;
+  e.kind = kind;
+  e.key = std::move(key);
+  e.message = std::move(message);
+  e.fraction = fraction;
+  return e;
+}
+
+}  // namespace
+
+PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& runner, const Store& store,
+                    const std::string& plan_name, unsigned jobs, int rank, int ranks,
+                    const std::function<void(const RunEvent&)>& on_event) {
+  if (jobs < 1) throw std::invalid_argument(fmt::format("jobs = {} must be at least 1", jobs));
+  if (points.empty()) return {};
+  store.create();
+  const auto t0 = Clock::now();
+  std::mutex mu;  // guards counts, fatal and on_event
+  PoolCounts counts;
+  std::exception_ptr fatal;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+
+  auto emit = [&](RunEvent e) {  // called with mu held
+    e.rank = rank;
+    e.ranks = ranks;
+    e.done = counts.finished + counts.failed;
+    e.todo = points.size();
+    e.elapsed_s = seconds_since(t0);
+    e.eta_s =
+        e.done > 0 ? e.elapsed_s / static_cast<double>(e.done) * static_cast<double>(e.todo - e.done) : -1.0;
+    if (on_event) on_event(e);
+  };
+
+  auto work = [&] {
+    while (!stop.load()) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= points.size()) return;
+      const PointSpec& spec = points[i];
+      const std::string key = spec.key();
+      try {
+        store.mark_running(key);
+      } catch (...) {
+        std::lock_guard lock(mu);
+        if (!fatal) fatal = std::current_exception();
+        stop = true;
+        return;
+      }
+      {
+        std::lock_guard lock(mu);
+        emit(event(RunEvent::Kind::started, key));
+      }
+      auto last_progress = Clock::now();
+      const Progress progress = [&](double fraction, const std::string& status) {
+        // Runners may report every step: forward at most four times a second per worker.
+        if (seconds_since(last_progress) < 0.25) return;
+        last_progress = Clock::now();
+        std::lock_guard lock(mu);
+        emit(event(RunEvent::Kind::progress, key, status, fraction));
+      };
+      const auto started = Clock::now();
+      PointResult result;
+      std::string error;
+      bool ok = false;
+      try {
+        result = runner(spec, progress);
+        ok = true;
+      } catch (const std::exception& e) {
+        error = e.what();
+      } catch (...) {
+        error = "unknown exception";
+      }
+      try {
+        if (ok) {
+          result.spec = spec;  // the store identifies the point by the spec that was asked for
+          if (!(result.wall_seconds > 0)) result.wall_seconds = seconds_since(started);
+          store.write_ok(result, plan_name);
+        } else {
+          store.write_failed(spec, plan_name, error);
+        }
+        store.clear_running(key);
+      } catch (...) {
+        std::lock_guard lock(mu);
+        if (!fatal) fatal = std::current_exception();
+        stop = true;
+        return;
+      }
+      std::lock_guard lock(mu);
+      if (ok) {
+        ++counts.finished;
+        emit(event(RunEvent::Kind::finished, key, {}, 1.0));
+      } else {
+        ++counts.failed;
+        emit(event(RunEvent::Kind::failed, key, error, 1.0));
+      }
+    }
+  };
+
+  const unsigned n = static_cast<unsigned>(std::min<std::size_t>(jobs, points.size()));
+  if (n == 1) {
+    work();
+  } else {
+    std::vector<std::jthread> pool;
+    for (unsigned w = 0; w < n; ++w) pool.emplace_back(work);
+  }  // jthreads join here
+  if (fatal) std::rethrow_exception(fatal);
+  return counts;
+}
+
+Pending pending_points(const Plan& plan, const Store& store, bool retry_failed) {
+  Pending out;
+  for (PointSpec& spec : expand(plan)) {
+    const Lookup l = store.lookup(spec);
+    switch (l.state) {
+      case Lookup::State::ok:
+        ++out.already_done;
+        break;
+      case Lookup::State::failed:
+        if (retry_failed) {
+          out.todo.push_back(std::move(spec));
+        } else {
+          ++out.already_done;
+        }
+        break;
+      case Lookup::State::torn:
+      case Lookup::State::foreign:
+        out.recomputed.push_back(l.problem);
+        out.todo.push_back(std::move(spec));
+        break;
+      case Lookup::State::missing:
+        out.todo.push_back(std::move(spec));
+        break;
+    }
+  }
+  return out;
+}
+
+void clear_old_markers(const Store& store, const Pending& pending) {
+  std::set<std::string> todo;
+  for (const auto& p : pending.todo) todo.insert(p.key());
+  for (const RunningMarker& m : store.running()) {
+    if (m.stale || todo.count(m.key) == 0) store.clear_running(m.key);
+  }
+}
+
+RunSummary run_local(const Plan& plan, const PointRunner& runner, const RunOptions& options) {
+  const Store store(plan.store);
+  store.create();
+  store.remove_temporaries();
+  Pending pending = pending_points(plan, store, options.retry_failed);
+  clear_old_markers(store, pending);
+  if (options.on_event) {
+    for (const auto& why : pending.recomputed) {
+      RunEvent e = event(RunEvent::Kind::recompute, {}, why);
+      e.todo = pending.todo.size();
+      options.on_event(e);
+    }
+  }
+  const PoolCounts counts =
+      run_pool(pending.todo, runner, store, plan.name, options.jobs, 0, 1, options.on_event);
+  RunSummary s;
+  s.total = plan.point_count();
+  s.already_done = pending.already_done;
+  s.computed = counts.finished;
+  s.failed = counts.failed;
+  s.recomputed = std::move(pending.recomputed);
+  s.assembly = assemble_and_write(plan, store);
+  return s;
+}
+
+RunSummary run_campaign(const Plan& plan, const PointRunner& runner, const RunOptions& options) {
+#ifdef CHANFRAC_HAVE_MPI
+  if (options.use_mpi && mpi::launched_by_mpi()) return mpi::run_campaign_mpi(plan, runner, options);
+#endif
+  return run_local(plan, runner, options);
+}
+
+CampaignStatus campaign_status(const Plan& plan) {
+  const Store store(plan.store);
+  CampaignStatus st;
+  std::set<std::string> unfinished;
+  for (const PointSpec& spec : expand(plan)) {
+    ++st.total;
+    const Lookup l = store.lookup(spec);
+    switch (l.state) {
+      case Lookup::State::ok:
+        ++st.done;
+        break;
+      case Lookup::State::failed:
+        ++st.failed;
+        st.failed_keys.push_back(spec.key());
+        st.failed_messages.push_back(l.point.message);
+        break;
+      case Lookup::State::torn:
+      case Lookup::State::foreign:
+        st.torn.push_back(l.problem);
+        [[fallthrough]];
+      case Lookup::State::missing:
+        ++st.left;
+        unfinished.insert(spec.key());
+        break;
+    }
+  }
+  if (std::filesystem::is_directory(plan.store)) {
+    for (RunningMarker& m : store.running()) {
+      if (unfinished.count(m.key) == 0) continue;  // finished, or not this plan's point
+      if (!m.stale) ++st.running;
+      st.running_points.push_back(std::move(m));
+    }
+  }
+  return st;
+}
+
+}  // namespace chanfrac::campaign

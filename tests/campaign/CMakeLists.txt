@@ -1,1 +1,13 @@
-# tests for campaign (chanfrac_add_test(...) per file)
+# Campaign tests. The point runners here are test-only fakes (fake_runner.hpp); campaign_driver runs the
+# campaign library with one so that tests can kill, resume and mpirun a real campaign process.
+add_library(campaign_fake STATIC fake_runner.cpp)
+target_link_libraries(campaign_fake PUBLIC campaign PRIVATE chanfrac_warnings chanfrac_options)
+
+add_executable(campaign_driver campaign_driver.cpp)
+target_link_libraries(campaign_driver PRIVATE campaign_fake campaign chanfrac_warnings chanfrac_options)
+
+chanfrac_add_test(test_campaign SOURCES test_plan.cpp test_store.cpp test_runner.cpp test_resume.cpp
+                  LIBS campaign campaign_fake model surrogate)
+target_compile_definitions(test_campaign PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>"
+                           CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")
+add_dependencies(test_campaign campaign_driver)

@@ -1,0 +1,36 @@
+#pragma once
+// Assembly of the response table from the store (DESIGN.md §6, §8).
+//
+// Axes: meshes, concentrations, moduli and stages from the plan; the τ axis holds the points' actual
+// cell τ (tau_actual), which must agree, within 1e-9 relative, among all finished points with the same
+// nominal τ (otherwise std::runtime_error; a τ with no finished point keeps its nominal value).
+// Node (mesh, c, E, τ, σ_k): every field is the mean over the seeds whose point finished and recorded
+// stage k (its stress must equal the plan's σ_k within 1e-9 relative), spread is the sample standard
+// deviation over those seeds (n − 1 in the denominator; 0 for one seed), seeds is their number. The
+// node is valid only if every seed of the plan finished and its stage k converged. Nodes with no data
+// keep NaN values. Provenance: chanfrac version and git commit, UTC time, plan text, rock model, geometry.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "campaign/plan.hpp"
+#include "campaign/store.hpp"
+#include "surrogate/table.hpp"
+
+namespace chanfrac::campaign {
+
+struct Assembly {
+  surrogate::Table table;
+  std::size_t points_ok = 0, points_failed = 0, points_missing = 0;  ///< missing includes torn/foreign
+  std::vector<std::string> failed_keys;
+  std::vector<std::string> missing_keys;
+  std::size_t valid_nodes = 0, nodes = 0;
+};
+
+/// Build the table from whatever the store holds (missing and failed points leave invalid nodes).
+Assembly assemble(const Plan& plan, const Store& store);
+
+/// assemble() and write the table to plan.output (atomically, via surrogate::write_table).
+Assembly assemble_and_write(const Plan& plan, const Store& store);
+
+}  // namespace chanfrac::campaign

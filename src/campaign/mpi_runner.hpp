@@ -1,0 +1,25 @@
+#pragma once
+// The distributed campaign (DESIGN.md §8) over MPI ranks (OpenMPI's mpirun, Slurm's srun). The only
+// file that includes MPI is mpi_runner.cpp; this header is MPI-free and exists only in MPI builds
+// (CHANFRAC_HAVE_MPI).
+//
+// Scheme: rank 0 removes stale temporaries and decides which points are pending (one scan of the store),
+// broadcasts their indices, and every rank takes the pending points i with i mod size == rank (static
+// round-robin over the plan's order, which interleaves seeds and τ so the load evens out) and runs them
+// on its own thread pool (RunOptions::jobs threads, no MPI calls inside). Each rank writes its own point
+// files into the shared store directory. After a barrier, rank 0 assembles the table from the store.
+// A store I/O error on any rank aborts the whole job (MPI_Abort) so no rank waits forever.
+#include "campaign/runner.hpp"
+
+namespace chanfrac::campaign::mpi {
+
+/// True if the environment says this process is one of several MPI ranks: OMPI_COMM_WORLD_SIZE (mpirun),
+/// PMI_SIZE or PMIX_SIZE (srun, Hydra), or SLURM_NTASKS inside a job step (SLURM_STEP_ID set), > 1.
+bool launched_by_mpi();
+
+/// Initialise MPI (MPI_THREAD_FUNNELED), run the campaign across the ranks, finalise. With a world of
+/// one rank it runs locally. RunSummary counts cover all ranks; root is true on rank 0 only, which also
+/// holds the assembly.
+RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const RunOptions& options);
+
+}  // namespace chanfrac::campaign::mpi

@@ -1,0 +1,82 @@
+#pragma once
+// A campaign plan (DESIGN.md §8): the axes of the response table, the DEM resolution settings, the seeds
+// and where the store and the table go. Read from TOML; see data/plans/default.toml for a full example.
+//
+//   name = "default"                        # [A-Za-z0-9_.-]+
+//   output = "data/tables/default.h5"       # table file; relative paths are relative to the working dir
+//   store = "data/campaign/default"         # one file per finished point
+//   rock_model = "..."                      # provenance strings copied into the table
+//   geometry = "..."
+//   [meshes."20/40"]                        # mesh catalogue: radius_min_mm/radius_max_mm (paper Table 2,
+//   radius_min_mm = 0.42                    #   "Particle radius (D/2)") or diameter_min_mm/diameter_max_mm
+//   radius_max_mm = 0.84
+//   [axes]
+//   mesh = ["40/70", "30/50", "20/40"]      # labels from the catalogue, d_ave strictly increasing
+//   concentration_kg_m2 = [6, 8, 10]        # (0, 20]
+//   modulus_GPa = [16, 24, 32, 40]          # (0, 200]
+//   tau = [0.03, 0.1, ...]                  # (0, π/(4−π) ≈ 3.66), strictly increasing
+//   stress_MPa = { start = 2.5, step = 2.5, max = 60 }   # or an explicit list; (0, 100], increasing
+//   seeds = 2                               # a count (seeds 1..n) or an explicit list of integers ≥ 0
+//   [resolution]                            # named numbers handed to the point runner verbatim
+//   rock_radius_mm = 0.5
+//
+// Every validation error is a std::invalid_argument whose message names the file, the key, the value and
+// the allowed range, e.g. "ci.toml:12: axes.tau[1] = 4 is outside the allowed range (0, 3.6598)".
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "campaign/point.hpp"
+
+namespace chanfrac::campaign {
+
+/// Largest time ratio a square cell can hold: τ = π(r/l)²/(1 − π(r/l)²) at r/l = 1/2 (DESIGN.md §4, Eq. 5).
+inline constexpr double tau_limit = std::numbers::pi / (4.0 - std::numbers::pi);
+/// Upper bound accepted for a closure-stress stage [MPa] (the default plan stops at 60).
+inline constexpr double max_stage_MPa = 100.0;
+/// Accepted ranges of the other numeric axes (edge units, as written in the plan).
+inline constexpr double max_concentration_kg_m2 = 20.0;
+inline constexpr double max_modulus_GPa = 200.0;
+
+/// A proppant size class with its diameter range [m].
+struct MeshClass {
+  std::string label;  ///< e.g. "20/40"
+  double d_min_m = 0;
+  double d_max_m = 0;
+  double d_ave_m() const { return 0.5 * (d_min_m + d_max_m); }
+};
+
+struct Plan {
+  std::string source;  ///< file name used in messages
+  std::string text;    ///< the plan, verbatim (copied into the table's provenance)
+  std::string name;
+  std::filesystem::path output;  ///< table file
+  std::filesystem::path store;   ///< store directory
+  std::string rock_model;
+  std::string geometry;
+  std::vector<MeshClass> meshes;  ///< the mesh axis, d_ave strictly increasing
+  std::vector<double> concentration_kg_m2;
+  std::vector<double> modulus_Pa;
+  std::vector<double> tau;        ///< nominal τ values, strictly increasing
+  std::vector<double> stages_Pa;  ///< closure-stress stages, strictly increasing
+  std::vector<std::uint64_t> seeds;
+  std::map<std::string, double> resolution;
+
+  /// Number of points = meshes × concentrations × moduli × τ × seeds.
+  std::size_t point_count() const;
+};
+
+/// Parse and validate plan text; `source` names the file in messages.
+Plan parse_plan(std::string_view text, const std::string& source);
+/// Read a plan file (throws std::invalid_argument if it cannot be read or is invalid).
+Plan load_plan(const std::filesystem::path& file);
+
+/// All points of the plan in table order (mesh, concentration, E, τ, seed; last fastest).
+/// Throws std::invalid_argument if two points share a key.
+std::vector<PointSpec> expand(const Plan& plan);
+
+}  // namespace chanfrac::campaign

@@ -1,0 +1,98 @@
+#pragma once
+// Running a campaign (DESIGN.md §8): expand the plan, skip the points the store already holds, run the
+// rest on a local thread pool or across MPI ranks, record every point (finished or failed) in the store,
+// then assemble and write the table. Results depend only on the points' specs, never on the number of
+// threads or ranks or on the order in which points finish.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "campaign/assemble.hpp"
+#include "campaign/plan.hpp"
+#include "campaign/point.hpp"
+#include "campaign/store.hpp"
+
+namespace chanfrac::campaign {
+
+/// Something that happened during a run, reported to RunOptions::on_event.
+struct RunEvent {
+  enum class Kind {
+    recompute,  ///< a torn or foreign store file will be recomputed (message says why)
+    started,    ///< a worker began a point
+    progress,   ///< the point runner reported progress (fraction, message = its status text)
+    finished,   ///< a point finished and is stored
+    failed,     ///< a point's runner threw; message is the error, recorded in the store
+  };
+  Kind kind = Kind::started;
+  std::string key;
+  std::string message;
+  double fraction = 0;   ///< progress of this point in [0, 1]
+  std::size_t done = 0;  ///< points of this process's share finished or failed so far
+  std::size_t todo = 0;  ///< points in this process's share
+  double elapsed_s = 0;  ///< since this process started working
+  double eta_s = -1;     ///< estimated seconds left for this share (< 0 while unknown)
+  int rank = 0;          ///< MPI rank (0 without MPI)
+  int ranks = 1;         ///< MPI world size (1 without MPI)
+};
+
+struct RunOptions {
+  unsigned jobs = 1;          ///< worker threads per process (per rank under MPI)
+  bool retry_failed = false;  ///< recompute points stored as failed
+  bool use_mpi = true;        ///< use MPI when the process was launched by mpirun/srun with > 1 rank
+  /// Called for every event, serialised (never concurrently); must not throw.
+  std::function<void(const RunEvent&)> on_event;
+};
+
+struct RunSummary {
+  std::size_t total = 0;                ///< points in the plan
+  std::size_t already_done = 0;         ///< found finished (ok or failed) in the store and skipped
+  std::size_t computed = 0;             ///< finished in this run (all ranks)
+  std::size_t failed = 0;               ///< failed in this run (all ranks)
+  std::vector<std::string> recomputed;  ///< torn or foreign files that were redone (problem text)
+  int ranks = 1;
+  bool root = true;   ///< this process printed/assembled (rank 0 or no MPI)
+  Assembly assembly;  ///< valid on the root process
+};
+
+/// Run `points` (already filtered) with `jobs` threads, writing each to the store. Thread-safe use of
+/// `runner` is required when jobs > 1. Store I/O errors are fatal (rethrown after the workers stop);
+/// runner exceptions are recorded as failed points. Returns {finished, failed} counts.
+struct PoolCounts {
+  std::size_t finished = 0;
+  std::size_t failed = 0;
+};
+PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& runner, const Store& store,
+                    const std::string& plan_name, unsigned jobs, int rank, int ranks,
+                    const std::function<void(const RunEvent&)>& on_event);
+
+/// Split the plan's points into those to run and those already stored; torn/foreign files are listed.
+struct Pending {
+  std::vector<PointSpec> todo;
+  std::size_t already_done = 0;
+  std::vector<std::string> recomputed;
+};
+Pending pending_points(const Plan& plan, const Store& store, bool retry_failed);
+
+/// Remove running markers left by earlier runs: those of dead processes on this host and those of points
+/// that are not pending (finished after the marker was written). Call before starting the pending points.
+void clear_old_markers(const Store& store, const Pending& pending);
+
+/// Local campaign: remove stale temporaries, run the pending points with options.jobs threads, assemble
+/// and write the table.
+RunSummary run_local(const Plan& plan, const PointRunner& runner, const RunOptions& options);
+
+/// The whole campaign: local or MPI (see mpi_runner.hpp), then assembly and write_table on the root.
+RunSummary run_campaign(const Plan& plan, const PointRunner& runner, const RunOptions& options);
+
+/// What `campaign status` shows.
+struct CampaignStatus {
+  std::size_t total = 0, done = 0, failed = 0, running = 0, left = 0;
+  std::vector<std::string> failed_keys;
+  std::vector<std::string> failed_messages;   ///< parallel to failed_keys
+  std::vector<RunningMarker> running_points;  ///< markers of points not yet finished (stale ones flagged)
+  std::vector<std::string> torn;              ///< torn or foreign files (counted in left)
+};
+CampaignStatus campaign_status(const Plan& plan);
+
+}  // namespace chanfrac::campaign

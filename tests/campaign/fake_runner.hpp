@@ -1,0 +1,25 @@
+#pragma once
+// Test-only PointRunner: deterministic smooth "DEM" fields computed from the spec alone (no physics; the
+// numbers mean nothing), with knobs to make points slow (killable), failing, or unconverged.
+//
+//   tau_actual = τ (1 + 1e-3 sin 7τ)        depends on τ only, like a cell adjusted to a lattice
+//   field(σ)  = smooth in (d_ave, c, E, τ, σ) plus a seed-dependent jitter of ±1 %
+//   stages above resolution["fake_unconverged_above_MPa"] (if given) are reported as not converged
+#include <string>
+
+#include "campaign/point.hpp"
+
+namespace chanfrac::testing {
+
+struct FakeOptions {
+  int sleep_ms = 0;      ///< per point, in small slices with progress reports
+  std::string log_file;  ///< if set, append "<key> <rank>\n" when a point starts computing
+  std::string fail_key;  ///< throw for this key
+};
+
+campaign::PointRunner fake_runner(FakeOptions options);
+
+/// What the fake computes (also used by tests to check assembled values without the runner).
+campaign::PointResult fake_result(const campaign::PointSpec& spec);
+
+}  // namespace chanfrac::testing

@@ -1,0 +1,175 @@
+// Plan parsing, validation messages, expansion and point keys.
+#include <doctest/doctest.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "campaign/plan.hpp"
+#include "campaign_test_util.hpp"
+#include "model/conductivity.hpp"
+
+using namespace chanfrac;
+using namespace chanfrac::campaign;
+
+namespace {
+
+std::string base_plan() { return testing::small_plan("/tmp/unused"); }
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  REQUIRE_MESSAGE(pos != std::string::npos, from);
+  return text.replace(pos, from.size(), to);
+}
+
+/// The message of the std::invalid_argument that parsing `text` throws (fails the test if none).
+std::string error_of(const std::string& text) {
+  try {
+    (void)parse_plan(text, "bad.toml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  FAIL("plan was accepted");
+  return {};
+}
+
+void check_error(const std::string& text, std::initializer_list<const char*> parts) {
+  const std::string msg = error_of(text);
+  CAPTURE(msg);
+  CHECK(msg.find("bad.toml:") == 0);  // file (and line) first
+  for (const char* p : parts) CHECK_MESSAGE(msg.find(p) != std::string::npos, p);
+}
+
+}  // namespace
+
+TEST_CASE("a valid plan is read in SI units and expanded in table order") {
+  const Plan p = parse_plan(base_plan(), "small.toml");
+  CHECK(p.name == "small");
+  REQUIRE(p.meshes.size() == 2);
+  CHECK(p.meshes[0].label == "40/70");
+  CHECK(p.meshes[0].d_min_m == doctest::Approx(0.42e-3));  // radius 0.21 mm -> diameter 0.42 mm
+  CHECK(p.meshes[1].d_max_m == doctest::Approx(1.68e-3));
+  CHECK(p.modulus_Pa == std::vector<double>{24e9, 32e9});
+  CHECK(p.stages_Pa == std::vector<double>{10e6, 20e6, 30e6, 40e6, 50e6});
+  CHECK(p.seeds == std::vector<std::uint64_t>{1, 2});
+  CHECK(p.resolution.at("rock_radius_mm") == 0.5);
+  CHECK(p.text == base_plan());
+  CHECK(p.point_count() == 24);
+
+  const auto pts = expand(p);
+  REQUIRE(pts.size() == 24);
+  // Last axis (seed) fastest, then τ, E, c, mesh.
+  CHECK(pts[0].seed == 1);
+  CHECK(pts[1].seed == 2);
+  CHECK(pts[2].tau == 0.75);
+  CHECK(pts[6].modulus_Pa == 32e9);
+  CHECK(pts[12].mesh == "20/40");
+  CHECK(pts[5].stages_Pa == p.stages_Pa);
+}
+
+TEST_CASE("point keys are readable, file-name safe and unique per point, seed included") {
+  PointSpec s{.mesh = "20/40",
+              .d_min_m = 0.84e-3,
+              .d_max_m = 1.68e-3,
+              .concentration_kg_m2 = 8,
+              .modulus_Pa = 32e9,
+              .tau = 0.75,
+              .seed = 1,
+              .stages_Pa = {},
+              .resolution = {}};
+  CHECK(s.key() == "m20-40_c8_E32_t0.75_s1");
+  s.seed = 2;
+  CHECK(s.key() == "m20-40_c8_E32_t0.75_s2");
+  s.tau = 1e-5;
+  s.mesh = "odd label/with spaces+";
+  for (char ch : s.key()) {
+    const bool safe = std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '_';
+    CHECK_MESSAGE(safe, s.key());
+  }
+
+  const Plan p = load_plan(std::string(CHANFRAC_SOURCE_DIR) + "/data/plans/default.toml");
+  std::set<std::string> keys;
+  for (const auto& pt : expand(p)) keys.insert(pt.key());
+  CHECK(keys.size() == p.point_count());
+}
+
+TEST_CASE("stress stages from start/step/max include the end point exactly") {
+  const Plan p = parse_plan(
+      replace(base_plan(), "{ start = 10, step = 10, max = 50 }", "{ start = 2.5, step = 2.5, max = 60 }"),
+      "s.toml");
+  REQUIRE(p.stages_Pa.size() == 24);
+  CHECK(p.stages_Pa.front() == 2.5e6);
+  CHECK(p.stages_Pa.back() == doctest::Approx(60e6).epsilon(1e-15));
+  for (std::size_t i = 1; i < p.stages_Pa.size(); ++i) CHECK(p.stages_Pa[i] > p.stages_Pa[i - 1]);
+  const Plan q =
+      parse_plan(replace(base_plan(), "{ start = 10, step = 10, max = 50 }", "[5, 7.5, 100]"), "s.toml");
+  CHECK(q.stages_Pa == std::vector<double>{5e6, 7.5e6, 100e6});
+  const Plan r = parse_plan(replace(base_plan(), "seeds = 2", "seeds = [7, 3]"), "s.toml");
+  CHECK(r.seeds == std::vector<std::uint64_t>{7, 3});
+}
+
+TEST_CASE("every class of plan error names the file, the key, the value and the allowed range") {
+  const std::string b = base_plan();
+  check_error(replace(b, "tau = [0.3, 0.75, 1.2]", "tau = [0.3, 4]"), {"axes.tau[1]", "= 4", "(0, 3.65979)"});
+  check_error(replace(b, "tau = [0.3, 0.75, 1.2]", "tau = [0, 1]"), {"axes.tau[0]", "= 0", "(0, 3.65979)"});
+  check_error(replace(b, "tau = [0.3, 0.75, 1.2]", "tau = [0.75, 0.3]"),
+              {"axes.tau[1]", "= 0.3", "strictly increasing"});
+  check_error(replace(b, "max = 50", "max = 120"), {"axes.stress_MPa.max", "= 120", "(0, 100] MPa"});
+  check_error(replace(b, "max = 50", "max = 5"), {"axes.stress_MPa.max", "= 5", "below start"});
+  check_error(replace(b, "{ start = 10, step = 10, max = 50 }", "[10, 30, 20]"),
+              {"axes.stress_MPa[2]", "= 20", "strictly increasing"});
+  check_error(replace(b, "step = 10", "step = -1"), {"axes.stress_MPa.step", "= -1", "(0, 100] MPa"});
+  check_error(replace(b, "concentration_kg_m2 = [8]", "concentration_kg_m2 = [-8]"),
+              {"axes.concentration_kg_m2[0]", "= -8", "(0, 20] kg/m^2"});
+  check_error(replace(b, "modulus_GPa = [24, 32]", "modulus_GPa = [24, 320]"),
+              {"axes.modulus_GPa[1]", "= 320", "(0, 200] GPa"});
+  check_error(replace(b, "modulus_GPa = [24, 32]", "modulus_GPa = []"),
+              {"axes.modulus_GPa", "must not be empty"});
+  check_error(replace(b, "seeds = 2", "seeds = 0"), {"axes.seeds", "= 0", "[1, 1000]"});
+  check_error(replace(b, "seeds = 2", "seeds = [1, 1]"), {"axes.seeds[1]", "= 1", "unique"});
+  check_error(replace(b, "mesh = [\"40/70\", \"20/40\"]", "mesh = [\"40/70\", \"16/30\"]"),
+              {"axes.mesh[1]", "\"16/30\"", "known: ", "40/70"});
+  check_error(replace(b, "mesh = [\"40/70\", \"20/40\"]", "mesh = [\"20/40\", \"40/70\"]"),
+              {"axes.mesh[1]", "\"40/70\"", "fine to coarse"});
+  check_error(replace(b, "radius_max_mm = 0.42", "radius_max_mm = 0.1"),
+              {"meshes.\"40/70\".radius_max_mm", "= 0.1", "greater than radius_min_mm"});
+  check_error(replace(b, "tau =", "taus ="), {"axes.taus", "not a known key", "allowed: mesh"});
+  check_error(replace(b, "rock_radius_mm = 0.5", "rock_radius_mm = \"big\""),
+              {"resolution.rock_radius_mm", "\"big\"", "must be a number"});
+  check_error(replace(b, "name = \"small\"", "name = \"a b\""), {"name", "\"a b\"", "letters, digits"});
+  check_error(replace(b, "geometry = \"fake cell\"\n", ""), {"required key geometry"});
+  // TOML syntax: file, line and column.
+  const std::string syntax = error_of(replace(b, "seeds = 2", "seeds = = 2"));
+  CHECK(syntax.find("bad.toml:") == 0);
+  CHECK(syntax.find(":18:") != std::string::npos);
+}
+
+TEST_CASE("the shipped plans are valid and cover what the table needs") {
+  const std::string dir = std::string(CHANFRAC_SOURCE_DIR) + "/data/plans/";
+  const Plan d = load_plan(dir + "default.toml");
+  CHECK(d.name == "default");
+  CHECK(d.output == "data/tables/default.h5");
+  CHECK(d.meshes.size() == 3);
+  CHECK(d.concentration_kg_m2 == std::vector<double>{6, 8, 10});
+  CHECK(d.modulus_Pa == std::vector<double>{16e9, 24e9, 32e9, 40e9});
+  CHECK(d.seeds.size() == 2);
+  REQUIRE(d.tau.size() >= 8);
+  CHECK(d.tau.front() <= 0.03);
+  CHECK(d.tau.back() >= 2.0);
+  const auto inside =
+      std::count_if(d.tau.begin(), d.tau.end(), [](double t) { return t >= 0.3 && t <= 1.5; });
+  CHECK(inside > static_cast<long>(d.tau.size()) - inside);
+  CHECK(d.stages_Pa.size() == 24);
+  CHECK(d.stages_Pa.back() == doctest::Approx(60e6));
+  // The plan's mesh catalogue is the one the analytical model uses for d_ave.
+  for (const auto& m : d.meshes) {
+    const auto& pm = model::proppant_mesh(m.label);
+    CHECK(m.d_min_m == doctest::Approx(pm.d_min_m).epsilon(1e-12));
+    CHECK(m.d_max_m == doctest::Approx(pm.d_max_m).epsilon(1e-12));
+  }
+  const Plan ci = load_plan(dir + "ci.toml");
+  CHECK(ci.meshes.size() == 1);
+  CHECK(ci.concentration_kg_m2.size() == 1);
+  CHECK(ci.tau.size() == 2);
+  CHECK(ci.point_count() <= 4);
+}

@@ -1,0 +1,181 @@
+// Local runner and assembly: thread-count independence, assembled statistics, failures, unconverged
+// stages, torn files, τ consistency, status.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "campaign/assemble.hpp"
+#include "campaign/plan.hpp"
+#include "campaign/runner.hpp"
+#include "campaign_test_util.hpp"
+#include "fake_runner.hpp"
+#include "surrogate/table_io.hpp"
+
+using namespace chanfrac;
+using namespace chanfrac::campaign;
+using surrogate::Field;
+
+namespace {
+
+Plan plan_in(const std::string& name, const std::string& extra_resolution = "") {
+  const auto dir = testing::scratch(name);
+  return parse_plan(testing::small_plan(dir, extra_resolution), (dir / "small.toml").string());
+}
+
+RunSummary run(const Plan& plan, unsigned jobs, testing::FakeOptions fake = {}, bool retry_failed = false) {
+  RunOptions o;
+  o.jobs = jobs;
+  o.retry_failed = retry_failed;
+  o.use_mpi = false;
+  return run_campaign(plan, testing::fake_runner(std::move(fake)), o);
+}
+
+}  // namespace
+
+TEST_CASE("the table does not depend on the number of worker threads") {
+  const Plan a = plan_in("jobs1");
+  const Plan b = plan_in("jobs2");
+  const RunSummary sa = run(a, 1, {.sleep_ms = 0, .log_file = {}, .fail_key = {}});
+  const RunSummary sb =
+      run(b, 2, {.sleep_ms = 5, .log_file = {}, .fail_key = {}});  // sleeps shuffle finish order
+  CHECK(sa.computed == 24);
+  CHECK(sb.computed == 24);
+  CHECK(sa.failed == 0);
+  CHECK(sa.assembly.valid_nodes == sa.assembly.nodes);
+  // The plans differ only in their directories, which are part of the plan text: compare the rest.
+  surrogate::Table ta = sa.assembly.table, tb = sb.assembly.table;
+  tb.provenance.plan_text = ta.provenance.plan_text;
+  CHECK(testing::table_difference(ta, tb).empty());
+  // What was written is what was assembled (HDF5 round trip through surrogate::read_table).
+  const surrogate::Table fa = surrogate::read_table(a.output), fb = surrogate::read_table(b.output);
+  CHECK(testing::table_difference(fa, ta).empty());
+  surrogate::Table fb2 = fb;
+  fb2.provenance.plan_text = fa.provenance.plan_text;
+  CHECK(testing::table_difference(fa, fb2).empty());
+  CHECK(fa.provenance.rock_model == "fake rock");
+  CHECK(fa.provenance.plan_text == a.text);
+  CHECK_FALSE(fa.provenance.git_commit.empty());
+}
+
+TEST_CASE("nodes hold the mean and sample spread over seeds; the τ axis holds the actual cell τ") {
+  const Plan p = plan_in("stats");
+  const Assembly a = run(p, 2).assembly;
+  const auto& t = a.table;
+  const auto pts = expand(p);
+  for (std::size_t it = 0; it < p.tau.size(); ++it) {
+    CHECK(t.axes.tau[it] == testing::fake_result(pts[2 * it]).tau_actual);
+    CHECK(t.axes.tau[it] != p.tau[it]);
+  }
+  // Node (mesh 1, c 0, E 1, τ 2, σ 3): seeds are points 2·(((1·1+0)·2+1)·3+2) and the next one.
+  const std::size_t first = 2 * (((1 * 1 + 0) * 2 + 1) * 3 + 2);
+  const PointResult s1 = testing::fake_result(pts[first]), s2 = testing::fake_result(pts[first + 1]);
+  REQUIRE(s1.spec.seed != s2.spec.seed);
+  const std::size_t flat = t.axes.index(1, 0, 1, 2, 3);
+  const double x1 = s1.stages[3].channel_aperture_m, x2 = s2.stages[3].channel_aperture_m;
+  REQUIRE(x1 != x2);
+  CHECK(t.at(Field::channel_aperture, flat) == doctest::Approx(0.5 * (x1 + x2)).epsilon(1e-15));
+  // Sample standard deviation of two values: |x1 − x2| / √2.
+  CHECK(t.spread[static_cast<int>(Field::channel_aperture)][flat] ==
+        doctest::Approx(std::abs(x1 - x2) / std::sqrt(2.0)).epsilon(1e-12));
+  CHECK(t.at(Field::initial_bonds, flat) == doctest::Approx(0.5 * (s1.initial_bonds + s2.initial_bonds)));
+  CHECK(t.seeds[flat] == 2);
+  CHECK(t.valid[flat] == 1);
+}
+
+TEST_CASE("a failing point is recorded with its message, masked in the table and not retried by default") {
+  const Plan p = plan_in("failing");
+  const auto pts = expand(p);
+  const std::string bad = pts[9].key();  // mesh 0, c 0, E 1, τ 1, seed 2
+  const RunSummary s = run(p, 2, {.sleep_ms = 0, .log_file = {}, .fail_key = bad});
+  CHECK(s.computed == 23);
+  CHECK(s.failed == 1);
+  REQUIRE(s.assembly.failed_keys == std::vector<std::string>{bad});
+  const auto& t = s.assembly.table;
+  for (std::size_t k = 0; k < p.stages_Pa.size(); ++k) {
+    const std::size_t flat = t.axes.index(0, 0, 1, 1, k);
+    CHECK(t.valid[flat] == 0);
+    CHECK(t.seeds[flat] == 1);  // the other seed's data are kept, marked invalid
+    CHECK(t.valid[t.axes.index(0, 0, 1, 0, k)] == 1);
+  }
+  CHECK(s.assembly.valid_nodes == s.assembly.nodes - p.stages_Pa.size());
+
+  const CampaignStatus st = campaign_status(p);
+  CHECK(st.total == 24);
+  CHECK(st.done == 23);
+  CHECK(st.failed == 1);
+  CHECK(st.left == 0);
+  REQUIRE(st.failed_keys == std::vector<std::string>{bad});
+  CHECK(st.failed_messages[0] == "fake failure for " + bad);
+
+  const auto log = testing::scratch("failing-log") / "log";
+  const RunSummary again = run(p, 1, {.sleep_ms = 0, .log_file = log.string(), .fail_key = {}});
+  CHECK(again.computed == 0);
+  CHECK(testing::logged_keys(log).empty());
+  const RunSummary retried = run(p, 1, {.sleep_ms = 0, .log_file = log.string(), .fail_key = {}}, true);
+  CHECK(retried.computed == 1);
+  CHECK(testing::logged_keys(log) == std::vector<std::string>{bad});
+  CHECK(retried.assembly.valid_nodes == retried.assembly.nodes);
+}
+
+TEST_CASE("unconverged stages are kept but masked") {
+  const Plan p = plan_in("unconverged", "fake_unconverged_above_MPa = 35\n");
+  const Assembly a = run(p, 2).assembly;
+  for (std::size_t k = 0; k < p.stages_Pa.size(); ++k) {
+    const std::size_t flat = a.table.axes.index(1, 0, 0, 2, k);
+    CHECK(a.table.valid[flat] == (p.stages_Pa[k] <= 35e6 ? 1 : 0));
+    CHECK(std::isfinite(a.table.at(Field::porosity, flat)));
+  }
+}
+
+TEST_CASE("a torn store file is reported and recomputed; nothing else is") {
+  const Plan p = plan_in("torn");
+  const RunSummary first = run(p, 2);
+  const std::string key = expand(p)[5].key();
+  const Store store(p.store);
+  const std::string text = testing::read_file(store.point_file(key));
+  testing::write_file(store.point_file(key), text.substr(0, text.size() - 10));
+  CHECK(campaign_status(p).left == 1);
+  CHECK(campaign_status(p).torn.size() == 1);
+
+  const auto log = testing::scratch("torn-log") / "log";
+  const RunSummary second = run(p, 2, {.sleep_ms = 0, .log_file = log.string(), .fail_key = {}});
+  CHECK(second.already_done == 23);
+  CHECK(second.computed == 1);
+  REQUIRE(second.recomputed.size() == 1);
+  CHECK(second.recomputed[0].find(key) != std::string::npos);
+  CHECK(testing::logged_keys(log) == std::vector<std::string>{key});
+  CHECK(testing::table_difference(first.assembly.table, second.assembly.table).empty());
+}
+
+TEST_CASE("assembly refuses points whose actual τ disagree for the same nominal τ") {
+  const Plan p = plan_in("tau-mismatch");
+  run(p, 1);
+  const auto pts = expand(p);
+  PointResult r = testing::fake_result(pts[3]);
+  r.tau_actual *= 1.0 + 1e-6;
+  Store(p.store).write_ok(r, p.name);
+  try {
+    (void)assemble(p, Store(p.store));
+    FAIL("assembly accepted inconsistent tau_actual");
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    CHECK(msg.find(pts[3].key()) != std::string::npos);
+    CHECK(msg.find("tau_actual") != std::string::npos);
+  }
+  r.tau_actual = testing::fake_result(pts[3]).tau_actual * (1.0 + 1e-12);  // within tolerance
+  Store(p.store).write_ok(r, p.name);
+  CHECK_NOTHROW((void)assemble(p, Store(p.store)));
+}
+
+TEST_CASE("status of an unstarted plan and assembly of an empty store") {
+  const Plan p = plan_in("empty");
+  const CampaignStatus st = campaign_status(p);
+  CHECK(st.total == 24);
+  CHECK(st.left == 24);
+  CHECK(st.done + st.failed + st.running == 0);
+  const Assembly a = assemble(p, Store(p.store));
+  CHECK(a.points_missing == 24);
+  CHECK(a.valid_nodes == 0);
+  CHECK(a.table.axes.tau == p.tau);  // no finished point: nominal τ
+}
