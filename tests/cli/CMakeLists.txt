@@ -1,1 +1,2 @@
 # tests for cli (chanfrac_add_test(...) per file)
+chanfrac_add_test(test_conductivity_cli SOURCES test_conductivity_cli.cpp LIBS model)
