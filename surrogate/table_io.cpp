@@ -383,10 +383,24 @@ Table read_contents(Reader& r, const H5::H5File& f) {
   return t;
 }
 
+/// H5Ewalk2 callback: keep the most specific (first, walking upward) error description.
+herr_t innermost_error(unsigned n, const H5E_error2_t* err, void* out) {
+  if (n == 0 && err != nullptr && err->desc != nullptr) *static_cast<std::string*>(out) = err->desc;
+  return 0;
+}
+
+/// The C++ exception's message plus, when HDF5's error stack still holds it, the root cause
+/// (e.g. "truncated file: eof = ..."). Call straight from the catch block.
 std::string hdf5_detail(const H5::Exception& e) {
-  std::string msg = e.getDetailMsg();
-  const std::string fn = e.getFuncName();
-  if (!fn.empty()) msg = fn + ": " + msg;
+  std::string cause;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost_error, &cause);
+  std::string msg = e.getFuncName();
+  msg += msg.empty() ? "" : ": ";
+  msg += e.getDetailMsg();
+  if (!cause.empty() && cause != e.getDetailMsg()) {
+    msg += ": ";
+    msg += cause;
+  }
   return msg;
 }
 

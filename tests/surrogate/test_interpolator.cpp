@@ -70,7 +70,8 @@ Axes line_axes(std::size_t axis, const std::vector<double>& nodes) {
     case 0:
       a.mesh.clear();
       for (std::size_t i = 0; i < nodes.size(); ++i)
-        a.mesh.push_back({std::string(1, 'm').append(std::to_string(i)), 0.5 * nodes[i], 1.5 * nodes[i], nodes[i]});
+        a.mesh.push_back(
+            {std::string(1, 'm').append(std::to_string(i)), 0.5 * nodes[i], 1.5 * nodes[i], nodes[i]});
       break;
     case 1:
       a.concentration_kg_m2 = nodes;
@@ -393,7 +394,8 @@ TEST_CASE("outside the table: refused with axis, value and range; or clamped, ma
 }
 
 TEST_CASE("a one-node axis needs an exact match (to rounding)") {
-  const Surrogate s(make_synthetic_table(line_axes(3, {0.5, 1.0, 2.0}), chanfrac::testing::plausible_response));
+  const Surrogate s(
+      make_synthetic_table(line_axes(3, {0.5, 1.0, 2.0}), chanfrac::testing::plausible_response));
   CHECK_NOTHROW(s.evaluate(Field::porosity, line_query(3, 1.5)));
   CHECK_NOTHROW(s.evaluate(Field::porosity, line_query(1, 8.0 * (1.0 + 1e-15))));
   CHECK_THROWS_WITH_AS(s.evaluate(Field::porosity, line_query(1, 8.01)), doctest::Contains("concentration"),
