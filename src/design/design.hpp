@@ -2,6 +2,20 @@
 // τ-band design for one well (DESIGN.md §7): K(τ) from surrogate + analytical model, τ* by NLopt
 // (global then local), band edges where K = f K(τ*) by GSL root finding, stability along the band,
 // recommended τ, pulse schedule.
+//
+// Method (all over the table's τ range [τ_0, τ_n], at the well's mesh, c, E, σ):
+//   K(τ) = model::evaluate(φ(τ), w_f(τ), d_ave, r/l(τ)).K, φ and w_f interpolated by the surrogate.
+//   Global stage: K on a dense grid (the table's τ nodes plus `Options::samples` even points). Local
+//   stage: NLopt LN_BOBYQA from every grid maximum within 2 % of the best, bounded by its two grid
+//   neighbours (x tolerance 1e-9). τ* = the best of these.
+//   Band: walking out from τ* along the grid to the first point with K < f K*; the edge is the root of
+//   K(τ) − f K* in that grid interval (GSL Brent, x tolerance 1e-9). If K ≥ f K* up to τ_0 or τ_n the
+//   band is clipped there and flagged (band_lo_at_table_edge / band_hi_at_table_edge).
+//   Recommended τ (paper §5.2 advises a slightly larger τ than the optimum for pillar stability):
+//     τ_rec = (τ* + band_hi) / 2,
+//   the midpoint between the optimum and the upper band edge. It leans to the stable side, stays in the
+//   band (K(τ_rec) ≥ f K*), and needs no bond-failure threshold that the paper does not give; the
+//   stability indicators at τ*, τ_rec and the edges are reported so the gain can be judged.
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,11 +29,19 @@ namespace chanfrac::design {
 
 inline constexpr double default_concentration_kg_m2 = 8.0;  // paper's base case
 inline constexpr double lambda_screen = 275.0;              // Schlumberger (2012), via paper §5.2
+inline constexpr double initial_pillar_height_m = 6e-3;     // h0 = w0 of the DEM channel cell
+inline constexpr double lambda_report_tolerance = 0.02;  // |λ_reported − E/σ| / (E/σ) above ⇒ warning
+
+/// The recommendation rule in words (printed with every result).
+inline constexpr const char* recommendation_rule_text =
+    "tau_rec = (tau* + band_hi) / 2: midpoint between the conductivity optimum and the upper band edge "
+    "(paper 5.2: a slightly larger tau than the optimum keeps pillars more stable; the midpoint stays "
+    "inside the band, so K(tau_rec) >= f K*)";
 
 struct Options {
-  double band_fraction = 0.9;       ///< f in K ≥ f K(τ*), in (0, 1)
+  double band_fraction = 0.9;  ///< f in K ≥ f K(τ*), in (0, 1)
   bool allow_extrapolation = false;
-  int samples = 64;                 ///< K(τ) samples reported along the curve
+  int samples = 64;  ///< K(τ) samples reported along the curve
 };
 
 /// Conditions of one design (SI); built from a Well or given directly (what-if).
@@ -37,6 +59,14 @@ struct CurvePoint {
   model::Conductivity k;
   double bond_failure_fraction;  ///< (tensile + shear) / initial bonds
   double height_retention;       ///< pillar height / initial height (6 mm)
+  bool extrapolated = false;     ///< the surrogate clamped a coordinate (only with allow_extrapolation)
+};
+
+/// Pulse times of Eq. 4 at a given period: t_p = τ t_tot / (1 + τ), t_f = t_tot / (1 + τ).
+struct PulseTimes {
+  double t_p_s;
+  double t_f_s;
+  double t_tot_s;
 };
 
 struct Result {
@@ -44,7 +74,7 @@ struct Result {
   double lambda;
   double tau_star;
   double K_star_m3;
-  double band_lo, band_hi;          ///< τ interval where K ≥ f K*
+  double band_lo, band_hi;  ///< τ interval where K ≥ f K*
   bool band_lo_at_table_edge = false, band_hi_at_table_edge = false;
   double tau_recommended;
   std::string recommendation_rule;  ///< the rule, in words, that gave tau_recommended
@@ -54,11 +84,21 @@ struct Result {
   std::optional<double> tau_pumped;
   std::optional<bool> pumped_in_band;
   std::vector<std::string> warnings;  ///< λ screen, extrapolation, default concentration, ...
+  // Added by the design issue:
+  double band_fraction = 0.9;           ///< f used
+  bool extrapolated = false;            ///< any evaluation was clamped to the table's edge
+  bool default_concentration = false;   ///< the well gave no concentration; 8 kg/m² was used
+  bool conventional = false;            ///< the well was fractured conventionally (pumped τ not applicable)
+  std::optional<CurvePoint> at_pumped;  ///< K and stability at the pumped τ (inside the table)
+  std::optional<PulseTimes> at_pumped_period;  ///< τ_rec split over the well's pumped t_p + t_f
+  std::vector<std::string> notes;              ///< informational (e.g. why no pulse schedule was computed)
 };
 
 /// K(τ) at the conditions (throws surrogate::OutOfTable outside the table unless extrapolating).
 CurvePoint evaluate_at(const surrogate::Surrogate& s, const Conditions& c, double tau, const Options& o);
 
+/// Throws std::invalid_argument for band_fraction outside (0, 1), samples < 2 or non-positive conditions;
+/// surrogate::OutOfTable if the conditions lie outside the table and extrapolation is off.
 Result design(const surrogate::Surrogate& s, const Conditions& c, const Options& o);
 
 /// Design for a well: conditions from the well (default concentration if absent, with a warning),

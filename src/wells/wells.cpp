@@ -54,68 +54,80 @@ struct Column {
   ColumnSpec spec;
   Kind kind;
   Range range{positive};
-  double to_si = 1.0;                       ///< multiply the file's value by this
-  double Well::*required = nullptr;         ///< for Kind::required_number
+  double to_si = 1.0;                               ///< multiply the file's value by this
+  double Well::*required = nullptr;                 ///< for Kind::required_number
   std::optional<double> Well::*optional = nullptr;  ///< for Kind::number
 };
 
+Column text(std::string_view name, std::string_view meaning, Kind kind) {
+  return Column{{name, true, meaning}, kind};
+}
+Column required(std::string_view name, std::string_view meaning, Range r, double to_si, double Well::*m) {
+  return Column{{name, true, meaning}, Kind::required_number, r, to_si, m, nullptr};
+}
+Column optional(std::string_view name, std::string_view meaning, Range r, double to_si,
+                std::optional<double> Well::*m) {
+  return Column{{name, false, meaning}, Kind::number, r, to_si, nullptr, m};
+}
+
 const std::vector<Column>& columns() {
-  using namespace chanfrac::units;
+  using units::GPa;
+  using units::millidarcy;
+  using units::minute;
+  using units::mm;
+  using units::MPa;
   static const std::vector<Column> cols = {
-      {{"id", true, "well name, non-empty"}, Kind::id},
-      {{"type", true, "fracturing type: channel or conventional (case-insensitive)"}, Kind::type},
-      {{"min_horizontal_stress_MPa", true, "minimum horizontal stress = closure stress sigma [MPa], > 0"},
-       Kind::required_number, positive, MPa, &Well::min_horizontal_stress_Pa},
-      {{"modulus_GPa", true, "rock Young's modulus E [GPa], > 0"}, Kind::required_number, positive, GPa,
-       &Well::modulus_Pa},
-      {{"mesh", true, "proppant mesh: 20/40, 30/50 or 40/70"}, Kind::mesh},
-      {{"concentration_kg_m2", false,
-        "proppant areal concentration over the pillar footprint [kg/m^2], > 0; empty => 8"},
-       Kind::number, positive, 1.0, nullptr, &Well::concentration_kg_m2},
-      {{"poisson_ratio", false, "rock Poisson ratio [-], in (-1, 0.5)"}, Kind::number,
-       Range{-1.0, 0.5, false, false}, 1.0, nullptr, &Well::poisson_ratio},
-      {{"depth_top_m", false, "top of the treated interval [m], >= 0"}, Kind::number, non_negative, 1.0,
-       nullptr, &Well::depth_top_m},
-      {{"depth_bottom_m", false, "bottom of the treated interval [m], >= depth_top_m"}, Kind::number,
-       non_negative, 1.0, nullptr, &Well::depth_bottom_m},
-      {{"pay_zone_m", false, "pay-zone thickness [m], > 0"}, Kind::number, positive, 1.0, nullptr,
-       &Well::pay_zone_m},
-      {{"pressure_coefficient_lo_g_cm3", false, "reservoir pressure coefficient, low end [g/cm^3], > 0"},
-       Kind::number, positive, 1.0, nullptr, &Well::pressure_coefficient_lo_g_cm3},
-      {{"pressure_coefficient_hi_g_cm3", false, "pressure coefficient, high end [g/cm^3], >= low end"},
-       Kind::number, positive, 1.0, nullptr, &Well::pressure_coefficient_hi_g_cm3},
-      {{"permeability_mD", false, "reservoir permeability [mD], > 0"}, Kind::number, positive, millidarcy,
-       nullptr, &Well::permeability_m2},
-      {{"porosity_lo_fraction", false, "reservoir porosity, low end [-], in (0, 1)"}, Kind::number,
-       unit_open, 1.0, nullptr, &Well::porosity_lo},
-      {{"porosity_hi_fraction", false, "reservoir porosity, high end [-], in (0, 1), >= low end"},
-       Kind::number, unit_open, 1.0, nullptr, &Well::porosity_hi},
-      {{"t_p_min", false, "pumped pulse time with proppant t_p [min], > 0 (needs t_f_min)"}, Kind::number,
-       positive, minute, nullptr, &Well::t_p_s},
-      {{"t_f_min", false, "pumped pulse time of clean fluid t_f [min], > 0 (needs t_p_min)"},
-       Kind::number, positive, minute, nullptr, &Well::t_f_s},
-      {{"proppant_volume_m3", false, "proppant volume pumped [m^3], > 0"}, Kind::number, positive, 1.0,
-       nullptr, &Well::proppant_volume_m3},
-      {{"lambda_reported", false, "lambda = E/sigma as the source reports it [-], > 0"}, Kind::number,
-       positive, 1.0, nullptr, &Well::lambda_reported},
-      {{"tau_reported", false, "time ratio t_p/t_f as the source reports it [-], in (0, 3.66)"},
-       Kind::number, Range{0.0, model::tau_max, false, false}, 1.0, nullptr, &Well::tau_reported},
-      {{"pump_rate_m3_min", false, "total pump rate Q for the pulse schedule [m^3/min], > 0"},
-       Kind::number, positive, 1.0 / minute, nullptr, &Well::pump_rate_m3_per_s},
-      {{"pump_rate_lo_m3_min", false, "reported pump rate, low end [m^3/min], > 0 (informational)"},
-       Kind::number, positive, 1.0 / minute, nullptr, &Well::pump_rate_lo_m3_per_s},
-      {{"pump_rate_hi_m3_min", false, "reported pump rate, high end [m^3/min], >= low end"},
-       Kind::number, positive, 1.0 / minute, nullptr, &Well::pump_rate_hi_m3_per_s},
-      {{"perforations", false, "number of perforations (clusters) taking fluid N [-], >= 1"},
-       Kind::number, Range{1.0, inf, true, false}, 1.0, nullptr, &Well::perforations},
-      {{"perforation_efficiency", false, "effective perforation rate eta [-], in (0, 1]"}, Kind::number,
-       Range{0.0, 1.0, false, true}, 1.0, nullptr, &Well::perforation_efficiency},
-      {{"initial_aperture_mm", false, "fracture aperture when the pillar is placed w0 [mm], > 0"},
-       Kind::number, positive, units::mm, nullptr, &Well::initial_aperture_m},
-      {{"pillar_radius_mm", false, "target pillar radius r [mm], > 0 (or pulse_period_min, not both)"},
-       Kind::number, positive, units::mm, nullptr, &Well::pillar_radius_m},
-      {{"pulse_period_min", false, "target pulse period t_p + t_f [min], > 0 (or pillar_radius_mm)"},
-       Kind::number, positive, minute, nullptr, &Well::pulse_period_s},
+      text("id", "well name, non-empty", Kind::id),
+      text("type", "fracturing type: channel or conventional (case-insensitive)", Kind::type),
+      required("min_horizontal_stress_MPa", "minimum horizontal stress = closure stress sigma [MPa], > 0",
+               positive, MPa, &Well::min_horizontal_stress_Pa),
+      required("modulus_GPa", "rock Young's modulus E [GPa], > 0", positive, GPa, &Well::modulus_Pa),
+      text("mesh", "proppant mesh: 20/40, 30/50 or 40/70", Kind::mesh),
+      optional("concentration_kg_m2",
+               "proppant areal concentration over the pillar footprint [kg/m^2], > 0; empty => 8", positive,
+               1.0, &Well::concentration_kg_m2),
+      optional("poisson_ratio", "rock Poisson ratio [-], in (-1, 0.5)", Range{-1.0, 0.5, false, false}, 1.0,
+               &Well::poisson_ratio),
+      optional("depth_top_m", "top of the treated interval [m], >= 0", non_negative, 1.0, &Well::depth_top_m),
+      optional("depth_bottom_m", "bottom of the treated interval [m], >= depth_top_m", non_negative, 1.0,
+               &Well::depth_bottom_m),
+      optional("pay_zone_m", "pay-zone thickness [m], > 0", positive, 1.0, &Well::pay_zone_m),
+      optional("pressure_coefficient_lo_g_cm3", "reservoir pressure coefficient, low end [g/cm^3], > 0",
+               positive, 1.0, &Well::pressure_coefficient_lo_g_cm3),
+      optional("pressure_coefficient_hi_g_cm3", "pressure coefficient, high end [g/cm^3], >= low end",
+               positive, 1.0, &Well::pressure_coefficient_hi_g_cm3),
+      optional("permeability_mD", "reservoir permeability [mD], > 0", positive, millidarcy,
+               &Well::permeability_m2),
+      optional("porosity_lo_fraction", "reservoir porosity, low end [-], in (0, 1)", unit_open, 1.0,
+               &Well::porosity_lo),
+      optional("porosity_hi_fraction", "reservoir porosity, high end [-], in (0, 1), >= low end", unit_open,
+               1.0, &Well::porosity_hi),
+      optional("t_p_min", "pumped pulse time with proppant t_p [min], > 0 (needs t_f_min)", positive, minute,
+               &Well::t_p_s),
+      optional("t_f_min", "pumped pulse time of clean fluid t_f [min], > 0 (needs t_p_min)", positive, minute,
+               &Well::t_f_s),
+      optional("proppant_volume_m3", "proppant volume pumped [m^3], > 0", positive, 1.0,
+               &Well::proppant_volume_m3),
+      optional("lambda_reported", "lambda = E/sigma as the source reports it [-], > 0", positive, 1.0,
+               &Well::lambda_reported),
+      optional("tau_reported", "time ratio t_p/t_f as the source reports it [-], in (0, 3.66)",
+               Range{0.0, model::tau_max, false, false}, 1.0, &Well::tau_reported),
+      optional("pump_rate_m3_min", "total pump rate Q for the pulse schedule [m^3/min], > 0", positive,
+               1.0 / minute, &Well::pump_rate_m3_per_s),
+      optional("pump_rate_lo_m3_min", "reported pump rate, low end [m^3/min], > 0 (informational)", positive,
+               1.0 / minute, &Well::pump_rate_lo_m3_per_s),
+      optional("pump_rate_hi_m3_min", "reported pump rate, high end [m^3/min], >= low end", positive,
+               1.0 / minute, &Well::pump_rate_hi_m3_per_s),
+      optional("perforations", "number of perforations (clusters) taking fluid N [-], >= 1",
+               Range{1.0, inf, true, false}, 1.0, &Well::perforations),
+      optional("perforation_efficiency", "effective perforation rate eta [-], in (0, 1]",
+               Range{0.0, 1.0, false, true}, 1.0, &Well::perforation_efficiency),
+      optional("initial_aperture_mm", "fracture aperture when the pillar is placed w0 [mm], > 0", positive,
+               mm, &Well::initial_aperture_m),
+      optional("pillar_radius_mm", "target pillar radius r [mm], > 0 (or pulse_period_min, not both)",
+               positive, mm, &Well::pillar_radius_m),
+      optional("pulse_period_min", "target pulse period t_p + t_f [min], > 0 (or pillar_radius_mm)", positive,
+               minute, &Well::pulse_period_s),
   };
   return cols;
 }
@@ -278,7 +290,8 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
       std::map<std::string, int> seen;
       for (const auto& cell : cells) {
         const auto& cols = columns();
-        auto it = std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return c.spec.name == cell; });
+        auto it =
+            std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return c.spec.name == cell; });
         if (it == cols.end()) {
           std::string known;
           for (const auto& c : cols) known += (known.empty() ? "" : ", ") + std::string(c.spec.name);
@@ -312,8 +325,9 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
       continue;
     }
     if (cells.size() != header.size()) {
-      p.error("", "", "expected " + std::to_string(header.size()) + " cells (one per header column), found " +
-                          std::to_string(cells.size()));
+      p.error("", "",
+              "expected " + std::to_string(header.size()) + " cells (one per header column), found " +
+                  std::to_string(cells.size()));
       out.errors.insert(out.errors.end(), p.errors.begin(), p.errors.end());
       continue;
     }
@@ -324,7 +338,8 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
       const std::string col(c.spec.name);
       const std::string& cell = cells[i];
       if (cell.empty()) {
-        if (c.spec.required) p.error(col, "", "required value is empty (" + std::string(c.spec.meaning) + ")");
+        if (c.spec.required)
+          p.error(col, "", "required value is empty (" + std::string(c.spec.meaning) + ")");
         continue;
       }
       switch (c.kind) {

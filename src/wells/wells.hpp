@@ -17,27 +17,27 @@ namespace chanfrac::wells {
 /// One well, SI inside. Optional fields are absent in the file (empty cell or missing column).
 struct Well {
   std::string id;
-  std::string fracturing_type;                 ///< "channel" or "conventional"
-  double min_horizontal_stress_Pa;             ///< closure stress σ
-  double modulus_Pa;                           ///< rock Young's modulus E
-  std::string mesh;                            ///< proppant mesh label, e.g. "30/50"
-  std::optional<double> concentration_kg_m2;   ///< absent ⇒ design uses 8 kg/m² and says so
+  std::string fracturing_type;                ///< "channel" or "conventional"
+  double min_horizontal_stress_Pa;            ///< closure stress σ
+  double modulus_Pa;                          ///< rock Young's modulus E
+  std::string mesh;                           ///< proppant mesh label, e.g. "30/50"
+  std::optional<double> concentration_kg_m2;  ///< absent ⇒ design uses 8 kg/m² and says so
   std::optional<double> poisson_ratio;
   std::optional<double> depth_top_m, depth_bottom_m, pay_zone_m;
   std::optional<double> pressure_coefficient_lo_g_cm3, pressure_coefficient_hi_g_cm3;
   std::optional<double> permeability_m2;
   std::optional<double> porosity_lo, porosity_hi;
-  std::optional<double> t_p_s, t_f_s;          ///< pumped pulse times
+  std::optional<double> t_p_s, t_f_s;  ///< pumped pulse times
   std::optional<double> proppant_volume_m3;
-  std::optional<double> lambda_reported;       ///< λ as the source states it (for cross-check)
-  std::optional<double> tau_reported;          ///< τ as the source states it
-  std::optional<double> pump_rate_m3_per_s;    ///< Q
-  std::optional<double> perforations;          ///< N
-  std::optional<double> perforation_efficiency;///< η
-  std::optional<double> initial_aperture_m;    ///< w0
-  std::optional<double> pillar_radius_m;       ///< r, or
-  std::optional<double> pulse_period_s;        ///< t_tot
-  int line = 0;                                ///< 1-based line in the file
+  std::optional<double> lambda_reported;         ///< λ as the source states it (for cross-check)
+  std::optional<double> tau_reported;            ///< τ as the source states it
+  std::optional<double> pump_rate_m3_per_s;      ///< Q
+  std::optional<double> perforations;            ///< N
+  std::optional<double> perforation_efficiency;  ///< η
+  std::optional<double> initial_aperture_m;      ///< w0
+  std::optional<double> pillar_radius_m;         ///< r, or
+  std::optional<double> pulse_period_s;          ///< t_tot
+  int line = 0;                                  ///< 1-based line in the file
   /// Reported range of the pump rate (informational; the pulse schedule needs the single value Q above).
   std::optional<double> pump_rate_lo_m3_per_s, pump_rate_hi_m3_per_s;
 
@@ -52,8 +52,8 @@ struct WellError {
   int line;
   std::string column;
   std::string value;
-  std::string message;   ///< full text, e.g. "wells.csv:4: column 'sigma_MPa' value '-3': must be > 0"
-  std::string id;        ///< well id of the line if it could be read, else empty
+  std::string message;  ///< full text, e.g. "wells.csv:4: column 'sigma_MPa' value '-3': must be > 0"
+  std::string id;       ///< well id of the line if it could be read, else empty
 };
 
 struct WellFile {

@@ -176,7 +176,8 @@ TEST_CASE("bad input: porosity outside (0, 1)") {
     CHECK(e.column == "porosity_lo_fraction");
     CHECK(e.message.find("(0, 1)") != std::string::npos);
   }
-  const auto e = only_error(header + ",porosity_lo_fraction,porosity_hi_fraction\nW,channel,50,34,30/50,0.2,0.1\n");
+  const auto e =
+      only_error(header + ",porosity_lo_fraction,porosity_hi_fraction\nW,channel,50,34,30/50,0.2,0.1\n");
   CHECK(e.column == "porosity_hi_fraction");
 }
 
@@ -200,8 +201,9 @@ TEST_CASE("bad input: both pillar radius and pulse period") {
 }
 
 TEST_CASE("multi-well file: good wells are kept, every bad one is listed with its line") {
-  const auto f = parse_wells(header + "\nA,channel,50,34,30/50\nB,channel,-1,34,30/50\nC,channel,50,34,30/50\n"
-                                      "D,channel,50,abc,99/99\n",
+  const auto f = parse_wells(header +
+                                 "\nA,channel,50,34,30/50\nB,channel,-1,34,30/50\nC,channel,50,34,30/50\n"
+                                 "D,channel,50,abc,99/99\n",
                              "w.csv");
   REQUIRE(f.wells.size() == 2);
   CHECK(f.wells[0].id == "A");
