@@ -50,9 +50,10 @@ class Surrogate {
   explicit Surrogate(Table table);
   const Table& table() const { return table_; }
 
-  /// Interpolated field at q. Outside the table: throws OutOfTable naming the axis, value and range,
-  /// unless allow_extrapolation, in which case the coordinate is clamped to the nearest edge and the
-  /// Value says so. Throws OutOfTable too if a node the stencil needs is invalid (mask).
+  /// Interpolated field at q (const, no internal state: safe to call from many threads). Outside the table:
+  /// throws OutOfTable naming the axis, value and range, unless allow_extrapolation, in which case the
+  /// coordinate is clamped to the nearest edge and the Value says so. Throws OutOfTable too if a node the
+  /// stencil needs is invalid (mask).
   Value evaluate(Field f, const Query& q, bool allow_extrapolation = false) const;
 
   /// d_ave [m] of the query's mesh (label looked up, or the number itself).

@@ -1,9 +1,17 @@
 #pragma once
-// HDF5 file format of the response table (DESIGN.md §6). Layout:
-//   /axes/{mesh_label, mesh_d_min, mesh_d_max, mesh_d_ave, concentration, modulus, tau, stress}  (+ "units")
-//   /fields/<name> and /fields/<name>_spread, shape [mesh, conc, E, τ, σ], chunked + deflate (+ "units")
-//   /fields/valid (uint8), /fields/seeds (int)
-//   root attributes: schema_version, generator_version, git_commit, created_utc, plan, rock_model, geometry
+// HDF5 file format of the response table (DESIGN.md §6), schema_version 1. Layout:
+//   /axes/mesh_label     fixed-length strings [n_mesh]                       units "label"
+//   /axes/mesh_d_min, mesh_d_max, mesh_d_ave   float64 [n_mesh]              units "m"
+//   /axes/concentration  float64 [n_c]   areal proppant mass                 units "kg/m^2"
+//   /axes/modulus        float64 [n_E]   rock Young's modulus                units "Pa"
+//   /axes/tau            float64 [n_tau] t_p/t_f                              units "1"
+//   /axes/stress         float64 [n_sigma] closure stress                    units "Pa"
+//   /fields/<name> and /fields/<name>_spread, float64 [n_mesh, n_c, n_E, n_tau, n_sigma], units from
+//       field_units() ("1" or "m"); names from field_name(); chunked, shuffle + deflate(6)
+//   /fields/valid (uint8, 1 = finished node) and /fields/seeds (int32), same shape, units "1"
+//   root attributes: schema_version (int32), and the strings generator_version, git_commit,
+//       created_utc (ISO 8601), plan (the campaign plan text), rock_model, geometry
+// Every axis is strictly increasing (mesh by d_ave). Values at invalid nodes are NaN and ignored.
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -18,10 +26,15 @@ class TableError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Write atomically (temporary file in the same folder, then rename).
+/// Write atomically (temporary file in the same folder, then rename): a reader never sees a partial
+/// table. An empty provenance.created_utc is filled with the current UTC time. Throws
+/// std::invalid_argument if validate(table) fails, TableError if the file cannot be written.
 void write_table(const std::filesystem::path& file, const Table& table);
 
-/// Read and validate: schema version, units attributes, shapes, monotone axes. Throws TableError.
+/// Read and validate. Throws TableError "<file>: <dataset or attribute>: <problem>" for: a missing or
+/// non-HDF5 file, a corrupt (e.g. truncated) file, a missing or different schema_version, a missing
+/// dataset or attribute, missing or wrong units, a shape that does not match the axes, an axis not
+/// strictly increasing, or a non-finite value (or spread) at a valid node.
 Table read_table(const std::filesystem::path& file);
 
 }  // namespace chanfrac::surrogate

@@ -123,6 +123,15 @@ TEST_CASE("round trip keeps every field, spread, mask, seed, axis and attribute 
   write_table(file, changed);
   CHECK(read_table(file).at(Field::porosity, 0) == 0.123);
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 1);
+
+  // An empty creation time is stamped at write time (ISO 8601, UTC).
+  changed.provenance.created_utc.clear();
+  write_table(file, changed);
+  const std::string stamp = read_table(file).provenance.created_utc;
+  CHECK(stamp.size() == 20);
+  CHECK(stamp[4] == '-');
+  CHECK(stamp[10] == 'T');
+  CHECK(stamp.back() == 'Z');
 }
 
 TEST_CASE("file layout: chunked + deflated 5-D fields with units, 1-D axes with units, root attributes") {
