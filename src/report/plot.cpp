@@ -118,7 +118,7 @@ void write_data(std::string& out, const Plot& plot) {
 
 void write_panel(std::string& out, const Panel& p, std::size_t ip) {
   out += "unset object\nunset arrow\nunset label\nset autoscale\nset xtics autofreq\nset ytics autofreq\n";
-  out += "set grid\nset key outside right top vertical samplen 2\n";
+  out += "set grid\nset key below horizontal samplen 2 height 1.5\n";
   out += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", quote(p.title), quote(p.x_label),
                      quote(p.y_label));
   int object = 1;
@@ -164,9 +164,10 @@ void write_panel(std::string& out, const Panel& p, std::size_t ip) {
   out += "plot ";
   for (std::size_t is = 0; is < p.series.size(); ++is) {
     const auto& s = p.series[is];
+    const char* style = !s.line ? "points" : s.points ? "linespoints" : "lines";
+    const char* symbols = !s.line ? " pt 7 ps 1.2" : s.points ? " pt 7 ps 0.6" : "";
     out += fmt::format("{}{} using 1:2 with {} lw 2 lc {}{}{} title {}", is ? ", \\\n     " : "",
-                       block_name(ip, is), s.points ? "linespoints" : "lines", is + 1,
-                       s.points ? " pt 7 ps 0.6" : "", s.dashed ? " dt 2" : "", quote(s.title));
+                       block_name(ip, is), style, is + 1, symbols, s.dashed ? " dt 2" : "", quote(s.title));
   }
   out += "\n";
 }

@@ -16,8 +16,9 @@ struct Series {
   std::string title;
   std::vector<double> x;
   std::vector<double> y;
-  bool points = true;   ///< draw point symbols on the line
+  bool points = true;   ///< draw point symbols
   bool dashed = false;  ///< dashed line (used to single out a reference line, e.g. λ = 275)
+  bool line = true;     ///< false: symbols only (e.g. the τ* of each curve)
 };
 
 /// A shaded interval x ∈ [lo, hi] across the whole panel height (e.g. a τ band).

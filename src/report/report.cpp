@@ -8,9 +8,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -225,6 +227,11 @@ void write_csv(const fs::path& file, const std::vector<Row>& rows) {
   if (!f) throw std::runtime_error(fmt::format("report: cannot write {}", file.string()));
 }
 
+enum class Axis : int { mesh, concentration, modulus, tau, stress };
+
+/// Base-case notes per axis: a figure quotes the notes of the axes it holds at the base value.
+using AxisNotes = std::array<std::string, 5>;
+
 struct Context {
   const Surrogate& s;
   const surrogate::Axes& ax;
@@ -232,6 +239,7 @@ struct Context {
   fs::path dir;
   Summary& summary;
   design::Options design_options;
+  AxisNotes axis_notes;
 };
 
 void emit(Context& cx, FigureData f) {
@@ -276,11 +284,14 @@ std::string mod_text(double E) { return fmt::format("E = {} GPa", g(GPa(E))); }
 std::string tau_text(double t) { return fmt::format("τ = {}", g(t)); }
 std::string stress_text(double s) { return fmt::format("σ = {} MPa", g(MPa(s))); }
 
-std::string notes_text(const BaseCase& b) {
-  if (b.notes.empty()) return "";
-  std::string out = " Table-nearest values:";
-  for (const auto& n : b.notes) out += " " + n;
-  return out;
+/// The table-nearest notes of the axes a figure holds fixed, as a caption sentence (empty if none).
+std::string notes_text(const Context& cx, std::initializer_list<Axis> fixed) {
+  std::string out;
+  for (const Axis a : fixed) {
+    const std::string& n = cx.axis_notes[static_cast<std::size_t>(a)];
+    if (!n.empty()) out += " " + n;
+  }
+  return out.empty() ? out : " Table-nearest values:" + out;
 }
 
 At base_at(const BaseCase& b) {
@@ -341,7 +352,8 @@ void figures_vs_stress(Context& cx) {
     build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
       if (ax.mesh.size() < 2) return needs("mesh", ax.mesh.size());
       if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      f.caption = fmt::format("{} One curve per proppant mesh; {}{}", title, mesh_cond, notes_text(b));
+      f.caption = fmt::format("One curve per proppant mesh; {}{}", mesh_cond,
+                              notes_text(cx, {Axis::concentration, Axis::modulus, Axis::tau}));
       f.caption +=
           conductivity
               ? " K = k_0 w_f (Eqs. 6–12) in µm²·cm; stress in MPa."
@@ -370,8 +382,8 @@ void figures_vs_stress(Context& cx) {
       if (ax.concentration_kg_m2.size() < 2) return needs("concentration", ax.concentration_kg_m2.size());
       if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
       f.caption =
-          fmt::format("{} One curve per areal proppant concentration (kg/m² over the pillar footprint); {}{}",
-                      title, conc_cond, notes_text(b));
+          fmt::format("One curve per areal proppant concentration (kg/m² over the pillar footprint); {}{}",
+                      conc_cond, notes_text(cx, {Axis::mesh, Axis::modulus, Axis::tau}));
       f.caption += conductivity ? " K in µm²·cm; stress in MPa." : " Aperture in mm; stress in MPa.";
       return vs_stress(cx, f, by_conc,
                        conductivity ? std::vector{Quantity::conductivity}
@@ -396,8 +408,8 @@ void figures_vs_stress(Context& cx) {
     build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
       if (ax.tau.size() < 2) return needs("τ", ax.tau.size());
       if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      f.caption = fmt::format("{} One curve per table τ (pillar radius 5 mm, cell side from Eq. 5); {}{}",
-                              title, tau_cond, notes_text(b));
+      f.caption = fmt::format("One curve per table τ (pillar radius 5 mm, cell side from Eq. 5); {}{}",
+                              tau_cond, notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus}));
       f.caption +=
           aperture ? " Aperture in mm; stress in MPa."
                    : " Bond failures are tensile + shear parallel-bond breaks in the pillar; stress in MPa.";
@@ -423,7 +435,7 @@ void figure_16(Context& cx) {
     p.y_label = axis_label(Quantity::conductivity);
     Series stars;
     stars.title = "τ* (each σ)";
-    stars.points = true;
+    stars.line = false;
     std::vector<std::size_t> picks = spread(ax.stress_Pa.size(), 5);
     const std::size_t ibase = nearest(ax.stress_Pa, b.stress_Pa).index;
     if (std::find(picks.begin(), picks.end(), ibase) == picks.end()) {
@@ -467,10 +479,10 @@ void figure_16(Context& cx) {
     f.plot.panel_width_px = 820;
     f.plot.panel_height_px = 520;
     f.caption = fmt::format(
-        "{} K(τ) from the surrogate's φ and w_f through Eqs. 5–12, τ* = argmax K by design::design "
+        "K(τ) from the surrogate's φ and w_f through Eqs. 5–12, τ* = argmax K by design::design "
         "(NLopt); {}, {}, {}. {} K in µm²·cm.{}",
-        title, mesh_text(b), conc_text(b.concentration_kg_m2), mod_text(b.modulus_Pa), band_text,
-        notes_text(b));
+        mesh_text(b), conc_text(b.concentration_kg_m2), mod_text(b.modulus_Pa), band_text,
+        notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus, Axis::stress}));
     return std::nullopt;
   });
 }
@@ -510,11 +522,12 @@ void figures_lambda(Context& cx) {
       f.plot.panels.push_back(std::move(p));
       f.plot.columns = 1;
       f.caption = fmt::format(
-          "{} Each curve keeps E fixed and runs over the table's closure stresses "
+          "Each curve keeps E fixed and runs over the table's closure stresses "
           "({}–{} MPa), so λ = E/σ rises as σ falls (the paper quotes σ = 41.4 MPa for this figure, which "
           "cannot vary λ at fixed E). {} {}{}",
-          title, g(MPa(ax.stress_Pa.front())), g(MPa(ax.stress_Pa.back())), cond,
-          ap ? "Aperture in mm." : "K in µm²·cm.", notes_text(b));
+          g(MPa(ax.stress_Pa.front())), g(MPa(ax.stress_Pa.back())), cond,
+          ap ? "Aperture in mm." : "K in µm²·cm.",
+          notes_text(cx, {Axis::mesh, Axis::concentration, Axis::tau}));
       return std::nullopt;
     });
   }
@@ -544,10 +557,11 @@ void figures_lambda(Context& cx) {
       }
       f.plot.panels.push_back(std::move(p));
       f.plot.columns = 1;
-      f.caption = fmt::format(
-          "{} Each curve keeps σ fixed and runs over the table's rock moduli ({}–{} GPa). {} {}{}", title,
-          g(GPa(ax.modulus_Pa.front())), g(GPa(ax.modulus_Pa.back())), cond,
-          ap ? "Aperture in mm." : "K in µm²·cm.", notes_text(b));
+      f.caption =
+          fmt::format("Each curve keeps σ fixed and runs over the table's rock moduli ({}–{} GPa). {} {}{}",
+                      g(GPa(ax.modulus_Pa.front())), g(GPa(ax.modulus_Pa.back())), cond,
+                      ap ? "Aperture in mm." : "K in µm²·cm.",
+                      notes_text(cx, {Axis::mesh, Axis::concentration, Axis::tau}));
       return std::nullopt;
     });
   }
@@ -612,9 +626,10 @@ void figure_23(Context& cx) {
                       has_screen ? "λ = 275 drawn dashed" : "λ = 275 lies outside this panel's λ range");
     }
     f.caption = fmt::format(
-        "{} σ = E/λ for each curve; {}, {}. The λ = 275 line is Schlumberger's (2012) screen below which "
+        "σ = E/λ for each curve; {}, {}. The λ = 275 line is Schlumberger's (2012) screen below which "
         "channel fracturing is deemed unsuitable (paper §5.2).{} K in µm²·cm.{}",
-        title, mesh_text(b), conc_text(b.concentration_kg_m2), screen, notes_text(b));
+        mesh_text(b), conc_text(b.concentration_kg_m2), screen,
+        notes_text(cx, {Axis::mesh, Axis::concentration}));
     return std::nullopt;
   });
 }
@@ -675,10 +690,10 @@ void figure_wells(Context& cx, std::span<const wells::Well> wells) {
     }
     if (f.plot.panels.empty()) return std::string("no well lies inside the table (see the notes)");
     f.caption = fmt::format(
-        "{} Each panel: K(τ) at the well's closure stress, rock modulus, mesh and concentration from the "
+        "Each panel: K(τ) at the well's closure stress, rock modulus, mesh and concentration from the "
         "surrogate and Eqs. 5–12; shaded: the τ band where K ≥ {} K(τ*) (design::design_well); dashed lines: "
         "τ* and the pumped τ = t_p/t_f where the well file gives them. K in µm²·cm.{}",
-        title, g(cx.o.band_fraction), details);
+        g(cx.o.band_fraction), details);
     return std::nullopt;
   });
 }
@@ -776,13 +791,14 @@ void sensitivity_tornado(Context& cx) {
     f.plot.panels.push_back(std::move(pt));
     f.plot.panel_height_px = 480;
     f.caption = fmt::format(
-        "{} Base point: d_ave = {} mm ({}), {}, {}, {}: K* = {} µm²·cm at τ* = {}. Each factor is moved "
-        "down and up by 10 % (clamped to the table's range) and by one table step, the others held; K* = "
-        "max over the table's τ range of K(τ), τ* its argmax (GSL Brent refinement of a τ scan). The mesh "
-        "is moved through d_ave, interpolated between the table's meshes.{}{}",
-        title, g(units::mm_from_m(b.d_ave_m)), b.mesh, conc_text(b.concentration_kg_m2),
-        mod_text(b.modulus_Pa), stress_text(b.stress_Pa), g(units::um2_cm_from_m3(o0.K_star_m3)),
-        g(o0.tau_star), skipped, notes_text(b));
+        "Base point: d_ave = {} mm ({}), {}, {}, {}: K* = {} µm²·cm at τ* = {}. Each factor is moved "
+        "down and up by 10 % (clamped to the table's range) and by one table step, the others held; bars "
+        "are the change of K* and τ* in % of the base value; K* = max over the table's τ range of K(τ), "
+        "τ* its argmax (GSL Brent refinement of a τ scan). The mesh is moved through d_ave, interpolated "
+        "between the table's meshes.{}{}",
+        g(units::mm_from_m(b.d_ave_m)), b.mesh, conc_text(b.concentration_kg_m2), mod_text(b.modulus_Pa),
+        stress_text(b.stress_Pa), g(units::um2_cm_from_m3(o0.K_star_m3)), g(o0.tau_star), skipped,
+        notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus, Axis::stress}));
     return std::nullopt;
   });
 }
@@ -864,13 +880,14 @@ void sensitivity_sobol(Context& cx) {
       cx.summary.sobol.push_back(std::move(rep));
     }
     f.caption = fmt::format(
-        "{} Inputs uniform over the table's domain (mesh: each table mesh equally likely; c, E, σ: uniform "
-        "between the first and last axis value), τ optimised for K* and held at the base τ = {} for K at "
-        "fixed τ; other conditions at the base point. Saltelli (2010) first-order and Jansen total "
+        "Inputs uniform over the table's domain (mesh: each table mesh equally likely; c, E, σ: uniform "
+        "between the first and last axis value; an axis with one value stays at it), τ optimised for K* "
+        "and held at the base τ = {} for K at fixed τ. Saltelli (2010) first-order and Jansen total "
         "estimators on GSL Sobol quasi-random sample matrices A, B (N = {} and 2N = {} rows, N(d + 2) "
         "model runs each); bars show the 2N estimate. Convergence: max |index(2N) − index(N)| compared "
-        "with the tolerance {} (see the table below).",
-        title, g(b.tau), cx.o.sobol_samples, 2 * cx.o.sobol_samples, g(cx.o.sobol_tolerance));
+        "with the tolerance {} (see the tables below). K in µm²·cm.{}",
+        g(b.tau), cx.o.sobol_samples, 2 * cx.o.sobol_samples, g(cx.o.sobol_tolerance),
+        notes_text(cx, {Axis::tau}));
     return std::nullopt;
   });
 }
@@ -1022,7 +1039,7 @@ figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-size:0.9em}</style><
   if (!f) throw std::runtime_error(fmt::format("report: cannot write {}", file.string()));
 }
 
-BaseCase choose_base(const surrogate::Axes& ax) {
+BaseCase choose_base(const surrogate::Axes& ax, AxisNotes& notes) {
   BaseCase b;
   std::size_t im = 0;
   bool found = false;
@@ -1036,22 +1053,25 @@ BaseCase choose_base(const surrogate::Axes& ax) {
     }
     b.notes.push_back(fmt::format("No 20/40 mesh in the table: {} (d_ave {} mm) used.", ax.mesh[im].label,
                                   g(ax.mesh[im].d_ave_m * 1e3)));
+    notes[static_cast<std::size_t>(Axis::mesh)] = b.notes.back();
   }
   b.mesh = ax.mesh[im].label;
   b.d_ave_m = ax.mesh[im].d_ave_m;
-  const auto pick = [&b](const std::vector<double>& axis, double want, double scale, const char* what,
-                         const char* unit) {
+  const auto pick = [&b, &notes](Axis which, const std::vector<double>& axis, double want, double scale,
+                                 const char* what, const char* unit) {
     const Pick p = nearest(axis, want);
     if (!p.exact) {
       b.notes.push_back(fmt::format("{} {}{} requested, table value {}{} used.", what, g(want * scale), unit,
                                     g(p.value * scale), unit));
+      notes[static_cast<std::size_t>(which)] = b.notes.back();
     }
     return p.value;
   };
-  b.concentration_kg_m2 = pick(ax.concentration_kg_m2, paper_concentration, 1.0, "c =", " kg/m²");
-  b.modulus_Pa = pick(ax.modulus_Pa, paper_modulus_Pa, 1e-9, "E =", " GPa");
-  b.tau = pick(ax.tau, paper_tau, 1.0, "τ =", "");
-  b.stress_Pa = pick(ax.stress_Pa, paper_stress_Pa, 1e-6, "σ =", " MPa");
+  b.concentration_kg_m2 =
+      pick(Axis::concentration, ax.concentration_kg_m2, paper_concentration, 1.0, "c =", " kg/m²");
+  b.modulus_Pa = pick(Axis::modulus, ax.modulus_Pa, paper_modulus_Pa, 1e-9, "E =", " GPa");
+  b.tau = pick(Axis::tau, ax.tau, paper_tau, 1.0, "τ =", "");
+  b.stress_Pa = pick(Axis::stress, ax.stress_Pa, paper_stress_Pa, 1e-6, "σ =", " MPa");
   return b;
 }
 
@@ -1142,10 +1162,11 @@ Summary write_report(const Surrogate& s, std::span<const wells::Well> wells, con
   fs::create_directories(dir);
   Summary summary;
   const auto& ax = s.table().axes;
-  summary.base = choose_base(ax);
+  AxisNotes notes;
+  summary.base = choose_base(ax, notes);
   design::Options dopt;
   dopt.band_fraction = options.band_fraction;
-  Context cx{s, ax, options, dir, summary, dopt};
+  Context cx{s, ax, options, dir, summary, dopt, notes};
   figures_vs_stress(cx);
   figure_16(cx);
   figures_lambda(cx);
