@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -96,15 +97,18 @@ struct AxisStencil {
 };
 
 /// Place coordinate v on axis `axis` with nodes xs; clamps (and notes) or throws when outside.
+/// `what` names the coordinate in messages; `lambda`, if not NaN, says E came from λ·σ.
 AxisStencil place(std::size_t axis, const std::vector<double>& xs, double v, bool allow_extrapolation,
-                  const std::string& what, Value& out) {
+                  const char* what, Value& out, double lambda = std::numeric_limits<double>::quiet_NaN()) {
   const std::size_t n = xs.size();
   const double tol = snap_rel * std::max(std::fabs(xs.front()), std::fabs(xs.back()));
   const double lo = xs.front();
   const double hi = xs.back();
   if (v < lo - tol || v > hi + tol) {
-    const std::string where = what + " = " + shown(axis, v) + " is outside the table's " +
-                              display[axis].name + " range " + range_text(axis, xs);
+    std::string where = what;
+    if (!std::isnan(lambda)) where += " = lambda*sigma (lambda " + num(lambda) + ")";
+    where += " = " + shown(axis, v) + " is outside the table's " + display[axis].name + " range " +
+             range_text(axis, xs);
     if (!allow_extrapolation) throw OutOfTable(where);
     out.extrapolated = true;
     out.note += (out.note.empty() ? "" : "; ") + where + ", clamped to " + shown(axis, v < lo ? lo : hi);
@@ -184,8 +188,8 @@ Value Surrogate::evaluate(Field f, const Query& q, bool allow_extrapolation) con
     st[2] = place(2, ax.modulus_Pa, *q.modulus_Pa, allow_extrapolation, "modulus E", out);
   } else {
     finite(*q.lambda, "lambda");
-    st[2] = place(2, ax.modulus_Pa, *q.lambda * q.stress_Pa, allow_extrapolation,
-                  "modulus E = lambda*sigma (lambda " + num(*q.lambda) + ")", out);
+    st[2] =
+        place(2, ax.modulus_Pa, *q.lambda * q.stress_Pa, allow_extrapolation, "modulus E", out, *q.lambda);
   }
 
   // Gather the stencil's node values (row-major over the five windows), checking the mask.
