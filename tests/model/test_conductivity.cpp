@@ -190,6 +190,18 @@ TEST_CASE("Eq. 11: DESIGN.md section 4 limits") {
       }
     }
   }
+  SUBCASE("more pillar area moves k_0 from k_f towards k_p: monotone in r/l") {
+    // dk_0/d(r/l) = k_f (−2 + 2I + 2 (r/l) dI/d(r/l)): negative for k_p < k_f (I < 1, I decreasing).
+    for (double kappa : {1e-4, 0.3, 0.99, 1.01, 4.0, 300.0}) {
+      double prev = m::fracture_permeability(kappa, 1.0, 0.005);
+      for (double ratio = 0.025; ratio < 0.5; ratio += 0.02) {
+        const double k0 = m::fracture_permeability(kappa, 1.0, ratio);
+        INFO("kappa = ", kappa, ", r/l = ", ratio);
+        CHECK((kappa < 1.0 ? k0 < prev : k0 > prev));
+        prev = k0;
+      }
+    }
+  }
   SUBCASE("bounded by the two permeabilities, homogeneous of degree one") {
     for (double kappa : {1e-5, 0.1, 0.9, 1.1, 10.0, 1e3}) {
       for (double ratio : {0.03, 0.3, 0.49}) {
