@@ -11,6 +11,7 @@ function(chanfrac_add_test name)
   target_compile_definitions(${name} PRIVATE
     CHANFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHANFRAC_BINARY_DIR="${PROJECT_BINARY_DIR}"
     CHANFRAC_EXE="$<TARGET_FILE:chanfrac>")
+  add_dependencies(${name} chanfrac)  # CLI tests run the binary: keep it up to date
   add_test(NAME ${name} COMMAND ${name})
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")

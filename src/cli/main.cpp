@@ -21,7 +21,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help / --version exit 0; every other parse problem is bad input (exit 2), message from CLI11.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   } catch (const chanfrac::cli::UserError& e) {
     fmt::print(stderr, "chanfrac: {}\n", e.message);
     return e.code;
