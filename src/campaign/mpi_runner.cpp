@@ -8,20 +8,11 @@
 
 #include <fmt/format.h>
 #include <cstdint>
-#include <cstdlib>
 #include <exception>
 #include <string>
 
 namespace chanfrac::campaign::mpi {
 namespace {
-
-long env_long(const char* name) {
-  const char* v = std::getenv(name);
-  if (v == nullptr || *v == '\0') return 0;
-  char* end = nullptr;
-  const long n = std::strtol(v, &end, 10);
-  return (end != nullptr && *end == '\0') ? n : 0;
-}
 
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(fmt::format("MPI error {} in {}", rc, what));
@@ -43,12 +34,6 @@ struct Session {
 };
 
 }  // namespace
-
-bool launched_by_mpi() {
-  if (env_long("OMPI_COMM_WORLD_SIZE") > 1 || env_long("PMI_SIZE") > 1 || env_long("PMIX_SIZE") > 1)
-    return true;
-  return std::getenv("SLURM_STEP_ID") != nullptr && env_long("SLURM_NTASKS") > 1;
-}
 
 RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const RunOptions& options) {
   Session session;

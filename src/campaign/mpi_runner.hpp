@@ -13,10 +13,6 @@
 
 namespace chanfrac::campaign::mpi {
 
-/// True if the environment says this process is one of several MPI ranks: OMPI_COMM_WORLD_SIZE (mpirun),
-/// PMI_SIZE or PMIX_SIZE (srun, Hydra), or SLURM_NTASKS inside a job step (SLURM_STEP_ID set), > 1.
-bool launched_by_mpi();
-
 /// Initialise MPI (MPI_THREAD_FUNNELED), run the campaign across the ranks, finalise. With a world of
 /// one rank it runs locally. RunSummary counts cover all ranks; root is true on rank 0 only, which also
 /// holds the assembly.

@@ -3,8 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <set>
@@ -79,10 +81,10 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
       }
       auto last_progress = Clock::now();
       const Progress progress = [&](double fraction, const std::string& status) {
-        // Runners may report every step: forward at most four times a second per worker.
+        // Runners may report every step, from any thread: forward at most four times a second per point.
+        std::lock_guard lock(mu);
         if (seconds_since(last_progress) < 0.25) return;
         last_progress = Clock::now();
-        std::lock_guard lock(mu);
         emit(event(RunEvent::Kind::progress, key, status, fraction));
       };
       const auto started = Clock::now();
@@ -195,10 +197,31 @@ RunSummary run_local(const Plan& plan, const PointRunner& runner, const RunOptio
   return s;
 }
 
+int launch_world_size() {
+  auto env = [](const char* name) -> long {
+    const char* v = std::getenv(name);
+    if (v == nullptr || *v == '\0') return 0;
+    char* end = nullptr;
+    const long n = std::strtol(v, &end, 10);
+    return (end != nullptr && *end == '\0') ? n : 0;
+  };
+  long n = std::max({env("OMPI_COMM_WORLD_SIZE"), env("PMI_SIZE"), env("PMIX_SIZE")});
+  if (n == 0 && std::getenv("SLURM_STEP_ID") != nullptr) n = env("SLURM_NTASKS");
+  return static_cast<int>(std::max(1L, std::min(n, 1L << 30)));
+}
+
 RunSummary run_campaign(const Plan& plan, const PointRunner& runner, const RunOptions& options) {
+  if (options.use_mpi && launch_world_size() > 1) {
 #ifdef CHANFRAC_HAVE_MPI
-  if (options.use_mpi && mpi::launched_by_mpi()) return mpi::run_campaign_mpi(plan, runner, options);
+    return mpi::run_campaign_mpi(plan, runner, options);
+#else
+    // Every copy would run the whole plan: refuse rather than compute everything N times.
+    throw std::runtime_error(fmt::format(
+        "launched as {} MPI ranks, but this chanfrac was built without MPI (CHANFRAC_WITH_MPI=OFF); rebuild "
+        "with MPI or run one process with --jobs N (or --no-mpi)",
+        launch_world_size()));
 #endif
+  }
   return run_local(plan, runner, options);
 }
 

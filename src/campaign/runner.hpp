@@ -82,7 +82,13 @@ void clear_old_markers(const Store& store, const Pending& pending);
 /// and write the table.
 RunSummary run_local(const Plan& plan, const PointRunner& runner, const RunOptions& options);
 
-/// The whole campaign: local or MPI (see mpi_runner.hpp), then assembly and write_table on the root.
+/// Number of ranks the launcher started, from the environment: OMPI_COMM_WORLD_SIZE (mpirun), PMI_SIZE or
+/// PMIX_SIZE (srun, Hydra), or SLURM_NTASKS inside a Slurm job step (SLURM_STEP_ID set); 1 otherwise.
+int launch_world_size();
+
+/// The whole campaign, then assembly and write_table on the root. Runs across MPI ranks (mpi_runner.hpp)
+/// when options.use_mpi and launch_world_size() > 1; a build without MPI refuses such a launch
+/// (std::runtime_error) instead of running the whole plan once per copy.
 RunSummary run_campaign(const Plan& plan, const PointRunner& runner, const RunOptions& options);
 
 /// What `campaign status` shows.

@@ -1,8 +1,207 @@
-// placeholder: implemented by its issue
+// `chanfrac campaign run|status|assemble|list PLAN.toml`: the offline table generator (DESIGN.md §8).
+#include <fmt/core.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "campaign/assemble.hpp"
+#include "campaign/channel_point.hpp"
+#include "campaign/plan.hpp"
+#include "campaign/runner.hpp"
 #include "commands.hpp"
 
 namespace chanfrac::cli {
-void setup_campaign(CLI::App& app) { app.add_subcommand("campaign", "(not built yet)"); }
+namespace {
+
+namespace cp = chanfrac::campaign;
+
+struct CampaignOptions {
+  std::string plan;
+  std::string out;    ///< overrides the plan's output table
+  std::string store;  ///< overrides the plan's store directory
+  unsigned jobs = 1;
+  bool retry_failed = false;
+  bool no_mpi = false;
+};
+
+cp::Plan load(const CampaignOptions& o) {
+  cp::Plan p = cp::load_plan(o.plan);
+  if (!o.out.empty()) p.output = o.out;
+  if (!o.store.empty()) p.store = o.store;
+  return p;
+}
+
+std::string duration(double s) {
+  if (!(s >= 0)) return "?";
+  const auto t = static_cast<long>(std::lround(s));
+  if (t >= 3600) return fmt::format("{}h{:02}m", t / 3600, (t % 3600) / 60);
+  if (t >= 60) return fmt::format("{}m{:02}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+
+/// Renders run events: one updating line on a terminal, one log line per finished point otherwise.
+class ProgressView {
+ public:
+  ProgressView() : tty_(::isatty(::fileno(stderr)) == 1) {}
+
+  void operator()(const cp::RunEvent& e) {
+    using K = cp::RunEvent::Kind;
+    const std::string who = e.ranks > 1 ? fmt::format("[rank {}/{}] ", e.rank, e.ranks) : "";
+    if (e.kind == K::recompute) {
+      line(fmt::format("{}recomputing: {}", who, e.message));
+      return;
+    }
+    if (e.kind == K::failed) failed_ += 1;
+    const std::string count = fmt::format("{}/{} points{}", e.done, e.todo,
+                                          failed_ > 0 ? fmt::format(" ({} failed)", failed_) : "");
+    const std::string eta = e.eta_s >= 0 ? "ETA " + duration(e.eta_s) : "ETA ?";
+    if (e.kind == K::failed) {
+      line(fmt::format("{}{} FAILED {}: {}", who, count, e.key, e.message));
+    } else if (e.kind == K::finished && !tty_) {
+      line(fmt::format("{}{} done {} (elapsed {}, {})", who, count, e.key, duration(e.elapsed_s), eta));
+    }
+    if (!tty_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (e.kind == K::progress && now - last_draw_ < std::chrono::milliseconds(200)) return;
+    last_draw_ = now;
+    std::string status = e.kind == K::progress
+                             ? fmt::format("{} {:.0f}% {}", e.key, 100.0 * e.fraction, e.message)
+                             : fmt::format("{} {}", e.key,
+                                           e.kind == K::started  ? "started"
+                                           : e.kind == K::failed ? "failed"
+                                                                 : "done");
+    std::string text = fmt::format("{}{}  {}  {}", who, count, eta, status);
+    if (text.size() > 150) text.resize(150);
+    fmt::print(stderr, "\r\033[K{}", text);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
+  void finish() {
+    if (drawn_) fmt::print(stderr, "\n");
+    drawn_ = false;
+  }
+
+ private:
+  void line(const std::string& text) {
+    if (drawn_) fmt::print(stderr, "\r\033[K");
+    fmt::print(stderr, "{}\n", text);
+    std::fflush(stderr);
+    drawn_ = false;
+  }
+  bool tty_;
+  bool drawn_ = false;
+  std::size_t failed_ = 0;
+  std::chrono::steady_clock::time_point last_draw_{};
+};
+
+void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
+  fmt::print("table {}: {}/{} nodes valid; points ok {}, failed {}, missing {}\n", plan.output.string(),
+             a.valid_nodes, a.nodes, a.points_ok, a.points_failed, a.points_missing);
+  for (const auto& k : a.failed_keys) fmt::print("  failed: {}\n", k);
+  if (!a.missing_keys.empty()) {
+    fmt::print("  missing: {} point(s), e.g. {} (run `chanfrac campaign run {}`)\n", a.missing_keys.size(),
+               a.missing_keys.front(), plan.source);
+  }
+}
+
+void run_run(const CampaignOptions& o) {
+  if (o.jobs < 1) throw std::invalid_argument(fmt::format("--jobs {} must be at least 1", o.jobs));
+  const cp::Plan plan = load(o);
+  auto view = std::make_shared<ProgressView>();
+  cp::RunOptions ro{.jobs = o.jobs,
+                    .retry_failed = o.retry_failed,
+                    .use_mpi = !o.no_mpi,
+                    .on_event = [view](const cp::RunEvent& e) { (*view)(e); }};
+  const cp::RunSummary s = cp::run_campaign(plan, cp::channel_cell_runner(), ro);
+  view->finish();
+  if (!s.root) return;
+  fmt::print("campaign {}: {} points, {} already in {}, {} computed, {} failed in this run{}\n", plan.name,
+             s.total, s.already_done, plan.store.string(), s.computed, s.failed,
+             s.ranks > 1 ? fmt::format(" ({} MPI ranks)", s.ranks) : "");
+  for (const auto& r : s.recomputed) fmt::print("  recomputed {}\n", r);
+  print_assembly(plan, s.assembly);
+  if (s.assembly.points_failed > 0 || s.assembly.points_missing > 0) {
+    std::fflush(stdout);  // the summary before main's error line, also when both go to one file
+    throw UserError{
+        fmt::format("{} point(s) failed; their nodes are marked invalid (see `chanfrac campaign status {}`)",
+                    s.assembly.points_failed + s.assembly.points_missing, o.plan),
+        1};
+  }
+}
+
+void run_status(const CampaignOptions& o) {
+  const cp::Plan plan = load(o);
+  const cp::CampaignStatus st = cp::campaign_status(plan);
+  fmt::print("plan {} ({}), store {}\n", plan.name, plan.source, plan.store.string());
+  fmt::print("points {}: done {}, running {}, failed {}, left {}\n", st.total, st.done, st.running, st.failed,
+             st.left);
+  for (const auto& m : st.running_points) {
+    fmt::print("  running: {} (pid {} on {}, since {}){}\n", m.key, m.pid, m.host, m.started_utc,
+               m.stale ? " -- stale: that process is gone" : "");
+  }
+  for (std::size_t i = 0; i < st.failed_keys.size(); ++i) {
+    fmt::print("  failed: {}: {}\n", st.failed_keys[i], st.failed_messages[i]);
+  }
+  for (const auto& t : st.torn) fmt::print("  unreadable (will be recomputed): {}\n", t);
+}
+
+void run_assemble(const CampaignOptions& o) {
+  const cp::Plan plan = load(o);
+  const cp::Assembly a = cp::assemble_and_write(plan, cp::Store(plan.store));
+  print_assembly(plan, a);
+  if (a.points_failed > 0 || a.points_missing > 0) {
+    std::fflush(stdout);
+    throw UserError{fmt::format("table written with {} invalid node(s)", a.nodes - a.valid_nodes), 1};
+  }
+}
+
+void run_list(const CampaignOptions& o) {
+  const cp::Plan plan = load(o);
+  for (const auto& p : cp::expand(plan)) fmt::print("{}\n", p.key());
+  fmt::print(stderr, "{} points, {} stages each\n", plan.point_count(), plan.stages_Pa.size());
+}
+
+}  // namespace
+
+void setup_campaign(CLI::App& app) {
+  auto* cmd = app.add_subcommand("campaign",
+                                 "Generate the DEM response table from a plan (resumable; threads or MPI)");
+  cmd->require_subcommand(1);
+  auto opt = std::make_shared<CampaignOptions>();
+  auto plan_arg = [opt](CLI::App* sub) {
+    sub->add_option("plan", opt->plan, "Campaign plan (TOML), e.g. data/plans/default.toml")
+        ->required()
+        ->check(CLI::ExistingFile);
+    sub->add_option("--store", opt->store, "Store directory (overrides the plan's `store`)");
+  };
+
+  auto* run = cmd->add_subcommand("run", "Run the plan's unfinished points, then assemble the table");
+  plan_arg(run);
+  run->add_option("--jobs,-j", opt->jobs, "Worker threads (per MPI rank under mpirun/srun)")
+      ->capture_default_str();
+  run->add_option("--out", opt->out, "Table file (overrides the plan's `output`)");
+  run->add_flag("--retry-failed", opt->retry_failed, "Recompute points stored as failed");
+  run->add_flag("--no-mpi", opt->no_mpi, "Ignore an MPI launch environment and run locally");
+  run->callback([opt] { run_run(*opt); });
+
+  auto* status = cmd->add_subcommand("status", "Show done/running/failed/left points of a plan");
+  plan_arg(status);
+  status->callback([opt] { run_status(*opt); });
+
+  auto* assemble = cmd->add_subcommand("assemble", "Re-assemble the table from the store");
+  plan_arg(assemble);
+  assemble->add_option("--out", opt->out, "Table file (overrides the plan's `output`)");
+  assemble->callback([opt] { run_assemble(*opt); });
+
+  auto* list = cmd->add_subcommand("list", "List the plan's point keys (dry run)");
+  plan_arg(list);
+  list->callback([opt] { run_list(*opt); });
+}
+
 }  // namespace chanfrac::cli

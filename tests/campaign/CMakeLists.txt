@@ -11,3 +11,8 @@ chanfrac_add_test(test_campaign SOURCES test_plan.cpp test_store.cpp test_runner
 target_compile_definitions(test_campaign PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>"
                            CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_campaign campaign_driver)
+
+# The CLI end to end (needs the chanfrac executable; points come from campaign_driver).
+chanfrac_add_test(test_campaign_cli SOURCES test_cli_campaign.cpp LIBS surrogate)
+target_compile_definitions(test_campaign_cli PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>")
+add_dependencies(test_campaign_cli campaign_driver chanfrac)

@@ -179,3 +179,22 @@ TEST_CASE("status of an unstarted plan and assembly of an empty store") {
   CHECK(a.valid_nodes == 0);
   CHECK(a.table.axes.tau == p.tau);  // no finished point: nominal τ
 }
+
+TEST_CASE("the launcher's world size is read from the MPI and Slurm environments") {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE", "SLURM_STEP_ID", "SLURM_NTASKS"}) {
+    ::unsetenv(v);
+  }
+  CHECK(launch_world_size() == 1);
+  ::setenv("OMPI_COMM_WORLD_SIZE", "3", 1);
+  CHECK(launch_world_size() == 3);
+  ::unsetenv("OMPI_COMM_WORLD_SIZE");
+  ::setenv("SLURM_NTASKS", "8", 1);
+  CHECK(launch_world_size() == 1);  // an allocation, but not inside an srun step
+  ::setenv("SLURM_STEP_ID", "0", 1);
+  CHECK(launch_world_size() == 8);
+  ::unsetenv("SLURM_STEP_ID");
+  ::unsetenv("SLURM_NTASKS");
+  ::setenv("PMI_SIZE", "junk", 1);
+  CHECK(launch_world_size() == 1);
+  ::unsetenv("PMI_SIZE");
+}

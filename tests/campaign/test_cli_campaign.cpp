@@ -1,0 +1,86 @@
+// `chanfrac campaign ...` as a user runs it: list, status (with failed points), run on a finished store,
+// assemble, and a bad plan's exit code and message. Points are computed by campaign_driver (fake runner),
+// so the test never depends on the DEM.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "campaign_test_util.hpp"
+
+namespace fs = std::filesystem;
+using chanfrac::testing::read_file;
+using chanfrac::testing::run_child;
+
+namespace {
+
+const std::string exe = CHANFRAC_EXE;
+const std::string driver = CAMPAIGN_DRIVER;
+const std::string ci_plan = std::string(CHANFRAC_SOURCE_DIR) + "/data/plans/ci.toml";
+
+struct Out {
+  int code;
+  std::string text;
+};
+
+Out cli(const fs::path& dir, const std::vector<std::string>& rest) {
+  std::vector<std::string> args;
+  args.reserve(rest.size() + 1);
+  args.push_back(exe);
+  for (const auto& a : rest) args.push_back(a);
+  const fs::path log = dir / "cli.txt";
+  fs::remove(log);
+  const int rc = run_child(args, log);
+  return {rc, read_file(log)};
+}
+
+}  // namespace
+
+TEST_CASE("campaign list and status of the CI plan on an empty store") {
+  const auto dir = chanfrac::testing::scratch("cli-empty");
+  const Out list = cli(dir, {"campaign", "list", ci_plan});
+  CHECK(list.code == 0);
+  CHECK(list.text.find("m20-40_c8_E32_t0.5_s1\n") != std::string::npos);
+  CHECK(list.text.find("m20-40_c8_E32_t1_s1\n") != std::string::npos);
+  const Out st = cli(dir, {"campaign", "status", ci_plan, "--store", (dir / "store").string()});
+  CHECK(st.code == 0);
+  CHECK(st.text.find("points 2: done 0, running 0, failed 0, left 2") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "store"));  // status only reads
+
+  const Out as = cli(dir, {"campaign", "assemble", ci_plan, "--store", (dir / "store").string(), "--out",
+                           (dir / "t.h5").string()});
+  CHECK(as.code == 1);  // a table with problems: every node invalid
+  CHECK(as.text.find("0/6 nodes valid") != std::string::npos);
+  CHECK(fs::exists(dir / "t.h5"));
+}
+
+TEST_CASE("campaign status lists failed points; run on a finished store only assembles") {
+  const auto dir = chanfrac::testing::scratch("cli-failed");
+  const std::string store = (dir / "store").string(), out = (dir / "t.h5").string();
+  REQUIRE(run_child({driver, ci_plan, "--store", store, "--out", out, "--fail", "m20-40_c8_E32_t1_s1"},
+                    dir / "driver.txt") == 0);
+  const Out st = cli(dir, {"campaign", "status", ci_plan, "--store", store});
+  CHECK(st.code == 0);
+  CHECK(st.text.find("done 1, running 0, failed 1, left 0") != std::string::npos);
+  CHECK(st.text.find("failed: m20-40_c8_E32_t1_s1: fake failure for m20-40_c8_E32_t1_s1") !=
+        std::string::npos);
+
+  // Nothing left to compute: `run` must not call the DEM runner, only re-assemble; exit 1 for the failure.
+  const Out run = cli(dir, {"campaign", "run", ci_plan, "--store", store, "--out", out, "--jobs", "2"});
+  CAPTURE(run.text);
+  CHECK(run.code == 1);
+  CHECK(run.text.find("2 already in") != std::string::npos);
+  CHECK(run.text.find("0 computed") != std::string::npos);
+  CHECK(run.text.find("3/6 nodes valid") != std::string::npos);
+  CHECK(run.text.find("failed: m20-40_c8_E32_t1_s1") != std::string::npos);
+}
+
+TEST_CASE("a bad plan exits with code 2 and a message naming file, key, value and range") {
+  const auto dir = chanfrac::testing::scratch("cli-bad");
+  std::string text = read_file(ci_plan);
+  text.replace(text.find("tau = [0.5, 1.0]"), 16, "tau = [0.5, 5.0]");
+  chanfrac::testing::write_file(dir / "bad.toml", text);
+  const Out r = cli(dir, {"campaign", "status", (dir / "bad.toml").string()});
+  CHECK(r.code == 2);
+  CHECK(r.text.find("bad.toml:") != std::string::npos);
+  CHECK(r.text.find("axes.tau[1] = 5 is outside the allowed range (0, 3.65979)") != std::string::npos);
+}
