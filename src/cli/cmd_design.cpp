@@ -240,10 +240,11 @@ void print_json(const fs::path& table_file, const DesignOptions& o, const std::v
     }
     out += "\"curve\": [";
     for (std::size_t k = 0; k < r.curve.size(); ++k) {
-      out +=
-          fmt::format("{}[{}, {}]", k ? ", " : "", json_num(r.curve[k].tau), json_num(um2cm(r.curve[k].k.K)));
+      const auto& p = r.curve[k];
+      out += fmt::format("{}[{}, {}, {}, {}]", k ? ", " : "", json_num(p.tau), json_num(um2cm(p.k.K)),
+                         json_num(p.bond_failure_fraction), json_num(p.height_retention));
     }
-    out += "], \"curve_units\": [\"tau\", \"K_um2_cm\"], ";
+    out += "], \"curve_columns\": [\"tau\", \"K_um2_cm\", \"bond_failure_fraction\", \"height_retention\"], ";
     out += fmt::format("\"warnings\": {}, \"notes\": {}}}", json_list(r.warnings), json_list(r.notes));
   }
   out += done.empty() ? "],\n" : "\n  ],\n";

@@ -1,5 +1,6 @@
 // `chanfrac design` end to end: run the built binary (CHANFRAC_EXE) on well files against a synthetic
-// response table written by the test (never shipped in data/), and read what it prints.
+// response table written by the test (never shipped in data/), and read what it prints. HDF5 is used
+// directly only to make a file that is valid HDF5 but not a chanfrac table.
 #include <doctest/doctest.h>
 
 #include <sys/wait.h>
@@ -12,6 +13,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include <H5Cpp.h>
 
 #include "support/synthetic_table.hpp"
 #include "surrogate/table_io.hpp"
@@ -181,6 +184,17 @@ TEST_CASE("bad input: corrupt table and truncated table") {
   INFO(t.all());
   CHECK(t.code == 2);
   CHECK(contains(t.err, "cut.h5"));
+}
+
+TEST_CASE("bad input: wrong-schema table (an HDF5 file that is not a chanfrac table)") {
+  const fs::path other = work_dir() / "other.h5";
+  { H5::H5File f(other.string(), H5F_ACC_TRUNC); }
+  const Run r = run(shengli() + " --table " + quoted(other));
+  INFO(r.all());
+  CHECK(r.code == 2);
+  CHECK(contains(r.err, "other.h5"));
+  CHECK(contains(r.err, "schema_version"));
+  CHECK(contains(r.err, "corrupt or wrong schema"));
 }
 
 TEST_CASE("bad input: missing well file") {
