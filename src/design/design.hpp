@@ -9,7 +9,7 @@
 //   stage: NLopt LN_BOBYQA from every grid maximum within 2 % of the best, bounded by its two grid
 //   neighbours (x tolerance 1e-9). τ* = the best of these.
 //   Band: walking out from τ* along the grid to the first point with K < f K*; the edge is the root of
-//   K(τ) − f K* in that grid interval (GSL Brent, x tolerance 1e-9). If K ≥ f K* up to τ_0 or τ_n the
+//   K(τ) − f K* in that grid interval (GSL Brent, x tolerance 1e-10). If K ≥ f K* up to τ_0 or τ_n the
 //   band is clipped there and flagged (band_lo_at_table_edge / band_hi_at_table_edge).
 //   Recommended τ (paper §5.2 advises a slightly larger τ than the optimum for pillar stability):
 //     τ_rec = (τ* + band_hi) / 2,
