@@ -224,7 +224,8 @@ void World::Impl::rebuild() {
     }
   }
   pairs.swap(fresh);
-  pair_out.assign(pairs.size(), PairOut{});
+  pair_out.clear();
+  pair_f.assign(pairs.size(), Vec3{});
 
   // Incidence lists: each particle's pairs in increasing pair index (fixed summation order).
   const auto build_csr = [n](std::size_t count, auto&& ends, std::vector<std::uint32_t>& start,
@@ -261,7 +262,8 @@ void World::Impl::rebuild() {
       bonds.size(),
       [&](std::size_t k) { return Ends{bonds.a[k], bonds.b[k], bonds.state[k] == BondFailureMode::kIntact}; },
       bond_start, bond_inc);
-  bond_out.assign(bonds.size(), PairOut{});
+  bond_out.clear();
+  bond_f.assign(bonds.size(), Vec3{});
 
   // Wall contact candidates, sorted by (wall, particle), history carried over.
   std::vector<WallSlot> wfresh;
@@ -298,11 +300,9 @@ void World::Impl::rebuild() {
     }
   }
   wall_slots.swap(wfresh);
-  if (walls.empty()) {
-    wall_f.clear();
-  } else {
-    wall_f.assign(6 * n, 0.0);
-  }
+  touch.assign(pairs.size(), 0);
+  kin.resize(n);
+  acc.resize(n);
 
   rx = p.x;
   ry = p.y;

@@ -1,75 +1,97 @@
-// One explicit time step: pair and bond force kernels into per-pair slots (parallel), wall contacts
-// (serial), then a per-particle gather in fixed order fused with the leapfrog update (parallel).
+// One explicit time step.
+//  1. pack the kinematics into an AoS copy and initialise the per-particle accumulators (parallel);
+//  2. contact and bond kernels: with one thread they add straight into the accumulators in pair order;
+//     with more threads they write per-pair slots that each particle then gathers in the same order
+//     (pair index ascending, then bonds), so the sums and hence the trajectories are bitwise identical;
+//  3. wall contacts and servo (serial, fixed order);
+//  4. leapfrog update with local damping (parallel).
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "dem_engine/world_impl.hpp"
 
 namespace chanfrac::dem {
 namespace {
 
+
 inline double sgn(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
 
-/// Read-only particle arrays used by the kernels.
-struct Kin {
-  const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *r;
-};
-
-/// Relative kinematics of a pair at its contact point (centre line, middle of the overlap/gap).
+/// Relative kinematics of a pair at its contact point (centre line, middle of the overlap or gap).
 struct PairGeom {
   Vec3 n;
   double overlap;
-  double da, db;   ///< lever arms from the centres to the contact point
-  double vn;       ///< separation rate (v_rel · n)
-  Vec3 vt;         ///< tangential relative velocity of B w.r.t. A
-  double spin;     ///< ½ (ω_A + ω_B) · n
+  double da, db;  ///< lever arms from the centres to the contact point
+  double vn;      ///< separation rate (v_rel · n)
+  Vec3 vt;        ///< tangential relative velocity of B w.r.t. A
+  double spin;    ///< ½ (ω_A + ω_B) · n
 };
 
-inline PairGeom pair_geom(const Kin& k, std::uint32_t i, std::uint32_t j, const Vec3& s, double r, const Vec3& d) {
+inline PairGeom pair_geom(const KinRec& a, const KinRec& b, double r, const Vec3& d) {
   PairGeom g;
-  const double inv = 1.0 / r;
-  g.n = d * inv;
-  g.overlap = k.r[i] + k.r[j] - r;
-  g.da = k.r[i] - 0.5 * g.overlap;
-  g.db = k.r[j] - 0.5 * g.overlap;
-  (void)s;
-  const Vec3 arm{g.da * k.wx[i] + g.db * k.wx[j], g.da * k.wy[i] + g.db * k.wy[j], g.da * k.wz[i] + g.db * k.wz[j]};
-  const Vec3 vrel = Vec3{k.vx[j] - k.vx[i], k.vy[j] - k.vy[i], k.vz[j] - k.vz[i]} - cross(arm, g.n);
+  g.n = d * (1.0 / r);
+  g.overlap = a.r + b.r - r;
+  g.da = a.r - 0.5 * g.overlap;
+  g.db = b.r - 0.5 * g.overlap;
+  const Vec3 arm{g.da * a.wx + g.db * b.wx, g.da * a.wy + g.db * b.wy, g.da * a.wz + g.db * b.wz};
+  const Vec3 vrel = Vec3{b.vx - a.vx, b.vy - a.vy, b.vz - a.vz} - cross(arm, g.n);
   g.vn = dot(vrel, g.n);
   g.vt = vrel - g.vn * g.n;
-  g.spin = 0.5 * ((k.wx[i] + k.wx[j]) * g.n.x + (k.wy[i] + k.wy[j]) * g.n.y + (k.wz[i] + k.wz[j]) * g.n.z);
+  g.spin = 0.5 * ((a.wx + b.wx) * g.n.x + (a.wy + b.wy) * g.n.y + (a.wz + b.wz) * g.n.z);
   return g;
 }
 
-inline void store(PairOut& o, const Vec3& f, const Vec3& ti, const Vec3& tj) {
-  o.f[0] = f.x;
-  o.f[1] = f.y;
-  o.f[2] = f.z;
-  o.ti[0] = ti.x;
-  o.ti[1] = ti.y;
-  o.ti[2] = ti.z;
-  o.tj[0] = tj.x;
-  o.tj[1] = tj.y;
-  o.tj[2] = tj.z;
+/// Result of one interaction: force on j, torques on i and j.
+struct PairResult {
+  Vec3 f, ti, tj;
+};
+
+inline void store(PairOut& o, const PairResult& r) {
+  o.f[0] = r.f.x;
+  o.f[1] = r.f.y;
+  o.f[2] = r.f.z;
+  o.ti[0] = r.ti.x;
+  o.ti[1] = r.ti.y;
+  o.ti[2] = r.ti.z;
+  o.tj[0] = r.tj.x;
+  o.tj[1] = r.tj.y;
+  o.tj[2] = r.tj.z;
 }
 
-inline void store_zero(PairOut& o) { o = PairOut{}; }
+inline void accumulate(Acc* acc, std::uint32_t i, std::uint32_t j, const PairResult& r) {
+  Acc& a = acc[i];
+  Acc& b = acc[j];
+  a.f[0] -= r.f.x;
+  a.f[1] -= r.f.y;
+  a.f[2] -= r.f.z;
+  a.t[0] += r.ti.x;
+  a.t[1] += r.ti.y;
+  a.t[2] += r.ti.z;
+  b.f[0] += r.f.x;
+  b.f[1] += r.f.y;
+  b.f[2] += r.f.z;
+  b.t[0] += r.tj.x;
+  b.t[1] += r.tj.y;
+  b.t[2] += r.tj.z;
+}
 
-/// Linear contact of one neighbour pair (contact_law.hpp): writes the force on j and both torques.
-inline void contact_kernel(const Kin& k, const std::array<Vec3, 27>& shift, PairSlot& s, PairOut& o, double dt) {
-  const Vec3 sh = shift[s.code];
-  const Vec3 d{k.x[s.j] + sh.x - k.x[s.i], k.y[s.j] + sh.y - k.y[s.i], k.z[s.j] + sh.z - k.z[s.i]};
+/// Linear contact of one neighbour pair (contact_law.hpp). Returns false if the pair does not touch.
+[[gnu::always_inline]] inline bool contact_kernel(const KinRec* kin, const std::array<Vec3, 27>& shift, PairSlot& s, PairResult& out,
+                           double dt) {
+  const KinRec& a = kin[s.i];
+  const KinRec& b = kin[s.j];
+  const Vec3& sh = shift[s.code];
+  const Vec3 d{b.x + sh.x - a.x, b.y + sh.y - a.y, b.z + sh.z - a.z};
   const double r2 = dot(d, d);
-  const double rs = k.r[s.i] + k.r[s.j];
+  const double rs = a.r + b.r;
   if (r2 >= rs * rs) {
     s.hx = s.hy = s.hz = 0.0;
-    store_zero(o);
-    return;
+    return false;
   }
-  const PairGeom g = pair_geom(k, s.i, s.j, sh, std::sqrt(r2), d);
+  const PairGeom g = pair_geom(a, b, std::sqrt(r2), d);
   const double fn = contact_normal_force(s.kn, g.overlap, s.damp_n, g.vn);
   Vec3 spring{s.hx, s.hy, s.hz};
   const Vec3 fs = contact_shear_update(spring, g.n, g.spin * dt, g.vt, s.ks, s.damp_t, s.mu * fn, dt);
@@ -77,22 +99,24 @@ inline void contact_kernel(const Kin& k, const std::array<Vec3, 27>& shift, Pair
   s.hy = spring.y;
   s.hz = spring.z;
   const Vec3 c = cross(g.n, fs);
-  store(o, fn * g.n + fs, -g.da * c, -g.db * c);
+  out.f = fn * g.n + fs;
+  out.ti = -g.da * c;
+  out.tj = -g.db * c;
+  return true;
 }
 
-/// Parallel bond (parallel_bond.hpp). Returns true if the bond broke this step.
-inline bool bond_kernel(const Kin& k, const std::array<Vec3, 27>& shift, BondArrays& b,
-                        const std::vector<std::uint8_t>& codes, std::size_t m, PairOut& o, double dt) {
-  if (b.state[m] != BondFailureMode::kIntact) {
-    store_zero(o);
-    return false;
-  }
+/// Parallel bond (parallel_bond.hpp). Returns 0 if broken before, 1 if it acts, 2 if it broke now.
+[[gnu::always_inline]] inline int bond_kernel(const KinRec* kin, const std::array<Vec3, 27>& shift, BondArrays& b,
+                       const std::uint8_t* codes, std::size_t m, PairResult& out, double dt) {
+  if (b.state[m] != BondFailureMode::kIntact) return 0;
   const std::uint32_t i = b.a[m], j = b.b[m];
-  const Vec3 sh = shift[codes[m]];
-  const Vec3 d{k.x[j] + sh.x - k.x[i], k.y[j] + sh.y - k.y[i], k.z[j] + sh.z - k.z[i]};
-  const PairGeom g = pair_geom(k, i, j, sh, norm(d), d);
+  const KinRec& ka = kin[i];
+  const KinRec& kb = kin[j];
+  const Vec3& sh = shift[codes[m]];
+  const Vec3 d{kb.x + sh.x - ka.x, kb.y + sh.y - ka.y, kb.z + sh.z - ka.z};
+  const PairGeom g = pair_geom(ka, kb, norm(d), d);
   const BondParams& p = b.params[m];
-  const Vec3 rel_spin{k.wx[j] - k.wx[i], k.wy[j] - k.wy[i], k.wz[j] - k.wz[i]};
+  const Vec3 rel_spin{kb.wx - ka.wx, kb.wy - ka.wy, kb.wz - ka.wz};
   const BondLoad l = bond_load_update(p, b.load(m), g.n, g.spin * dt, g.vn, g.vt, rel_spin, dt);
   b.fn[m] = l.fn;
   b.fsx[m] = l.fs.x;
@@ -105,13 +129,32 @@ inline bool bond_kernel(const Kin& k, const std::array<Vec3, 27>& shift, BondArr
   const BondFailureMode mode = bond_failure(p, bond_peak_stress(p, l));
   if (mode != BondFailureMode::kIntact) {
     b.state[m] = mode;
-    store_zero(o);
-    return true;
+    return 2;
   }
   const Vec3 c = cross(g.n, l.fs);
   const Vec3 moment = l.twist * g.n + l.bend;
-  store(o, l.fn * g.n + l.fs, -g.da * c - moment, -g.db * c + moment);
-  return false;
+  out.f = l.fn * g.n + l.fs;
+  out.ti = -g.da * c - moment;
+  out.tj = -g.db * c + moment;
+  return 1;
+}
+
+inline void add_out(Acc& a, const PairOut& o, bool as_j) {
+  if (as_j) {
+    a.f[0] += o.f[0];
+    a.f[1] += o.f[1];
+    a.f[2] += o.f[2];
+    a.t[0] += o.tj[0];
+    a.t[1] += o.tj[1];
+    a.t[2] += o.tj[2];
+  } else {
+    a.f[0] -= o.f[0];
+    a.f[1] -= o.f[1];
+    a.f[2] -= o.f[2];
+    a.t[0] += o.ti[0];
+    a.t[1] += o.ti[1];
+    a.t[2] += o.ti[2];
+  }
 }
 
 }  // namespace
@@ -128,10 +171,6 @@ void World::Impl::wall_forces() {
   const double dt = settings.timestep;
   const double gn = settings.damping.gamma_n;
   const double gt = settings.damping.gamma_t < 0.0 ? 0.5 * gn : settings.damping.gamma_t;
-  for (const auto& s : wall_slots) {
-    double* wf = &wall_f[6 * static_cast<std::size_t>(s.particle)];
-    std::fill(wf, wf + 6, 0.0);
-  }
   for (auto& s : wall_slots) {
     const Wall& w = walls[s.wall];
     WallState& st = wall_states[s.wall];
@@ -165,13 +204,13 @@ void World::Impl::wall_forces() {
     s.fx = f.x;
     s.fy = f.y;
     s.fz = f.z;
-    double* wf = &wall_f[6 * i];
-    wf[0] += f.x;
-    wf[1] += f.y;
-    wf[2] += f.z;
-    wf[3] += t.x;
-    wf[4] += t.y;
-    wf[5] += t.z;
+    Acc& a = acc[i];
+    a.f[0] += f.x;
+    a.f[1] += f.y;
+    a.f[2] += f.z;
+    a.t[0] += t.x;
+    a.t[1] += t.y;
+    a.t[2] += t.z;
     st.force -= f;
     st.stiffness_sum += kn;
     ++st.contacts;
@@ -180,31 +219,29 @@ void World::Impl::wall_forces() {
 
 void World::Impl::update_walls() {
   const double dt = settings.timestep;
-  // Driven particles: their resultant (from everything but their own platen mates) loads the wall.
+  const Vec3 g = settings.gravity;
+  // Driven particles: what the rest of the assembly does to them loads their wall. Forces between
+  // particles of the same platen cancel in the sum; the applied load and gravity are taken out.
   for (std::uint32_t i : driven) {
     const auto w = static_cast<std::size_t>(p.driver[i]);
-    Vec3 f{};
+    const Acc& a = acc[i];
+    wall_states[w].force += Vec3{a.f[0] - p.ext_fx[i] - p.mass[i] * g.x, a.f[1] - p.ext_fy[i] - p.mass[i] * g.y,
+                                 a.f[2] - p.ext_fz[i] - p.mass[i] * g.z};
     for (std::uint32_t q = pair_start[i]; q < pair_start[i + 1]; ++q) {
-      const std::uint32_t inc = pair_inc[q];
-      const PairSlot& s = pairs[inc >> 1U];
-      const std::uint32_t other = (inc & 1U) ? s.i : s.j;
+      const std::uint32_t k = pair_inc[q] >> 1U;
+      const PairSlot& s = pairs[k];
+      const std::uint32_t other = (pair_inc[q] & 1U) ? s.i : s.j;
       if (p.has(other, kFlagDriven) && p.driver[other] == p.driver[i]) continue;
-      const PairOut& o = pair_out[inc >> 1U];
-      const Vec3 fo{o.f[0], o.f[1], o.f[2]};
-      if (dot(fo, fo) > 0.0) wall_states[w].stiffness_sum += s.kn;
-      f += (inc & 1U) ? fo : -fo;
+      if (touch[k]) wall_states[w].stiffness_sum += s.kn;
     }
     for (std::uint32_t q = bond_start[i]; q < bond_start[i + 1]; ++q) {
-      const std::uint32_t inc = bond_inc[q];
-      const std::size_t m = inc >> 1U;
-      const std::uint32_t other = (inc & 1U) ? bonds.a[m] : bonds.b[m];
+      const std::size_t m = bond_inc[q] >> 1U;
+      const std::uint32_t other = (bond_inc[q] & 1U) ? bonds.a[m] : bonds.b[m];
       if (p.has(other, kFlagDriven) && p.driver[other] == p.driver[i]) continue;
-      const PairOut& o = bond_out[m];
-      const Vec3 fo{o.f[0], o.f[1], o.f[2]};
-      if (bonds.state[m] == BondFailureMode::kIntact) wall_states[w].stiffness_sum += bonds.params[m].kn * bonds.params[m].area;
-      f += (inc & 1U) ? fo : -fo;
+      if (bonds.state[m] == BondFailureMode::kIntact) {
+        wall_states[w].stiffness_sum += bonds.params[m].kn * bonds.params[m].area;
+      }
     }
-    wall_states[w].force += f;
   }
   for (std::size_t w = 0; w < walls.size(); ++w) {
     Wall& wl = walls[w];
@@ -233,11 +270,11 @@ void World::Impl::step_once() {
   const std::size_t np = pairs.size();
   const std::size_t nb = bonds.size();
   const int nt = threads();
+  const bool direct = nt == 1;
+  if (!direct && pair_out.size() != np) pair_out.assign(np, PairOut{});
+  if (!direct && bond_out.size() != nb) bond_out.assign(nb, PairOut{});
   if (thread_failed.size() < static_cast<std::size_t>(nt)) thread_failed.resize(static_cast<std::size_t>(nt));
   for (auto& v : thread_failed) v.clear();
-  const Kin kin{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
-                p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data()};
-  const bool with_walls = !walls.empty();
   const double alpha = settings.local_damping;
   const Vec3 g = settings.gravity;
   const double half_skin2 = 0.25 * skin_used * skin_used;
@@ -245,16 +282,79 @@ void World::Impl::step_once() {
   PairSlot* const ps = pairs.data();
   PairOut* const po = pair_out.data();
   PairOut* const bo = bond_out.data();
+  std::uint8_t* const tc = touch.data();
+  KinRec* const kn = kin.data();
+  Acc* const ac = acc.data();
+  const std::uint8_t* const codes = bond_code.data();
+  const auto& sh = shift;
+  Vec3* const pf = pair_f.data();
+  Vec3* const bf = bond_f.data();
+  last_direct = direct;
 
 #pragma omp parallel num_threads(nt)
   {
 #pragma omp for schedule(static)
-    for (std::size_t k = 0; k < np; ++k) contact_kernel(kin, shift, ps[k], po[k], dt);
+    for (std::size_t i = 0; i < n; ++i) {
+      kn[i] = KinRec{p.x[i], p.y[i], p.z[i], p.radius[i], p.vx[i], p.vy[i], p.vz[i], 0.0,
+                     p.wx[i], p.wy[i], p.wz[i], 0.0};
+      const double mi = p.mass[i];
+      ac[i] = Acc{{p.ext_fx[i] + mi * g.x, p.ext_fy[i] + mi * g.y, p.ext_fz[i] + mi * g.z},
+                  {p.ext_tx[i], p.ext_ty[i], p.ext_tz[i]}};
+    }
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];
+    if (direct) {
+      PairResult r;
+      for (std::size_t k = 0; k < np; ++k) {
+        const bool on = contact_kernel(kn, sh, ps[k], r, dt);
+        tc[k] = on ? 1 : 0;
+        if (on) {
+          pf[k] = r.f;
+          accumulate(ac, ps[k].i, ps[k].j, r);
+        }
+      }
+      for (std::size_t m = 0; m < nb; ++m) {
+        const int st = bond_kernel(kn, sh, bonds, codes, m, r, dt);
+        if (st == 1) {
+          bf[m] = r.f;
+          accumulate(ac, bonds.a[m], bonds.b[m], r);
+        } else if (st == 2) {
+          failed.push_back(static_cast<std::uint32_t>(m));
+        }
+      }
+    } else {
 #pragma omp for schedule(static)
-    for (std::size_t m = 0; m < nb; ++m) {
-      if (bond_kernel(kin, shift, bonds, bond_code, m, bo[m], dt)) failed.push_back(static_cast<std::uint32_t>(m));
+      for (std::size_t k = 0; k < np; ++k) {
+        PairResult r;
+        const bool on = contact_kernel(kn, sh, ps[k], r, dt);
+        tc[k] = on ? 1 : 0;
+        if (on) store(po[k], r);
+      }
+#pragma omp for schedule(static)
+      for (std::size_t m = 0; m < nb; ++m) {
+        PairResult r;
+        const int st = bond_kernel(kn, sh, bonds, codes, m, r, dt);
+        if (st == 1) {
+          store(bo[m], r);
+        } else if (st == 2) {
+          failed.push_back(static_cast<std::uint32_t>(m));
+        }
+      }
+      // Gather: every particle sums its own pairs, then its bonds, in ascending index order (the
+      // order of the direct path), skipping pairs that carried no force.
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        Acc a = ac[i];
+        for (std::uint32_t q = pair_start[i], e = pair_start[i + 1]; q < e; ++q) {
+          const std::uint32_t inc = pair_inc[q];
+          if (tc[inc >> 1U]) add_out(a, po[inc >> 1U], (inc & 1U) != 0);
+        }
+        for (std::uint32_t q = bond_start[i], e = bond_start[i + 1]; q < e; ++q) {
+          const std::uint32_t inc = bond_inc[q];
+          if (bonds.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
+        }
+        ac[i] = a;
+      }
     }
 
 #pragma omp single
@@ -287,56 +387,8 @@ void World::Impl::step_once() {
 
 #pragma omp for schedule(static) reduction(max : maxd2)
     for (std::size_t i = 0; i < n; ++i) {
-      const double mi = p.mass[i];
-      double f0 = p.ext_fx[i] + mi * g.x, f1 = p.ext_fy[i] + mi * g.y, f2 = p.ext_fz[i] + mi * g.z;
-      double t0 = p.ext_tx[i], t1 = p.ext_ty[i], t2 = p.ext_tz[i];
-      for (std::uint32_t q = pair_start[i], e = pair_start[i + 1]; q < e; ++q) {
-        const std::uint32_t inc = pair_inc[q];
-        const PairOut& o = po[inc >> 1U];
-        if (inc & 1U) {
-          f0 += o.f[0];
-          f1 += o.f[1];
-          f2 += o.f[2];
-          t0 += o.tj[0];
-          t1 += o.tj[1];
-          t2 += o.tj[2];
-        } else {
-          f0 -= o.f[0];
-          f1 -= o.f[1];
-          f2 -= o.f[2];
-          t0 += o.ti[0];
-          t1 += o.ti[1];
-          t2 += o.ti[2];
-        }
-      }
-      for (std::uint32_t q = bond_start[i], e = bond_start[i + 1]; q < e; ++q) {
-        const std::uint32_t inc = bond_inc[q];
-        const PairOut& o = bo[inc >> 1U];
-        if (inc & 1U) {
-          f0 += o.f[0];
-          f1 += o.f[1];
-          f2 += o.f[2];
-          t0 += o.tj[0];
-          t1 += o.tj[1];
-          t2 += o.tj[2];
-        } else {
-          f0 -= o.f[0];
-          f1 -= o.f[1];
-          f2 -= o.f[2];
-          t0 += o.ti[0];
-          t1 += o.ti[1];
-          t2 += o.ti[2];
-        }
-      }
-      if (with_walls) {
-        const double* wf = &wall_f[6 * i];
-        f0 += wf[0];
-        f1 += wf[1];
-        f2 += wf[2];
-        t0 += wf[3];
-        t1 += wf[4];
-        t2 += wf[5];
-      }
+      const Acc& a = ac[i];
+      const double f0 = a.f[0], f1 = a.f[1], f2 = a.f[2], t0 = a.t[0], t1 = a.t[1], t2 = a.t[2];
       p.fx[i] = f0;
       p.fy[i] = f1;
       p.fz[i] = f2;
@@ -352,7 +404,7 @@ void World::Impl::step_once() {
         p.vz[i] = v.z;
         p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
       } else {
-        const double im = dt / (mi * p.density_scale[i]);
+        const double im = dt / (p.mass[i] * p.density_scale[i]);
         const double ii = dt / (p.inertia[i] * p.density_scale[i]);
         p.vx[i] += (f0 - alpha * std::abs(f0) * sgn(p.vx[i])) * im;
         p.vy[i] += (f1 - alpha * std::abs(f1) * sgn(p.vy[i])) * im;

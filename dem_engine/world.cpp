@@ -186,6 +186,84 @@ std::size_t World::remove_particles(const std::function<bool(std::size_t)>& remo
   return n - kept;
 }
 
+std::vector<std::size_t> World::sort_particles_spatially() {
+  auto& im = *impl_;
+  auto& p = im.p;
+  const std::size_t n = p.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (n < 2) return order;
+  double rmax = 0.0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  const double cs = 2.0 * rmax;
+  const auto [xmn, xmx] = std::minmax_element(p.x.begin(), p.x.end());
+  const auto [ymn, ymx] = std::minmax_element(p.y.begin(), p.y.end());
+  const auto [zmn, zmx] = std::minmax_element(p.z.begin(), p.z.end());
+  const auto cells = [cs](double lo, double hi) { return static_cast<std::uint64_t>((hi - lo) / cs) + 1; };
+  const std::uint64_t nx = cells(*xmn, *xmx), ny = cells(*ymn, *ymx);
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto cx = static_cast<std::uint64_t>((p.x[i] - *xmn) / cs);
+    const auto cy = static_cast<std::uint64_t>((p.y[i] - *ymn) / cs);
+    const auto cz = static_cast<std::uint64_t>((p.z[i] - *zmn) / cs);
+    key[i] = (cz * ny + cy) * nx + cx;
+  }
+  (void)zmx;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  std::vector<std::uint32_t> inv(n);
+  for (std::size_t k = 0; k < n; ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
+  const auto permute = [&](auto& v) {
+    auto old = v;
+    for (std::size_t k = 0; k < n; ++k) v[k] = old[order[k]];
+  };
+  for (auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx, &p.ty,
+                  &p.tz, &p.ext_fx, &p.ext_fy, &p.ext_fz, &p.ext_tx, &p.ext_ty, &p.ext_tz, &p.radius, &p.mass,
+                  &p.inertia, &p.density_scale, &p.x0, &p.y0, &p.z0}) {
+    permute(*v);
+  }
+  permute(p.material);
+  permute(p.flags);
+  permute(p.driver);
+  permute(p.image_x);
+  permute(p.image_y);
+  permute(p.image_z);
+  // Bonds keep a < b; a swapped pair flips the sign of the vectors stored as "acting on b".
+  auto& b = im.bonds;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    std::uint32_t a = inv[b.a[k]], c = inv[b.b[k]];
+    if (a > c) {
+      std::swap(a, c);
+      b.fsx[k] = -b.fsx[k];
+      b.fsy[k] = -b.fsy[k];
+      b.fsz[k] = -b.fsz[k];
+      b.bendx[k] = -b.bendx[k];
+      b.bendy[k] = -b.bendy[k];
+      b.bendz[k] = -b.bendz[k];
+    }
+    b.a[k] = a;
+    b.b[k] = c;
+  }
+  for (auto& s : im.pairs) {
+    std::uint32_t a = inv[s.i], c = inv[s.j];
+    if (a > c) {
+      std::swap(a, c);
+      s.hx = -s.hx;
+      s.hy = -s.hy;
+      s.hz = -s.hz;
+    }
+    s.i = a;
+    s.j = c;
+  }
+  std::sort(im.pairs.begin(), im.pairs.end(),
+            [](const PairSlot& u, const PairSlot& v) { return u.i < v.i || (u.i == v.i && u.j < v.j); });
+  for (auto& s : im.wall_slots) s.particle = inv[s.particle];
+  std::sort(im.wall_slots.begin(), im.wall_slots.end(), [](const WallSlot& u, const WallSlot& v) {
+    return u.wall < v.wall || (u.wall == v.wall && u.particle < v.particle);
+  });
+  im.need_rebuild = true;
+  return order;
+}
+
 void World::reset_displacement_reference() {
   auto& p = impl_->p;
   const Box& b = impl_->settings.box;
@@ -387,8 +465,16 @@ double World::unbalanced_force_ratio() const {
       ++nc;
     }
   };
-  for (const auto& o : im.pair_out) add(o.f);
-  for (const auto& o : im.bond_out) add(o.f);
+  for (std::size_t k = 0; k < im.pairs.size(); ++k) {
+    const Vec3 f = im.pair_force(k);
+    const double a[3] = {f.x, f.y, f.z};
+    add(a);
+  }
+  for (std::size_t m = 0; m < im.bonds.size(); ++m) {
+    const Vec3 f = im.bond_force(m);
+    const double a[3] = {f.x, f.y, f.z};
+    add(a);
+  }
   for (const auto& w : im.wall_slots) {
     const double f[3] = {w.fx, w.fy, w.fz};
     add(f);
@@ -431,7 +517,6 @@ void World::for_each_contact(const std::function<void(const ContactInfo&)>& visi
   }
   std::sort(bond_of.begin(), bond_of.end());
   std::vector<bool> bond_seen(im.bonds.size(), false);
-  const bool outs_valid = im.pair_out.size() == im.pairs.size() && im.bond_out.size() == im.bonds.size();
   const auto info = [&](std::size_t a, std::size_t b) {
     ContactInfo c;
     c.a = a;
@@ -446,16 +531,13 @@ void World::for_each_contact(const std::function<void(const ContactInfo&)>& visi
   for (std::size_t k = 0; k < im.pairs.size(); ++k) {
     const auto& s = im.pairs[k];
     ContactInfo c = info(s.i, s.j);
-    if (outs_valid) c.force = {im.pair_out[k].f[0], im.pair_out[k].f[1], im.pair_out[k].f[2]};
+    c.force = im.pair_force(k);
     const std::uint64_t key = (static_cast<std::uint64_t>(s.i) << 32U) | s.j;
     const auto it = std::lower_bound(bond_of.begin(), bond_of.end(), std::make_pair(key, std::uint32_t{0}));
     if (it != bond_of.end() && it->first == key) {
       c.bonded = true;
       bond_seen[it->second] = true;
-      if (outs_valid) {
-        const auto& o = im.bond_out[it->second];
-        c.force += Vec3{o.f[0], o.f[1], o.f[2]};
-      }
+      c.force += im.bond_force(it->second);
     }
     visit(c);
   }
@@ -463,7 +545,7 @@ void World::for_each_contact(const std::function<void(const ContactInfo&)>& visi
     if (bond_seen[k]) continue;
     ContactInfo c = info(im.bonds.a[k], im.bonds.b[k]);
     c.bonded = true;
-    if (outs_valid) c.force = {im.bond_out[k].f[0], im.bond_out[k].f[1], im.bond_out[k].f[2]};
+    c.force = im.bond_force(k);
     visit(c);
   }
 }

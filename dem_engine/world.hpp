@@ -133,6 +133,11 @@ class World {
   /// Removes the particles for which `remove(i)` is true; bonds and walls' driven sets are remapped,
   /// bonds touching removed particles are dropped. Returns the number removed.
   std::size_t remove_particles(const std::function<bool(std::size_t)>& remove);
+  /// Renumbers the particles in cell order (spatially close particles get close indices), as LAMMPS's
+  /// atom sorting does, so that the force loops stay in cache. Bonds, walls' driven particles and contact
+  /// histories follow; earlier BondFailure records keep the old indices. Call it after building a
+  /// specimen and before storing particle indices. Returns old index of each new index.
+  std::vector<std::size_t> sort_particles_spatially();
   /// Forces a neighbour rebuild at the next step.
   void invalidate_neighbours();
   /// Sets the displacement reference x0 = current unwrapped position for all particles.

@@ -34,6 +34,16 @@ struct WallSlot {
   double overlap = 0.0;
 };
 
+/// Packed kinematics (AoS copy of the SoA state made at the start of each step, for the pair loops).
+struct KinRec {
+  double x, y, z, r, vx, vy, vz, pad0, wx, wy, wz, pad1;
+};
+
+/// Per-particle force/torque accumulator of the current step (AoS).
+struct Acc {
+  double f[3], t[3];
+};
+
 struct World::Impl {
   WorldSettings settings;
   std::vector<Material> materials;
@@ -60,8 +70,24 @@ struct World::Impl {
   std::vector<std::uint32_t> bond_start, bond_inc;
   std::vector<WallSlot> wall_slots;
   std::vector<std::uint32_t> driven;  ///< indices of driven particles
-  bool any_wall_contact_force = false;
-  std::vector<double> wall_f;  ///< per particle 6 values (force, torque) from walls, only if walls exist
+  std::vector<std::uint8_t> touch;  ///< per pair: 1 if it carried a force last step
+  std::vector<KinRec> kin;
+  std::vector<Acc> acc;
+  /// Force on j of each pair / bond after the last step when it ran single-threaded (direct path);
+  /// the buffered path keeps it in pair_out / bond_out.
+  std::vector<Vec3> pair_f, bond_f;
+  bool last_direct = true;
+  /// Force on j of pair k / bond m during the last step (zero if it carried none).
+  [[nodiscard]] Vec3 pair_force(std::size_t k) const {
+    if (k >= touch.size() || !touch[k]) return {};
+    if (last_direct) return k < pair_f.size() ? pair_f[k] : Vec3{};
+    return k < pair_out.size() ? Vec3{pair_out[k].f[0], pair_out[k].f[1], pair_out[k].f[2]} : Vec3{};
+  }
+  [[nodiscard]] Vec3 bond_force(std::size_t m) const {
+    if (m >= bonds.size() || bonds.state[m] != BondFailureMode::kIntact) return {};
+    if (last_direct) return m < bond_f.size() ? bond_f[m] : Vec3{};
+    return m < bond_out.size() ? Vec3{bond_out[m].f[0], bond_out[m].f[1], bond_out[m].f[2]} : Vec3{};
+  }
   std::vector<double> rx, ry, rz;  ///< positions at the last build
   std::array<Vec3, 27> shift{};    ///< image code → shift vector
   std::vector<std::vector<std::uint32_t>> thread_failed;  ///< per-thread broken bond indices

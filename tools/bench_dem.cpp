@@ -1,0 +1,160 @@
+// Throughput benchmark of dem_engine on the peers' dense frictional pack (../shared/bench/README.md):
+// 20,000 spheres d = 1 mm in a periodic cube, Hookean k_n = 1e5 N/m, gamma_n = 1.6e5 1/s,
+// k_t = 2/7 k_n with history, gamma_t = gamma_n/2 (LAMMPS "NULL"), mu = 0.5, dt = 7.5e-7 s, skin 0.15 d,
+// no gravity, no local damping. Prints "chanfrac <case> <threads> <particle_steps_per_s>" lines
+// (median of the runs) plus the contacts per particle at start.
+// Usage: bench_dem [--pack tools/bench/pack.xyzr.gz] [--steps 5000] [--runs 3] [--threads 1,2]
+//                  [--case unbonded|bonded|both]
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem_engine/world.hpp"
+
+namespace {
+
+using chanfrac::dem::Box;
+using chanfrac::dem::Material;
+using chanfrac::dem::Vec3;
+using chanfrac::dem::World;
+using chanfrac::dem::WorldSettings;
+
+struct Pack {
+  double side = 0.0;
+  std::vector<double> v;  ///< x y z r vx vy vz per sphere
+};
+
+Pack read_pack(const std::string& path) {
+  const bool gz = path.size() > 3 && path.substr(path.size() - 3) == ".gz";
+  const std::string cmd = (gz ? "gzip -dc '" : "cat '") + path + "'";
+  FILE* f = popen(cmd.c_str(), "r");
+  if (f == nullptr) throw std::runtime_error("cannot run: " + cmd);
+  std::string text;
+  char buf[1 << 16];
+  std::size_t got = 0;
+  while ((got = fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, got);
+  if (pclose(f) != 0 || text.empty()) throw std::runtime_error("cannot read pack: " + path);
+  std::istringstream in(text);
+  Pack p;
+  in >> p.side;
+  double x = 0.0;
+  while (in >> x) p.v.push_back(x);
+  if (p.v.size() % 7 != 0 || p.v.empty()) throw std::runtime_error("pack: expected 7 numbers per sphere");
+  return p;
+}
+
+World make_world(const Pack& pack, int threads, bool bonded) {
+  // k_particle = kn_factor * D * E_c = 2e5 N/m so that the series contact is k_n = 1e5 N/m.
+  Material m;
+  m.name = "bench";
+  m.density = 2650.0;
+  m.contact_modulus = 1e8;
+  m.kn_factor = 2.0;
+  m.ks_factor = 2.0 * 2.0 / 7.0;
+  m.friction = 0.5;
+  m.bond_modulus = 1e8;  // k̄_n A = (E_c/D) π R² ≈ 7.9e4 N/m: same order as k_n
+  m.bond_kn_factor = 1.0;
+  m.bond_ks_factor = 1.0;
+  m.bond_tensile_strength = 1e30;  // no bond breaks
+  m.bond_shear_strength = 1e30;
+  WorldSettings s;
+  s.timestep = 7.5e-7;
+  s.local_damping = 0.0;
+  s.damping = {1.6e5, 0.8e5};
+  s.box = Box{{0.0, 0.0, 0.0}, {pack.side, pack.side, pack.side}, {true, true, true}};
+  s.neighbour.skin = 0.15e-3;
+  s.threads = threads;
+  World w(s, {m});
+  for (std::size_t k = 0; k < pack.v.size(); k += 7) {
+    const auto i = w.add_particle({pack.v[k], pack.v[k + 1], pack.v[k + 2]}, pack.v[k + 3], 0);
+    w.particles().set_velocity(i, {pack.v[k + 4], pack.v[k + 5], pack.v[k + 6]});
+  }
+  w.sort_particles_spatially();  // LAMMPS sorts atoms spatially by default too
+  if (bonded) w.bond_neighbours(0.0, [](std::size_t, std::size_t) { return true; });
+  (void)w.critical_timestep();  // builds the neighbour list outside the timed loop (LAMMPS setup)
+  return w;
+}
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::string pack_path = std::string(CHANFRAC_SOURCE_DIR) + "/tools/bench/pack.xyzr.gz";
+    std::size_t steps = 5000;
+    int runs = 3;
+    std::vector<int> threads{1, 2};
+    std::string which = "both";
+    for (int a = 1; a + 1 < argc; a += 2) {
+      const std::string k = argv[a], v = argv[a + 1];
+      if (k == "--pack") {
+        pack_path = v;
+      } else if (k == "--steps") {
+        steps = std::stoul(v);
+      } else if (k == "--runs") {
+        runs = std::stoi(v);
+      } else if (k == "--case") {
+        which = v;
+      } else if (k == "--threads") {
+        threads.clear();
+        std::istringstream t(v);
+        std::string item;
+        while (std::getline(t, item, ',')) threads.push_back(std::stoi(item));
+      } else {
+        throw std::invalid_argument("unknown option " + k);
+      }
+    }
+    const Pack pack = read_pack(pack_path);
+    const double n = static_cast<double>(pack.v.size() / 7);
+    {
+      World w = make_world(pack, 1, false);
+      std::printf("chanfrac particles %.0f contacts_per_particle %.4f\n", n,
+                  2.0 * static_cast<double>(w.contact_count()) / n);
+    }
+    for (const bool bonded : {false, true}) {
+      if ((bonded && which == "unbonded") || (!bonded && which == "bonded")) continue;
+      for (const int t : threads) {
+        std::vector<double> rates, cpu_rates;
+        std::size_t bonds = 0, rebuilds = 0;
+        double ke = 0.0;
+        for (int r = 0; r < runs; ++r) {
+          World w = make_world(pack, t, bonded);
+          bonds = w.bonds().size();
+          const double c0 = cpu_seconds();
+          const auto t0 = std::chrono::steady_clock::now();
+          w.step(steps);
+          const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          rates.push_back(n * static_cast<double>(steps) / sec);
+          cpu_rates.push_back(n * static_cast<double>(steps) / (cpu_seconds() - c0));
+          rebuilds = w.neighbour_rebuilds();
+          ke = w.kinetic_energy();
+        }
+        std::printf("chanfrac %s %d %.4g   (per CPU-second %.4g; bonds %zu, list builds %zu, final KE %.6g J, runs %d)\n",
+                    bonded ? "bonded" : "unbonded", t, median(rates), median(cpu_rates), bonds, rebuilds, ke, runs);
+        std::fflush(stdout);
+      }
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_dem: " << e.what() << '\n';
+    return 1;
+  }
+}
