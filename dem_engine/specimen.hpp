@@ -105,8 +105,12 @@ enum class PackContainer : std::uint8_t { kCylinder, kBox };
 /// material (μ = 0, also on the mould walls), local damping 0.7 and no gravity, radii grow in
 /// `growth_stages` equal steps of the scale factor s_k = s₀ + (1 − s₀) k / K; after each step the
 /// World runs until the unbalanced-force ratio is below `relax_ratio` (checked every 100 steps, at
-/// most `max_steps_per_stage`); (4) at full size it relaxes until the ratio is below relax_ratio and
-/// the largest pair or wall overlap is below overlap_tolerance · r_mean (or the step budget ends).
+/// most `max_steps_per_stage`); (4) at full size it relaxes until the ratio is below 0.1 relax_ratio
+/// (or `max_final_steps`). The pack is `converged` when, in addition, the largest pair and wall
+/// overlaps are below overlap_tolerance · r_mean. A target above the jamming fraction of the mould
+/// (measured: ≈ 0.55 for 20/40 in the 10 mm × 6 mm pillar mould, where the mould is only ~5 particle
+/// diameters tall) cannot be met without overlaps: the result is then a pre-compressed pack with
+/// converged = false and its max_overlap reported; the caller decides whether to accept it.
 /// The pack returns positions and radii; the real material is restored by adding them to the
 /// caller's World with add_spheres (so friction only acts from then on).
 struct PackSpec {
