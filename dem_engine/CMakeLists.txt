@@ -8,5 +8,8 @@ add_library(dem_engine STATIC
   world.cpp
   vtk.cpp)
 # Specimen builders, measurements and scenarios (one line each):
+target_sources(dem_engine PRIVATE specimen.cpp)
+target_sources(dem_engine PRIVATE measure.cpp)
+target_sources(dem_engine PRIVATE scenario_channel_cell.cpp)
 target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE chanfrac_warnings chanfrac_options)

@@ -1,8 +1,14 @@
-// placeholder: implemented by its issue
+// `chanfrac dem ...`: the DEM scenarios, one file per subcommand (cmd_dem_<name>.cpp). This file only
+// creates the `dem` group and asks each scenario file to register itself on it.
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 
 namespace chanfrac::cli {
-void setup_dem(CLI::App& app) { app.add_subcommand("dem", "(not built yet)"); }
+void setup_dem(CLI::App& app) {
+  auto* dem = app.add_subcommand("dem", "Run one DEM scenario from a config file (channel cell, rock "
+                                        "calibration, pillar compression); CSV/JSON out, VTK on request");
+  dem->require_subcommand(1);
+  setup_dem_cell(*dem);
+}
 }  // namespace chanfrac::cli

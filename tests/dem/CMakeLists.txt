@@ -3,3 +3,5 @@ chanfrac_add_test(test_dem
   SOURCES test_contact.cpp
   LIBS dem_engine
   LABELS dem)
+chanfrac_add_test(test_dem_specimen SOURCES test_specimen.cpp test_measure.cpp LIBS dem_engine LABELS dem)
+chanfrac_add_test(test_dem_channel_cell SOURCES test_channel_cell.cpp LIBS dem_engine LABELS dem)
