@@ -7,7 +7,8 @@
 // Node (mesh, c, E, τ, σ_k): every field is the mean over the seeds whose point finished and recorded
 // stage k (its stress must equal the plan's σ_k within 1e-9 relative), spread is the sample standard
 // deviation over those seeds (n − 1 in the denominator; 0 for one seed), seeds is their number. The
-// node is valid only if every seed of the plan finished and its stage k converged. Nodes with no data
+// node is valid only if every seed of the plan finished, its stage k converged and all means and spreads
+// are finite. Nodes with no data
 // keep NaN values. Provenance: chanfrac version and git commit, UTC time, plan text, rock model, geometry.
 #include <cstddef>
 #include <string>

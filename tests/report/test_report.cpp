@@ -36,6 +36,17 @@ surrogate::Axes report_axes() {
   return a;
 }
 
+/// plausible_response with a channel that sags more at small τ (wide cells) so that K(τ) peaks inside the
+/// τ range at moderate and high stress: w_f = pillar aperture × (1 − 0.2 s / ((E/32 GPa)(0.1 + τ))),
+/// s = σ / 50 MPa. Invented numbers, for exercising the optimum search only.
+double peaked_response(surrogate::Field f, const surrogate::Mesh& m, double c, double E, double tau,
+                       double sigma) {
+  if (f != surrogate::Field::channel_aperture) return testing::plausible_response(f, m, c, E, tau, sigma);
+  const double pillar = testing::plausible_response(surrogate::Field::pillar_aperture, m, c, E, tau, sigma);
+  const double sag = 0.2 * (sigma / 50e6) / ((E / 32e9) * (0.1 + tau));
+  return pillar * (1.0 - std::min(sag, 0.9));
+}
+
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::path(CHANFRAC_BINARY_DIR) / "tests" / "report_out" / name;
   fs::remove_all(d);
@@ -95,7 +106,7 @@ void check_images(const fs::path& dir, const std::string& id) {
 }  // namespace
 
 TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
-  const surrogate::Surrogate s(testing::make_synthetic_table(report_axes(), testing::plausible_response));
+  const surrogate::Surrogate s(testing::make_synthetic_table(report_axes(), peaked_response));
   const auto& ax = s.table().axes;
   std::vector<wells::Well> wells(2);
   wells[0].id = "W-in";
@@ -216,9 +227,11 @@ TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
 }
 
 TEST_CASE("report::optimum agrees with design::design at the table's meshes") {
-  const surrogate::Surrogate s(testing::make_synthetic_table(report_axes(), testing::plausible_response));
+  const surrogate::Surrogate s(testing::make_synthetic_table(report_axes(), peaked_response));
+  const auto& taus = s.table().axes.tau;
+  std::size_t interior = 0;
   for (const char* mesh : {"40/70", "20/40"}) {
-    for (const double sigma : {15e6, 41.4e6}) {
+    for (const double sigma : {5e6, 25e6, 41.4e6, 55e6}) {
       surrogate::Query q{std::string(mesh), 8.0, 32e9, std::nullopt, 1.0, sigma};
       const auto o = report::optimum(s, q);
       const auto d = design::design(s, design::Conditions{mesh, 8.0, 32e9, sigma}, design::Options{});
@@ -226,13 +239,21 @@ TEST_CASE("report::optimum agrees with design::design at the table's meshes") {
       CAPTURE(sigma);
       CHECK(o.K_star_m3 == doctest::Approx(d.K_star_m3).epsilon(1e-4));
       CHECK(o.tau_star == doctest::Approx(d.tau_star).epsilon(0.02));
-      // K* is a maximum: no τ node of the table beats it.
-      for (const double t : s.table().axes.tau) {
+      // K* is a maximum: no τ node of the table beats it, nor a point just beside an interior τ*.
+      for (const double t : taus) {
         q.tau = t;
         CHECK(report::conductivity_m3(s, q) <= o.K_star_m3 * (1.0 + 1e-12));
       }
+      if (o.tau_star > taus.front() && o.tau_star < taus.back()) {
+        ++interior;
+        for (const double dt : {-1e-3, 1e-3}) {
+          q.tau = o.tau_star + dt;
+          CHECK(report::conductivity_m3(s, q) <= o.K_star_m3 * (1.0 + 1e-12));
+        }
+      }
     }
   }
+  CHECK(interior >= 4);  // the Brent refinement, not only the edge case, is exercised
 }
 
 TEST_CASE("a table with one mesh and one concentration: figures needing two are skipped with the reason") {

@@ -177,10 +177,30 @@ TEST_CASE("file layout: chunked + deflated 5-D fields with units, 1-D axes with 
   CHECK(units == "Pa");
 }
 
+TEST_CASE("mesh labels stored as variable-length strings (as h5py writes them) are read too") {
+  const fs::path dir = scratch("vlen_labels");
+  const fs::path p = good_file(dir);
+  H5::Exception::dontPrint();
+  {
+    H5::H5File f(p.string(), H5F_ACC_RDWR);
+    H5::Group g = f.openGroup("/axes");
+    g.unlink("mesh_label");
+    const H5::StrType vstr(H5::PredType::C_S1, H5T_VARIABLE);
+    const char* labels[2] = {"30/50", "20/40"};
+    const hsize_t n = 2;
+    H5::DataSet ds = g.createDataSet("mesh_label", vstr, H5::DataSpace(1, &n));
+    ds.write(labels, vstr);
+    replace_string_attr(ds, "units", "label");
+  }
+  const Table t = read_table(p);
+  REQUIRE(t.axes.mesh.size() == 2);
+  CHECK(t.axes.mesh[0].label == "30/50");
+  CHECK(t.axes.mesh[1].label == "20/40");
+}
+
 TEST_CASE("refusals name the file and the problem") {
   const fs::path dir = scratch("refusals");
   H5::Exception::dontPrint();
-  const H5::StrType vstr(H5::PredType::C_S1, H5T_VARIABLE);
 
   SUBCASE("missing file") { check_refused(dir / "absent.h5", {"no such file"}); }
   SUBCASE("text file renamed .h5") {

@@ -22,7 +22,6 @@
 #SBATCH --cpus-per-task=1
 #SBATCH --time=24:00:00
 #SBATCH --output=chanfrac-campaign-%j.out
-#SBATCH --signal=B:TERM@120
 
 set -euo pipefail
 cd "${SLURM_SUBMIT_DIR:-.}"
