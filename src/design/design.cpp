@@ -1,4 +1,4 @@
-// τ-band design: dense scan + NLopt local polish for τ*, GSL Brent for the band edges (method in the header).
+// τ-band design: dense scan and NLopt DIRECT-L (global) + BOBYQA (local) for τ*, GSL Brent for the band edges (method in the header).
 #include "design/design.hpp"
 
 #include <gsl/gsl_errno.h>
@@ -62,6 +62,8 @@ struct Maximum {
   double f;
 };
 
+constexpr int global_evaluations = 120;  // DIRECT-L budget over [τ_0, τ_n]
+
 /// Maximise f on [lo, hi] from x0 with NLopt LN_BOBYQA (derivative-free, bounded).
 Maximum maximise_local(const std::function<double(double)>& f, double lo, double hi, double x0) {
   NloptHandle opt(nlopt_create(NLOPT_LN_BOBYQA, 1));
@@ -75,6 +77,25 @@ Maximum maximise_local(const std::function<double(double)>& f, double lo, double
   const double step = 0.25 * (hi - lo);
   nlopt_check(nlopt_set_initial_step(opt.get(), &step), "set_initial_step");
   double x = std::clamp(x0, lo, hi);
+  double fx = 0.0;
+  const nlopt_result r = nlopt_optimize(opt.get(), &x, &fx);
+  if (call.error) std::rethrow_exception(call.error);
+  nlopt_check(r, "optimize");
+  return {x, fx};
+}
+
+/// Global search for the maximum of f on [lo, hi] with NLopt GN_DIRECT_L (deterministic Lipschitzian
+/// division of the interval; `maxeval` evaluations). Its best point seeds a local polish.
+Maximum maximise_global(const std::function<double(double)>& f, double lo, double hi, int maxeval) {
+  NloptHandle opt(nlopt_create(NLOPT_GN_DIRECT_L, 1));
+  if (!opt) throw std::runtime_error("NLopt: cannot create a GN_DIRECT_L optimiser");
+  NloptCall call{&f, opt.get(), nullptr};
+  nlopt_check(nlopt_set_lower_bounds1(opt.get(), lo), "set_lower_bounds");
+  nlopt_check(nlopt_set_upper_bounds1(opt.get(), hi), "set_upper_bounds");
+  nlopt_check(nlopt_set_max_objective(opt.get(), nlopt_trampoline, &call), "set_max_objective");
+  nlopt_check(nlopt_set_maxeval(opt.get(), maxeval), "set_maxeval");
+  nlopt_check(nlopt_set_xtol_abs1(opt.get(), 1e-6 * (hi - lo)), "set_xtol_abs");
+  double x = 0.5 * (lo + hi);
   double fx = 0.0;
   const nlopt_result r = nlopt_optimize(opt.get(), &x, &fx);
   if (call.error) std::rethrow_exception(call.error);
@@ -280,6 +301,18 @@ Result design(const surrogate::Surrogate& s, const Conditions& c, const Options&
     const double hi = r.curve[i + 1 == n ? n - 1 : i + 1].tau;
     const Maximum m = maximise_local(K, lo, hi, r.curve[i].tau);
     if (m.f > top.f) top = m;
+  }
+  // NLopt global stage (DIRECT-L over the whole τ range), polished locally inside its grid interval:
+  // catches a narrow peak that falls between grid points.
+  const Maximum g0 = maximise_global(K, t0, t1, global_evaluations);
+  if (g0.f > 0.98 * top.f) {
+    const auto at = std::upper_bound(grid.begin(), grid.end(), g0.x);
+    const std::size_t k = static_cast<std::size_t>(at - grid.begin());
+    const double lo = grid[k == 0 ? 0 : k - 1];
+    const double hi = grid[k >= n ? n - 1 : k];
+    const Maximum m = maximise_local(K, std::min(lo, g0.x), std::max(hi, g0.x), g0.x);
+    if (m.f > top.f) top = m;
+    if (g0.f > top.f) top = g0;
   }
   r.tau_star = top.x;
   r.K_star_m3 = top.f;

@@ -5,9 +5,10 @@
 //
 // Method (all over the table's τ range [τ_0, τ_n], at the well's mesh, c, E, σ):
 //   K(τ) = model::evaluate(φ(τ), w_f(τ), d_ave, r/l(τ)).K, φ and w_f interpolated by the surrogate.
-//   Global stage: K on a dense grid (the table's τ nodes plus `Options::samples` even points). Local
-//   stage: NLopt LN_BOBYQA from every grid maximum within 2 % of the best, bounded by its two grid
-//   neighbours (x tolerance 1e-9). τ* = the best of these.
+//   Global stage: K on a dense grid (the table's τ nodes plus `Options::samples` even points, which
+//   the band walk and the printed curve reuse) and NLopt GN_DIRECT_L over [τ_0, τ_n] (120
+//   evaluations). Local stage: NLopt LN_BOBYQA from every grid maximum within 2 % of the best and from
+//   the DIRECT-L optimum, each bounded by its two grid neighbours (x tolerance 1e-9). τ* = the best.
 //   Band: walking out from τ* along the grid to the first point with K < f K*; the edge is the root of
 //   K(τ) − f K* in that grid interval (GSL Brent, x tolerance 1e-10). If K ≥ f K* up to τ_0 or τ_n the
 //   band is clipped there and flagged (band_lo_at_table_edge / band_hi_at_table_edge).
