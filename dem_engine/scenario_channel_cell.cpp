@@ -3,6 +3,7 @@
 #include "dem_engine/scenario_channel_cell.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -118,6 +119,85 @@ std::vector<ApertureSample> aperture_profile(const World& world, const Cell& c) 
   return out;
 }
 
+/// Void fraction of the proppant union in each measurement sphere, sampled on a regular grid of
+/// kVoidGrid points per sphere diameter (the points of the grid that fall inside the sphere).
+constexpr int kVoidGrid = 16;
+
+struct VoidFraction {
+  double mean = 0.0;
+  double stddev = 0.0;
+};
+
+VoidFraction void_fraction(const World& world, const Cell& c, const std::vector<MeasurementSphere>& spheres) {
+  const ParticleState& p = world.particles();
+  // Hash grid of the proppant (wrapped x, y) with cells of the largest diameter.
+  double rmax = 0.0;
+  for (std::size_t i = c.proppant_first; i < c.proppant_first + c.proppant_count; ++i) rmax = std::max(rmax, p.radius[i]);
+  const double h = 2.0 * rmax;
+  struct Key {
+    long x, y, z;
+    bool operator==(const Key&) const = default;
+  };
+  const auto key_of = [h](double x, double y, double z) {
+    return Key{static_cast<long>(std::floor(x / h)), static_cast<long>(std::floor(y / h)),
+               static_cast<long>(std::floor(z / h))};
+  };
+  const auto hash = [](const Key& k) {
+    return static_cast<std::size_t>((k.x * 73856093L) ^ (k.y * 19349663L) ^ (k.z * 83492791L));
+  };
+  std::vector<std::vector<std::size_t>> buckets(std::max<std::size_t>(64, 2 * c.proppant_count));
+  std::vector<std::array<double, 3>> pos(p.size());
+  for (std::size_t i = c.proppant_first; i < c.proppant_first + c.proppant_count; ++i) {
+    pos[i] = {c.wrap(p.x[i]), c.wrap(p.y[i]), p.z[i]};
+    buckets[hash(key_of(pos[i][0], pos[i][1], pos[i][2])) % buckets.size()].push_back(i);
+  }
+  std::vector<double> per;
+  per.reserve(spheres.size());
+  for (const MeasurementSphere& ms : spheres) {
+    const double step = 2.0 * ms.radius / kVoidGrid;
+    std::size_t inside = 0, covered = 0;
+    for (int ix = 0; ix < kVoidGrid; ++ix) {
+      for (int iy = 0; iy < kVoidGrid; ++iy) {
+        for (int iz = 0; iz < kVoidGrid; ++iz) {
+          const double dx = (ix + 0.5) * step - ms.radius, dy = (iy + 0.5) * step - ms.radius,
+                       dz = (iz + 0.5) * step - ms.radius;
+          if (dx * dx + dy * dy + dz * dz > ms.radius * ms.radius) continue;
+          ++inside;
+          const double x = ms.centre.x + dx, y = ms.centre.y + dy, z = ms.centre.z + dz;
+          const Key k0 = key_of(x, y, z);
+          bool hit = false;
+          for (long ox = -1; ox <= 1 && !hit; ++ox) {
+            for (long oy = -1; oy <= 1 && !hit; ++oy) {
+              for (long oz = -1; oz <= 1 && !hit; ++oz) {
+                const Key k{k0.x + ox, k0.y + oy, k0.z + oz};
+                for (std::size_t i : buckets[hash(k) % buckets.size()]) {
+                  const double ex = pos[i][0] - x, ey = pos[i][1] - y, ez = pos[i][2] - z;
+                  if (ex * ex + ey * ey + ez * ez < p.radius[i] * p.radius[i]) {
+                    hit = true;
+                    break;
+                  }
+                }
+              }
+            }
+          }
+          covered += hit ? 1 : 0;
+        }
+      }
+    }
+    per.push_back(inside > 0 ? 1.0 - static_cast<double>(covered) / static_cast<double>(inside) : 0.0);
+  }
+  VoidFraction out;
+  if (per.empty()) return out;
+  for (double v : per) out.mean += v;
+  out.mean /= static_cast<double>(per.size());
+  if (per.size() > 1) {
+    double ss = 0.0;
+    for (double v : per) ss += (v - out.mean) * (v - out.mean);
+    out.stddev = std::sqrt(ss / static_cast<double>(per.size() - 1));
+  }
+  return out;
+}
+
 /// All per-stage measurements except the loading bookkeeping (stress, steps, convergence).
 void measure(const World& world, const Cell& c, ChannelCellStage& s) {
   const ParticleState& p = world.particles();
@@ -163,8 +243,10 @@ void measure(const World& world, const Cell& c, ChannelCellStage& s) {
   }
   const auto spheres = pillar_measurement_spheres(layout);
   const PorosityMeasurement por = measure_porosity(world, spheres, prop);
-  s.porosity = por.mean;
-  s.porosity_stddev = por.stddev;
+  s.porosity_lens = por.mean;
+  const VoidFraction vf = void_fraction(world, c, spheres);
+  s.porosity = vf.mean;
+  s.porosity_stddev = vf.stddev;
   s.measurement_radius = pillar_measurement_radius(layout);
 
   // Cumulative bond failures by group.
@@ -311,16 +393,33 @@ void validate(const ChannelCellSpec& s) {
   }
 }
 
-ChannelCellResult run_channel_cell(const ChannelCellSpec& spec, const ChannelCellCallback& progress) {
+double channel_cell_fitted_rock_radius(double tau, double pillar_radius, double rock_radius) {
+  const double l = channel_cell_side_nominal(tau, pillar_radius);
+  const double a = bcc_lattice_constant(rock_radius);
+  const double n = std::max(2.0, std::round(l / a));
+  return l * std::sqrt(3.0) / (4.0 * n);
+}
+
+ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const ChannelCellCallback& progress) {
   const auto t_start = Clock::now();
-  validate(spec);
+  validate(spec_in);
+  ChannelCellSpec spec = spec_in;
+  if (spec.fit_rock_to_cell) {
+    spec.rock_radius = channel_cell_fitted_rock_radius(spec.tau, spec.pillar_radius, spec.rock_radius);
+  }
   ChannelCellResult res;
 
   // ---- geometry ----------------------------------------------------------------------------------
   Cell c;
   c.r = spec.pillar_radius;
   c.a = bcc_lattice_constant(spec.rock_radius);
-  c.l = channel_cell_side(spec.tau, spec.pillar_radius, spec.rock_radius);
+  if (spec.fit_rock_to_cell) {
+    c.l = channel_cell_side_nominal(spec.tau, spec.pillar_radius);
+    c.a = c.l / std::round(c.l / c.a);  // the same number, free of round-off in l / a
+  } else {
+    c.l = channel_cell_side(spec.tau, spec.pillar_radius, spec.rock_radius);
+  }
+  res.rock_radius = spec.rock_radius;
   const double h0 = spec.pillar_height;
   const double R = spec.rock_radius;
   const double T = 2.0 * R + 0.5 * c.a * static_cast<double>(spec.plate_layers - 1);

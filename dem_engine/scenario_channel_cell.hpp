@@ -49,7 +49,12 @@
 //     requested radius 7 × mean proppant radius) in the slab between the highest upper extreme of the
 //     bottom surface particles and the lowest lower extreme of the top surface particles within the
 //     pillar footprint (ρ ≤ r), so no sphere reaches into a plate at the current aperture; solid =
-//     proppant particles only, exact lens volumes (measure_porosity); mean over the spheres;
+//     proppant particles only. `porosity` is the void fraction of the particle union: the share of a
+//     regular grid of 16 points per sphere diameter (≈ 2145 points per sphere) that lies inside no
+//     proppant particle, mean over the spheres. The paper's proppant (E_c = 85 MPa) overlaps by tens
+//     of percent of a diameter at pillar stresses of 50–130 MPa, where the lens-volume sum
+//     (measure_porosity, exact sphere–sphere intersections, overlaps counted twice) goes negative;
+//     it is kept as `porosity_lens`. Both agree for small overlaps (to the grid's ~1 % resolution);
 //   - channel aperture w_f: mean over the tracked surface particles of the top plate's lower surface
 //     within 0.51 a of the cell boundary lines (distance to x = ±l/2 or y = ±l/2) of (z − R), minus the
 //     same mean of (z + R) over the bottom plate's upper surface ("far ends of the plate", paper §3.2);
@@ -100,6 +105,12 @@ struct ChannelCellSpec {
   double rock_contact_modulus = 0.0;
   double rock_radius = 1e-3;           ///< R_rock [m] (paper: 0.2 mm; coarsened, see resolution study)
   int plate_layers = 5;                ///< L ≥ 2 BCC layers per plate (odd: both faces corner layers)
+  /// true: keep the nominal cell side l of τ exactly and fit the rock radius to it instead,
+  /// R = l √3 / (4 n) with n = max(2, round(l / a(rock_radius))) (raised while l < 2r is impossible:
+  /// l ≥ 2r always holds for τ ≤ π/(4 − π)); the actual τ then equals the nominal one. Without it the
+  /// side is rounded to whole lattice constants, which at R_rock = 1 mm maps every τ in [1, 2] onto
+  /// the same cell. The fitted radius differs from rock_radius by at most a/(2l) relative.
+  bool fit_rock_to_cell = false;
 
   // ---- loading and equilibrium ----------------------------------------------------------------------
   std::vector<double> stages;          ///< closure-stress targets [Pa], > 0, strictly increasing
@@ -129,8 +140,11 @@ struct ChannelCellStage {
   double target_stress = 0.0;       ///< σ_k [Pa] (0 before loading)
   double platen_stress = 0.0;       ///< top platen σ over l² [Pa]
   double bottom_platen_stress = 0.0;  ///< fixed bottom platen σ over l² [Pa]
-  double porosity = 0.0;            ///< pillar porosity, mean over the measurement spheres [-]
+  double porosity = 0.0;            ///< pillar void fraction, mean over the measurement spheres [-]
   double porosity_stddev = 0.0;     ///< spread over the spheres [-]
+  /// 1 − Σ lens volumes / sphere volume (measure_porosity): counts particle–particle overlaps twice, so
+  /// it falls below `porosity` as the soft proppant overlaps and turns negative under heavy closure [-]
+  double porosity_lens = 0.0;
   double measurement_radius = 0.0;  ///< radius of the measurement spheres used [m]
   double channel_aperture = 0.0;    ///< w_f at the cell boundary lines [m]
   double pillar_aperture = 0.0;     ///< gap at the pillar axis [m]
@@ -152,6 +166,7 @@ struct ChannelCellResult {
   double cell_side = 0.0;          ///< l [m]
   double tau_actual = 0.0;         ///< τ of the built cell (Eq. 5 with the actual l) [-]
   double lattice_constant = 0.0;   ///< a = 4 R_rock/√3 [m]
+  double rock_radius = 0.0;        ///< R_rock used (spec.rock_radius, or fitted to l) [m]
   double plate_thickness = 0.0;    ///< 2R + (L − 1) a/2 [m]
   double target_solid_fraction = 0.0;  ///< c / (ρ_s h0) [-]
   double pack_solid_fraction = 0.0;    ///< Σ (4/3) π r³ / (π r² h0) of the pillar as built [-]
@@ -199,6 +214,10 @@ double channel_cell_tau(double cell_side, double pillar_radius);
 /// Cell side actually built: bcc_periodic_extent(nominal l, R_rock), raised by whole lattice
 /// constants until l ≥ 2r [m].
 double channel_cell_side(double tau, double pillar_radius, double rock_radius);
+
+/// Rock radius fitted to the nominal cell side of τ (ChannelCellSpec::fit_rock_to_cell):
+/// R = l √3 / (4 n), n = max(2, round(l / a(rock_radius))), l = channel_cell_side_nominal(τ, r) [m].
+double channel_cell_fitted_rock_radius(double tau, double pillar_radius, double rock_radius);
 
 /// Checks a spec; throws std::invalid_argument naming the field, its value and the allowed range.
 void validate(const ChannelCellSpec& spec);

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -178,10 +179,79 @@ Assembly assemble(const Plan& plan, const Store& store) {
   return out;
 }
 
+surrogate::Table trim_to_valid(const surrogate::Table& t) {
+  const surrogate::Axes& ax = t.axes;
+  const std::array<std::size_t, 5> n{ax.mesh.size(), ax.concentration_kg_m2.size(), ax.modulus_Pa.size(),
+                                     ax.tau.size(), ax.stress_Pa.size()};
+  std::array<std::vector<char>, 5> keep;
+  for (std::size_t d = 0; d < 5; ++d) keep[d].assign(n[d], 0);
+  bool any = false;
+  for (std::size_t a = 0; a < n[0]; ++a)
+    for (std::size_t b = 0; b < n[1]; ++b)
+      for (std::size_t c = 0; c < n[2]; ++c)
+        for (std::size_t d = 0; d < n[3]; ++d)
+          for (std::size_t e = 0; e < n[4]; ++e) {
+            if (!t.valid[ax.index(a, b, c, d, e)]) continue;
+            keep[0][a] = keep[1][b] = keep[2][c] = keep[3][d] = keep[4][e] = 1;
+            any = true;
+          }
+  if (!any) throw std::runtime_error("the table holds no valid node (no finished, converged DEM point yet)");
+  std::array<std::vector<std::size_t>, 5> idx;
+  for (std::size_t d = 0; d < 5; ++d)
+    for (std::size_t i = 0; i < n[d]; ++i)
+      if (keep[d][i]) idx[d].push_back(i);
+  surrogate::Axes out;
+  std::string dropped;
+  const auto note = [&dropped](const std::string& name, const std::string& v) {
+    dropped += fmt::format("{}{} {}", dropped.empty() ? "" : "; ", name, v);
+  };
+  for (std::size_t i = 0; i < n[0]; ++i) keep[0][i] ? out.mesh.push_back(ax.mesh[i]) : note("mesh", ax.mesh[i].label);
+  for (std::size_t i = 0; i < n[1]; ++i)
+    keep[1][i] ? out.concentration_kg_m2.push_back(ax.concentration_kg_m2[i])
+               : note("concentration_kg_m2", fmt::format("{}", ax.concentration_kg_m2[i]));
+  for (std::size_t i = 0; i < n[2]; ++i)
+    keep[2][i] ? out.modulus_Pa.push_back(ax.modulus_Pa[i]) : note("modulus_GPa", fmt::format("{}", ax.modulus_Pa[i] * 1e-9));
+  for (std::size_t i = 0; i < n[3]; ++i)
+    keep[3][i] ? out.tau.push_back(ax.tau[i]) : note("tau", fmt::format("{:.6g}", ax.tau[i]));
+  for (std::size_t i = 0; i < n[4]; ++i)
+    keep[4][i] ? out.stress_Pa.push_back(ax.stress_Pa[i]) : note("stress_MPa", fmt::format("{}", ax.stress_Pa[i] * 1e-6));
+  surrogate::Table r = surrogate::Table::allocate(out);
+  std::size_t valid = 0;
+  for (std::size_t a = 0; a < idx[0].size(); ++a)
+    for (std::size_t b = 0; b < idx[1].size(); ++b)
+      for (std::size_t c = 0; c < idx[2].size(); ++c)
+        for (std::size_t d = 0; d < idx[3].size(); ++d)
+          for (std::size_t e = 0; e < idx[4].size(); ++e) {
+            const std::size_t from = ax.index(idx[0][a], idx[1][b], idx[2][c], idx[3][d], idx[4][e]);
+            const std::size_t to = out.index(a, b, c, d, e);
+            for (std::size_t f = 0; f < surrogate::field_count; ++f) {
+              r.values[f][to] = t.values[f][from];
+              r.spread[f][to] = t.spread[f][from];
+            }
+            r.valid[to] = t.valid[from];
+            r.seeds[to] = t.seeds[from];
+            valid += t.valid[from];
+          }
+  r.provenance = t.provenance;
+  r.provenance.plan_text += fmt::format(
+      "\n# chanfrac campaign assemble: table trimmed to the axis values holding valid nodes ({} of {} nodes "
+      "valid); dropped: {}\n",
+      valid, out.size(), dropped.empty() ? "none" : dropped);
+  return r;
+}
+
 Assembly assemble_and_write(const Plan& plan, const Store& store) {
   Assembly a = assemble(plan, store);
-  if (plan.output.has_parent_path()) std::filesystem::create_directories(plan.output.parent_path());
-  surrogate::write_table(plan.output, a.table);
+  const auto write = [](const std::filesystem::path& file, const surrogate::Table& t) {
+    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+    surrogate::write_table(file, t);
+  };
+  if (plan.trim_table) {
+    if (!plan.output_grid.empty()) write(plan.output_grid, a.table);
+    if (a.valid_nodes > 0) write(plan.output, trim_to_valid(a.table));
+  } else {
+    write(plan.output, a.table);
+  }
   return a;
 }
 

@@ -31,7 +31,14 @@ struct Assembly {
 /// Build the table from whatever the store holds (missing and failed points leave invalid nodes).
 Assembly assemble(const Plan& plan, const Store& store);
 
-/// assemble() and write the table to plan.output (atomically, via surrogate::write_table).
+/// The table restricted to the axis values (mesh, c, E, τ, σ) at which at least one node is valid,
+/// mask kept (a node inside the kept grid may still be invalid). Throws std::runtime_error if no node is
+/// valid. The plan text in the provenance gets a trailing TOML comment listing the dropped values.
+surrogate::Table trim_to_valid(const surrogate::Table& t);
+
+/// assemble() and write the table to plan.output (atomically, via surrogate::write_table): the full
+/// plan grid with its mask, or, with plan.trim_table, trim_to_valid() of it (full grid then also to
+/// plan.output_grid if set).
 Assembly assemble_and_write(const Plan& plan, const Store& store);
 
 }  // namespace chanfrac::campaign

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <cstdint>
 #include <exception>
+#include <map>
 #include <string>
 
 namespace chanfrac::campaign::mpi {
@@ -64,13 +65,10 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
       clear_old_markers(store, p);
       already_done = p.already_done;
       summary.recomputed = std::move(p.recomputed);
-      std::size_t j = 0;
-      for (std::size_t i = 0; i < all.size() && j < p.todo.size(); ++i) {
-        if (all[i].key() == p.todo[j].key()) {
-          pending_index.push_back(i);
-          ++j;
-        }
-      }
+      // p.todo is in run order ([[priority]] first): map each key to its index in the expansion.
+      std::map<std::string, std::size_t> index_of;
+      for (std::size_t i = 0; i < all.size(); ++i) index_of.emplace(all[i].key(), i);
+      for (const PointSpec& t : p.todo) pending_index.push_back(index_of.at(t.key()));
       if (options.on_event) {
         for (const auto& why : summary.recomputed) {
           RunEvent e;

@@ -230,6 +230,21 @@ bool safe_name(const std::string& s) {
 
 }  // namespace
 
+bool Plan::Priority::matches(const PointSpec& p) const {
+  const auto in = [](const auto& list, const auto& v) {
+    return list.empty() || std::find(list.begin(), list.end(), v) != list.end();
+  };
+  return in(mesh, p.mesh) && in(concentration_kg_m2, p.concentration_kg_m2) && in(modulus_Pa, p.modulus_Pa) &&
+         in(tau, p.tau);
+}
+
+std::size_t Plan::priority_rank(const PointSpec& p) const {
+  for (std::size_t i = 0; i < priority.size(); ++i) {
+    if (priority[i].matches(p)) return i;
+  }
+  return priority.size();
+}
+
 std::size_t Plan::point_count() const {
   return meshes.size() * concentration_kg_m2.size() * modulus_Pa.size() * tau.size() * seeds.size();
 }
@@ -244,7 +259,8 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   }
   const Checker c(source);
   c.only_keys(root, "",
-              {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution"});
+              {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution", "materials",
+               "priority", "trim_table", "output_grid"});
 
   Plan p;
   p.source = source;
@@ -271,6 +287,67 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   p.tau = c.increasing_list(c.need(axes, "axes.", "tau"), "axes.tau", 0.0, tau_limit, true, "");
   for (double s : parse_stages_MPa(c, c.need(axes, "axes.", "stress_MPa"))) p.stages_Pa.push_back(s * 1e6);
   p.seeds = parse_seeds(c, c.need(axes, "axes.", "seeds"));
+
+  {
+    const std::filesystem::path base = std::filesystem::path(source).parent_path();
+    std::filesystem::path mat = "../materials/paper.mat";
+    if (const toml::node* m = root.get("materials")) mat = c.string(*m, "materials");
+    p.materials = mat.is_relative() ? base / mat : mat;
+  }
+
+  if (const toml::node* n = root.get("trim_table")) {
+    if (!n->is_boolean()) c.fail(*n, "trim_table", "must be true or false");
+    p.trim_table = *n->value<bool>();
+  }
+  if (const toml::node* n = root.get("output_grid")) {
+    if (!p.trim_table) c.fail(*n, "output_grid", "needs trim_table = true (otherwise output is the full grid)");
+    p.output_grid = c.string(*n, "output_grid");
+  }
+
+  if (const toml::node* pr = root.get("priority")) {
+    if (!pr->is_array_of_tables()) c.fail(*pr, "priority", "must be an array of tables ([[priority]])");
+    const toml::array& arr = *pr->as_array();
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+      const std::string key = fmt::format("priority[{}]", i);
+      const toml::table& t = *arr[i].as_table();
+      c.only_keys(t, key + ".", {"mesh", "concentration_kg_m2", "modulus_GPa", "tau"});
+      Plan::Priority q;
+      const auto on_axis = [&](const toml::node& n, const std::string& k, double v,
+                               const std::vector<double>& axis, double scale) {
+        for (double a : axis) {
+          if (std::abs(a - v * scale) <= 1e-12 * std::abs(a)) return a;
+        }
+        c.fail(n, k, "is not a value of the corresponding axis");
+      };
+      if (const toml::node* n = t.get("mesh")) {
+        if (!n->is_array()) c.fail(*n, key + ".mesh", "must be an array of mesh labels");
+        for (std::size_t j = 0; j < n->as_array()->size(); ++j) {
+          const toml::node& e = (*n->as_array())[j];
+          const std::string kj = fmt::format("{}.mesh[{}]", key, j);
+          const std::string label = c.string(e, kj);
+          if (std::none_of(p.meshes.begin(), p.meshes.end(), [&](const MeshClass& m) { return m.label == label; })) {
+            c.fail(e, kj, "is not on axes.mesh");
+          }
+          q.mesh.push_back(label);
+        }
+      }
+      const auto list = [&](const char* name, const std::vector<double>& axis, double scale, std::vector<double>& out) {
+        const toml::node* n = t.get(name);
+        if (n == nullptr) return;
+        const std::string k = key + "." + name;
+        if (!n->is_array()) c.fail(*n, k, "must be an array of numbers");
+        for (std::size_t j = 0; j < n->as_array()->size(); ++j) {
+          const toml::node& e = (*n->as_array())[j];
+          const std::string kj = fmt::format("{}[{}]", k, j);
+          out.push_back(on_axis(e, kj, c.number(e, kj), axis, scale));
+        }
+      };
+      list("concentration_kg_m2", p.concentration_kg_m2, 1.0, q.concentration_kg_m2);
+      list("modulus_GPa", p.modulus_Pa, 1e9, q.modulus_Pa);
+      list("tau", p.tau, 1.0, q.tau);
+      p.priority.push_back(std::move(q));
+    }
+  }
 
   if (const toml::node* res = root.get("resolution")) {
     for (auto&& [k, v] : c.table(*res, "resolution")) {

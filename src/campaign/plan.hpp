@@ -17,6 +17,13 @@
 //   tau = [0.03, 0.1, ...]                  # (0, π/(4−π) ≈ 3.66), strictly increasing
 //   stress_MPa = { start = 2.5, step = 2.5, max = 60 }   # or an explicit list; (0, 100], increasing
 //   seeds = 2                               # a count (seeds 1..n) or an explicit list of integers ≥ 0
+//   materials = "../materials/paper.mat"    # optional; relative to the plan file (this default)
+//   trim_table = true                       # optional: output holds only axis values with valid nodes
+//   output_grid = "data/tables/x-grid.h5"   # optional with trim_table: the full grid with its mask
+//   [[priority]]                            # optional, repeatable: points matching all the lists given
+//   mesh = ["30/50"]                        #   run first, in the order of the [[priority]] tables
+//   modulus_GPa = [32, 40]                  #   (keys: mesh, concentration_kg_m2, modulus_GPa, tau;
+//                                           #   values must be on the axes); the table does not change
 //   [resolution]                            # named numbers handed to the point runner verbatim
 //   rock_radius_mm = 0.5
 //
@@ -65,6 +72,21 @@ struct Plan {
   std::vector<double> stages_Pa;  ///< closure-stress stages, strictly increasing
   std::vector<std::uint64_t> seeds;
   std::map<std::string, double> resolution;
+  bool trim_table = false;             ///< write output trimmed to the valid axis values
+  std::filesystem::path output_grid;   ///< with trim_table: also the full plan grid (mask) here
+  std::filesystem::path materials;  ///< material file (rock, proppant), resolved against the plan's folder
+
+  /// A [[priority]] table: empty lists match every value of that axis.
+  struct Priority {
+    std::vector<std::string> mesh;
+    std::vector<double> concentration_kg_m2;
+    std::vector<double> modulus_Pa;
+    std::vector<double> tau;
+    bool matches(const PointSpec& p) const;
+  };
+  std::vector<Priority> priority;
+  /// Run rank of a point: index of the first [[priority]] it matches, priority.size() if none.
+  std::size_t priority_rank(const PointSpec& p) const;
 
   /// Number of points = meshes × concentrations × moduli × τ × seeds.
   std::size_t point_count() const;

@@ -161,6 +161,10 @@ Pending pending_points(const Plan& plan, const Store& store, bool retry_failed) 
         break;
     }
   }
+  // [[priority]] groups first, each in table order (the sort is stable).
+  std::stable_sort(out.todo.begin(), out.todo.end(), [&plan](const PointSpec& a, const PointSpec& b) {
+    return plan.priority_rank(a) < plan.priority_rank(b);
+  });
   return out;
 }
 

@@ -118,7 +118,7 @@ void run_run(const CampaignOptions& o) {
                     .retry_failed = o.retry_failed,
                     .use_mpi = !o.no_mpi,
                     .on_event = [view](const cp::RunEvent& e) { (*view)(e); }};
-  const cp::RunSummary s = cp::run_campaign(plan, cp::channel_cell_runner(), ro);
+  const cp::RunSummary s = cp::run_campaign(plan, cp::channel_cell_runner(plan), ro);
   view->finish();
   if (!s.root) return;
   fmt::print("campaign {}: {} points, {} already in {}, {} computed, {} failed in this run{}\n", plan.name,

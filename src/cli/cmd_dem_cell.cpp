@@ -163,10 +163,11 @@ dem::ChannelCellSpec read_config(const std::string& path) {
 
   const toml::table* rock = c.section("rock");
   if (rock != nullptr) {
-    c.only_keys(*rock, "rock.", {"radius_mm", "plate_layers", "contact_modulus_GPa", "modulus_GPa", "E_per_Ec"});
+    c.only_keys(*rock, "rock.", {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "modulus_GPa", "E_per_Ec"});
   }
   if (const auto v = c.number(rock, "rock.", "radius_mm", 0.0, 100.0)) s.rock_radius = *v * 1e-3;
   if (const auto v = c.number(rock, "rock.", "plate_layers", 1.0, 100.0)) s.plate_layers = static_cast<int>(*v);
+  if (const auto v = c.boolean(rock, "rock.", "fit_to_cell")) s.fit_rock_to_cell = *v;
   const auto ec = c.number(rock, "rock.", "contact_modulus_GPa", 0.0, 1e4);
   const auto e = c.number(rock, "rock.", "modulus_GPa", 0.0, 1e4);
   const auto ratio = c.number(rock, "rock.", "E_per_Ec", 0.0, 1e3);
@@ -229,13 +230,13 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
   {
     auto f = fmt::output_file((dir / "stages.csv").string());
     f.print(
-        "stage,target_stress_MPa,platen_stress_MPa,bottom_platen_stress_MPa,porosity,porosity_stddev,"
+        "stage,target_stress_MPa,platen_stress_MPa,bottom_platen_stress_MPa,porosity,porosity_stddev,porosity_lens,"
         "measurement_radius_mm,channel_aperture_mm,pillar_aperture_mm,pillar_height_mm,pillar_radius_mm,"
         "tensile_failures,shear_failures,rock_tensile_failures,rock_shear_failures,unbalanced_ratio,steps,converged,"
         "wall_seconds\n");
     const auto row = [&f](std::size_t k, const dem::ChannelCellStage& st) {
-      f.print("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, mpa(st.target_stress),
-              mpa(st.platen_stress), mpa(st.bottom_platen_stress), st.porosity, st.porosity_stddev,
+      f.print("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, mpa(st.target_stress),
+              mpa(st.platen_stress), mpa(st.bottom_platen_stress), st.porosity, st.porosity_stddev, st.porosity_lens,
               mm(st.measurement_radius), mm(st.channel_aperture), mm(st.pillar_aperture), mm(st.pillar_height),
               mm(st.pillar_radius), st.tensile_failures, st.shear_failures, st.rock_tensile_failures,
               st.rock_shear_failures, st.unbalanced_ratio, st.steps, st.converged ? 1 : 0, st.wall_seconds);
@@ -261,7 +262,7 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
   f.print("  \"pillar_radius_mm\": {},\n  \"pillar_height_mm\": {},\n", json_num(mm(s.pillar_radius)),
           json_num(mm(s.pillar_height)));
   f.print("  \"rock_radius_mm\": {},\n  \"plate_layers\": {},\n  \"plate_thickness_mm\": {},\n",
-          json_num(mm(s.rock_radius)), s.plate_layers, json_num(mm(r.plate_thickness)));
+          json_num(mm(r.rock_radius)), s.plate_layers, json_num(mm(r.plate_thickness)));
   f.print("  \"rock_contact_modulus_GPa\": {},\n  \"rock_bond_modulus_GPa\": {},\n",
           json_num(r.rock_contact_modulus * 1e-9), json_num(r.rock_bond_modulus * 1e-9));
   f.print("  \"target_solid_fraction\": {},\n  \"pack_solid_fraction\": {},\n  \"pack_converged\": {},\n",
@@ -304,8 +305,9 @@ void run_dem_cell(const DemCellOptions& o) {
     ++snapshot;
   };
   const dem::ChannelCellResult r = dem::run_channel_cell(spec, progress);
-  fmt::print("cell side l = {:.4f} mm (lattice a = {:.4f} mm), tau actual = {:.4f}\n", mm(r.cell_side),
-             mm(r.lattice_constant), r.tau_actual);
+  fmt::print("cell side l = {:.4f} mm (lattice a = {:.4f} mm, rock R = {:.4f} mm{}), tau actual = {:.4f}\n",
+             mm(r.cell_side), mm(r.lattice_constant), mm(r.rock_radius), spec.fit_rock_to_cell ? ", fitted to l" : "",
+             r.tau_actual);
   fmt::print("particles: {} rock ({} layers, plate {:.3f} mm), {} proppant; bonds: {} rock, {} proppant "
              "(coordination {:.2f})\n",
              r.rock_particles, spec.plate_layers, mm(r.plate_thickness), r.proppant_particles, r.rock_bonds,
