@@ -119,6 +119,12 @@ std::vector<ApertureSample> aperture_profile(const World& world, const Cell& c) 
   return out;
 }
 
+/// The faces of the two plates meet over the pillar footprint (measure()).
+class PlatesTouch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Void fraction of the proppant union in each measurement sphere, sampled on a regular grid of
 /// kVoidGrid points per sphere diameter (the points of the grid that fall inside the sphere).
 constexpr int kVoidGrid = 16;
@@ -238,8 +244,8 @@ void measure(const World& world, const Cell& c, ChannelCellStage& s) {
   layout.height = slab_hi - slab_lo;
   layout.requested_radius = c.requested_sphere_radius;
   if (!(layout.height > 0.0)) {
-    throw std::runtime_error("channel cell: the plates touch over the pillar (slab height " +
-                             std::to_string(layout.height) + " m); no porosity can be measured");
+    throw PlatesTouch("channel cell: the plates touch over the pillar (slab height " +
+                      std::to_string(layout.height) + " m); no porosity can be measured");
   }
   const auto spheres = pillar_measurement_spheres(layout);
   const PorosityMeasurement por = measure_porosity(world, spheres, prop);
@@ -585,7 +591,15 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
     world.wall(c.top_wall).velocity = {};
     st.steps = steps;
     st.unbalanced_ratio = world.unbalanced_force_ratio();
-    measure(world, c, st);
+    try {
+      measure(world, c, st);
+    } catch (const PlatesTouch&) {
+      // The pillar is crushed flat (very small τ carries σ (1 + τ)/τ): no porosity can be measured at
+      // this or any higher stage. The stages so far are the result; the rest are not recorded.
+      res.closed_at_stress = target;
+      res.total_steps += steps;
+      break;
+    }
     st.wall_seconds = seconds_since(t_stage);
     res.total_steps += steps;
     res.stages.push_back(st);

@@ -182,7 +182,11 @@ struct ChannelCellResult {
   double timestep = 0.0;                ///< Δt [s]
   double max_density_scale = 1.0;       ///< largest inertia factor (1 = no scaling) [-]
   ChannelCellStage initial;             ///< before loading (stress 0, after bond installation)
-  std::vector<ChannelCellStage> stages; ///< one per ChannelCellSpec::stages
+  /// One per ChannelCellSpec::stages, except when the plate faces meet over the pillar (the pillar is
+  /// crushed flat, e.g. τ = 0.03 carries 34 σ): loading stops there and that stage and the later ones
+  /// are not recorded (closed_at_stress says where).
+  std::vector<ChannelCellStage> stages;
+  double closed_at_stress = 0.0;        ///< target σ at which the plates met [Pa]; 0 = never
   std::size_t total_steps = 0;
   double setup_seconds = 0.0;           ///< packing and assembly [s]
   double wall_seconds = 0.0;            ///< whole run [s]
