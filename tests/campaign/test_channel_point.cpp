@@ -1,0 +1,190 @@
+// The adapter PointSpec → dem::ChannelCellSpec → PointResult (campaign/channel_point.hpp), the
+// [[priority]] run order and the trimmed table: closed-form checks, no DEM run.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "campaign/assemble.hpp"
+#include "campaign/channel_point.hpp"
+#include "campaign/plan.hpp"
+#include "campaign/runner.hpp"
+#include "campaign_test_util.hpp"
+#include "dem_engine/material_file.hpp"
+
+using namespace chanfrac;
+using namespace chanfrac::campaign;
+
+namespace {
+
+const std::string ci_plan = std::string(CHANFRAC_SOURCE_DIR) + "/data/plans/ci.toml";
+
+std::string error_of(const std::map<std::string, double>& res) {
+  try {
+    check_resolution(res, "p.toml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
+  const Plan plan = load_plan(ci_plan);
+  const auto set = dem::load_materials(plan.materials.string());
+  const dem::Material rock = dem::find_material(set, "rock");
+  const dem::Material prop = dem::find_material(set, "proppant");
+  PointSpec p = expand(plan).front();
+  p.resolution = {{"E_per_Ec", 4.0},          {"pillar_radius_mm", 4.5},        {"pillar_height_mm", 5.5},
+                  {"rock_radius_mm", 0.75},   {"plate_layers", 4},              {"fit_rock_to_cell", 1},
+                  {"bond_gap_ratio", 0.05},   {"damping", 0.2},                 {"servo_tolerance", 0.01},
+                  {"unbalanced_threshold", 2e-3}, {"max_steps_per_stage", 1234}, {"check_interval", 50},
+                  {"servo_relaxation", 0.3},  {"platen_max_speed_m_s", 0.25},   {"density_scaling", 0},
+                  {"timestep_safety", 0.5},   {"threads", 2},                   {"pack_growth_stages", 7},
+                  {"pack_relax_ratio", 5e-3}, {"pack_max_steps_per_stage", 999}, {"pack_max_final_steps", 777}};
+  CHECK(p.resolution.size() == channel_resolution_keys().size());  // the test covers every key
+  const dem::ChannelCellSpec s = channel_cell_spec(p, rock, prop, "p.toml");
+  CHECK(s.pillar_radius == doctest::Approx(4.5e-3));
+  CHECK(s.pillar_height == doctest::Approx(5.5e-3));
+  CHECK(s.rock_radius == doctest::Approx(0.75e-3));
+  CHECK(s.plate_layers == 4);
+  CHECK(s.fit_rock_to_cell);
+  CHECK(s.bond_gap_ratio == 0.05);
+  CHECK(s.damping == 0.2);
+  CHECK(s.servo_tolerance == 0.01);
+  CHECK(s.unbalanced_threshold == 2e-3);
+  CHECK(s.max_steps_per_stage == 1234);
+  CHECK(s.check_interval == 50);
+  CHECK(s.servo_relaxation == 0.3);
+  CHECK(s.platen_max_speed == 0.25);
+  CHECK_FALSE(s.density_scaling);
+  CHECK(s.timestep_safety == 0.5);
+  CHECK(s.threads == 2);
+  CHECK(s.pack_growth_stages == 7);
+  CHECK(s.pack_relax_ratio == 5e-3);
+  CHECK(s.pack_max_steps_per_stage == 999);
+  CHECK(s.pack_max_final_steps == 777);
+  // The point's own coordinates: mesh radii are half the diameters, E_c = E / (E/E_c).
+  CHECK(s.proppant_r_min == doctest::Approx(0.5 * p.d_min_m));
+  CHECK(s.proppant_r_max == doctest::Approx(0.5 * p.d_max_m));
+  CHECK(s.concentration == p.concentration_kg_m2);
+  CHECK(s.tau == p.tau);
+  CHECK(s.seed == p.seed);
+  CHECK(s.stages == p.stages_Pa);
+  CHECK(s.rock_contact_modulus == doctest::Approx(32e9 / 4.0));
+  CHECK(s.rock.name == "rock");
+  CHECK(s.proppant.name == "proppant");
+  dem::validate(s);
+}
+
+TEST_CASE("resolution errors name the plan file and the key") {
+  CHECK(error_of({{"E_per_Ec", 3.9}}).empty());
+  const std::string unknown = error_of({{"E_per_Ec", 3.9}, {"rock_radius_m", 1e-3}});
+  CHECK(unknown.find("p.toml: resolution.rock_radius_m is not a known key") == 0);
+  CHECK(unknown.find("rock_radius_mm") != std::string::npos);  // lists the known keys
+  CHECK(error_of({{"damping", 0.7}}).find("p.toml: required key resolution.E_per_Ec is missing") == 0);
+  CHECK(error_of({{"E_per_Ec", 3.9}, {"plate_layers", 2.5}}).find("resolution.plate_layers = 2.5") !=
+        std::string::npos);
+  CHECK(error_of({{"E_per_Ec", -1}}).find("outside the allowed range") != std::string::npos);
+  // The runner factory checks the plan before any point runs.
+  Plan plan = load_plan(ci_plan);
+  plan.resolution["mystery"] = 1;
+  CHECK_THROWS_WITH_AS((void)channel_cell_runner(plan), doctest::Contains("resolution.mystery"),
+                       std::invalid_argument);
+}
+
+TEST_CASE("stage measurements map onto stage records") {
+  dem::ChannelCellResult r;
+  r.tau_actual = 0.75;
+  r.initial_bonds = 321;
+  r.wall_seconds = 2.5;
+  dem::ChannelCellStage st;
+  st.target_stress = 10e6;
+  st.porosity = 0.31;
+  st.channel_aperture = 3e-3;
+  st.pillar_aperture = 3.1e-3;
+  st.pillar_height = 3.2e-3;
+  st.pillar_radius = 5.1e-3;
+  st.tensile_failures = 4;
+  st.shear_failures = 5;
+  st.rock_tensile_failures = 99;  // rock bonds are not the pillar's
+  st.unbalanced_ratio = 1e-3;
+  st.steps = 1000;
+  st.converged = true;
+  r.stages = {st};
+  const PointResult p = point_result(r);
+  REQUIRE(p.stages.size() == 1);
+  CHECK(p.tau_actual == 0.75);
+  CHECK(p.initial_bonds == 321);
+  CHECK(p.wall_seconds == 2.5);
+  const StageRecord& s = p.stages[0];
+  CHECK(s.stress_Pa == 10e6);
+  CHECK(s.porosity == 0.31);
+  CHECK(s.channel_aperture_m == 3e-3);
+  CHECK(s.pillar_aperture_m == 3.1e-3);
+  CHECK(s.pillar_height_m == 3.2e-3);
+  CHECK(s.pillar_radius_m == 5.1e-3);
+  CHECK(s.tensile_failures == 4);
+  CHECK(s.shear_failures == 5);
+  CHECK(s.unbalanced_ratio == 1e-3);
+  CHECK(s.steps == 1000);
+  CHECK(s.converged);
+}
+
+TEST_CASE("[[priority]] runs the listed points first without changing the table order") {
+  const auto dir = testing::scratch("priority");
+  const std::string text = testing::small_plan(dir) +
+                           "[[priority]]\nmesh = [\"20/40\"]\nmodulus_GPa = [32]\n[[priority]]\ntau = [1.2]\n";
+  const Plan plan = parse_plan(text, "prio.toml");
+  REQUIRE(plan.priority.size() == 2);
+  const Pending p = pending_points(plan, Store(plan.store), false);
+  REQUIRE(p.todo.size() == 24);
+  for (std::size_t i = 0; i < 6; ++i) {  // 3 tau x 2 seeds of 20/40 at 32 GPa first
+    CHECK(p.todo[i].mesh == "20/40");
+    CHECK(p.todo[i].modulus_Pa == 32e9);
+  }
+  for (std::size_t i = 6; i < 12; ++i) CHECK(p.todo[i].tau == 1.2);  // then the other tau = 1.2 points
+  CHECK(p.todo[12].key() == "m40-70_c8_E24_t0.3_s1");                // then table order
+  CHECK(expand(plan).front().key() == "m40-70_c8_E24_t0.3_s1");
+  // Values must lie on the axes.
+  CHECK_THROWS_WITH_AS(parse_plan(testing::small_plan(dir) + "[[priority]]\nmodulus_GPa = [33]\n", "prio.toml"),
+                       doctest::Contains("priority[0].modulus_GPa[0] = 33 is not a value of the corresponding axis"),
+                       std::invalid_argument);
+}
+
+TEST_CASE("the trimmed table keeps exactly the axis values that hold a valid node") {
+  surrogate::Axes ax;
+  ax.mesh = {{"40/70", 0.42e-3, 0.84e-3, 0.63e-3}, {"20/40", 0.84e-3, 1.68e-3, 1.26e-3}};
+  ax.concentration_kg_m2 = {6, 8};
+  ax.modulus_Pa = {24e9, 32e9, 40e9};
+  ax.tau = {0.5, 1.0};
+  ax.stress_Pa = {10e6, 20e6, 30e6};
+  surrogate::Table t = surrogate::Table::allocate(ax);
+  // Valid: 20/40, c 8, E 32 and 40, both tau, stresses 10 and 20 MPa; one of them left invalid.
+  for (std::size_t e = 1; e < 3; ++e)
+    for (std::size_t it = 0; it < 2; ++it)
+      for (std::size_t is = 0; is < 2; ++is) {
+        const std::size_t n = ax.index(1, 1, e, it, is);
+        for (std::size_t f = 0; f < surrogate::field_count; ++f) t.values[f][n] = 100.0 * static_cast<double>(e) + 10.0 * static_cast<double>(it) + static_cast<double>(is);
+        t.valid[n] = 1;
+        t.seeds[n] = 2;
+      }
+  t.valid[ax.index(1, 1, 2, 1, 1)] = 0;
+  const surrogate::Table r = trim_to_valid(t);
+  REQUIRE(r.axes.mesh.size() == 1);
+  CHECK(r.axes.mesh[0].label == "20/40");
+  CHECK(r.axes.concentration_kg_m2 == std::vector<double>{8});
+  CHECK(r.axes.modulus_Pa == std::vector<double>{32e9, 40e9});
+  CHECK(r.axes.tau == std::vector<double>{0.5, 1.0});
+  CHECK(r.axes.stress_Pa == std::vector<double>{10e6, 20e6});
+  CHECK(r.at(surrogate::Field::porosity, r.axes.index(0, 0, 1, 1, 0)) == 210.0);
+  CHECK(r.valid[r.axes.index(0, 0, 1, 1, 1)] == 0);  // the mask is kept
+  CHECK(r.valid[r.axes.index(0, 0, 0, 0, 0)] == 1);
+  CHECK(r.provenance.plan_text.find("dropped: mesh 40/70; concentration_kg_m2 6; modulus_GPa 24; stress_MPa 30") !=
+        std::string::npos);
+  surrogate::Table none = surrogate::Table::allocate(ax);
+  CHECK_THROWS_AS((void)trim_to_valid(none), std::runtime_error);
+}

@@ -1,0 +1,241 @@
+// The paper's qualitative findings (§4, §5.1, conclusions), checked on the shipped DEM table
+// data/tables/default.h5 (not on the paper's numbers). Only valid nodes are used; conductivity is
+// K = k_0 w_f from the analytical model (Eqs. 6, 7, 11, 12) fed by the node's φ and w_f.
+// Each finding prints what the table measured. A finding the table supports is a CHECK; where the table
+// disagrees with the paper or lacks the data, the test says so with the numbers (MESSAGE/WARN) instead
+// of passing silently, and docs/campaign.md reports it.
+#include <doctest/doctest.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "model/conductivity.hpp"
+#include "surrogate/table.hpp"
+#include "surrogate/table_io.hpp"
+
+using namespace chanfrac;
+using surrogate::Field;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path shipped = fs::path(CHANFRAC_SOURCE_DIR) / "data/tables/default.h5";
+
+struct Shipped {
+  surrogate::Table t;
+  std::size_t nm, nc, ne, nt, ns;
+  explicit Shipped(surrogate::Table table) : t(std::move(table)) {
+    nm = t.axes.mesh.size();
+    nc = t.axes.concentration_kg_m2.size();
+    ne = t.axes.modulus_Pa.size();
+    nt = t.axes.tau.size();
+    ns = t.axes.stress_Pa.size();
+  }
+  std::size_t at(std::size_t m, std::size_t c, std::size_t e, std::size_t tau, std::size_t s) const {
+    return t.axes.index(m, c, e, tau, s);
+  }
+  bool valid(std::size_t n) const { return t.valid[n] != 0; }
+  double phi(std::size_t n) const { return t.at(Field::porosity, n); }
+  double wf(std::size_t n) const { return t.at(Field::channel_aperture, n); }
+  double phi_spread(std::size_t n) const { return t.spread[static_cast<int>(Field::porosity)][n]; }
+  double K(std::size_t n, std::size_t m, std::size_t tau) const {
+    return model::evaluate(phi(n), wf(n), t.axes.mesh[m].d_ave_m, model::r_over_l_from_tau(t.axes.tau[tau])).K;
+  }
+  std::string where(std::size_t m, std::size_t c, std::size_t e, std::size_t tau) const {
+    return fmt::format("{} c={} E={} tau={:.3g}", t.axes.mesh[m].label, t.axes.concentration_kg_m2[c],
+                       t.axes.modulus_Pa[e] * 1e-9, t.axes.tau[tau]);
+  }
+};
+
+Shipped load() {
+  REQUIRE_MESSAGE(fs::exists(shipped), "no shipped table: chanfrac campaign run data/plans/default.toml");
+  return Shipped(surrogate::read_table(shipped));
+}
+
+/// Tally of comparisons: how many hold out of how many were possible.
+struct Tally {
+  std::size_t hold = 0, total = 0;
+  std::vector<std::string> misses;
+  void add(bool ok, const std::string& what) {
+    ++total;
+    hold += ok ? 1 : 0;
+    if (!ok && misses.size() < 5) misses.push_back(what);
+  }
+  double fraction() const { return total > 0 ? static_cast<double>(hold) / static_cast<double>(total) : 0.0; }
+  std::string text() const {
+    std::string s = fmt::format("{}/{} ({:.0f} %)", hold, total, 100.0 * fraction());
+    for (const auto& m : misses) s += "\n    miss: " + m;
+    return s;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("shipped table: the channel aperture falls with closure stress") {
+  const Shipped s = load();
+  Tally steps, lines;
+  for (std::size_t m = 0; m < s.nm; ++m)
+    for (std::size_t c = 0; c < s.nc; ++c)
+      for (std::size_t e = 0; e < s.ne; ++e)
+        for (std::size_t tau = 0; tau < s.nt; ++tau) {
+          bool all = true;
+          std::size_t valid = 0;
+          for (std::size_t k = 0; k + 1 < s.ns; ++k) {
+            const std::size_t a = s.at(m, c, e, tau, k), b = s.at(m, c, e, tau, k + 1);
+            if (!s.valid(a) || !s.valid(b)) continue;
+            ++valid;
+            const bool ok = s.wf(b) < s.wf(a);
+            all = all && ok;
+            steps.add(ok, fmt::format("{} sigma {} -> {} MPa: w_f {:.4f} -> {:.4f} mm", s.where(m, c, e, tau),
+                                      s.t.axes.stress_Pa[k] * 1e-6, s.t.axes.stress_Pa[k + 1] * 1e-6,
+                                      s.wf(a) * 1e3, s.wf(b) * 1e3));
+          }
+          if (valid > 0) lines.add(all, s.where(m, c, e, tau));
+        }
+  MESSAGE("w_f falls between neighbouring stages in " << steps.text());
+  MESSAGE("lines (mesh, c, E, tau) falling at every stage: " << lines.text());
+  REQUIRE(steps.total > 0);
+  CHECK(steps.fraction() >= 0.95);
+}
+
+TEST_CASE("shipped table: larger tau keeps more aperture at the same stress") {
+  const Shipped s = load();
+  Tally t;
+  for (std::size_t m = 0; m < s.nm; ++m)
+    for (std::size_t c = 0; c < s.nc; ++c)
+      for (std::size_t e = 0; e < s.ne; ++e)
+        for (std::size_t k = 0; k < s.ns; ++k)
+          for (std::size_t tau = 0; tau + 1 < s.nt; ++tau) {
+            const std::size_t a = s.at(m, c, e, tau, k), b = s.at(m, c, e, tau + 1, k);
+            if (!s.valid(a) || !s.valid(b)) continue;
+            t.add(s.wf(b) > s.wf(a), fmt::format("{} -> tau {:.3g} at {} MPa: w_f {:.4f} -> {:.4f} mm",
+                                                 s.where(m, c, e, tau), s.t.axes.tau[tau + 1],
+                                                 s.t.axes.stress_Pa[k] * 1e-6, s.wf(a) * 1e3, s.wf(b) * 1e3));
+          }
+  MESSAGE("w_f(tau_{i+1}) > w_f(tau_i) at fixed (mesh, c, E, sigma): " << t.text());
+  REQUIRE(t.total > 0);
+  CHECK(t.fraction() >= 0.9);
+}
+
+TEST_CASE("shipped table: K(tau) at fixed stress has an interior maximum") {
+  const Shipped s = load();
+  Tally t;
+  std::vector<double> argmax;
+  for (std::size_t m = 0; m < s.nm; ++m)
+    for (std::size_t c = 0; c < s.nc; ++c)
+      for (std::size_t e = 0; e < s.ne; ++e)
+        for (std::size_t k = 0; k < s.ns; ++k) {
+          std::size_t best = 0, n = 0;
+          double kbest = -1;
+          bool complete = true;
+          for (std::size_t tau = 0; tau < s.nt; ++tau) {
+            const std::size_t node = s.at(m, c, e, tau, k);
+            if (!s.valid(node)) {
+              complete = false;
+              continue;
+            }
+            ++n;
+            const double K = s.K(node, m, tau);
+            if (K > kbest) {
+              kbest = K;
+              best = tau;
+            }
+          }
+          if (!complete || n < 3) continue;  // needs the whole tau axis at this stress
+          const bool interior = best > 0 && best + 1 < s.nt;
+          t.add(interior, fmt::format("{} c={} E={} sigma={} MPa: argmax at tau {:.3g}", s.t.axes.mesh[m].label,
+                                      s.t.axes.concentration_kg_m2[c], s.t.axes.modulus_Pa[e] * 1e-9,
+                                      s.t.axes.stress_Pa[k] * 1e-6, s.t.axes.tau[best]));
+          if (interior) argmax.push_back(s.t.axes.tau[best]);
+        }
+  std::sort(argmax.begin(), argmax.end());
+  MESSAGE("K(tau) lines with the maximum inside the tau axis: " << t.text());
+  if (!argmax.empty()) {
+    MESSAGE("tau of the interior maxima: min " << argmax.front() << ", median " << argmax[argmax.size() / 2]
+                                                << ", max " << argmax.back());
+  }
+  if (t.total == 0) {
+    WARN_MESSAGE(false, "the table holds no stress with every tau valid: the finding cannot be checked");
+    return;
+  }
+  CHECK(t.fraction() >= 0.5);
+}
+
+TEST_CASE("shipped table: conductivity rises with proppant size and with concentration") {
+  const Shipped s = load();
+  Tally size, conc;
+  for (std::size_t c = 0; c < s.nc; ++c)
+    for (std::size_t e = 0; e < s.ne; ++e)
+      for (std::size_t tau = 0; tau < s.nt; ++tau)
+        for (std::size_t k = 0; k < s.ns; ++k)
+          for (std::size_t m = 0; m + 1 < s.nm; ++m) {
+            const std::size_t a = s.at(m, c, e, tau, k), b = s.at(m + 1, c, e, tau, k);
+            if (!s.valid(a) || !s.valid(b)) continue;
+            size.add(s.K(b, m + 1, tau) > s.K(a, m, tau),
+                     fmt::format("{} -> {} at tau {:.3g}, {} MPa: K {:.4g} -> {:.4g} um2.cm", s.t.axes.mesh[m].label,
+                                 s.t.axes.mesh[m + 1].label, s.t.axes.tau[tau], s.t.axes.stress_Pa[k] * 1e-6,
+                                 s.K(a, m, tau) * 1e14, s.K(b, m + 1, tau) * 1e14));
+          }
+  for (std::size_t m = 0; m < s.nm; ++m)
+    for (std::size_t e = 0; e < s.ne; ++e)
+      for (std::size_t tau = 0; tau < s.nt; ++tau)
+        for (std::size_t k = 0; k < s.ns; ++k)
+          for (std::size_t c = 0; c + 1 < s.nc; ++c) {
+            const std::size_t a = s.at(m, c, e, tau, k), b = s.at(m, c + 1, e, tau, k);
+            if (!s.valid(a) || !s.valid(b)) continue;
+            conc.add(s.K(b, m, tau) > s.K(a, m, tau),
+                     fmt::format("{} c {} -> {} at tau {:.3g}, {} MPa: K {:.4g} -> {:.4g} um2.cm",
+                                 s.t.axes.mesh[m].label, s.t.axes.concentration_kg_m2[c],
+                                 s.t.axes.concentration_kg_m2[c + 1], s.t.axes.tau[tau], s.t.axes.stress_Pa[k] * 1e-6,
+                                 s.K(a, m, tau) * 1e14, s.K(b, m, tau) * 1e14));
+          }
+  MESSAGE("K rises with the next coarser mesh (same c, E, tau, sigma): " << size.text());
+  MESSAGE("K rises with the next higher concentration (same mesh, E, tau, sigma): " << conc.text());
+  if (size.total == 0) WARN_MESSAGE(false, "the table holds no pair of meshes at equal (c, E, tau, sigma)");
+  if (conc.total == 0) WARN_MESSAGE(false, "the table holds no pair of concentrations at equal (mesh, E, tau, sigma)");
+  if (size.total > 0) CHECK(size.fraction() >= 0.9);
+  if (conc.total > 0) CHECK(conc.fraction() >= 0.9);
+}
+
+TEST_CASE("shipped table: porosity first falls, then rises with stress (weaker pillars)") {
+  const Shipped s = load();
+  // A line (mesh, c, E, tau) along sigma shows the U if its minimum is interior and the porosity at the
+  // last valid stage exceeds the minimum by more than 0.005 and by more than twice the seed spread.
+  Tally u;
+  std::vector<std::string> u_lines;
+  for (std::size_t m = 0; m < s.nm; ++m)
+    for (std::size_t c = 0; c < s.nc; ++c)
+      for (std::size_t e = 0; e < s.ne; ++e)
+        for (std::size_t tau = 0; tau < s.nt; ++tau) {
+          std::vector<std::size_t> nodes;
+          for (std::size_t k = 0; k < s.ns; ++k) {
+            if (s.valid(s.at(m, c, e, tau, k))) nodes.push_back(s.at(m, c, e, tau, k));
+          }
+          if (nodes.size() < 3) continue;
+          std::size_t imin = 0;
+          for (std::size_t i = 1; i < nodes.size(); ++i) {
+            if (s.phi(nodes[i]) < s.phi(nodes[imin])) imin = i;
+          }
+          const double rise = s.phi(nodes.back()) - s.phi(nodes[imin]);
+          const bool shape = imin > 0 && imin + 1 < nodes.size() && rise > 0.005 &&
+                             rise > 2.0 * std::max(s.phi_spread(nodes.back()), s.phi_spread(nodes[imin]));
+          const std::string what =
+              fmt::format("{}: phi {:.4f} -> min {:.4f} -> last {:.4f}", s.where(m, c, e, tau), s.phi(nodes.front()),
+                          s.phi(nodes[imin]), s.phi(nodes.back()));
+          u.add(shape, what);
+          if (shape && u_lines.size() < 8) u_lines.push_back(what);
+        }
+  MESSAGE("lines whose porosity falls then rises: " << u.text());
+  for (const auto& l : u_lines) MESSAGE("  U: " << l);
+  REQUIRE(u.total > 0);
+  if (u.hold == 0) {
+    WARN_MESSAGE(false, "no line of the table shows the paper's falling-then-rising porosity");
+  } else {
+    CHECK(u.hold > 0);
+  }
+}
