@@ -183,19 +183,72 @@ surrogate::Table trim_to_valid(const surrogate::Table& t) {
   const surrogate::Axes& ax = t.axes;
   const std::array<std::size_t, 5> n{ax.mesh.size(), ax.concentration_kg_m2.size(), ax.modulus_Pa.size(),
                                      ax.tau.size(), ax.stress_Pa.size()};
+  // The box: per axis the kept indices. Start from the values that hold at least one valid node.
   std::array<std::vector<char>, 5> keep;
   for (std::size_t d = 0; d < 5; ++d) keep[d].assign(n[d], 0);
   bool any = false;
-  for (std::size_t a = 0; a < n[0]; ++a)
-    for (std::size_t b = 0; b < n[1]; ++b)
-      for (std::size_t c = 0; c < n[2]; ++c)
-        for (std::size_t d = 0; d < n[3]; ++d)
-          for (std::size_t e = 0; e < n[4]; ++e) {
-            if (!t.valid[ax.index(a, b, c, d, e)]) continue;
-            keep[0][a] = keep[1][b] = keep[2][c] = keep[3][d] = keep[4][e] = 1;
-            any = true;
-          }
+  const auto for_each = [&](auto&& fn) {
+    for (std::size_t a = 0; a < n[0]; ++a)
+      for (std::size_t b = 0; b < n[1]; ++b)
+        for (std::size_t c = 0; c < n[2]; ++c)
+          for (std::size_t d = 0; d < n[3]; ++d)
+            for (std::size_t e = 0; e < n[4]; ++e) fn(std::array<std::size_t, 5>{a, b, c, d, e});
+  };
+  for_each([&](const std::array<std::size_t, 5>& i) {
+    if (!t.valid[ax.index(i[0], i[1], i[2], i[3], i[4])]) return;
+    for (std::size_t d = 0; d < 5; ++d) keep[d][i[d]] = 1;
+    any = true;
+  });
   if (!any) throw std::runtime_error("the table holds no valid node (no finished, converged DEM point yet)");
+  // Greedy: while the box holds an invalid node, drop the axis value whose slice has the largest
+  // share of invalid nodes (ties: an interior value before an edge value, so the ranges survive;
+  // then σ, τ, E, c, mesh).
+  for (;;) {
+    std::array<std::vector<std::size_t>, 5> bad, total;
+    for (std::size_t d = 0; d < 5; ++d) {
+      bad[d].assign(n[d], 0);
+      total[d].assign(n[d], 0);
+    }
+    std::size_t invalid = 0;
+    for_each([&](const std::array<std::size_t, 5>& i) {
+      for (std::size_t d = 0; d < 5; ++d)
+        if (!keep[d][i[d]]) return;
+      const bool ok = t.valid[ax.index(i[0], i[1], i[2], i[3], i[4])] != 0;
+      invalid += ok ? 0 : 1;
+      for (std::size_t d = 0; d < 5; ++d) {
+        ++total[d][i[d]];
+        bad[d][i[d]] += ok ? 0 : 1;
+      }
+    });
+    if (invalid == 0) break;
+    const std::array<std::size_t, 5> order{4, 3, 2, 1, 0};
+    std::size_t best_d = 5, best_i = 0;
+    double best_share = -1.0;
+    bool best_interior = false;
+    for (std::size_t d : order) {
+      std::size_t first = n[d], last = 0, kept = 0;
+      for (std::size_t i = 0; i < n[d]; ++i) {
+        if (!keep[d][i]) continue;
+        first = std::min(first, i);
+        last = i;
+        ++kept;
+      }
+      if (kept < 2) continue;  // an axis keeps at least one value
+      for (std::size_t i = 0; i < n[d]; ++i) {
+        if (!keep[d][i] || bad[d][i] == 0) continue;
+        const double share = static_cast<double>(bad[d][i]) / static_cast<double>(total[d][i]);
+        const bool interior = i != first && i != last;
+        if (share > best_share + 1e-12 || (std::abs(share - best_share) <= 1e-12 && interior && !best_interior)) {
+          best_share = share;
+          best_d = d;
+          best_i = i;
+          best_interior = interior;
+        }
+      }
+    }
+    if (best_d == 5) throw std::runtime_error("the table holds no fully valid sub-grid");
+    keep[best_d][best_i] = 0;
+  }
   std::array<std::vector<std::size_t>, 5> idx;
   for (std::size_t d = 0; d < 5; ++d)
     for (std::size_t i = 0; i < n[d]; ++i)
@@ -216,7 +269,6 @@ surrogate::Table trim_to_valid(const surrogate::Table& t) {
   for (std::size_t i = 0; i < n[4]; ++i)
     keep[4][i] ? out.stress_Pa.push_back(ax.stress_Pa[i]) : note("stress_MPa", fmt::format("{}", ax.stress_Pa[i] * 1e-6));
   surrogate::Table r = surrogate::Table::allocate(out);
-  std::size_t valid = 0;
   for (std::size_t a = 0; a < idx[0].size(); ++a)
     for (std::size_t b = 0; b < idx[1].size(); ++b)
       for (std::size_t c = 0; c < idx[2].size(); ++c)
@@ -230,13 +282,14 @@ surrogate::Table trim_to_valid(const surrogate::Table& t) {
             }
             r.valid[to] = t.valid[from];
             r.seeds[to] = t.seeds[from];
-            valid += t.valid[from];
           }
+  std::size_t valid_all = 0;
+  for (unsigned char v : t.valid) valid_all += v;
   r.provenance = t.provenance;
   r.provenance.plan_text += fmt::format(
-      "\n# chanfrac campaign assemble: table trimmed to the axis values holding valid nodes ({} of {} nodes "
-      "valid); dropped: {}\n",
-      valid, out.size(), dropped.empty() ? "none" : dropped);
+      "\n# chanfrac campaign assemble: the largest fully valid sub-grid found greedily, {} nodes (the plan "
+      "grid has {} nodes, {} valid); dropped: {}\n",
+      out.size(), ax.size(), valid_all, dropped.empty() ? "none" : dropped);
   return r;
 }
 

@@ -31,9 +31,12 @@ struct Assembly {
 /// Build the table from whatever the store holds (missing and failed points leave invalid nodes).
 Assembly assemble(const Plan& plan, const Store& store);
 
-/// The table restricted to the axis values (mesh, c, E, τ, σ) at which at least one node is valid,
-/// mask kept (a node inside the kept grid may still be invalid). Throws std::runtime_error if no node is
-/// valid. The plan text in the provenance gets a trailing TOML comment listing the dropped values.
+/// The table restricted to a fully valid sub-grid (every node valid, so a surrogate on it never meets a
+/// hole): starting from the axis values that hold a valid node, the value (on any axis) whose slice has
+/// the largest share of invalid nodes is dropped until none is left (ties: interior values first, so
+/// axis ranges survive; then σ, τ, E, c, mesh). Greedy, so not always the largest such box. Throws
+/// std::runtime_error if no node is valid. The provenance plan text gets a trailing TOML comment listing
+/// the dropped values.
 surrogate::Table trim_to_valid(const surrogate::Table& t);
 
 /// assemble() and write the table to plan.output (atomically, via surrogate::write_table): the full

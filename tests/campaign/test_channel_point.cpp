@@ -155,36 +155,40 @@ TEST_CASE("[[priority]] runs the listed points first without changing the table 
                        std::invalid_argument);
 }
 
-TEST_CASE("the trimmed table keeps exactly the axis values that hold a valid node") {
+TEST_CASE("the trimmed table is a fully valid sub-grid, dropping the value with the most holes") {
   surrogate::Axes ax;
   ax.mesh = {{"40/70", 0.42e-3, 0.84e-3, 0.63e-3}, {"20/40", 0.84e-3, 1.68e-3, 1.26e-3}};
   ax.concentration_kg_m2 = {6, 8};
   ax.modulus_Pa = {24e9, 32e9, 40e9};
-  ax.tau = {0.5, 1.0};
+  ax.tau = {0.1, 0.5, 0.75, 1.0};
   ax.stress_Pa = {10e6, 20e6, 30e6};
   surrogate::Table t = surrogate::Table::allocate(ax);
-  // Valid: 20/40, c 8, E 32 and 40, both tau, stresses 10 and 20 MPa; one of them left invalid.
+  // Valid: 20/40, c 8, E 32 and 40, every tau, stresses 10 and 20 MPa; then holes: tau 0.1 is crushed
+  // at 20 MPa for both E (its slice is half invalid), one interior node (E 40, tau 0.75, 10 MPa) failed.
   for (std::size_t e = 1; e < 3; ++e)
-    for (std::size_t it = 0; it < 2; ++it)
+    for (std::size_t it = 0; it < 4; ++it)
       for (std::size_t is = 0; is < 2; ++is) {
         const std::size_t n = ax.index(1, 1, e, it, is);
-        for (std::size_t f = 0; f < surrogate::field_count; ++f) t.values[f][n] = 100.0 * static_cast<double>(e) + 10.0 * static_cast<double>(it) + static_cast<double>(is);
+        for (std::size_t f = 0; f < surrogate::field_count; ++f)
+          t.values[f][n] = 100.0 * static_cast<double>(e) + 10.0 * static_cast<double>(it) + static_cast<double>(is);
         t.valid[n] = 1;
         t.seeds[n] = 2;
       }
-  t.valid[ax.index(1, 1, 2, 1, 1)] = 0;
+  t.valid[ax.index(1, 1, 1, 0, 1)] = t.valid[ax.index(1, 1, 2, 0, 1)] = 0;
+  t.valid[ax.index(1, 1, 2, 2, 0)] = 0;
   const surrogate::Table r = trim_to_valid(t);
   REQUIRE(r.axes.mesh.size() == 1);
   CHECK(r.axes.mesh[0].label == "20/40");
   CHECK(r.axes.concentration_kg_m2 == std::vector<double>{8});
   CHECK(r.axes.modulus_Pa == std::vector<double>{32e9, 40e9});
+  // tau 0.1 (share 2/4) goes first; then the interior tau 0.75 (share 1/4, tied with E 40 and 10 MPa,
+  // which are edges): the ranges of E and sigma survive.
   CHECK(r.axes.tau == std::vector<double>{0.5, 1.0});
   CHECK(r.axes.stress_Pa == std::vector<double>{10e6, 20e6});
-  CHECK(r.at(surrogate::Field::porosity, r.axes.index(0, 0, 1, 1, 0)) == 210.0);
-  CHECK(r.valid[r.axes.index(0, 0, 1, 1, 1)] == 0);  // the mask is kept
-  CHECK(r.valid[r.axes.index(0, 0, 0, 0, 0)] == 1);
-  CHECK(r.provenance.plan_text.find("dropped: mesh 40/70; concentration_kg_m2 6; modulus_GPa 24; stress_MPa 30") !=
-        std::string::npos);
+  for (unsigned char v : r.valid) CHECK(v == 1);
+  CHECK(r.at(surrogate::Field::porosity, r.axes.index(0, 0, 1, 1, 0)) == 230.0);  // E 40, tau 1.0, 10 MPa
+  CHECK(r.provenance.plan_text.find("dropped: mesh 40/70; concentration_kg_m2 6; modulus_GPa 24; tau 0.1; tau 0.75; "
+                                    "stress_MPa 30") != std::string::npos);
   surrogate::Table none = surrogate::Table::allocate(ax);
   CHECK_THROWS_AS((void)trim_to_valid(none), std::runtime_error);
 }
