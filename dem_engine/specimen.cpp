@@ -210,6 +210,9 @@ class InsertGrid {
   std::vector<std::vector<std::size_t>> bins_;
 };
 
+/// An unjammed pack: overlaps below this fraction of the overlap tolerance (see relax below).
+constexpr double kFloatingOverlap = 0.01;
+
 struct Overlaps {
   double pair = 0.0;
   double wall = 0.0;
@@ -396,12 +399,22 @@ PackResult pack_by_radius_expansion(const PackSpec& spec) {
   // Relaxation: until the unbalanced-force ratio is below `ratio` (checked every 100 steps). The
   // final relaxation asks for a ten times smaller ratio: a pack above the jamming fraction of its
   // mould cannot lose its overlaps, and once it is in equilibrium more steps would not change it.
-  const auto relax = [&](std::size_t budget, double ratio) {
+  // Below the jamming fraction the pack has no lasting force network: local damping only acts on
+  // particles that carry a force, so free spheres keep their speed and collide now and then, and the
+  // ratio of the few colliding pairs stays O(1) however long the run (observed: 0.32 after 138 000
+  // steps at φ = 0.503 in a 2.5 mm × 3 mm mould, with no overlap above 1e-4 r_mean). Such a pack is
+  // relaxed when its overlaps, hence its contact forces, are negligible: the largest pair or wall
+  // overlap below kFloatingOverlap × overlap_tolerance × r_mean (at the current size) ends the stage
+  // as well as the ratio does.
+  const auto relax = [&](std::size_t budget, double ratio, double scale) {
+    const double floating = kFloatingOverlap * spec.overlap_tolerance * scale * res.mean_radius;
     std::size_t done = 0;
     while (done < budget) {
       w.step(100);
       done += 100;
       if (w.unbalanced_force_ratio() < ratio) break;
+      const Overlaps o = largest_overlaps(w);
+      if (o.pair <= floating && o.wall <= floating) break;
     }
     return done;
   };
@@ -414,16 +427,19 @@ PackResult pack_by_radius_expansion(const PackSpec& spec) {
     // the time step was set for the final size (m/k ∝ r² for fixed density; scaled to r_max²).
     const double m = sphere_mass(frictionless.density, s * radii.front());
     w.set_timestep(0.2 * std::sqrt(m / (6.0 * particle_normal_stiffness(frictionless, s * radii.front()))));
-    steps += relax(spec.max_steps_per_stage, spec.relax_ratio);
+    steps += relax(spec.max_steps_per_stage, spec.relax_ratio, s);
   }
-  steps += relax(spec.max_final_steps, 0.1 * spec.relax_ratio);
+  steps += relax(spec.max_final_steps, 0.1 * spec.relax_ratio, 1.0);
 
   const Overlaps o = largest_overlaps(w);
   res.max_overlap = std::max(0.0, o.pair);
   res.max_wall_overlap = std::max(0.0, o.wall);
   res.unbalanced_ratio = w.unbalanced_force_ratio();
   res.steps = steps;
-  res.converged = res.unbalanced_ratio < spec.relax_ratio && res.max_overlap <= spec.overlap_tolerance * res.mean_radius &&
+  const double floating = kFloatingOverlap * spec.overlap_tolerance * res.mean_radius;
+  const bool at_rest = res.unbalanced_ratio < spec.relax_ratio ||
+                       (res.max_overlap <= floating && res.max_wall_overlap <= floating);
+  res.converged = at_rest && res.max_overlap <= spec.overlap_tolerance * res.mean_radius &&
                   res.max_wall_overlap <= spec.overlap_tolerance * res.mean_radius;
   const auto& p = w.particles();
   double vol = 0.0;

@@ -106,8 +106,11 @@ enum class PackContainer : std::uint8_t { kCylinder, kBox };
 /// `growth_stages` equal steps of the scale factor s_k = s₀ + (1 − s₀) k / K; after each step the
 /// World runs until the unbalanced-force ratio is below `relax_ratio` (checked every 100 steps, at
 /// most `max_steps_per_stage`); (4) at full size it relaxes until the ratio is below 0.1 relax_ratio
-/// (or `max_final_steps`). The pack is `converged` when, in addition, the largest pair and wall
-/// overlaps are below overlap_tolerance · r_mean. A target above the jamming fraction of the mould
+/// (or `max_final_steps`). A pack below its jamming fraction has no lasting force network and its
+/// ratio (a few colliding pairs) stays O(1); it is at rest once the largest pair and wall overlaps
+/// are below 0.01 overlap_tolerance · r_mean (negligible contact forces), which also ends a stage.
+/// The pack is `converged` when it is at rest (ratio below relax_ratio, or that overlap criterion)
+/// and the largest pair and wall overlaps are below overlap_tolerance · r_mean. A target above the jamming fraction of the mould
 /// (measured: ≈ 0.55 for 20/40 in the 10 mm × 6 mm pillar mould, where the mould is only ~5 particle
 /// diameters tall) cannot be met without overlaps: the result is then a pre-compressed pack with
 /// converged = false and its max_overlap reported; the caller decides whether to accept it.

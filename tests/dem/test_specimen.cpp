@@ -184,6 +184,7 @@ double volume_fraction(const PackResult& p) {
 
 TEST_CASE("radius expansion: cylinder pack hits the target solid fraction with overlaps <= 1 % r_mean") {
   PackSpec spec;
+  spec.threads = 1;  // one thread: the machine is shared, OpenMP teams on busy cores crawl
   spec.container = PackContainer::kCylinder;
   spec.cylinder = {0, 0, 2.5e-3, 0, 3e-3};
   spec.r_min = 0.3e-3;
@@ -220,6 +221,7 @@ TEST_CASE("radius expansion: cylinder pack hits the target solid fraction with o
 
 TEST_CASE("radius expansion: dense box pack (40/70 radii, 0.55) converges; bonds match brute force") {
   PackSpec spec;
+  spec.threads = 1;
   spec.container = PackContainer::kBox;
   spec.box = {{0, 0, 0}, {4e-3, 4e-3, 3e-3}};
   spec.r_min = 0.21e-3;
@@ -245,6 +247,7 @@ TEST_CASE("radius expansion: dense box pack (40/70 radii, 0.55) converges; bonds
 
 TEST_CASE("radius expansion above the mould's jamming fraction: target met, overlap reported honestly") {
   PackSpec spec;
+  spec.threads = 1;
   spec.container = PackContainer::kCylinder;
   spec.cylinder = {0, 0, 2.5e-3, 0, 3e-3};
   spec.r_min = 0.3e-3;
