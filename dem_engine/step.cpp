@@ -20,28 +20,73 @@ namespace {
 
 inline double sgn(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
 
-/// Relative kinematics of a pair at its contact point (centre line, middle of the overlap or gap).
+/// Relative kinematics of a pair at its contact point (centre line, middle of the overlap or gap),
+/// written out in scalars (the pair loops are the hot path; Vec3 temporaries cost register spills).
 struct PairGeom {
-  Vec3 n;
+  double nx, ny, nz;  ///< unit normal from A to B
   double overlap;
-  double da, db;  ///< lever arms from the centres to the contact point
-  double vn;      ///< separation rate (v_rel · n)
-  Vec3 vt;        ///< tangential relative velocity of B w.r.t. A
-  double spin;    ///< ½ (ω_A + ω_B) · n
+  double da, db;      ///< lever arms from the centres to the contact point
+  double vn;          ///< separation rate (v_rel · n)
+  double tx, ty, tz;  ///< tangential relative velocity of B w.r.t. A at the contact point
+  double spin;        ///< ½ (ω_A + ω_B) · n
 };
 
-inline PairGeom pair_geom(const KinRec& a, const KinRec& b, double r, const Vec3& d) {
+[[gnu::always_inline]] inline PairGeom pair_geom(const KinRec& a, const KinRec& b, double r2, double dx, double dy,
+                                                 double dz) {
   PairGeom g;
-  g.n = d * (1.0 / r);
+  const double r = std::sqrt(r2);
+  const double ri = 1.0 / r;
+  g.nx = dx * ri;
+  g.ny = dy * ri;
+  g.nz = dz * ri;
   g.overlap = a.r + b.r - r;
   g.da = a.r - 0.5 * g.overlap;
   g.db = b.r - 0.5 * g.overlap;
-  const Vec3 arm{g.da * a.wx + g.db * b.wx, g.da * a.wy + g.db * b.wy, g.da * a.wz + g.db * b.wz};
-  const Vec3 vrel = Vec3{b.vx - a.vx, b.vy - a.vy, b.vz - a.vz} - cross(arm, g.n);
-  g.vn = dot(vrel, g.n);
-  g.vt = vrel - g.vn * g.n;
-  g.spin = 0.5 * ((a.wx + b.wx) * g.n.x + (a.wy + b.wy) * g.n.y + (a.wz + b.wz) * g.n.z);
+  // v_rel = v_B − v_A − (d_A ω_A + d_B ω_B) × n
+  const double ax = g.da * a.wx + g.db * b.wx, ay = g.da * a.wy + g.db * b.wy, az = g.da * a.wz + g.db * b.wz;
+  const double vx = b.vx - a.vx - (ay * g.nz - az * g.ny);
+  const double vy = b.vy - a.vy - (az * g.nx - ax * g.nz);
+  const double vz = b.vz - a.vz - (ax * g.ny - ay * g.nx);
+  g.vn = vx * g.nx + vy * g.ny + vz * g.nz;
+  g.tx = vx - g.vn * g.nx;
+  g.ty = vy - g.vn * g.ny;
+  g.tz = vz - g.vn * g.nz;
+  g.spin = 0.5 * ((a.wx + b.wx) * g.nx + (a.wy + b.wy) * g.ny + (a.wz + b.wz) * g.nz);
   return g;
+}
+
+/// rotate_into_plane (contact_law.hpp) on scalars: project out the normal part, restore |h|, spin by θ.
+[[gnu::always_inline]] inline void rotate_in_place(double& hx, double& hy, double& hz, const PairGeom& g,
+                                                   double theta) {
+  const double h2 = hx * hx + hy * hy + hz * hz;
+  if (h2 == 0.0) return;
+  const double hn = hx * g.nx + hy * g.ny + hz * g.nz;
+  double px = hx - hn * g.nx, py = hy - hn * g.ny, pz = hz - hn * g.nz;
+  const double p2 = px * px + py * py + pz * pz;
+  if (p2 > 0.0) {
+    const double f = std::sqrt(h2 / p2);
+    px *= f;
+    py *= f;
+    pz *= f;
+  }
+  hx = px + theta * (g.ny * pz - g.nz * py);
+  hy = py + theta * (g.nz * px - g.nx * pz);
+  hz = pz + theta * (g.nx * py - g.ny * px);
+}
+
+/// Separation vector B − A of a pair with periodic image code `code` (13 = no image).
+[[gnu::always_inline]] inline void separation(const KinRec& a, const KinRec& b, const Vec3* shift, std::uint32_t code,
+                                              double& dx, double& dy, double& dz) {
+  if (code == 13) {
+    dx = b.x - a.x;
+    dy = b.y - a.y;
+    dz = b.z - a.z;
+  } else {
+    const Vec3& sh = shift[code];
+    dx = b.x + sh.x - a.x;
+    dy = b.y + sh.y - a.y;
+    dz = b.z + sh.z - a.z;
+  }
 }
 
 /// Result of one interaction: force on j, torques on i and j.
@@ -78,46 +123,106 @@ inline void accumulate(Acc* acc, std::uint32_t i, std::uint32_t j, const PairRes
   b.t[2] += r.tj.z;
 }
 
-/// Linear contact of one neighbour pair (contact_law.hpp). Returns false if the pair does not touch.
-[[gnu::always_inline]] inline bool contact_kernel(const KinRec* kin, const std::array<Vec3, 27>& shift, PairSlot& s, PairResult& out,
-                           double dt) {
+/// Linear contact of one neighbour pair (contact_law.hpp: contact_normal_force, contact_shear_update, the
+/// same operations in scalars). Returns false if the pair does not touch.
+[[gnu::always_inline]] inline bool contact_kernel(const KinRec* kin, const Vec3* shift, PairSlot& s, PairResult& out,
+                                                  double dt) {
   const KinRec& a = kin[s.i];
   const KinRec& b = kin[s.j];
-  const Vec3& sh = shift[s.code];
-  const Vec3 d{b.x + sh.x - a.x, b.y + sh.y - a.y, b.z + sh.z - a.z};
-  const double r2 = dot(d, d);
+  double dx, dy, dz;
+  separation(a, b, shift, s.code, dx, dy, dz);
+  const double r2 = dx * dx + dy * dy + dz * dz;
   const double rs = a.r + b.r;
   if (r2 >= rs * rs) {
-    s.hx = s.hy = s.hz = 0.0;
+    // Not touching: the shear history is reset (only written when set, to keep the line clean).
+    if (s.hx != 0.0 || s.hy != 0.0 || s.hz != 0.0) s.hx = s.hy = s.hz = 0.0;
     return false;
   }
-  const PairGeom g = pair_geom(a, b, std::sqrt(r2), d);
+  const PairGeom g = pair_geom(a, b, r2, dx, dy, dz);
   const double fn = contact_normal_force(s.kn, g.overlap, s.damp_n, g.vn);
-  Vec3 spring{s.hx, s.hy, s.hz};
-  const Vec3 fs = contact_shear_update(spring, g.n, g.spin * dt, g.vt, s.ks, s.damp_t, s.mu * fn, dt);
-  s.hx = spring.x;
-  s.hy = spring.y;
-  s.hz = spring.z;
-  const Vec3 c = cross(g.n, fs);
-  out.f = fn * g.n + fs;
-  out.ti = -g.da * c;
-  out.tj = -g.db * c;
+  // Shear spring: rotate into the current plane, increment by −k_s v_t dt, cap total (spring + dashpot).
+  double hx = s.hx, hy = s.hy, hz = s.hz;
+  rotate_in_place(hx, hy, hz, g, g.spin * dt);
+  const double ksdt = s.ks * dt;
+  hx -= ksdt * g.tx;
+  hy -= ksdt * g.ty;
+  hz -= ksdt * g.tz;
+  double fx = hx - s.damp_t * g.tx, fy = hy - s.damp_t * g.ty, fz = hz - s.damp_t * g.tz;
+  const double t2 = fx * fx + fy * fy + fz * fz;
+  const double mu_fn = s.mu * fn;
+  if (t2 > mu_fn * mu_fn) {
+    const double c = t2 > 0.0 ? mu_fn / std::sqrt(t2) : 0.0;
+    fx *= c;
+    fy *= c;
+    fz *= c;
+    hx = fx + s.damp_t * g.tx;
+    hy = fy + s.damp_t * g.ty;
+    hz = fz + s.damp_t * g.tz;
+  }
+  s.hx = hx;
+  s.hy = hy;
+  s.hz = hz;
+  // c = n × F_s; torques −d_A c on A and −d_B c on B.
+  const double cx = g.ny * fz - g.nz * fy, cy = g.nz * fx - g.nx * fz, cz = g.nx * fy - g.ny * fx;
+  out.f = {fn * g.nx + fx, fn * g.ny + fy, fn * g.nz + fz};
+  out.ti = {-g.da * cx, -g.da * cy, -g.da * cz};
+  out.tj = {-g.db * cx, -g.db * cy, -g.db * cz};
   return true;
 }
 
-/// Parallel bond (parallel_bond.hpp). Returns 0 if broken before, 1 if it acts, 2 if it broke now.
-[[gnu::always_inline]] inline int bond_kernel(const KinRec* kin, const std::array<Vec3, 27>& shift, BondArrays& b,
-                       const std::uint8_t* codes, std::size_t m, PairResult& out, double dt) {
+/// bond_failure(p, bond_peak_stress(p, l)) without square roots: σ̄ ≥ σ̄_c ⇔ |M̄_b| R̄/I ≥ σ̄_c + F̄_n/A,
+/// τ̄ ≥ τ̄_c ⇔ |F̄_s| ≥ A (τ̄_c − |M̄_t| R̄/J), each side compared squared when it is positive.
+[[gnu::always_inline]] inline BondFailureMode bond_failure_fast(const BondParams& p, const BondLoad& l) {
+  const double rhs_t = p.tensile_strength + l.fn / p.area;
+  const double rb = p.radius / p.inertia;
+  if (rhs_t <= 0.0 || dot(l.bend, l.bend) * (rb * rb) >= rhs_t * rhs_t) return BondFailureMode::kTension;
+  const double rhs_s = p.area * (p.shear_strength - std::abs(l.twist) * p.radius / p.polar);
+  if (rhs_s <= 0.0 || dot(l.fs, l.fs) >= rhs_s * rhs_s) return BondFailureMode::kShear;
+  return BondFailureMode::kIntact;
+}
+
+/// Raw pointers to the bond arrays (so that stores into one array do not force reloads of the others'
+/// vector bookkeeping).
+struct BondPtrs {
+  const std::uint32_t* a;
+  const std::uint32_t* b;
+  BondFailureMode* state;
+  double *fn, *fsx, *fsy, *fsz, *twist, *bendx, *bendy, *bendz;
+  const BondParams* params;
+  const std::uint8_t* code;
+  explicit BondPtrs(BondArrays& x, const std::uint8_t* codes)
+      : a(x.a.data()), b(x.b.data()), state(x.state.data()), fn(x.fn.data()), fsx(x.fsx.data()),
+        fsy(x.fsy.data()), fsz(x.fsz.data()), twist(x.twist.data()), bendx(x.bendx.data()),
+        bendy(x.bendy.data()), bendz(x.bendz.data()), params(x.params.data()), code(codes) {}
+};
+
+/// Parallel bond (parallel_bond.hpp: bond_load_update, the same operations in scalars). Returns 0 if broken
+/// before, 1 if it acts, 2 if it broke now.
+[[gnu::always_inline]] inline int bond_kernel(const KinRec* kin, const Vec3* shift, const BondPtrs& b, std::size_t m,
+                                              PairResult& out, double dt) {
   if (b.state[m] != BondFailureMode::kIntact) return 0;
-  const std::uint32_t i = b.a[m], j = b.b[m];
-  const KinRec& ka = kin[i];
-  const KinRec& kb = kin[j];
-  const Vec3& sh = shift[codes[m]];
-  const Vec3 d{kb.x + sh.x - ka.x, kb.y + sh.y - ka.y, kb.z + sh.z - ka.z};
-  const PairGeom g = pair_geom(ka, kb, norm(d), d);
+  const KinRec& ka = kin[b.a[m]];
+  const KinRec& kb = kin[b.b[m]];
+  double dx, dy, dz;
+  separation(ka, kb, shift, b.code[m], dx, dy, dz);
+  const PairGeom g = pair_geom(ka, kb, dx * dx + dy * dy + dz * dz, dx, dy, dz);
   const BondParams& p = b.params[m];
-  const Vec3 rel_spin{kb.wx - ka.wx, kb.wy - ka.wy, kb.wz - ka.wz};
-  const BondLoad l = bond_load_update(p, b.load(m), g.n, g.spin * dt, g.vn, g.vt, rel_spin, dt);
+  const double theta = g.spin * dt;
+  BondLoad l;
+  // ΔF̄_n = k̄_n A ΔU_n with ΔU_n = −v_n dt; ΔF̄_s = −k̄_s A v_t dt.
+  l.fn = b.fn[m] - p.kn * p.area * g.vn * dt;
+  double sx = b.fsx[m], sy = b.fsy[m], sz = b.fsz[m];
+  rotate_in_place(sx, sy, sz, g, theta);
+  const double ksa = p.ks * p.area * dt;
+  l.fs = {sx - ksa * g.tx, sy - ksa * g.ty, sz - ksa * g.tz};
+  // Δθ = (ω_B − ω_A) dt split into twist (along n) and bending (in the plane).
+  const double wx = kb.wx - ka.wx, wy = kb.wy - ka.wy, wz = kb.wz - ka.wz;
+  const double wn = wx * g.nx + wy * g.ny + wz * g.nz;
+  l.twist = b.twist[m] - p.ks * p.polar * wn * dt;
+  double mx = b.bendx[m], my = b.bendy[m], mz = b.bendz[m];
+  rotate_in_place(mx, my, mz, g, theta);
+  const double kni = p.kn * p.inertia * dt;
+  l.bend = {mx - kni * (wx - wn * g.nx), my - kni * (wy - wn * g.ny), mz - kni * (wz - wn * g.nz)};
   b.fn[m] = l.fn;
   b.fsx[m] = l.fs.x;
   b.fsy[m] = l.fs.y;
@@ -126,16 +231,17 @@ inline void accumulate(Acc* acc, std::uint32_t i, std::uint32_t j, const PairRes
   b.bendx[m] = l.bend.x;
   b.bendy[m] = l.bend.y;
   b.bendz[m] = l.bend.z;
-  const BondFailureMode mode = bond_failure(p, bond_peak_stress(p, l));
+  const BondFailureMode mode = bond_failure_fast(p, l);
   if (mode != BondFailureMode::kIntact) {
     b.state[m] = mode;
     return 2;
   }
-  const Vec3 c = cross(g.n, l.fs);
-  const Vec3 moment = l.twist * g.n + l.bend;
-  out.f = l.fn * g.n + l.fs;
-  out.ti = -g.da * c - moment;
-  out.tj = -g.db * c + moment;
+  const double cx = g.ny * l.fs.z - g.nz * l.fs.y, cy = g.nz * l.fs.x - g.nx * l.fs.z,
+               cz = g.nx * l.fs.y - g.ny * l.fs.x;
+  const double mox = l.twist * g.nx + l.bend.x, moy = l.twist * g.ny + l.bend.y, moz = l.twist * g.nz + l.bend.z;
+  out.f = {l.fn * g.nx + l.fs.x, l.fn * g.ny + l.fs.y, l.fn * g.nz + l.fs.z};
+  out.ti = {-g.da * cx - mox, -g.da * cy - moy, -g.da * cz - moz};
+  out.tj = {-g.db * cx + mox, -g.db * cy + moy, -g.db * cz + moz};
   return 1;
 }
 
@@ -285,21 +391,35 @@ void World::Impl::step_once() {
   std::uint8_t* const tc = touch.data();
   KinRec* const kn = kin.data();
   Acc* const ac = acc.data();
-  const std::uint8_t* const codes = bond_code.data();
-  const auto& sh = shift;
+  const BondPtrs bp(bonds, bond_code.data());
+  const Vec3* const sh = shift.data();
   Vec3* const pf = pair_f.data();
   Vec3* const bf = bond_f.data();
   last_direct = direct;
+  const bool damped = alpha != 0.0;
+  // Raw pointers to the particle arrays: stores into one must not force reloads of the others' bases.
+  struct {
+    double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *fx, *fy, *fz, *tx, *ty, *tz;
+    const double *ext_fx, *ext_fy, *ext_fz, *ext_tx, *ext_ty, *ext_tz, *radius, *mass, *inertia, *density_scale;
+    const double *rx, *ry, *rz;
+    const std::uint8_t* flags;
+    const std::int32_t* driver;
+  } const P{p.x.data(),      p.y.data(),      p.z.data(),      p.vx.data(),     p.vy.data(),
+            p.vz.data(),     p.wx.data(),     p.wy.data(),     p.wz.data(),     p.fx.data(),
+            p.fy.data(),     p.fz.data(),     p.tx.data(),     p.ty.data(),     p.tz.data(),
+            p.ext_fx.data(), p.ext_fy.data(), p.ext_fz.data(), p.ext_tx.data(), p.ext_ty.data(),
+            p.ext_tz.data(), p.radius.data(), p.mass.data(),   p.inertia.data(), p.density_scale.data(),
+            rx.data(),       ry.data(),       rz.data(),       p.flags.data(),  p.driver.data()};
 
 #pragma omp parallel num_threads(nt)
   {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      kn[i] = KinRec{p.x[i], p.y[i], p.z[i], p.radius[i], p.vx[i], p.vy[i], p.vz[i], 0.0,
-                     p.wx[i], p.wy[i], p.wz[i], 0.0};
-      const double mi = p.mass[i];
-      ac[i] = Acc{{p.ext_fx[i] + mi * g.x, p.ext_fy[i] + mi * g.y, p.ext_fz[i] + mi * g.z},
-                  {p.ext_tx[i], p.ext_ty[i], p.ext_tz[i]}};
+      kn[i] = KinRec{P.x[i], P.y[i], P.z[i], P.radius[i], P.vx[i], P.vy[i], P.vz[i], 0.0,
+                     P.wx[i], P.wy[i], P.wz[i], 0.0};
+      const double mi = P.mass[i];
+      ac[i] = Acc{{P.ext_fx[i] + mi * g.x, P.ext_fy[i] + mi * g.y, P.ext_fz[i] + mi * g.z},
+                  {P.ext_tx[i], P.ext_ty[i], P.ext_tz[i]}};
     }
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];
@@ -314,10 +434,10 @@ void World::Impl::step_once() {
         }
       }
       for (std::size_t m = 0; m < nb; ++m) {
-        const int st = bond_kernel(kn, sh, bonds, codes, m, r, dt);
+        const int st = bond_kernel(kn, sh, bp, m, r, dt);
         if (st == 1) {
           bf[m] = r.f;
-          accumulate(ac, bonds.a[m], bonds.b[m], r);
+          accumulate(ac, bp.a[m], bp.b[m], r);
         } else if (st == 2) {
           failed.push_back(static_cast<std::uint32_t>(m));
         }
@@ -333,7 +453,7 @@ void World::Impl::step_once() {
 #pragma omp for schedule(static)
       for (std::size_t m = 0; m < nb; ++m) {
         PairResult r;
-        const int st = bond_kernel(kn, sh, bonds, codes, m, r, dt);
+        const int st = bond_kernel(kn, sh, bp, m, r, dt);
         if (st == 1) {
           store(bo[m], r);
         } else if (st == 2) {
@@ -351,7 +471,7 @@ void World::Impl::step_once() {
         }
         for (std::uint32_t q = bond_start[i], e = bond_start[i + 1]; q < e; ++q) {
           const std::uint32_t inc = bond_inc[q];
-          if (bonds.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
+          if (bp.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
         }
         ac[i] = a;
       }
@@ -389,34 +509,52 @@ void World::Impl::step_once() {
     for (std::size_t i = 0; i < n; ++i) {
       const Acc& a = ac[i];
       const double f0 = a.f[0], f1 = a.f[1], f2 = a.f[2], t0 = a.t[0], t1 = a.t[1], t2 = a.t[2];
-      p.fx[i] = f0;
-      p.fy[i] = f1;
-      p.fz[i] = f2;
-      p.tx[i] = t0;
-      p.ty[i] = t1;
-      p.tz[i] = t2;
-      const std::uint8_t fl = p.flags[i];
+      P.fx[i] = f0;
+      P.fy[i] = f1;
+      P.fz[i] = f2;
+      P.tx[i] = t0;
+      P.ty[i] = t1;
+      P.tz[i] = t2;
+      const std::uint8_t fl = P.flags[i];
       if (fl & kFlagFixed) continue;
+      double vx = P.vx[i], vy = P.vy[i], vz = P.vz[i];
       if (fl & kFlagDriven) {
-        const Vec3 v = walls[static_cast<std::size_t>(p.driver[i])].velocity;
-        p.vx[i] = v.x;
-        p.vy[i] = v.y;
-        p.vz[i] = v.z;
-        p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+        const Vec3 v = walls[static_cast<std::size_t>(P.driver[i])].velocity;
+        vx = v.x;
+        vy = v.y;
+        vz = v.z;
+        P.wx[i] = P.wy[i] = P.wz[i] = 0.0;
       } else {
-        const double im = dt / (p.mass[i] * p.density_scale[i]);
-        const double ii = dt / (p.inertia[i] * p.density_scale[i]);
-        p.vx[i] += (f0 - alpha * std::abs(f0) * sgn(p.vx[i])) * im;
-        p.vy[i] += (f1 - alpha * std::abs(f1) * sgn(p.vy[i])) * im;
-        p.vz[i] += (f2 - alpha * std::abs(f2) * sgn(p.vz[i])) * im;
-        p.wx[i] += (t0 - alpha * std::abs(t0) * sgn(p.wx[i])) * ii;
-        p.wy[i] += (t1 - alpha * std::abs(t1) * sgn(p.wy[i])) * ii;
-        p.wz[i] += (t2 - alpha * std::abs(t2) * sgn(p.wz[i])) * ii;
+        const double im = dt / (P.mass[i] * P.density_scale[i]);
+        const double ii = dt / (P.inertia[i] * P.density_scale[i]);
+        double wx = P.wx[i], wy = P.wy[i], wz = P.wz[i];
+        if (damped) {
+          vx += (f0 - alpha * std::abs(f0) * sgn(vx)) * im;
+          vy += (f1 - alpha * std::abs(f1) * sgn(vy)) * im;
+          vz += (f2 - alpha * std::abs(f2) * sgn(vz)) * im;
+          wx += (t0 - alpha * std::abs(t0) * sgn(wx)) * ii;
+          wy += (t1 - alpha * std::abs(t1) * sgn(wy)) * ii;
+          wz += (t2 - alpha * std::abs(t2) * sgn(wz)) * ii;
+        } else {  // α = 0: the damping term is exactly zero
+          vx += f0 * im;
+          vy += f1 * im;
+          vz += f2 * im;
+          wx += t0 * ii;
+          wy += t1 * ii;
+          wz += t2 * ii;
+        }
+        P.wx[i] = wx;
+        P.wy[i] = wy;
+        P.wz[i] = wz;
       }
-      p.x[i] += p.vx[i] * dt;
-      p.y[i] += p.vy[i] * dt;
-      p.z[i] += p.vz[i] * dt;
-      const double ddx = p.x[i] - rx[i], ddy = p.y[i] - ry[i], ddz = p.z[i] - rz[i];
+      P.vx[i] = vx;
+      P.vy[i] = vy;
+      P.vz[i] = vz;
+      const double x = P.x[i] + vx * dt, y = P.y[i] + vy * dt, z = P.z[i] + vz * dt;
+      P.x[i] = x;
+      P.y[i] = y;
+      P.z[i] = z;
+      const double ddx = x - P.rx[i], ddy = y - P.ry[i], ddz = z - P.rz[i];
       maxd2 = std::max(maxd2, ddx * ddx + ddy * ddy + ddz * ddz);
     }
   }
