@@ -411,7 +411,78 @@ void World::Impl::step_once() {
             p.ext_tz.data(), p.radius.data(), p.mass.data(),   p.inertia.data(), p.density_scale.data(),
             rx.data(),       ry.data(),       rz.data(),       p.flags.data(),  p.driver.data()};
 
-#pragma omp parallel num_threads(nt)
+  // Leapfrog update of particle i from its summed force/torque; returns its squared drift since the last
+  // neighbour build.
+  const auto integrate = [&](std::size_t i) -> double {
+    const Acc& a = ac[i];
+    const double f0 = a.f[0], f1 = a.f[1], f2 = a.f[2], t0 = a.t[0], t1 = a.t[1], t2 = a.t[2];
+    P.fx[i] = f0;
+    P.fy[i] = f1;
+    P.fz[i] = f2;
+    P.tx[i] = t0;
+    P.ty[i] = t1;
+    P.tz[i] = t2;
+    const std::uint8_t fl = P.flags[i];
+    if (fl & kFlagFixed) return 0.0;
+    double vx = P.vx[i], vy = P.vy[i], vz = P.vz[i];
+    if (fl & kFlagDriven) {
+      const Vec3 v = walls[static_cast<std::size_t>(P.driver[i])].velocity;
+      vx = v.x;
+      vy = v.y;
+      vz = v.z;
+      P.wx[i] = P.wy[i] = P.wz[i] = 0.0;
+    } else {
+      const double im = dt / (P.mass[i] * P.density_scale[i]);
+      const double ii = dt / (P.inertia[i] * P.density_scale[i]);
+      double wx = P.wx[i], wy = P.wy[i], wz = P.wz[i];
+      if (damped) {
+        vx += (f0 - alpha * std::abs(f0) * sgn(vx)) * im;
+        vy += (f1 - alpha * std::abs(f1) * sgn(vy)) * im;
+        vz += (f2 - alpha * std::abs(f2) * sgn(vz)) * im;
+        wx += (t0 - alpha * std::abs(t0) * sgn(wx)) * ii;
+        wy += (t1 - alpha * std::abs(t1) * sgn(wy)) * ii;
+        wz += (t2 - alpha * std::abs(t2) * sgn(wz)) * ii;
+      } else {  // α = 0: the damping term is exactly zero
+        vx += f0 * im;
+        vy += f1 * im;
+        vz += f2 * im;
+        wx += t0 * ii;
+        wy += t1 * ii;
+        wz += t2 * ii;
+      }
+      P.wx[i] = wx;
+      P.wy[i] = wy;
+      P.wz[i] = wz;
+    }
+    P.vx[i] = vx;
+    P.vy[i] = vy;
+    P.vz[i] = vz;
+    const double x = P.x[i] + vx * dt, y = P.y[i] + vy * dt, z = P.z[i] + vz * dt;
+    P.x[i] = x;
+    P.y[i] = y;
+    P.z[i] = z;
+    const double ddx = x - P.rx[i], ddy = y - P.ry[i], ddz = z - P.rz[i];
+    return ddx * ddx + ddy * ddy + ddz * ddz;
+  };
+  // Gather of the buffered path: particle i sums its own pairs, then its bonds, in ascending index order
+  // (the order of the direct path), skipping pairs that carried no force.
+  const auto gather = [&](std::size_t i) {
+    Acc a = ac[i];
+    for (std::uint32_t q = pair_start[i], e = pair_start[i + 1]; q < e; ++q) {
+      const std::uint32_t inc = pair_inc[q];
+      if (tc[inc >> 1U]) add_out(a, po[inc >> 1U], (inc & 1U) != 0);
+    }
+    for (std::uint32_t q = bond_start[i], e = bond_start[i + 1]; q < e; ++q) {
+      const std::uint32_t inc = bond_inc[q];
+      if (bp.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
+    }
+    ac[i] = a;
+  };
+  // Without walls nothing needs the complete force set between the gather and the update, so the two are
+  // fused into one loop (one barrier less per step; barriers are what costs on a loaded machine).
+  const bool has_walls = !walls.empty();
+
+#pragma omp parallel num_threads(nt) reduction(max : maxd2)
   {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -442,8 +513,13 @@ void World::Impl::step_once() {
           failed.push_back(static_cast<std::uint32_t>(m));
         }
       }
+      if (has_walls) {
+        wall_forces();
+        update_walls();
+      }
+      for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, integrate(i));
     } else {
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
       for (std::size_t k = 0; k < np; ++k) {
         PairResult r;
         const bool on = contact_kernel(kn, sh, ps[k], r, dt);
@@ -460,102 +536,51 @@ void World::Impl::step_once() {
           failed.push_back(static_cast<std::uint32_t>(m));
         }
       }
-      // Gather: every particle sums its own pairs, then its bonds, in ascending index order (the
-      // order of the direct path), skipping pairs that carried no force.
+      if (has_walls) {
 #pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        Acc a = ac[i];
-        for (std::uint32_t q = pair_start[i], e = pair_start[i + 1]; q < e; ++q) {
-          const std::uint32_t inc = pair_inc[q];
-          if (tc[inc >> 1U]) add_out(a, po[inc >> 1U], (inc & 1U) != 0);
-        }
-        for (std::uint32_t q = bond_start[i], e = bond_start[i + 1]; q < e; ++q) {
-          const std::uint32_t inc = bond_inc[q];
-          if (bp.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
-        }
-        ac[i] = a;
-      }
-    }
-
+        for (std::size_t i = 0; i < n; ++i) gather(i);
 #pragma omp single
-    {
-      std::size_t nfail = 0;
-      for (const auto& v : thread_failed) nfail += v.size();
-      if (nfail > 0) {
-        std::vector<std::uint32_t> all;
-        all.reserve(nfail);
-        for (const auto& v : thread_failed) all.insert(all.end(), v.begin(), v.end());
-        std::sort(all.begin(), all.end());
-        for (std::uint32_t m : all) {
-          const std::size_t a = bonds.a[m], b = bonds.b[m];
-          const Vec3 d = p.position(b) + shift[bond_code[m]] - p.position(a);
-          const double r = norm(d);
-          const double overlap = p.radius[a] + p.radius[b] - r;
-          const Vec3 pos = p.position(a) + (p.radius[a] - 0.5 * overlap) / r * d;
-          const BondStress st = bond_peak_stress(bonds.params[m], bonds.load(m));
-          failures.push_back({m, a, b, bonds.state[m], pos, time, steps, st.sigma, st.tau});
-          if (bonds.state[m] == BondFailureMode::kTension) {
-            ++tensile_failures;
-          } else {
-            ++shear_failures;
-          }
+        {
+          wall_forces();
+          update_walls();
         }
-      }
-      wall_forces();
-      update_walls();
-    }
-
-#pragma omp for schedule(static) reduction(max : maxd2)
-    for (std::size_t i = 0; i < n; ++i) {
-      const Acc& a = ac[i];
-      const double f0 = a.f[0], f1 = a.f[1], f2 = a.f[2], t0 = a.t[0], t1 = a.t[1], t2 = a.t[2];
-      P.fx[i] = f0;
-      P.fy[i] = f1;
-      P.fz[i] = f2;
-      P.tx[i] = t0;
-      P.ty[i] = t1;
-      P.tz[i] = t2;
-      const std::uint8_t fl = P.flags[i];
-      if (fl & kFlagFixed) continue;
-      double vx = P.vx[i], vy = P.vy[i], vz = P.vz[i];
-      if (fl & kFlagDriven) {
-        const Vec3 v = walls[static_cast<std::size_t>(P.driver[i])].velocity;
-        vx = v.x;
-        vy = v.y;
-        vz = v.z;
-        P.wx[i] = P.wy[i] = P.wz[i] = 0.0;
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, integrate(i));
       } else {
-        const double im = dt / (P.mass[i] * P.density_scale[i]);
-        const double ii = dt / (P.inertia[i] * P.density_scale[i]);
-        double wx = P.wx[i], wy = P.wy[i], wz = P.wz[i];
-        if (damped) {
-          vx += (f0 - alpha * std::abs(f0) * sgn(vx)) * im;
-          vy += (f1 - alpha * std::abs(f1) * sgn(vy)) * im;
-          vz += (f2 - alpha * std::abs(f2) * sgn(vz)) * im;
-          wx += (t0 - alpha * std::abs(t0) * sgn(wx)) * ii;
-          wy += (t1 - alpha * std::abs(t1) * sgn(wy)) * ii;
-          wz += (t2 - alpha * std::abs(t2) * sgn(wz)) * ii;
-        } else {  // α = 0: the damping term is exactly zero
-          vx += f0 * im;
-          vy += f1 * im;
-          vz += f2 * im;
-          wx += t0 * ii;
-          wy += t1 * ii;
-          wz += t2 * ii;
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          gather(i);
+          maxd2 = std::max(maxd2, integrate(i));
         }
-        P.wx[i] = wx;
-        P.wy[i] = wy;
-        P.wz[i] = wz;
       }
-      P.vx[i] = vx;
-      P.vy[i] = vy;
-      P.vz[i] = vz;
-      const double x = P.x[i] + vx * dt, y = P.y[i] + vy * dt, z = P.z[i] + vz * dt;
-      P.x[i] = x;
-      P.y[i] = y;
-      P.z[i] = z;
-      const double ddx = x - P.rx[i], ddy = y - P.ry[i], ddz = z - P.rz[i];
-      maxd2 = std::max(maxd2, ddx * ddx + ddy * ddy + ddz * ddz);
+    }
+  }
+
+  // Failure log, in bond order (independent of the thread count). Positions from the packed copy of the
+  // state at the start of the step, i.e. where the bond broke.
+  {
+    std::size_t nfail = 0;
+    for (const auto& v : thread_failed) nfail += v.size();
+    if (nfail > 0) {
+      std::vector<std::uint32_t> all;
+      all.reserve(nfail);
+      for (const auto& v : thread_failed) all.insert(all.end(), v.begin(), v.end());
+      std::sort(all.begin(), all.end());
+      for (std::uint32_t m : all) {
+        const std::size_t a = bonds.a[m], b = bonds.b[m];
+        const Vec3 xa{kin[a].x, kin[a].y, kin[a].z};
+        const Vec3 d = Vec3{kin[b].x, kin[b].y, kin[b].z} + shift[bond_code[m]] - xa;
+        const double r = norm(d);
+        const double overlap = kin[a].r + kin[b].r - r;
+        const Vec3 pos = xa + (kin[a].r - 0.5 * overlap) / r * d;
+        const BondStress st = bond_peak_stress(bonds.params[m], bonds.load(m));
+        failures.push_back({m, a, b, bonds.state[m], pos, time, steps, st.sigma, st.tau});
+        if (bonds.state[m] == BondFailureMode::kTension) {
+          ++tensile_failures;
+        } else {
+          ++shear_failures;
+        }
+      }
     }
   }
 

@@ -2,7 +2,9 @@
 // 20,000 spheres d = 1 mm in a periodic cube, Hookean k_n = 1e5 N/m, gamma_n = 1.6e5 1/s,
 // k_t = 2/7 k_n with history, gamma_t = gamma_n/2 (LAMMPS "NULL"), mu = 0.5, dt = 7.5e-7 s, skin 0.15 d,
 // no gravity, no local damping. Prints "chanfrac <case> <threads> <particle_steps_per_s>" lines
-// (median of the runs) plus the contacts per particle at start.
+// (median of the runs; per CPU-second = particle-steps per second of process CPU time, which is less
+// sensitive to other load on a shared machine) plus the contacts and neighbour pairs per particle at start
+// and the setup time (pack -> World, spatial sort, bonds, first neighbour list; not in the timed loop).
 // Usage: bench_dem [--pack tools/bench/pack.xyzr.gz] [--steps 5000] [--runs 3] [--threads 1,2]
 //                  [--case unbonded|bonded|both]
 #include <omp.h>
@@ -125,18 +127,24 @@ int main(int argc, char** argv) {
     const Pack pack = read_pack(pack_path);
     const double n = static_cast<double>(pack.v.size() / 7);
     {
+      const auto t0 = std::chrono::steady_clock::now();
       World w = make_world(pack, 1, false);
-      std::printf("chanfrac particles %.0f contacts_per_particle %.4f\n", n,
-                  2.0 * static_cast<double>(w.contact_count()) / n);
+      const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::size_t pairs = 0;
+      w.for_each_contact([&](const chanfrac::dem::ContactInfo&) { ++pairs; });
+      std::printf("chanfrac particles %.0f contacts_per_particle %.4f neighbour_pairs_per_particle %.4f setup_s %.3f\n",
+                  n, 2.0 * static_cast<double>(w.contact_count()) / n, static_cast<double>(pairs) / n, setup);
     }
     for (const bool bonded : {false, true}) {
       if ((bonded && which == "unbonded") || (!bonded && which == "bonded")) continue;
       for (const int t : threads) {
-        std::vector<double> rates, cpu_rates;
+        std::vector<double> rates, cpu_rates, setups;
         std::size_t bonds = 0, rebuilds = 0;
         double ke = 0.0;
         for (int r = 0; r < runs; ++r) {
+          const auto s0 = std::chrono::steady_clock::now();
           World w = make_world(pack, t, bonded);
+          setups.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
           bonds = w.bonds().size();
           const double c0 = cpu_seconds();
           const auto t0 = std::chrono::steady_clock::now();
@@ -147,8 +155,9 @@ int main(int argc, char** argv) {
           rebuilds = w.neighbour_rebuilds();
           ke = w.kinetic_energy();
         }
-        std::printf("chanfrac %s %d %.4g   (per CPU-second %.4g; bonds %zu, list builds %zu, final KE %.6g J, runs %d)\n",
-                    bonded ? "bonded" : "unbonded", t, median(rates), median(cpu_rates), bonds, rebuilds, ke, runs);
+        std::printf("chanfrac %s %d %.4g   (per CPU-second %.4g; setup %.3f s; bonds %zu, list builds %zu, final KE %.6g J, runs %d)\n",
+                    bonded ? "bonded" : "unbonded", t, median(rates), median(cpu_rates), median(setups), bonds,
+                    rebuilds, ke, runs);
         std::fflush(stdout);
       }
     }
