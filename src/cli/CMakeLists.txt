@@ -4,3 +4,4 @@ add_executable(chanfrac main.cpp cmd_conductivity.cpp cmd_table.cpp cmd_design.c
 target_link_libraries(chanfrac PRIVATE model surrogate wells design campaign report dem_engine
                       chanfrac_warnings chanfrac_options chanfrac_version CLI11::CLI11 fmt::fmt
                       tomlplusplus::tomlplusplus)
+target_sources(chanfrac PRIVATE cmd_dem_triaxial.cpp)

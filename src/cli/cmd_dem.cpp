@@ -10,5 +10,6 @@ void setup_dem(CLI::App& app) {
                                         "calibration, pillar compression); CSV/JSON out, VTK on request");
   dem->require_subcommand(1);
   setup_dem_cell(*dem);
+  setup_dem_triaxial(*dem);
 }
 }  // namespace chanfrac::cli

@@ -17,6 +17,10 @@ void setup_report(CLI::App& app);
 void setup_dem(CLI::App& app);
 /// `chanfrac dem cell`: registered on the `dem` subcommand by setup_dem (file cmd_dem_cell.cpp).
 void setup_dem_cell(CLI::App& dem);
+/// `chanfrac dem triaxial` and `chanfrac dem calibrate-rock` (file cmd_dem_triaxial.cpp).
+void setup_dem_triaxial(CLI::App& dem);
+/// `chanfrac dem pillar` (file cmd_dem_pillar.cpp).
+void setup_dem_pillar(CLI::App& dem);
 
 /// Thrown by a command for a user error: main prints the message and exits with `code`.
 struct UserError {

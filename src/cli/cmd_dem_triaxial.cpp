@@ -1,0 +1,398 @@
+// `chanfrac dem triaxial CONFIG` and `chanfrac dem calibrate-rock [CONFIG] --target-E-GPa E`: the rock
+// triaxial / unconfined compression test (dem_engine/scenario_triaxial.hpp) and the calibration of the
+// rock contact modulus E_c to a target Young's modulus, written as a material file.
+// Config keys: data/dem/triaxial-ci.toml documents them.
+#include <fmt/core.h>
+#include <fmt/os.h>
+#include <toml++/toml.h>
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cli/json.hpp"
+#include "commands.hpp"
+#include "dem_engine/material_file.hpp"
+#include "dem_engine/scenario_triaxial.hpp"
+
+namespace chanfrac::cli {
+namespace {
+
+/// Typed, range-checked reads from a TOML table; every error names file:line and the key.
+class TomlReader {
+ public:
+  TomlReader(const toml::table& root, std::string source) : root_(root), source_(std::move(source)) {}
+  [[noreturn]] void fail(const toml::node& at, const std::string& key, const std::string& problem) const {
+    throw UserError{fmt::format("{}:{}: {} {}", source_, at.source().begin.line, key, problem)};
+  }
+  void only_keys(const toml::table& t, const std::string& prefix, std::initializer_list<std::string_view> allowed) const {
+    for (auto&& [k, v] : t) {
+      bool ok = false;
+      for (auto a : allowed) ok = ok || a == k.str();
+      if (!ok) {
+        std::string list;
+        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(v, prefix + std::string(k.str()), fmt::format("is not a known key (allowed: {})", list));
+      }
+    }
+  }
+  [[nodiscard]] const toml::table* section(std::string_view name) const {
+    const toml::node* n = root_.get(name);
+    if (n == nullptr) return nullptr;
+    if (!n->is_table()) fail(*n, std::string(name), "must be a table");
+    return n->as_table();
+  }
+  /// Number in [lo, hi] (closed) if present.
+  [[nodiscard]] std::optional<double> number(const toml::table* t, const std::string& prefix, std::string_view key,
+                                             double lo, double hi) const {
+    if (t == nullptr) return std::nullopt;
+    const toml::node* n = t->get(key);
+    if (n == nullptr) return std::nullopt;
+    const std::string name = prefix + std::string(key);
+    if (!n->is_number()) fail(*n, name, "must be a number");
+    const double v = *n->value<double>();
+    if (!(v >= lo && v <= hi)) fail(*n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
+    return v;
+  }
+  [[nodiscard]] std::optional<std::string> string(const toml::table* t, std::string_view key) const {
+    if (t == nullptr) return std::nullopt;
+    const toml::node* n = t->get(key);
+    if (n == nullptr) return std::nullopt;
+    if (!n->is_string()) fail(*n, std::string(key), "must be a string");
+    return *n->value<std::string>();
+  }
+
+ private:
+  const toml::table& root_;
+  std::string source_;
+};
+
+struct LoadedTriaxial {
+  dem::TriaxialSpec spec;
+  std::vector<dem::Material> materials;  ///< the whole material set (copied into calibrated files)
+  std::string material_path;
+  std::string rock_name;
+};
+
+LoadedTriaxial read_triaxial_config(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
+  }
+  const TomlReader c(root, path);
+  c.only_keys(root, "", {"seed", "threads", "materials", "rock_material", "sample", "rock", "loading", "fit"});
+  LoadedTriaxial out;
+  dem::TriaxialSpec& s = out.spec;
+  const toml::table* top = &root;
+  if (const auto v = c.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
+  if (const auto v = c.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  std::filesystem::path mat = c.string(top, "materials").value_or("../materials/paper.mat");
+  if (mat.is_relative()) mat = base / mat;
+  out.material_path = mat.string();
+  out.materials = dem::load_materials(out.material_path);
+  out.rock_name = c.string(top, "rock_material").value_or("rock");
+  s.rock = dem::find_material(out.materials, out.rock_name);
+
+  const toml::table* sample = c.section("sample");
+  if (sample != nullptr) {
+    c.only_keys(*sample, "sample.", {"radius_mm", "diameter_mm", "height_mm", "radius_jitter"});
+  }
+  if (const auto v = c.number(sample, "sample.", "radius_mm", 1e-3, 100.0)) s.particle_radius = *v * 1e-3;
+  if (const auto v = c.number(sample, "sample.", "diameter_mm", 1e-3, 1e4)) s.diameter = *v * 1e-3;
+  if (const auto v = c.number(sample, "sample.", "height_mm", 1e-3, 1e4)) s.height = *v * 1e-3;
+  if (const auto v = c.number(sample, "sample.", "radius_jitter", 0.0, 0.49)) s.radius_jitter = *v;
+
+  const toml::table* rock = c.section("rock");
+  if (rock != nullptr) c.only_keys(*rock, "rock.", {"contact_modulus_GPa"});
+  if (const auto v = c.number(rock, "rock.", "contact_modulus_GPa", 1e-6, 1e4)) s.contact_modulus = *v * 1e9;
+
+  const toml::table* load = c.section("loading");
+  if (load != nullptr) {
+    c.only_keys(*load, "loading.",
+                {"confining_MPa", "strain_rate_per_s", "max_strain", "stop_fraction", "platen_friction", "lateral_walls",
+                 "sample_interval", "max_consolidation_steps", "damping", "timestep_safety"});
+  }
+  if (const auto v = c.number(load, "loading.", "confining_MPa", 0.0, 1e4)) s.confining_stress = *v * 1e6;
+  if (const auto v = c.number(load, "loading.", "strain_rate_per_s", 1e-9, 1e6)) s.strain_rate = *v;
+  if (const auto v = c.number(load, "loading.", "max_strain", 1e-6, 0.49)) s.max_strain = *v;
+  if (const auto v = c.number(load, "loading.", "stop_fraction", 0.01, 0.99)) s.stop_fraction = *v;
+  if (const auto v = c.number(load, "loading.", "platen_friction", 0.0, 10.0)) s.platen_friction = *v;
+  if (const auto v = c.number(load, "loading.", "lateral_walls", 8.0, 360.0)) s.lateral_walls = static_cast<int>(*v);
+  if (const auto v = c.number(load, "loading.", "sample_interval", 1.0, 1e9)) {
+    s.sample_interval = static_cast<std::size_t>(*v);
+  }
+  if (const auto v = c.number(load, "loading.", "max_consolidation_steps", 1.0, 1e12)) {
+    s.max_consolidation_steps = static_cast<std::size_t>(*v);
+  }
+  if (const auto v = c.number(load, "loading.", "damping", 0.0, 0.99)) s.damping = *v;
+  if (const auto v = c.number(load, "loading.", "timestep_safety", 1e-3, 1.0)) s.timestep_safety = *v;
+
+  const toml::table* fit = c.section("fit");
+  if (fit != nullptr) c.only_keys(*fit, "fit.", {"window_lo", "window_hi"});
+  if (const auto v = c.number(fit, "fit.", "window_lo", 0.0, 1.0)) s.e_window_lo = *v;
+  if (const auto v = c.number(fit, "fit.", "window_hi", 0.0, 1.0)) s.e_window_hi = *v;
+  try {
+    dem::validate(s);
+  } catch (const std::invalid_argument& e) {
+    throw UserError{fmt::format("{}: {}", path, e.what())};
+  }
+  return out;
+}
+
+double mpa(double pa) { return pa * 1e-6; }
+double gpa(double pa) { return pa * 1e-9; }
+
+void write_curve(const std::filesystem::path& file, const dem::TriaxialResult& r) {
+  auto f = fmt::output_file(file.string());
+  f.print("step,axial_strain,axial_strain_platen,radial_strain,axial_stress_MPa,lateral_stress_MPa,deviator_MPa,"
+          "tensile_failures,shear_failures,unbalanced_ratio\n");
+  for (const auto& s : r.curve) {
+    f.print("{},{},{},{},{},{},{},{},{},{}\n", s.step, s.axial_strain, s.axial_strain_platen, s.radial_strain,
+            mpa(s.axial_stress), mpa(s.lateral_stress), mpa(s.deviator), s.tensile_failures, s.shear_failures,
+            s.unbalanced_ratio);
+  }
+}
+
+std::string result_json(const dem::TriaxialSpec& s, const dem::TriaxialResult& r, const std::string& indent) {
+  std::string o;
+  const auto kv = [&](std::string_view k, const std::string& v, bool last = false) {
+    o += fmt::format("{}\"{}\": {}{}\n", indent, k, v, last ? "" : ",");
+  };
+  kv("particle_radius_mm", json_num(s.particle_radius * 1e3));
+  kv("diameter_mm", json_num(s.diameter * 1e3));
+  kv("height_mm", json_num(s.height * 1e3));
+  kv("confining_MPa", json_num(mpa(s.confining_stress)));
+  kv("strain_rate_per_s", json_num(s.strain_rate));
+  kv("strain_per_step", json_num(r.strain_per_step));
+  kv("particles", std::to_string(r.particles));
+  kv("bonds", std::to_string(r.bonds));
+  kv("bond_coordination", json_num(r.coordination));
+  kv("contact_modulus_GPa", json_num(gpa(r.contact_modulus)));
+  kv("bond_modulus_GPa", json_num(gpa(r.bond_modulus)));
+  kv("timestep_s", json_num(r.timestep));
+  kv("consolidated", r.consolidated ? "true" : "false");
+  kv("young_modulus_GPa", json_num(gpa(r.young_modulus)));
+  kv("young_modulus_platen_GPa", json_num(gpa(r.young_modulus_platen)));
+  kv("E_per_Ec", json_num(r.young_modulus / r.contact_modulus));
+  kv("poisson_ratio", json_num(r.poisson_ratio));
+  kv("fit_points", std::to_string(r.fit_points));
+  kv("peak_deviator_MPa", json_num(mpa(r.peak_deviator)));
+  kv("peak_axial_stress_MPa", json_num(mpa(r.peak_axial_stress)));
+  kv("peak_strain", json_num(r.peak_strain));
+  kv("peak_reached", r.peak_reached ? "true" : "false");
+  kv("steps", std::to_string(r.steps));
+  kv("wall_seconds", json_num(r.wall_seconds), true);
+  return o;
+}
+
+void print_summary(const dem::TriaxialSpec& s, const dem::TriaxialResult& r) {
+  fmt::print("sample: R = {} mm, D = {} mm, H = {} mm: {} particles, {} bonds (coordination {:.2f})\n",
+             s.particle_radius * 1e3, s.diameter * 1e3, s.height * 1e3, r.particles, r.bonds, r.coordination);
+  fmt::print("E_c = {:.4g} GPa (bond {:.4g} GPa), sigma3 = {} MPa, strain rate {} /s = {:.3e} per step (dt {:.3e} s)\n",
+             gpa(r.contact_modulus), gpa(r.bond_modulus), mpa(s.confining_stress), s.strain_rate, r.strain_per_step,
+             r.timestep);
+  fmt::print("E = {:.4g} GPa (E/E_c = {:.4f}; platen strain: {:.4g} GPa), nu = {:.4f}, fit points {}\n",
+             gpa(r.young_modulus), r.young_modulus / r.contact_modulus, gpa(r.young_modulus_platen), r.poisson_ratio,
+             r.fit_points);
+  fmt::print("peak: deviator {:.4g} MPa, axial stress {:.4g} MPa at strain {:.5f} ({}); bond failures {} tensile, {} shear\n",
+             mpa(r.peak_deviator), mpa(r.peak_axial_stress), r.peak_strain,
+             r.peak_reached ? "post-peak reached" : "max strain reached before the post-peak drop",
+             r.curve.empty() ? 0 : r.curve.back().tensile_failures, r.curve.empty() ? 0 : r.curve.back().shear_failures);
+  fmt::print("cost: {} steps, {:.1f} s\n", r.steps, r.wall_seconds);
+  std::fflush(stdout);
+}
+
+// ---- dem triaxial -------------------------------------------------------------------------------
+
+struct TriaxialOptions {
+  std::string config;
+  std::string out;
+  int threads = -1;
+  double rate_factor = 1.0;
+  double contact_modulus_gpa = 0.0;
+  bool quiet = false;
+};
+
+void run_dem_triaxial(const TriaxialOptions& o) {
+  LoadedTriaxial cfg = read_triaxial_config(o.config);
+  dem::TriaxialSpec& s = cfg.spec;
+  if (o.threads >= 0) s.threads = o.threads;
+  s.strain_rate *= o.rate_factor;
+  if (o.contact_modulus_gpa > 0.0) s.contact_modulus = o.contact_modulus_gpa * 1e9;
+  std::size_t shown = 0;
+  const auto progress = [&](const dem::TriaxialProgress& p) {
+    if (o.quiet) return;
+    if (p.sample == nullptr) {
+      fmt::print("sample ready ({} particles); curve every 20th point: strain, q MPa, failures\n", p.particles);
+    } else if (shown++ % 20 == 0) {
+      fmt::print("  {:9.6f} {:9.3f} {:6d} {:6d}\n", p.sample->axial_strain, mpa(p.sample->deviator),
+                 p.sample->tensile_failures, p.sample->shear_failures);
+    }
+    std::fflush(stdout);
+  };
+  const dem::TriaxialResult r = dem::run_triaxial(s, progress);
+  print_summary(s, r);
+  if (!o.out.empty()) {
+    const std::filesystem::path dir = o.out;
+    std::filesystem::create_directories(dir);
+    write_curve(dir / "curve.csv", r);
+    auto f = fmt::output_file((dir / "triaxial.json").string());
+    f.print("{{\n{}}}\n", result_json(s, r, "  "));
+    fmt::print("wrote {}/curve.csv, triaxial.json\n", dir.string());
+  }
+}
+
+// ---- dem calibrate-rock -------------------------------------------------------------------------
+
+struct CalibrateOptions {
+  std::string config = "data/dem/triaxial-calibrate.toml";
+  double target_gpa = 0.0;
+  double tolerance = 0.02;
+  std::string material_out;
+  std::string out;
+  int threads = -1;
+};
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+void write_material_file(const std::string& path, const std::vector<dem::Material>& set, const std::string& header) {
+  auto f = fmt::output_file(path);
+  f.print("{}", header);
+  for (const dem::Material& m : set) {
+    f.print("\n[{}]\n", m.name);
+    f.print("density = {}\ncontact_modulus = {}\nkn_factor = {}\nks_factor = {}\nfriction = {}\n", m.density,
+            m.contact_modulus, m.kn_factor, m.ks_factor, m.friction);
+    f.print("bond_modulus = {}\nbond_kn_factor = {}\nbond_ks_factor = {}\n", m.bond_modulus, m.bond_kn_factor,
+            m.bond_ks_factor);
+    f.print("bond_tensile_strength = {}\nbond_shear_strength = {}\nbond_radius_multiplier = {}\n",
+            m.bond_tensile_strength, m.bond_shear_strength, m.bond_radius_multiplier);
+  }
+}
+
+void run_dem_calibrate(const CalibrateOptions& o) {
+  LoadedTriaxial cfg = read_triaxial_config(o.config);
+  if (o.threads >= 0) cfg.spec.threads = o.threads;
+  dem::CalibrationSpec cs;
+  cs.test = cfg.spec;
+  cs.target_modulus = o.target_gpa * 1e9;
+  cs.tolerance = o.tolerance;
+  const double ec0 = cfg.spec.contact_modulus > 0.0 ? cfg.spec.contact_modulus : cfg.spec.rock.contact_modulus;
+  fmt::print("calibrate-rock: target E = {} GPa within {:.1f} %, start E_c = {:.4g} GPa, test {}\n", o.target_gpa,
+             100.0 * o.tolerance, gpa(ec0), o.config);
+  std::fflush(stdout);
+  int k = 0;
+  const auto progress = [&](const dem::CalibrationIterate& it) {
+    const auto& r = it.result;
+    fmt::print("  iterate {}: E_c = {:.5g} GPa -> E = {:.5g} GPa (E/E_c {:.4f}), nu {:.4f}, peak {:.4g} MPa, {} steps, "
+               "{:.1f} s\n",
+               k++, gpa(it.contact_modulus), gpa(r.young_modulus), r.young_modulus / it.contact_modulus, r.poisson_ratio,
+               mpa(r.peak_axial_stress), r.steps, r.wall_seconds);
+    std::fflush(stdout);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const dem::CalibrationResult res = dem::calibrate_rock(cs, progress);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("{}: E_c = {:.5g} GPa, bond modulus {:.5g} GPa -> E = {:.5g} GPa ({:+.2f} % of target), nu = {:.4f}, "
+             "peak {:.4g} MPa; {} iterates, {:.1f} s\n",
+             res.converged ? "converged" : "NOT converged (closest iterate kept)", gpa(res.contact_modulus),
+             gpa(res.bond_modulus), gpa(res.young_modulus), 100.0 * (res.young_modulus / cs.target_modulus - 1.0),
+             res.poisson_ratio, mpa(res.peak_axial_stress), res.iterates.size(), secs);
+  std::vector<dem::Material> set = cfg.materials;
+  for (dem::Material& m : set) {
+    if (m.name == cfg.rock_name) {
+      m.contact_modulus = res.contact_modulus;
+      m.bond_modulus = res.bond_modulus;
+    }
+  }
+  const dem::TriaxialSpec& t = cfg.spec;
+  const std::string header = fmt::format(
+      "# Calibrated by `chanfrac dem calibrate-rock {} --target-E-GPa {} --tolerance {}` on {}\n"
+      "# from {} (material [{}]): only contact_modulus and bond_modulus of [{}] changed (same factor).\n"
+      "# Test: BCC cylinder R = {} mm, D = {} mm, H = {} mm, sigma3 = {} MPa, strain rate {} /s, E fit over\n"
+      "# {}-{} % of the peak deviator against the gauge (particle-fit) axial strain.\n"
+      "# Result: E = {:.5g} GPa ({:+.2f} % of the target), E/E_c = {:.4f}, nu = {:.4f}, peak axial stress {:.4g} MPa,\n"
+      "# {} iterates, {}.\n"
+      "# promise: young_modulus_GPa = {:.6g}\n"
+      "# promise: poisson_ratio = {:.6g}\n"
+      "# promise: test_config = {}\n",
+      o.config, o.target_gpa, o.tolerance, utc_now(), cfg.material_path, cfg.rock_name, cfg.rock_name,
+      t.particle_radius * 1e3, t.diameter * 1e3, t.height * 1e3, mpa(t.confining_stress), t.strain_rate,
+      100.0 * t.e_window_lo, 100.0 * t.e_window_hi, gpa(res.young_modulus),
+      100.0 * (res.young_modulus / cs.target_modulus - 1.0), res.modulus_per_contact_modulus, res.poisson_ratio,
+      mpa(res.peak_axial_stress), res.iterates.size(), res.converged ? "converged" : "NOT converged",
+      gpa(res.young_modulus), res.poisson_ratio, o.config);
+  const std::string mat_out =
+      o.material_out.empty() ? fmt::format("calibrated-E{}.mat", o.target_gpa) : o.material_out;
+  write_material_file(mat_out, set, header);
+  fmt::print("wrote {}\n", mat_out);
+  if (!o.out.empty()) {
+    const std::filesystem::path dir = o.out;
+    std::filesystem::create_directories(dir);
+    auto f = fmt::output_file((dir / "calibration.json").string());
+    f.print("{{\n  \"target_E_GPa\": {},\n  \"tolerance\": {},\n  \"converged\": {},\n  \"iterates\": [\n",
+            json_num(o.target_gpa), json_num(o.tolerance), res.converged ? "true" : "false");
+    for (std::size_t i = 0; i < res.iterates.size(); ++i) {
+      f.print("    {{\n{}    }}{}\n", result_json(t, res.iterates[i].result, "      "),
+              i + 1 < res.iterates.size() ? "," : "");
+      write_curve(dir / fmt::format("curve_{}.csv", i), res.iterates[i].result);
+    }
+    f.print("  ]\n}}\n");
+    fmt::print("wrote {}/calibration.json, curve_*.csv\n", dir.string());
+  }
+  if (!res.converged) throw UserError{"calibrate-rock did not reach the tolerance (see the iterates above)", 1};
+}
+
+}  // namespace
+
+void setup_dem_triaxial(CLI::App& dem) {
+  {
+    auto opt = std::make_shared<TriaxialOptions>();
+    CLI::App* sub = dem.add_subcommand("triaxial", "Rock triaxial / unconfined compression test (E, nu, peak)");
+    sub->add_option("config", opt->config, "TOML config (see data/dem/triaxial-ci.toml)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    sub->add_option("--out", opt->out, "Directory for curve.csv and triaxial.json");
+    sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")->check(CLI::Range(0, 256));
+    sub->add_option("--rate-factor", opt->rate_factor, "Multiply the config's strain rate (0.5 = the halving check)")
+        ->check(CLI::Range(1e-6, 1e6));
+    sub->add_option("--contact-modulus-GPa", opt->contact_modulus_gpa, "Override E_c (bond modulus scaled alike)")
+        ->check(CLI::Range(1e-6, 1e4));
+    sub->add_flag("--quiet", opt->quiet, "Only the summary");
+    sub->callback([opt]() { run_dem_triaxial(*opt); });
+  }
+  {
+    auto opt = std::make_shared<CalibrateOptions>();
+    CLI::App* sub = dem.add_subcommand("calibrate-rock", "Find the rock E_c that gives a target E; write a material file");
+    sub->add_option("config", opt->config, "Triaxial TOML config (default data/dem/triaxial-calibrate.toml)")
+        ->check(CLI::ExistingFile);
+    sub->add_option("--target-E-GPa", opt->target_gpa, "Target Young's modulus [GPa]")
+        ->required()
+        ->check(CLI::Range(1e-3, 1e4));
+    sub->add_option("--tolerance", opt->tolerance, "Relative tolerance on E (default 0.02)")->check(CLI::Range(1e-4, 0.5));
+    sub->add_option("--material-out", opt->material_out, "Material file to write (default calibrated-E<target>.mat)");
+    sub->add_option("--out", opt->out, "Directory for calibration.json and the curves of every iterate");
+    sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")->check(CLI::Range(0, 256));
+    sub->callback([opt]() { run_dem_calibrate(*opt); });
+  }
+}
+
+}  // namespace chanfrac::cli
