@@ -125,6 +125,65 @@ PorosityMeasurement measure_porosity(const World& world, const std::vector<Measu
   return measure_porosity(world.particles(), world.settings().box, spheres, filter);
 }
 
+PorosityMeasurement measure_union_porosity(const World& world, const std::vector<MeasurementSphere>& spheres,
+                                           const ParticleFilter& filter, int points_per_diameter) {
+  const Box& box = world.settings().box;
+  if (box.periodic[0] || box.periodic[1] || box.periodic[2]) {
+    throw std::invalid_argument("measure_union_porosity: periodic boxes are not supported");
+  }
+  if (points_per_diameter < 2) bad("points_per_diameter", points_per_diameter, "[2, inf)");
+  const ParticleState& p = world.particles();
+  PorosityMeasurement out;
+  double void_sum = 0.0, point_sum = 0.0;
+  std::vector<std::size_t> near;
+  for (const MeasurementSphere& ms : spheres) {
+    if (!(ms.radius > 0.0)) bad("MeasurementSphere.radius", ms.radius, "(0, inf) m");
+    near.clear();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (filter && !filter(i)) continue;
+      const double dx = p.x[i] - ms.centre.x, dy = p.y[i] - ms.centre.y, dz = p.z[i] - ms.centre.z;
+      const double reach = ms.radius + p.radius[i];
+      if (dx * dx + dy * dy + dz * dz < reach * reach) near.push_back(i);
+    }
+    const double step = 2.0 * ms.radius / points_per_diameter;
+    std::size_t inside = 0, covered = 0;
+    for (int ix = 0; ix < points_per_diameter; ++ix) {
+      const double dx = (ix + 0.5) * step - ms.radius;
+      for (int iy = 0; iy < points_per_diameter; ++iy) {
+        const double dy = (iy + 0.5) * step - ms.radius;
+        for (int iz = 0; iz < points_per_diameter; ++iz) {
+          const double dz = (iz + 0.5) * step - ms.radius;
+          if (dx * dx + dy * dy + dz * dz > ms.radius * ms.radius) continue;
+          ++inside;
+          const double x = ms.centre.x + dx, y = ms.centre.y + dy, z = ms.centre.z + dz;
+          for (std::size_t i : near) {
+            const double ex = p.x[i] - x, ey = p.y[i] - y, ez = p.z[i] - z;
+            if (ex * ex + ey * ey + ez * ez < p.radius[i] * p.radius[i]) {
+              ++covered;
+              break;
+            }
+          }
+        }
+      }
+    }
+    const double phi = inside > 0 ? 1.0 - static_cast<double>(covered) / static_cast<double>(inside) : 0.0;
+    out.per_sphere.push_back(phi);
+    const double vol = sphere_volume(ms.radius);
+    void_sum += phi * vol;
+    point_sum += vol;
+  }
+  if (out.per_sphere.empty()) return out;
+  for (double v : out.per_sphere) out.mean += v;
+  out.mean /= static_cast<double>(out.per_sphere.size());
+  out.pooled = point_sum > 0.0 ? void_sum / point_sum : 0.0;
+  if (out.per_sphere.size() > 1) {
+    double ss = 0.0;
+    for (double v : out.per_sphere) ss += (v - out.mean) * (v - out.mean);
+    out.stddev = std::sqrt(ss / static_cast<double>(out.per_sphere.size() - 1));
+  }
+  return out;
+}
+
 double pillar_measurement_radius(const PillarSphereLayout& l) {
   if (!(l.pillar_radius > 0.0)) bad("PillarSphereLayout.pillar_radius", l.pillar_radius, "(0, inf) m");
   if (!(l.height > 0.0)) bad("PillarSphereLayout.height", l.height, "(0, inf) m");

@@ -56,6 +56,15 @@ PorosityMeasurement measure_porosity(const ParticleState& particles, const Box& 
 PorosityMeasurement measure_porosity(const World& world, const std::vector<MeasurementSphere>& spheres,
                                      const ParticleFilter& filter = {});
 
+/// Void fraction of the union of the selected particles in each measurement sphere, sampled on a
+/// regular grid of `points_per_diameter` points along each axis of the sphere's bounding cube (the
+/// points inside the sphere count; 16 gives ≈ 2145 points, ~1 % resolution). Unlike the lens-volume
+/// sum it does not count particle–particle overlaps twice, so it stays in [0, 1] when soft particles
+/// overlap heavily (the paper's proppant under 50 MPa). Non-periodic boxes only (std::invalid_argument
+/// otherwise, and for points_per_diameter < 2). mean/pooled/stddev as in PorosityMeasurement.
+PorosityMeasurement measure_union_porosity(const World& world, const std::vector<MeasurementSphere>& spheres,
+                                           const ParticleFilter& filter = {}, int points_per_diameter = 16);
+
 /// Layout of the paper's 81 measurement spheres in a cylindrical pillar (Fig. 7), documented here:
 /// 27 positions in top view × 3 layers. Top view: the axis, a ring of 8 at ρ₁ = ½ ρ₂ and a ring of
 /// 18 at ρ₂ = r_p − r_s (angles 2πk/8 and 2πk/18 + π/18), so every sphere lies inside the pillar's

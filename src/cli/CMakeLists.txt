@@ -5,3 +5,4 @@ target_link_libraries(chanfrac PRIVATE model surrogate wells design campaign rep
                       chanfrac_warnings chanfrac_options chanfrac_version CLI11::CLI11 fmt::fmt
                       tomlplusplus::tomlplusplus)
 target_sources(chanfrac PRIVATE cmd_dem_triaxial.cpp)
+target_sources(chanfrac PRIVATE cmd_dem_pillar.cpp)

@@ -11,5 +11,6 @@ void setup_dem(CLI::App& app) {
   dem->require_subcommand(1);
   setup_dem_cell(*dem);
   setup_dem_triaxial(*dem);
+  setup_dem_pillar(*dem);
 }
 }  // namespace chanfrac::cli

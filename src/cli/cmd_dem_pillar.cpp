@@ -1,0 +1,268 @@
+// `chanfrac dem pillar CONFIG [--out DIR] [--mesh M] [--concentration C]`: unconfined compression of a
+// bonded proppant pillar between rigid platens (dem_engine/scenario_pillar.hpp, paper Fig. 6).
+// Writes curve.csv (stress–strain, failures), states.csv (porosity at stress milestones), pillar.json.
+// Config keys: data/dem/pillar-ci.toml documents them.
+#include <fmt/core.h>
+#include <fmt/os.h>
+#include <toml++/toml.h>
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cli/json.hpp"
+#include "commands.hpp"
+#include "dem_engine/material_file.hpp"
+#include "dem_engine/scenario_pillar.hpp"
+
+namespace chanfrac::cli {
+namespace {
+
+struct PillarOptions {
+  std::string config;
+  std::string out;
+  std::string mesh;
+  double concentration = 0.0;
+  int threads = -1;
+  double rate_factor = 1.0;
+  bool quiet = false;
+};
+
+[[noreturn]] void fail_at(const std::string& src, const toml::node& at, const std::string& key, const std::string& what) {
+  throw UserError{fmt::format("{}:{}: {} {}", src, at.source().begin.line, key, what)};
+}
+
+void only_keys(const std::string& src, const toml::table& t, const std::string& prefix,
+               std::initializer_list<std::string_view> allowed) {
+  for (auto&& [k, v] : t) {
+    bool ok = false;
+    for (auto a : allowed) ok = ok || a == k.str();
+    if (!ok) {
+      std::string list;
+      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail_at(src, v, prefix + std::string(k.str()), fmt::format("is not a known key (allowed: {})", list));
+    }
+  }
+}
+
+std::optional<double> number(const std::string& src, const toml::table* t, const std::string& prefix,
+                             std::string_view key, double lo, double hi) {
+  if (t == nullptr) return std::nullopt;
+  const toml::node* n = t->get(key);
+  if (n == nullptr) return std::nullopt;
+  const std::string name = prefix + std::string(key);
+  if (!n->is_number()) fail_at(src, *n, name, "must be a number");
+  const double v = *n->value<double>();
+  if (!(v >= lo && v <= hi)) fail_at(src, *n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
+  return v;
+}
+
+/// Radius range [mm] of a mesh label (DESIGN.md §5).
+bool mesh_radii(std::string_view mesh, double& lo, double& hi) {
+  if (mesh == "40/70") {
+    lo = 0.21;
+    hi = 0.42;
+  } else if (mesh == "30/50") {
+    lo = 0.30;
+    hi = 0.60;
+  } else if (mesh == "20/40") {
+    lo = 0.42;
+    hi = 0.84;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
+  }
+  only_keys(path, root, "", {"seed", "threads", "materials", "proppant_material", "pillar", "proppant", "loading", "pack"});
+  dem::PillarSpec s;
+  const toml::table* top = &root;
+  if (const auto v = number(path, top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
+  if (const auto v = number(path, top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
+  const auto str = [&](std::string_view key) -> std::optional<std::string> {
+    const toml::node* n = root.get(key);
+    if (n == nullptr) return std::nullopt;
+    if (!n->is_string()) fail_at(path, *n, std::string(key), "must be a string");
+    return *n->value<std::string>();
+  };
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  std::filesystem::path mat = str("materials").value_or("../materials/paper.mat");
+  if (mat.is_relative()) mat = base / mat;
+  const auto set = dem::load_materials(mat.string());
+  s.proppant = dem::find_material(set, str("proppant_material").value_or("proppant"));
+
+  const auto section = [&](std::string_view name) -> const toml::table* {
+    const toml::node* n = root.get(name);
+    if (n == nullptr) return nullptr;
+    if (!n->is_table()) fail_at(path, *n, std::string(name), "must be a table");
+    return n->as_table();
+  };
+  const toml::table* pil = section("pillar");
+  if (pil != nullptr) only_keys(path, *pil, "pillar.", {"radius_mm", "height_mm"});
+  if (const auto v = number(path, pil, "pillar.", "radius_mm", 1e-3, 1e3)) s.pillar_radius = *v * 1e-3;
+  if (const auto v = number(path, pil, "pillar.", "height_mm", 1e-3, 1e3)) s.pillar_height = *v * 1e-3;
+
+  const toml::table* prop = section("proppant");
+  if (prop != nullptr) {
+    only_keys(path, *prop, "proppant.", {"mesh", "radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
+  }
+  std::string mesh = o.mesh;
+  if (mesh.empty() && prop != nullptr) {
+    if (const toml::node* n = prop->get("mesh")) {
+      if (!n->is_string()) fail_at(path, *n, "proppant.mesh", "must be a string (40/70, 30/50 or 20/40)");
+      mesh = *n->value<std::string>();
+    }
+  }
+  if (!mesh.empty()) {
+    double lo = 0.0, hi = 0.0;
+    if (!mesh_radii(mesh, lo, hi)) {
+      throw UserError{fmt::format("{}: proppant.mesh '{}' is not one of 40/70, 30/50, 20/40", path, mesh)};
+    }
+    s.r_min = lo * 1e-3;
+    s.r_max = hi * 1e-3;
+  }
+  if (const auto v = number(path, prop, "proppant.", "radius_min_mm", 1e-4, 100.0)) s.r_min = *v * 1e-3;
+  if (const auto v = number(path, prop, "proppant.", "radius_max_mm", 1e-4, 100.0)) s.r_max = *v * 1e-3;
+  if (const auto v = number(path, prop, "proppant.", "concentration_kg_m2", 1e-3, 1e3)) s.concentration = *v;
+  if (o.concentration > 0.0) s.concentration = o.concentration;
+  if (const auto v = number(path, prop, "proppant.", "bond_gap_ratio", 0.0, 1.0)) s.bond_gap_ratio = *v;
+
+  const toml::table* load = section("loading");
+  if (load != nullptr) {
+    only_keys(path, *load, "loading.",
+              {"max_stress_MPa", "max_strain", "strain_rate_per_s", "platen_friction", "sample_interval", "damping",
+               "timestep_safety", "porosity_every_MPa"});
+  }
+  if (const auto v = number(path, load, "loading.", "max_stress_MPa", 1e-3, 1e4)) s.max_stress = *v * 1e6;
+  if (const auto v = number(path, load, "loading.", "max_strain", 1e-4, 0.94)) s.max_strain = *v;
+  if (const auto v = number(path, load, "loading.", "strain_rate_per_s", 1e-6, 1e6)) s.strain_rate = *v;
+  if (const auto v = number(path, load, "loading.", "platen_friction", 0.0, 10.0)) s.platen_friction = *v;
+  if (const auto v = number(path, load, "loading.", "sample_interval", 1.0, 1e9)) {
+    s.sample_interval = static_cast<std::size_t>(*v);
+  }
+  if (const auto v = number(path, load, "loading.", "damping", 0.0, 0.99)) s.damping = *v;
+  if (const auto v = number(path, load, "loading.", "timestep_safety", 1e-3, 1.0)) s.timestep_safety = *v;
+  double every = 5.0;
+  if (const auto v = number(path, load, "loading.", "porosity_every_MPa", 1e-3, 1e4)) every = *v;
+  s.porosity_stresses.clear();
+  for (int k = 1; k * every <= s.max_stress * 1e-6 * (1.0 + 1e-12); ++k) s.porosity_stresses.push_back(k * every * 1e6);
+
+  const toml::table* pack = section("pack");
+  if (pack != nullptr) only_keys(path, *pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
+  if (const auto v = number(path, pack, "pack.", "growth_stages", 1.0, 1e4)) s.pack_growth_stages = static_cast<int>(*v);
+  if (const auto v = number(path, pack, "pack.", "relax_ratio", 1e-12, 1.0)) s.pack_relax_ratio = *v;
+  if (const auto v = number(path, pack, "pack.", "max_steps_per_stage", 1.0, 1e12)) {
+    s.pack_max_steps_per_stage = static_cast<std::size_t>(*v);
+  }
+  if (const auto v = number(path, pack, "pack.", "max_final_steps", 1.0, 1e12)) {
+    s.pack_max_final_steps = static_cast<std::size_t>(*v);
+  }
+  s.strain_rate *= o.rate_factor;
+  if (o.threads >= 0) s.threads = o.threads;
+  try {
+    dem::validate(s);
+  } catch (const std::invalid_argument& e) {
+    throw UserError{fmt::format("{}: {}", path, e.what())};
+  }
+  return s;
+}
+
+double mpa(double pa) { return pa * 1e-6; }
+double mm(double m) { return m * 1e3; }
+
+void run_dem_pillar(const PillarOptions& o) {
+  const dem::PillarSpec s = read_config(o.config, o);
+  fmt::print("pillar: r = {} mm, h0 = {} mm, radii {}-{} mm, c = {} kg/m2 (solid fraction {:.3f}), seed {}\n",
+             mm(s.pillar_radius), mm(s.pillar_height), mm(s.r_min), mm(s.r_max), s.concentration,
+             s.concentration / (s.proppant.density * s.pillar_height), s.seed);
+  std::fflush(stdout);
+  const auto progress = [&](const dem::PillarProgress& p) {
+    if (o.quiet || p.state == nullptr) return;
+    const auto& st = *p.state;
+    fmt::print("  stress {:7.2f} MPa strain {:6.4f} porosity {:6.4f} (lens {:7.4f}) height {:6.3f} mm radius {:6.3f} mm "
+               "failures {} tensile {} shear\n",
+               mpa(st.stress), st.strain, st.porosity, st.porosity_lens, mm(st.height), mm(st.mean_radius),
+               st.tensile_failures, st.shear_failures);
+    std::fflush(stdout);
+  };
+  const dem::PillarResult r = dem::run_pillar(s, progress);
+  const auto& last = r.curve.back();
+  fmt::print("pack: solid fraction {:.4f} (target {:.4f}), converged {}, max overlap {:.4f} r_mean; {} particles, {} "
+             "bonds (coordination {:.2f})\n",
+             r.pack_solid_fraction, r.target_solid_fraction, r.pack_converged ? "yes" : "no", r.pack_max_overlap,
+             r.particles, r.bonds, r.bond_coordination);
+  fmt::print("end: stress {:.2f} MPa at strain {:.4f} ({}), failures {} tensile {} shear; first failure at {:.2f} MPa\n",
+             mpa(last.stress), last.strain, r.reached_max_stress ? "max stress reached" : "max strain reached",
+             last.tensile_failures, last.shear_failures,
+             r.first_failure_index < r.curve.size() ? mpa(r.curve[r.first_failure_index].stress) : -1.0);
+  fmt::print("cost: dt {:.3e} s (density scaling max {:.3g}), {} steps, setup {:.1f} s, total {:.1f} s\n", r.timestep,
+             r.max_density_scale, r.steps, r.setup_seconds, r.wall_seconds);
+  if (o.out.empty()) return;
+  const std::filesystem::path dir = o.out;
+  std::filesystem::create_directories(dir);
+  {
+    auto f = fmt::output_file((dir / "curve.csv").string());
+    f.print("step,strain,stress_MPa,bottom_stress_MPa,tensile_failures,shear_failures,unbalanced_ratio\n");
+    for (const auto& c : r.curve) {
+      f.print("{},{},{},{},{},{},{}\n", c.step, c.strain, mpa(c.stress), mpa(c.bottom_stress), c.tensile_failures,
+              c.shear_failures, c.unbalanced_ratio);
+    }
+  }
+  {
+    auto f = fmt::output_file((dir / "states.csv").string());
+    f.print("target_stress_MPa,stress_MPa,strain,porosity,porosity_stddev,porosity_lens,measurement_radius_mm,height_mm,"
+            "mean_radius_mm,tensile_failures,shear_failures\n");
+    for (const auto& st : r.states) {
+      f.print("{},{},{},{},{},{},{},{},{},{},{}\n", mpa(st.target_stress), mpa(st.stress), st.strain, st.porosity,
+              st.porosity_stddev, st.porosity_lens, mm(st.measurement_radius), mm(st.height), mm(st.mean_radius),
+              st.tensile_failures, st.shear_failures);
+    }
+  }
+  auto f = fmt::output_file((dir / "pillar.json").string());
+  f.print("{{\n  \"radius_min_mm\": {},\n  \"radius_max_mm\": {},\n  \"concentration_kg_m2\": {},\n", json_num(mm(s.r_min)),
+          json_num(mm(s.r_max)), json_num(s.concentration));
+  f.print("  \"target_solid_fraction\": {},\n  \"pack_solid_fraction\": {},\n  \"pack_converged\": {},\n",
+          json_num(r.target_solid_fraction), json_num(r.pack_solid_fraction), r.pack_converged ? "true" : "false");
+  f.print("  \"particles\": {},\n  \"bonds\": {},\n  \"bond_coordination\": {},\n", r.particles, r.bonds,
+          json_num(r.bond_coordination));
+  f.print("  \"strain_rate_per_s\": {},\n  \"timestep_s\": {},\n  \"max_density_scale\": {},\n", json_num(s.strain_rate),
+          json_num(r.timestep), json_num(r.max_density_scale));
+  f.print("  \"final_stress_MPa\": {},\n  \"final_strain\": {},\n  \"tensile_failures\": {},\n  \"shear_failures\": {},\n",
+          json_num(mpa(last.stress)), json_num(last.strain), last.tensile_failures, last.shear_failures);
+  f.print("  \"first_failure_stress_MPa\": {},\n  \"final_porosity\": {},\n  \"initial_porosity\": {},\n",
+          r.first_failure_index < r.curve.size() ? json_num(mpa(r.curve[r.first_failure_index].stress)) : "null",
+          json_num(r.states.back().porosity), json_num(r.states.front().porosity));
+  f.print("  \"steps\": {},\n  \"wall_seconds\": {}\n}}\n", r.steps, json_num(r.wall_seconds));
+  fmt::print("wrote {}/curve.csv, states.csv, pillar.json\n", dir.string());
+}
+
+}  // namespace
+
+void setup_dem_pillar(CLI::App& dem) {
+  auto opt = std::make_shared<PillarOptions>();
+  CLI::App* sub = dem.add_subcommand("pillar", "Unconfined compression of a bonded proppant pillar (stress-strain, porosity)");
+  sub->add_option("config", opt->config, "TOML config (see data/dem/pillar-ci.toml)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--out", opt->out, "Directory for curve.csv, states.csv, pillar.json");
+  sub->add_option("--mesh", opt->mesh, "Override the mesh: 40/70, 30/50 or 20/40");
+  sub->add_option("--concentration", opt->concentration, "Override the areal concentration [kg/m2]")
+      ->check(CLI::Range(1e-3, 1e3));
+  sub->add_option("--rate-factor", opt->rate_factor, "Multiply the config's strain rate")->check(CLI::Range(1e-6, 1e6));
+  sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")->check(CLI::Range(0, 256));
+  sub->add_flag("--quiet", opt->quiet, "Only the summary");
+  sub->callback([opt]() { run_dem_pillar(*opt); });
+}
+
+}  // namespace chanfrac::cli
