@@ -138,6 +138,13 @@ PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress) 
     st.porosity_lens = measure_porosity(w, spheres).mean;
     st.tensile_failures = w.tensile_failure_count();
     st.shear_failures = w.shear_failure_count();
+    const BondArrays& b = w.bonds();
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      if (b.state[k] != BondFailureMode::kIntact) continue;
+      const BondStress bs = bond_peak_stress(b.params[k], b.load(k));
+      st.max_bond_sigma = std::max(st.max_bond_sigma, bs.sigma);
+      st.max_bond_tau = std::max(st.max_bond_tau, bs.tau);
+    }
     res.states.push_back(st);
     if (progress) progress({nullptr, &res.states.back(), n});
   };

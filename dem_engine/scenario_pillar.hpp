@@ -25,7 +25,8 @@
 //     radius 7 × mean particle radius, layers over the current platen gap), both as the union void
 //     fraction (measure_union_porosity, the meaningful one under heavy overlap) and as the lens-volume
 //     sum (measure_porosity, overlaps counted twice); pillar height and spreading radius
-//     (measure_pillar_geometry), failures by mode.
+//     (measure_pillar_geometry), failures by mode, and the largest peak bond stresses σ̄ and τ̄ of the
+//     intact bonds (bond_peak_stress), which show how far the bonds are from their strengths.
 #pragma once
 
 #include <cstddef>
@@ -86,6 +87,8 @@ struct PillarState {
   double mean_radius = 0.0;          ///< spreading radius √(2⟨ρ²⟩) [m]
   std::size_t tensile_failures = 0;
   std::size_t shear_failures = 0;
+  double max_bond_sigma = 0.0;       ///< largest σ̄ (tension positive) over the intact bonds [Pa]
+  double max_bond_tau = 0.0;         ///< largest τ̄ over the intact bonds [Pa]
 };
 
 struct PillarResult {

@@ -185,7 +185,7 @@ double mm(double m) { return m * 1e3; }
 
 void run_dem_pillar(const PillarOptions& o) {
   const dem::PillarSpec s = read_config(o.config, o);
-  fmt::print("pillar: r = {} mm, h0 = {} mm, radii {}-{} mm, c = {} kg/m2 (solid fraction {:.3f}), seed {}\n",
+  fmt::print("pillar: r = {:.4g} mm, h0 = {:.4g} mm, radii {:.4g}-{:.4g} mm, c = {} kg/m2 (solid fraction {:.3f}), seed {}\n",
              mm(s.pillar_radius), mm(s.pillar_height), mm(s.r_min), mm(s.r_max), s.concentration,
              s.concentration / (s.proppant.density * s.pillar_height), s.seed);
   std::fflush(stdout);
@@ -193,9 +193,9 @@ void run_dem_pillar(const PillarOptions& o) {
     if (o.quiet || p.state == nullptr) return;
     const auto& st = *p.state;
     fmt::print("  stress {:7.2f} MPa strain {:6.4f} porosity {:6.4f} (lens {:7.4f}) height {:6.3f} mm radius {:6.3f} mm "
-               "failures {} tensile {} shear\n",
+               "failures {} tensile {} shear, max bond sigma {:.3g} tau {:.3g} MPa\n",
                mpa(st.stress), st.strain, st.porosity, st.porosity_lens, mm(st.height), mm(st.mean_radius),
-               st.tensile_failures, st.shear_failures);
+               st.tensile_failures, st.shear_failures, mpa(st.max_bond_sigma), mpa(st.max_bond_tau));
     std::fflush(stdout);
   };
   const dem::PillarResult r = dem::run_pillar(s, progress);
@@ -224,11 +224,11 @@ void run_dem_pillar(const PillarOptions& o) {
   {
     auto f = fmt::output_file((dir / "states.csv").string());
     f.print("target_stress_MPa,stress_MPa,strain,porosity,porosity_stddev,porosity_lens,measurement_radius_mm,height_mm,"
-            "mean_radius_mm,tensile_failures,shear_failures\n");
+            "mean_radius_mm,tensile_failures,shear_failures,max_bond_sigma_MPa,max_bond_tau_MPa\n");
     for (const auto& st : r.states) {
-      f.print("{},{},{},{},{},{},{},{},{},{},{}\n", mpa(st.target_stress), mpa(st.stress), st.strain, st.porosity,
+      f.print("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", mpa(st.target_stress), mpa(st.stress), st.strain, st.porosity,
               st.porosity_stddev, st.porosity_lens, mm(st.measurement_radius), mm(st.height), mm(st.mean_radius),
-              st.tensile_failures, st.shear_failures);
+              st.tensile_failures, st.shear_failures, mpa(st.max_bond_sigma), mpa(st.max_bond_tau));
     }
   }
   auto f = fmt::output_file((dir / "pillar.json").string());
@@ -245,6 +245,8 @@ void run_dem_pillar(const PillarOptions& o) {
   f.print("  \"first_failure_stress_MPa\": {},\n  \"final_porosity\": {},\n  \"initial_porosity\": {},\n",
           r.first_failure_index < r.curve.size() ? json_num(mpa(r.curve[r.first_failure_index].stress)) : "null",
           json_num(r.states.back().porosity), json_num(r.states.front().porosity));
+  f.print("  \"final_max_bond_sigma_MPa\": {},\n  \"final_max_bond_tau_MPa\": {},\n",
+          json_num(mpa(r.states.back().max_bond_sigma)), json_num(mpa(r.states.back().max_bond_tau)));
   f.print("  \"steps\": {},\n  \"wall_seconds\": {}\n}}\n", r.steps, json_num(r.wall_seconds));
   fmt::print("wrote {}/curve.csv, states.csv, pillar.json\n", dir.string());
 }
