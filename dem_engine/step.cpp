@@ -263,6 +263,96 @@ inline void add_out(Acc& a, const PairOut& o, bool as_j) {
   }
 }
 
+/// Contact and bond forces of one thread, added straight into the accumulators in pair order, then bond
+/// order (the reference summation order). A separate function with everything passed by value, so that
+/// the array bases live in registers (inside the OpenMP region they are shared and would be reloaded).
+[[gnu::noinline]] void direct_forces(const KinRec* kn, const Vec3* sh, PairSlot* ps, std::size_t np, std::uint8_t* tc,
+                                     Vec3* pf, Acc* ac, const BondPtrs bp, std::size_t nb, Vec3* bf, double dt,
+                                     std::vector<std::uint32_t>& failed) {
+  PairResult r;
+  for (std::size_t k = 0; k < np; ++k) {
+    const bool on = contact_kernel(kn, sh, ps[k], r, dt);
+    tc[k] = on ? 1 : 0;
+    if (on) {
+      pf[k] = r.f;
+      accumulate(ac, ps[k].i, ps[k].j, r);
+    }
+  }
+  for (std::size_t m = 0; m < nb; ++m) {
+    const int st = bond_kernel(kn, sh, bp, m, r, dt);
+    if (st == 1) {
+      bf[m] = r.f;
+      accumulate(ac, bp.a[m], bp.b[m], r);
+    } else if (st == 2) {
+      failed.push_back(static_cast<std::uint32_t>(m));
+    }
+  }
+}
+
+/// Raw pointers to the particle arrays (ParticleState's vectors) for the per-particle loops.
+struct ParticlePtrs {
+  double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *fx, *fy, *fz, *tx, *ty, *tz;
+  const double *ext_fx, *ext_fy, *ext_fz, *ext_tx, *ext_ty, *ext_tz, *radius, *mass, *inertia, *density_scale;
+  const double *rx, *ry, *rz;
+  const std::uint8_t* flags;
+  const std::int32_t* driver;
+};
+
+/// Leapfrog update of particle i from its summed force/torque; returns its squared drift since the last
+/// neighbour build. P is taken by value so that the compiler keeps the array bases in registers.
+[[gnu::always_inline]] inline double integrate_one(const ParticlePtrs P, const Acc* ac, const Wall* walls, double dt,
+                                                double alpha, bool damped, std::size_t i) {
+  const Acc& a = ac[i];
+  const double f0 = a.f[0], f1 = a.f[1], f2 = a.f[2], t0 = a.t[0], t1 = a.t[1], t2 = a.t[2];
+  P.fx[i] = f0;
+  P.fy[i] = f1;
+  P.fz[i] = f2;
+  P.tx[i] = t0;
+  P.ty[i] = t1;
+  P.tz[i] = t2;
+  const std::uint8_t fl = P.flags[i];
+  if (fl & kFlagFixed) return 0.0;
+  double vx = P.vx[i], vy = P.vy[i], vz = P.vz[i];
+  if (fl & kFlagDriven) {
+    const Vec3 v = walls[P.driver[i]].velocity;
+    vx = v.x;
+    vy = v.y;
+    vz = v.z;
+    P.wx[i] = P.wy[i] = P.wz[i] = 0.0;
+  } else {
+    const double im = dt / (P.mass[i] * P.density_scale[i]);
+    const double ii = dt / (P.inertia[i] * P.density_scale[i]);
+    double wx = P.wx[i], wy = P.wy[i], wz = P.wz[i];
+    if (damped) {
+      vx += (f0 - alpha * std::abs(f0) * sgn(vx)) * im;
+      vy += (f1 - alpha * std::abs(f1) * sgn(vy)) * im;
+      vz += (f2 - alpha * std::abs(f2) * sgn(vz)) * im;
+      wx += (t0 - alpha * std::abs(t0) * sgn(wx)) * ii;
+      wy += (t1 - alpha * std::abs(t1) * sgn(wy)) * ii;
+      wz += (t2 - alpha * std::abs(t2) * sgn(wz)) * ii;
+    } else {  // α = 0: the damping term is exactly zero
+      vx += f0 * im;
+      vy += f1 * im;
+      vz += f2 * im;
+      wx += t0 * ii;
+      wy += t1 * ii;
+      wz += t2 * ii;
+    }
+    P.wx[i] = wx;
+    P.wy[i] = wy;
+    P.wz[i] = wz;
+  }
+  P.vx[i] = vx;
+  P.vy[i] = vy;
+  P.vz[i] = vz;
+  const double x = P.x[i] + vx * dt, y = P.y[i] + vy * dt, z = P.z[i] + vz * dt;
+  P.x[i] = x;
+  P.y[i] = y;
+  P.z[i] = z;
+  const double ddx = x - P.rx[i], ddy = y - P.ry[i], ddz = z - P.rz[i];
+  return ddx * ddx + ddy * ddy + ddz * ddz;
+}
+
 }  // namespace
 
 int World::Impl::threads() const { return settings.threads > 0 ? settings.threads : omp_get_max_threads(); }
@@ -398,126 +488,54 @@ void World::Impl::step_once() {
   last_direct = direct;
   const bool damped = alpha != 0.0;
   // Raw pointers to the particle arrays: stores into one must not force reloads of the others' bases.
-  struct {
-    double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *fx, *fy, *fz, *tx, *ty, *tz;
-    const double *ext_fx, *ext_fy, *ext_fz, *ext_tx, *ext_ty, *ext_tz, *radius, *mass, *inertia, *density_scale;
-    const double *rx, *ry, *rz;
-    const std::uint8_t* flags;
-    const std::int32_t* driver;
-  } const P{p.x.data(),      p.y.data(),      p.z.data(),      p.vx.data(),     p.vy.data(),
+  const ParticlePtrs P{p.x.data(),      p.y.data(),      p.z.data(),      p.vx.data(),     p.vy.data(),
             p.vz.data(),     p.wx.data(),     p.wy.data(),     p.wz.data(),     p.fx.data(),
             p.fy.data(),     p.fz.data(),     p.tx.data(),     p.ty.data(),     p.tz.data(),
             p.ext_fx.data(), p.ext_fy.data(), p.ext_fz.data(), p.ext_tx.data(), p.ext_ty.data(),
             p.ext_tz.data(), p.radius.data(), p.mass.data(),   p.inertia.data(), p.density_scale.data(),
             rx.data(),       ry.data(),       rz.data(),       p.flags.data(),  p.driver.data()};
 
-  // Leapfrog update of particle i from its summed force/torque; returns its squared drift since the last
-  // neighbour build.
-  const auto integrate = [&](std::size_t i) -> double {
-    const Acc& a = ac[i];
-    const double f0 = a.f[0], f1 = a.f[1], f2 = a.f[2], t0 = a.t[0], t1 = a.t[1], t2 = a.t[2];
-    P.fx[i] = f0;
-    P.fy[i] = f1;
-    P.fz[i] = f2;
-    P.tx[i] = t0;
-    P.ty[i] = t1;
-    P.tz[i] = t2;
-    const std::uint8_t fl = P.flags[i];
-    if (fl & kFlagFixed) return 0.0;
-    double vx = P.vx[i], vy = P.vy[i], vz = P.vz[i];
-    if (fl & kFlagDriven) {
-      const Vec3 v = walls[static_cast<std::size_t>(P.driver[i])].velocity;
-      vx = v.x;
-      vy = v.y;
-      vz = v.z;
-      P.wx[i] = P.wy[i] = P.wz[i] = 0.0;
-    } else {
-      const double im = dt / (P.mass[i] * P.density_scale[i]);
-      const double ii = dt / (P.inertia[i] * P.density_scale[i]);
-      double wx = P.wx[i], wy = P.wy[i], wz = P.wz[i];
-      if (damped) {
-        vx += (f0 - alpha * std::abs(f0) * sgn(vx)) * im;
-        vy += (f1 - alpha * std::abs(f1) * sgn(vy)) * im;
-        vz += (f2 - alpha * std::abs(f2) * sgn(vz)) * im;
-        wx += (t0 - alpha * std::abs(t0) * sgn(wx)) * ii;
-        wy += (t1 - alpha * std::abs(t1) * sgn(wy)) * ii;
-        wz += (t2 - alpha * std::abs(t2) * sgn(wz)) * ii;
-      } else {  // α = 0: the damping term is exactly zero
-        vx += f0 * im;
-        vy += f1 * im;
-        vz += f2 * im;
-        wx += t0 * ii;
-        wy += t1 * ii;
-        wz += t2 * ii;
-      }
-      P.wx[i] = wx;
-      P.wy[i] = wy;
-      P.wz[i] = wz;
-    }
-    P.vx[i] = vx;
-    P.vy[i] = vy;
-    P.vz[i] = vz;
-    const double x = P.x[i] + vx * dt, y = P.y[i] + vy * dt, z = P.z[i] + vz * dt;
-    P.x[i] = x;
-    P.y[i] = y;
-    P.z[i] = z;
-    const double ddx = x - P.rx[i], ddy = y - P.ry[i], ddz = z - P.rz[i];
-    return ddx * ddx + ddy * ddy + ddz * ddz;
-  };
-  // Gather of the buffered path: particle i sums its own pairs, then its bonds, in ascending index order
-  // (the order of the direct path), skipping pairs that carried no force.
-  const auto gather = [&](std::size_t i) {
-    Acc a = ac[i];
-    for (std::uint32_t q = pair_start[i], e = pair_start[i + 1]; q < e; ++q) {
-      const std::uint32_t inc = pair_inc[q];
-      if (tc[inc >> 1U]) add_out(a, po[inc >> 1U], (inc & 1U) != 0);
-    }
-    for (std::uint32_t q = bond_start[i], e = bond_start[i + 1]; q < e; ++q) {
-      const std::uint32_t inc = bond_inc[q];
-      if (bp.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
-    }
-    ac[i] = a;
-  };
   // Without walls nothing needs the complete force set between the gather and the update, so the two are
   // fused into one loop (one barrier less per step; barriers are what costs on a loaded machine).
   const bool has_walls = !walls.empty();
 
 #pragma omp parallel num_threads(nt) reduction(max : maxd2)
   {
+    // Thread-local copy of the array bases (the shared one's address escapes into the OpenMP data block,
+    // so the compiler would reload the bases after every store).
+    const ParticlePtrs Pl = P;
+    const Wall* const wl = walls.data();
+    // Gather of the buffered path: particle i sums its own pairs, then its bonds, in ascending index order
+    // (the order of the direct path), skipping pairs that carried no force.
+    const auto gather = [&](std::size_t i) {
+      Acc a = ac[i];
+      for (std::uint32_t q = pair_start[i], e = pair_start[i + 1]; q < e; ++q) {
+        const std::uint32_t inc = pair_inc[q];
+        if (tc[inc >> 1U]) add_out(a, po[inc >> 1U], (inc & 1U) != 0);
+      }
+      for (std::uint32_t q = bond_start[i], e = bond_start[i + 1]; q < e; ++q) {
+        const std::uint32_t inc = bond_inc[q];
+        if (bp.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
+      }
+      ac[i] = a;
+    };
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      kn[i] = KinRec{P.x[i], P.y[i], P.z[i], P.radius[i], P.vx[i], P.vy[i], P.vz[i], 0.0,
-                     P.wx[i], P.wy[i], P.wz[i], 0.0};
-      const double mi = P.mass[i];
-      ac[i] = Acc{{P.ext_fx[i] + mi * g.x, P.ext_fy[i] + mi * g.y, P.ext_fz[i] + mi * g.z},
-                  {P.ext_tx[i], P.ext_ty[i], P.ext_tz[i]}};
+      kn[i] = KinRec{Pl.x[i], Pl.y[i], Pl.z[i], Pl.radius[i], Pl.vx[i], Pl.vy[i], Pl.vz[i], 0.0,
+                     Pl.wx[i], Pl.wy[i], Pl.wz[i], 0.0};
+      const double mi = Pl.mass[i];
+      ac[i] = Acc{{Pl.ext_fx[i] + mi * g.x, Pl.ext_fy[i] + mi * g.y, Pl.ext_fz[i] + mi * g.z},
+                  {Pl.ext_tx[i], Pl.ext_ty[i], Pl.ext_tz[i]}};
     }
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];
     if (direct) {
-      PairResult r;
-      for (std::size_t k = 0; k < np; ++k) {
-        const bool on = contact_kernel(kn, sh, ps[k], r, dt);
-        tc[k] = on ? 1 : 0;
-        if (on) {
-          pf[k] = r.f;
-          accumulate(ac, ps[k].i, ps[k].j, r);
-        }
-      }
-      for (std::size_t m = 0; m < nb; ++m) {
-        const int st = bond_kernel(kn, sh, bp, m, r, dt);
-        if (st == 1) {
-          bf[m] = r.f;
-          accumulate(ac, bp.a[m], bp.b[m], r);
-        } else if (st == 2) {
-          failed.push_back(static_cast<std::uint32_t>(m));
-        }
-      }
+      direct_forces(kn, sh, ps, np, tc, pf, ac, bp, nb, bf, dt, failed);
       if (has_walls) {
         wall_forces();
         update_walls();
       }
-      for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, integrate(i));
+      for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
     } else {
 #pragma omp for schedule(static) nowait
       for (std::size_t k = 0; k < np; ++k) {
@@ -545,12 +563,12 @@ void World::Impl::step_once() {
           update_walls();
         }
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, integrate(i));
+        for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
       } else {
 #pragma omp for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
           gather(i);
-          maxd2 = std::max(maxd2, integrate(i));
+          maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
         }
       }
     }
