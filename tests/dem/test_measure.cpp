@@ -193,3 +193,33 @@ TEST_CASE("pillar geometry of a BCC cylinder: height and equivalent radius") {
   CHECK(g.mean_radius == doctest::Approx(3e-3 - spec.radius).epsilon(0.03));
   CHECK_THROWS_AS(measure_pillar_geometry(p, 0, 0, [](std::size_t) { return false; }), std::invalid_argument);
 }
+
+TEST_CASE("union porosity: overlapping simple cubic lattice counts each overlap once") {
+  // Spheres of radius r = 0.575 a on a simple cubic lattice of spacing a: each overlaps its 6
+  // neighbours by a lens, no three meet (r < a/√2). Per cell the union holds (4/3)πr³ − 3 V_lens(a),
+  // the lens sum (4/3)πr³.
+  const double a = 2e-3, r = 0.575 * a;
+  Material m;
+  m.name = "m";
+  m.contact_modulus = 1e8;
+  m.bond_modulus = 1e8;
+  World w(WorldSettings{}, {m});
+  const int n = 10;
+  for (int i = -n; i <= n; ++i) {
+    for (int j = -n; j <= n; ++j) {
+      for (int k = -n; k <= n; ++k) w.add_particle({i * a, j * a, k * a}, r, 0);
+    }
+  }
+  const double sphere = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double union_expected = 1.0 - (sphere - 3.0 * sphere_intersection_volume(r, r, a)) / (a * a * a);
+  const double lens_expected = 1.0 - sphere / (a * a * a);
+  const std::vector<MeasurementSphere> spheres{{{0.3e-3, -0.2e-3, 0.1e-3}, 6.0 * a}};
+  const PorosityMeasurement uni = measure_union_porosity(w, spheres, {}, 32);
+  const PorosityMeasurement lens = measure_porosity(w, spheres);
+  CAPTURE(uni.mean);
+  CAPTURE(lens.mean);
+  CHECK(uni.mean == doctest::Approx(union_expected).epsilon(0.02));
+  CHECK(lens.mean == doctest::Approx(lens_expected).epsilon(0.02));
+  CHECK(uni.mean > lens.mean);
+  CHECK_THROWS_AS(measure_union_porosity(w, spheres, {}, 1), std::invalid_argument);
+}
