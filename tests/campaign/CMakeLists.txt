@@ -25,5 +25,5 @@ if(CHANFRAC_WITH_MPI)
   target_compile_definitions(test_campaign_ci PRIVATE CHANFRAC_HAVE_MPI=1)
 endif()
 
-# The paper's qualitative findings on the shipped table data/tables/default.h5 (reads it; < 1 s).
+# The paper's qualitative findings on the shipped table data/tables/default-grid.h5 (reads it; < 1 s).
 chanfrac_add_test(test_shipped_table SOURCES test_shipped_table.cpp LIBS surrogate model fmt::fmt LABELS "campaign;table")

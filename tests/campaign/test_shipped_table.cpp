@@ -1,5 +1,6 @@
 // The paper's qualitative findings (§4, §5.1, conclusions), checked on the shipped DEM table
-// data/tables/default.h5 (not on the paper's numbers). Only valid nodes are used; conductivity is
+// data/tables/default-grid.h5 (the full plan grid with its validity mask; default.h5 is its fully valid
+// sub-grid), not on the paper's numbers. Only valid nodes are used; conductivity is
 // K = k_0 w_f from the analytical model (Eqs. 6, 7, 11, 12) fed by the node's φ and w_f.
 // Each finding prints what the table measured. A finding the table supports is a CHECK; where the table
 // disagrees with the paper or lacks the data, the test says so with the numbers (MESSAGE/WARN) instead
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path shipped = fs::path(CHANFRAC_SOURCE_DIR) / "data/tables/default.h5";
+const fs::path shipped = fs::path(CHANFRAC_SOURCE_DIR) / "data/tables/default-grid.h5";
 
 struct Shipped {
   surrogate::Table t;
@@ -130,28 +131,27 @@ TEST_CASE("shipped table: K(tau) at fixed stress has an interior maximum") {
     for (std::size_t c = 0; c < s.nc; ++c)
       for (std::size_t e = 0; e < s.ne; ++e)
         for (std::size_t k = 0; k < s.ns; ++k) {
-          std::size_t best = 0, n = 0;
-          double kbest = -1;
-          bool complete = true;
+          // The τ nodes valid at this stress (the grid file also holds τ values not computed yet).
+          std::vector<std::size_t> taus;
           for (std::size_t tau = 0; tau < s.nt; ++tau) {
-            const std::size_t node = s.at(m, c, e, tau, k);
-            if (!s.valid(node)) {
-              complete = false;
-              continue;
-            }
-            ++n;
-            const double K = s.K(node, m, tau);
+            if (s.valid(s.at(m, c, e, tau, k))) taus.push_back(tau);
+          }
+          if (taus.size() < 3) continue;
+          std::size_t best = 0;
+          double kbest = -1;
+          for (std::size_t j = 0; j < taus.size(); ++j) {
+            const double K = s.K(s.at(m, c, e, taus[j], k), m, taus[j]);
             if (K > kbest) {
               kbest = K;
-              best = tau;
+              best = j;
             }
           }
-          if (!complete || n < 3) continue;  // needs the whole tau axis at this stress
-          const bool interior = best > 0 && best + 1 < s.nt;
-          t.add(interior, fmt::format("{} c={} E={} sigma={} MPa: argmax at tau {:.3g}", s.t.axes.mesh[m].label,
-                                      s.t.axes.concentration_kg_m2[c], s.t.axes.modulus_Pa[e] * 1e-9,
-                                      s.t.axes.stress_Pa[k] * 1e-6, s.t.axes.tau[best]));
-          if (interior) argmax.push_back(s.t.axes.tau[best]);
+          const bool interior = best > 0 && best + 1 < taus.size();
+          t.add(interior, fmt::format("{} c={} E={} sigma={} MPa: argmax at tau {:.3g} of [{:.3g}, {:.3g}]",
+                                      s.t.axes.mesh[m].label, s.t.axes.concentration_kg_m2[c],
+                                      s.t.axes.modulus_Pa[e] * 1e-9, s.t.axes.stress_Pa[k] * 1e-6,
+                                      s.t.axes.tau[taus[best]], s.t.axes.tau[taus.front()], s.t.axes.tau[taus.back()]));
+          if (interior) argmax.push_back(s.t.axes.tau[taus[best]]);
         }
   std::sort(argmax.begin(), argmax.end());
   MESSAGE("K(tau) lines with the maximum inside the tau axis: " << t.text());
@@ -160,7 +160,7 @@ TEST_CASE("shipped table: K(tau) at fixed stress has an interior maximum") {
                                                 << ", max " << argmax.back());
   }
   if (t.total == 0) {
-    WARN_MESSAGE(false, "the table holds no stress with every tau valid: the finding cannot be checked");
+    WARN_MESSAGE(false, "the table holds no stress with 3 or more valid tau: the finding cannot be checked");
     return;
   }
   CHECK(t.fraction() >= 0.5);
