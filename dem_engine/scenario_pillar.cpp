@@ -146,7 +146,7 @@ PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress) 
       st.max_bond_tau = std::max(st.max_bond_tau, bs.tau);
     }
     res.states.push_back(st);
-    if (progress) progress({nullptr, &res.states.back(), n});
+    if (progress) progress({nullptr, &res.states.back(), n, &w});
   };
   measure_state(0.0);
 
@@ -172,7 +172,7 @@ PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress) 
     if (s.tensile_failures + s.shear_failures > 0 && res.first_failure_index == std::numeric_limits<std::size_t>::max()) {
       res.first_failure_index = res.curve.size() - 1;
     }
-    if (progress) progress({&res.curve.back(), nullptr, n});
+    if (progress) progress({&res.curve.back(), nullptr, n, &w});
     const bool done_stress = s.stress >= spec.max_stress;
     const bool done_strain = s.strain >= spec.max_strain;
     while (next_porosity < spec.porosity_stresses.size() && s.stress >= spec.porosity_stresses[next_porosity]) {

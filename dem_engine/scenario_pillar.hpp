@@ -38,6 +38,8 @@
 
 namespace chanfrac::dem {
 
+class World;
+
 /// Inputs of one pillar compression. SI.
 struct PillarSpec {
   Material proppant{};               ///< paper Table 2 (data/materials/paper.mat [proppant])
@@ -114,6 +116,7 @@ struct PillarProgress {
   const PillarSample* sample = nullptr;
   const PillarState* state = nullptr;  ///< set when a porosity state was just measured
   std::size_t particles = 0;
+  const World* world = nullptr;        ///< the simulation, for snapshots (valid during the call only)
 };
 using PillarCallback = std::function<void(const PillarProgress&)>;
 

@@ -20,6 +20,7 @@
 #include "commands.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_pillar.hpp"
+#include "dem_engine/vtk.hpp"
 
 namespace chanfrac::cli {
 namespace {
@@ -32,6 +33,7 @@ struct PillarOptions {
   int threads = -1;
   double rate_factor = 1.0;
   bool quiet = false;
+  bool vtk = false;
 };
 
 [[noreturn]] void fail_at(const std::string& src, const toml::node& at, const std::string& key, const std::string& what) {
@@ -189,8 +191,18 @@ void run_dem_pillar(const PillarOptions& o) {
              mm(s.pillar_radius), mm(s.pillar_height), mm(s.r_min), mm(s.r_max), s.concentration,
              s.concentration / (s.proppant.density * s.pillar_height), s.seed);
   std::fflush(stdout);
+  if (o.vtk && o.out.empty()) throw UserError{"--vtk needs --out DIR (the snapshots are written there)"};
+  if (o.vtk) std::filesystem::create_directories(o.out);
+  std::size_t snapshot = 0;
   const auto progress = [&](const dem::PillarProgress& p) {
-    if (o.quiet || p.state == nullptr) return;
+    if (p.state == nullptr) return;
+    if (o.vtk) {
+      const std::filesystem::path dir = o.out;
+      dem::write_vtk_particles(*p.world, (dir / fmt::format("particles_{:03d}.vtk", snapshot)).string());
+      dem::write_vtk_bonds(*p.world, (dir / fmt::format("bonds_{:03d}.vtk", snapshot)).string());
+      ++snapshot;
+    }
+    if (o.quiet) return;
     const auto& st = *p.state;
     fmt::print("  stress {:7.2f} MPa strain {:6.4f} porosity {:6.4f} (lens {:7.4f}) height {:6.3f} mm radius {:6.3f} mm "
                "failures {} tensile {} shear, max bond sigma {:.3g} tau {:.3g} MPa\n",
@@ -264,6 +276,7 @@ void setup_dem_pillar(CLI::App& dem) {
   sub->add_option("--rate-factor", opt->rate_factor, "Multiply the config's strain rate")->check(CLI::Range(1e-6, 1e6));
   sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")->check(CLI::Range(0, 256));
   sub->add_flag("--quiet", opt->quiet, "Only the summary");
+  sub->add_flag("--vtk", opt->vtk, "Also write particle/bond VTK snapshots at every porosity state into --out");
   sub->callback([opt]() { run_dem_pillar(*opt); });
 }
 
