@@ -179,7 +179,7 @@ Assembly assemble(const Plan& plan, const Store& store) {
   return out;
 }
 
-surrogate::Table trim_to_valid(const surrogate::Table& t) {
+surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* core) {
   const surrogate::Axes& ax = t.axes;
   const std::array<std::size_t, 5> n{ax.mesh.size(), ax.concentration_kg_m2.size(), ax.modulus_Pa.size(),
                                      ax.tau.size(), ax.stress_Pa.size()};
@@ -200,6 +200,49 @@ surrogate::Table trim_to_valid(const surrogate::Table& t) {
     any = true;
   });
   if (!any) throw std::runtime_error("the table holds no valid node (no finished, converged DEM point yet)");
+  // A core (the plan's first [[priority]]): start from its axis values only (empty lists: all).
+  std::array<std::vector<char>, 5> outside;  // values the grow phase may try to add back
+  for (std::size_t d = 0; d < 5; ++d) outside[d].assign(n[d], 0);
+  if (core != nullptr) {
+    const auto restrict = [&](std::size_t d, auto&& in_core) {
+      for (std::size_t i = 0; i < n[d]; ++i) {
+        if (keep[d][i] && !in_core(i)) {
+          keep[d][i] = 0;
+          outside[d][i] = 1;
+        }
+      }
+    };
+    const auto has = [](const auto& list, const auto& v) {
+      return list.empty() || std::find(list.begin(), list.end(), v) != list.end();
+    };
+    restrict(0, [&](std::size_t i) { return has(core->mesh, ax.mesh[i].label); });
+    restrict(1, [&](std::size_t i) { return has(core->concentration_kg_m2, ax.concentration_kg_m2[i]); });
+    restrict(2, [&](std::size_t i) { return has(core->modulus_Pa, ax.modulus_Pa[i]); });
+    restrict(3, [&](std::size_t i) {
+      // the τ axis holds the actual τ; the core lists nominal ones (equal with fit_rock_to_cell)
+      if (core->tau.empty()) return true;
+      for (double v : core->tau) {
+        if (std::abs(v - ax.tau[i]) <= 1e-6 * v) return true;
+      }
+      return false;
+    });
+    bool left = false;
+    for (std::size_t d = 0; d < 5; ++d)
+      left = left || std::any_of(keep[d].begin(), keep[d].end(), [](char k) { return k != 0; });
+    for (std::size_t d = 0; d < 5; ++d) {
+      if (std::none_of(keep[d].begin(), keep[d].end(), [](char k) { return k != 0; })) left = false;
+    }
+    if (!left) throw std::runtime_error("the first [[priority]] group holds no valid node yet");
+  }
+  const auto box_invalid = [&](const std::array<std::vector<char>, 5>& box) {
+    std::size_t bad = 0;
+    for_each([&](const std::array<std::size_t, 5>& i) {
+      for (std::size_t d = 0; d < 5; ++d)
+        if (!box[d][i[d]]) return;
+      bad += t.valid[ax.index(i[0], i[1], i[2], i[3], i[4])] ? 0 : 1;
+    });
+    return bad;
+  };
   // Greedy: while the box holds an invalid node, drop the axis value whose slice has the largest
   // share of invalid nodes (ties: an interior value before an edge value, so the ranges survive;
   // then σ, τ, E, c, mesh).
@@ -248,6 +291,23 @@ surrogate::Table trim_to_valid(const surrogate::Table& t) {
     }
     if (best_d == 5) throw std::runtime_error("the table holds no fully valid sub-grid");
     keep[best_d][best_i] = 0;
+  }
+  // Grow (with a core): add back, axis by axis, every value outside the core that keeps the box fully
+  // valid, until nothing more fits.
+  for (bool grown = core != nullptr; grown;) {
+    grown = false;
+    for (std::size_t d = 0; d < 5; ++d) {
+      for (std::size_t i = 0; i < n[d]; ++i) {
+        if (!outside[d][i]) continue;
+        keep[d][i] = 1;
+        if (box_invalid(keep) == 0) {
+          outside[d][i] = 0;
+          grown = true;
+        } else {
+          keep[d][i] = 0;
+        }
+      }
+    }
   }
   std::array<std::vector<std::size_t>, 5> idx;
   for (std::size_t d = 0; d < 5; ++d)
@@ -301,7 +361,7 @@ Assembly assemble_and_write(const Plan& plan, const Store& store) {
   };
   if (plan.trim_table) {
     if (!plan.output_grid.empty()) write(plan.output_grid, a.table);
-    if (a.valid_nodes > 0) write(plan.output, trim_to_valid(a.table));
+    if (a.valid_nodes > 0) write(plan.output, trim_to_valid(a.table, plan.priority.empty() ? nullptr : &plan.priority.front()));
   } else {
     write(plan.output, a.table);
   }

@@ -37,10 +37,15 @@ Assembly assemble(const Plan& plan, const Store& store);
 /// axis ranges survive; then σ, τ, E, c, mesh). Greedy, so not always the largest such box. Throws
 /// std::runtime_error if no node is valid. The provenance plan text gets a trailing TOML comment listing
 /// the dropped values.
-surrogate::Table trim_to_valid(const surrogate::Table& t);
+/// With a `core` (assemble_and_write passes the plan's first [[priority]] group, the points run first):
+/// the box starts from the core's axis values, is shrunk as above, then every other axis value that
+/// keeps the box fully valid is added back. So the table always covers what the campaign ran first
+/// (data/plans/default.toml: the Shengli wells' 30/50, 8 kg/m2, E 32-40 GPa) instead of whichever slice
+/// has the most nodes.
+surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* core = nullptr);
 
 /// assemble() and write the table to plan.output (atomically, via surrogate::write_table): the full
-/// plan grid with its mask, or, with plan.trim_table, trim_to_valid() of it (full grid then also to
+/// plan grid with its mask, or, with plan.trim_table, trim_to_valid(table, first [[priority]]) of it (full grid then also to
 /// plan.output_grid if set).
 Assembly assemble_and_write(const Plan& plan, const Store& store);
 

@@ -192,3 +192,43 @@ TEST_CASE("the trimmed table is a fully valid sub-grid, dropping the value with 
   surrogate::Table none = surrogate::Table::allocate(ax);
   CHECK_THROWS_AS((void)trim_to_valid(none), std::runtime_error);
 }
+
+TEST_CASE("with a core (the first [[priority]]) the trimmed table keeps the core's slice, grown where it can") {
+  surrogate::Axes ax;
+  ax.mesh = {{"30/50", 0.6e-3, 1.2e-3, 0.9e-3}, {"20/40", 0.84e-3, 1.68e-3, 1.26e-3}};
+  ax.concentration_kg_m2 = {6, 8, 10};
+  ax.modulus_Pa = {32e9, 40e9};
+  ax.tau = {0.5, 1.0};
+  ax.stress_Pa = {10e6, 20e6};
+  surrogate::Table t = surrogate::Table::allocate(ax);
+  const auto set_valid = [&](std::size_t m, std::size_t c, std::size_t e) {
+    for (std::size_t it = 0; it < 2; ++it)
+      for (std::size_t is = 0; is < 2; ++is) {
+        const std::size_t n = ax.index(m, c, e, it, is);
+        for (std::size_t f = 0; f < surrogate::field_count; ++f) t.values[f][n] = 1.0;
+        t.valid[n] = 1;
+        t.seeds[n] = 2;
+      }
+  };
+  // The campaign ran 30/50 at 8 kg/m2 for both E (the core), then 20/40 at every c for 32 GPa: the
+  // 20/40 slice is larger (12 vs 8 nodes), but the core decides.
+  set_valid(0, 1, 0);
+  set_valid(0, 1, 1);
+  for (std::size_t c = 0; c < 3; ++c) set_valid(1, c, 0);
+  CHECK(trim_to_valid(t).axes.mesh[0].label == "20/40");  // without a core: the greedy box
+  Plan::Priority core;
+  core.mesh = {"30/50"};
+  core.concentration_kg_m2 = {8};
+  core.modulus_Pa = {32e9, 40e9};
+  const surrogate::Table r = trim_to_valid(t, &core);
+  REQUIRE(r.axes.mesh.size() == 1);
+  CHECK(r.axes.mesh[0].label == "30/50");
+  CHECK(r.axes.concentration_kg_m2 == std::vector<double>{8});
+  CHECK(r.axes.modulus_Pa == std::vector<double>{32e9, 40e9});
+  // Adding 20/40 at E 40 GPa is not possible (not run); once it is, the mesh axis grows.
+  set_valid(1, 1, 1);
+  const surrogate::Table g = trim_to_valid(t, &core);
+  CHECK(g.axes.mesh.size() == 2);
+  CHECK(g.axes.concentration_kg_m2 == std::vector<double>{8});
+  for (unsigned char v : g.valid) CHECK(v == 1);
+}
