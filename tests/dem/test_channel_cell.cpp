@@ -112,6 +112,26 @@ TEST_CASE("channel cell: Eq. 5 side and its inverse, lattice rounding, limits") 
   CHECK_THROWS_AS((void)channel_cell_tau(1.9 * r, r), std::invalid_argument);
 }
 
+TEST_CASE("channel cell: rock radius fitted to the exact cell side of tau (fit_rock_to_cell)") {
+  const double r = 5e-3;
+  for (double tau : {0.03, 0.3, 0.75, 1.0, 1.25, 1.5, 2.0}) {
+    const double l = channel_cell_side_nominal(tau, r);
+    for (double R : {0.5e-3, 1e-3}) {
+      const double Rf = channel_cell_fitted_rock_radius(tau, r, R);
+      const double n = l / bcc_lattice_constant(Rf);
+      CAPTURE(tau);
+      CAPTURE(R);
+      CHECK(std::abs(n - std::round(n)) < 1e-9);  // the plates tile the exact side
+      CHECK(std::round(n) == std::max(2.0, std::round(l / bcc_lattice_constant(R))));
+      // Within half a lattice constant of the nominal radius, relative a/(2l).
+      CHECK(std::abs(Rf - R) / R <= 0.5 * bcc_lattice_constant(R) / l + 1e-12);
+    }
+  }
+  // At R 1 mm the rounded cells of tau 1.0 and 2.0 coincide (tau built 1.433); fitted, they differ.
+  CHECK(channel_cell_side(1.0, r, 1e-3) == channel_cell_side(2.0, r, 1e-3));
+  CHECK(channel_cell_fitted_rock_radius(1.0, r, 1e-3) != channel_cell_fitted_rock_radius(2.0, r, 1e-3));
+}
+
 TEST_CASE("channel cell: spec validation names the field") {
   ChannelCellSpec s = ci_spec();
   s.stages = {5e6, 2.5e6};
