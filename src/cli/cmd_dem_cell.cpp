@@ -20,6 +20,7 @@
 
 #include "cli/json.hpp"
 #include "commands.hpp"
+#include "toml_reader.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/vtk.hpp"
@@ -34,66 +35,17 @@ struct DemCellOptions {
   int threads = -1;  ///< -1 = from the config
 };
 
-/// Reads typed values from the config, rejecting unknown keys and naming file:line in every error.
-class Config {
+/// The shared checked reader (ranges (lo, hi]) plus the stress-stage list of the cell config.
+class Config : public TomlReader {
  public:
-  Config(const toml::table& root, std::string source) : root_(root), source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const toml::node& at, const std::string& key, const std::string& problem) const {
-    throw UserError{fmt::format("{}:{}: {} {}", source_, at.source().begin.line, key, problem)};
-  }
-
-  void only_keys(const toml::table& t, const std::string& prefix, std::initializer_list<std::string_view> allowed) const {
-    for (auto&& [k, v] : t) {
-      bool ok = false;
-      for (auto a : allowed) ok = ok || a == k.str();
-      if (!ok) {
-        std::string list;
-        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(v, prefix + std::string(k.str()), fmt::format("is not a known key (allowed: {})", list));
-      }
-    }
-  }
-
-  [[nodiscard]] const toml::table* section(std::string_view name) const {
-    const toml::node* n = root_.get(name);
-    if (n == nullptr) return nullptr;
-    if (!n->is_table()) fail(*n, std::string(name), "must be a table");
-    return n->as_table();
-  }
-
-  /// Number at `key` of `t` if present; checked against (lo, hi].
-  [[nodiscard]] std::optional<double> number(const toml::table* t, const std::string& prefix, std::string_view key,
-                                             double lo, double hi) const {
-    if (t == nullptr) return std::nullopt;
-    const toml::node* n = t->get(key);
-    if (n == nullptr) return std::nullopt;
-    const std::string name = prefix + std::string(key);
-    if (!n->is_number()) fail(*n, name, "must be a number");
-    const double v = *n->value<double>();
-    if (!(v > lo && v <= hi)) fail(*n, name, fmt::format("= {} is outside the allowed range ({}, {}]", v, lo, hi));
-    return v;
-  }
-  [[nodiscard]] std::optional<bool> boolean(const toml::table* t, const std::string& prefix, std::string_view key) const {
-    if (t == nullptr) return std::nullopt;
-    const toml::node* n = t->get(key);
-    if (n == nullptr) return std::nullopt;
-    if (!n->is_boolean()) fail(*n, prefix + std::string(key), "must be true or false");
-    return *n->value<bool>();
-  }
-  [[nodiscard]] std::optional<std::string> string(const toml::table* t, std::string_view key) const {
-    if (t == nullptr) return std::nullopt;
-    const toml::node* n = t->get(key);
-    if (n == nullptr) return std::nullopt;
-    if (!n->is_string()) fail(*n, std::string(key), "must be a string");
-    return *n->value<std::string>();
-  }
+  Config(const toml::table& root, std::string source)
+      : TomlReader(root, std::move(source), TomlReader::Bounds::open_low) {}
 
   /// Stress stages: an array of MPa values or a table {start, step, max} [MPa]; returned in Pa.
   [[nodiscard]] std::vector<double> stages(const toml::table* t) const {
     const std::string key = "loading.stress_MPa";
     const toml::node* n = t == nullptr ? nullptr : t->get("stress_MPa");
-    if (n == nullptr) throw UserError{fmt::format("{}: required key {} is missing", source_, key)};
+    if (n == nullptr) throw UserError{fmt::format("{}: required key {} is missing", source(), key)};
     std::vector<double> out;
     if (n->is_array()) {
       for (const toml::node& e : *n->as_array()) {
@@ -118,9 +70,6 @@ class Config {
     return out;
   }
 
- private:
-  const toml::table& root_;
-  std::string source_;
 };
 
 dem::ChannelCellSpec read_config(const std::string& path) {

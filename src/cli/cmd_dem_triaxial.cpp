@@ -21,60 +21,14 @@
 
 #include "cli/json.hpp"
 #include "commands.hpp"
+#include "toml_reader.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_triaxial.hpp"
 
 namespace chanfrac::cli {
 namespace {
 
-/// Typed, range-checked reads from a TOML table; every error names file:line and the key.
-class TomlReader {
- public:
-  TomlReader(const toml::table& root, std::string source) : root_(root), source_(std::move(source)) {}
-  [[noreturn]] void fail(const toml::node& at, const std::string& key, const std::string& problem) const {
-    throw UserError{fmt::format("{}:{}: {} {}", source_, at.source().begin.line, key, problem)};
-  }
-  void only_keys(const toml::table& t, const std::string& prefix, std::initializer_list<std::string_view> allowed) const {
-    for (auto&& [k, v] : t) {
-      bool ok = false;
-      for (auto a : allowed) ok = ok || a == k.str();
-      if (!ok) {
-        std::string list;
-        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(v, prefix + std::string(k.str()), fmt::format("is not a known key (allowed: {})", list));
-      }
-    }
-  }
-  [[nodiscard]] const toml::table* section(std::string_view name) const {
-    const toml::node* n = root_.get(name);
-    if (n == nullptr) return nullptr;
-    if (!n->is_table()) fail(*n, std::string(name), "must be a table");
-    return n->as_table();
-  }
-  /// Number in [lo, hi] (closed) if present.
-  [[nodiscard]] std::optional<double> number(const toml::table* t, const std::string& prefix, std::string_view key,
-                                             double lo, double hi) const {
-    if (t == nullptr) return std::nullopt;
-    const toml::node* n = t->get(key);
-    if (n == nullptr) return std::nullopt;
-    const std::string name = prefix + std::string(key);
-    if (!n->is_number()) fail(*n, name, "must be a number");
-    const double v = *n->value<double>();
-    if (!(v >= lo && v <= hi)) fail(*n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
-    return v;
-  }
-  [[nodiscard]] std::optional<std::string> string(const toml::table* t, std::string_view key) const {
-    if (t == nullptr) return std::nullopt;
-    const toml::node* n = t->get(key);
-    if (n == nullptr) return std::nullopt;
-    if (!n->is_string()) fail(*n, std::string(key), "must be a string");
-    return *n->value<std::string>();
-  }
-
- private:
-  const toml::table& root_;
-  std::string source_;
-};
+// Typed, range-checked reads: TomlReader (toml_reader.hpp), ranges [lo, hi].
 
 struct LoadedTriaxial {
   dem::TriaxialSpec spec;
@@ -90,7 +44,7 @@ LoadedTriaxial read_triaxial_config(const std::string& path) {
   } catch (const toml::parse_error& e) {
     throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
   }
-  const TomlReader c(root, path);
+  const TomlReader c(root, path, TomlReader::Bounds::closed);
   c.only_keys(root, "", {"seed", "threads", "materials", "rock_material", "sample", "rock", "loading", "fit"});
   LoadedTriaxial out;
   dem::TriaxialSpec& s = out.spec;

@@ -1,0 +1,90 @@
+#pragma once
+// Checked reading of the `chanfrac dem ...` TOML configs, shared by the scenario commands: every
+// error is a UserError naming the file, the line, the key and the allowed values or range.
+#include <fmt/core.h>
+#include <toml++/toml.h>
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "commands.hpp"
+
+namespace chanfrac::cli {
+
+class TomlReader {
+ public:
+  /// How number() bounds its range: (lo, hi] or [lo, hi]; each command keeps the one its config
+  /// documentation states.
+  enum class Bounds { open_low, closed };
+
+  TomlReader(const toml::table& root, std::string source, Bounds bounds)
+      : root_(root), source_(std::move(source)), bounds_(bounds) {}
+
+  [[nodiscard]] const std::string& source() const { return source_; }
+
+  [[noreturn]] void fail(const toml::node& at, const std::string& key, const std::string& problem) const {
+    throw UserError{fmt::format("{}:{}: {} {}", source_, at.source().begin.line, key, problem)};
+  }
+
+  void only_keys(const toml::table& t, const std::string& prefix, std::initializer_list<std::string_view> allowed) const {
+    for (auto&& [k, v] : t) {
+      bool ok = false;
+      for (auto a : allowed) ok = ok || a == k.str();
+      if (!ok) {
+        std::string list;
+        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(v, prefix + std::string(k.str()), fmt::format("is not a known key (allowed: {})", list));
+      }
+    }
+  }
+
+  [[nodiscard]] const toml::table* section(std::string_view name) const {
+    const toml::node* n = root_.get(name);
+    if (n == nullptr) return nullptr;
+    if (!n->is_table()) fail(*n, std::string(name), "must be a table");
+    return n->as_table();
+  }
+
+  /// Number at `key` of `t` if present, checked against the reader's range convention.
+  [[nodiscard]] std::optional<double> number(const toml::table* t, const std::string& prefix, std::string_view key,
+                                             double lo, double hi) const {
+    if (t == nullptr) return std::nullopt;
+    const toml::node* n = t->get(key);
+    if (n == nullptr) return std::nullopt;
+    const std::string name = prefix + std::string(key);
+    if (!n->is_number()) fail(*n, name, "must be a number");
+    const double v = *n->value<double>();
+    if (bounds_ == Bounds::open_low) {
+      if (!(v > lo && v <= hi)) fail(*n, name, fmt::format("= {} is outside the allowed range ({}, {}]", v, lo, hi));
+    } else {
+      if (!(v >= lo && v <= hi)) fail(*n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
+    }
+    return v;
+  }
+
+  [[nodiscard]] std::optional<bool> boolean(const toml::table* t, const std::string& prefix, std::string_view key) const {
+    if (t == nullptr) return std::nullopt;
+    const toml::node* n = t->get(key);
+    if (n == nullptr) return std::nullopt;
+    if (!n->is_boolean()) fail(*n, prefix + std::string(key), "must be true or false");
+    return *n->value<bool>();
+  }
+
+  [[nodiscard]] std::optional<std::string> string(const toml::table* t, std::string_view key) const {
+    if (t == nullptr) return std::nullopt;
+    const toml::node* n = t->get(key);
+    if (n == nullptr) return std::nullopt;
+    if (!n->is_string()) fail(*n, std::string(key), "must be a string");
+    return *n->value<std::string>();
+  }
+
+ private:
+  const toml::table& root_;
+  std::string source_;
+  Bounds bounds_;
+};
+
+}  // namespace chanfrac::cli
