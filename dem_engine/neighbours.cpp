@@ -262,6 +262,30 @@ void World::Impl::rebuild() {
       bonds.size(),
       [&](std::size_t k) { return Ends{bonds.a[k], bonds.b[k], bonds.state[k] == BondFailureMode::kIntact}; },
       bond_start, bond_inc);
+  // Fuse each intact bond into the slot of its pair (same particles, same image); the rest are loose.
+  pair_bond.assign(pairs.size(), kNoBond);
+  std::vector<bool> fused(bonds.size(), false);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const PairSlot& s = pairs[k];
+    for (std::uint32_t q = bond_start[s.i]; q < bond_start[s.i + 1]; ++q) {
+      const std::uint32_t inc = bond_inc[q];
+      const std::uint32_t m = inc >> 1U;
+      if ((inc & 1U) == 0 && bonds.b[m] == s.j && bond_code[m] == s.code && !fused[m]) {
+        pair_bond[k] = m;
+        fused[m] = true;
+        break;
+      }
+    }
+  }
+  loose_bonds.clear();
+  for (std::size_t m = 0; m < bonds.size(); ++m) {
+    if (bonds.state[m] == BondFailureMode::kIntact && !fused[m]) loose_bonds.push_back(static_cast<std::uint32_t>(m));
+  }
+  build_csr(
+      loose_bonds.size(), [&](std::size_t q) { return Ends{bonds.a[loose_bonds[q]], bonds.b[loose_bonds[q]], true}; },
+      loose_start, loose_inc);
+  // loose_inc holds positions in loose_bonds; store bond indices instead (order is unchanged: ascending).
+  for (auto& inc : loose_inc) inc = (loose_bonds[inc >> 1U] << 1U) | (inc & 1U);
   bond_out.clear();
   bond_f.assign(bonds.size(), Vec3{});
 

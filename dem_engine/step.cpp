@@ -123,22 +123,9 @@ inline void accumulate(Acc* acc, std::uint32_t i, std::uint32_t j, const PairRes
   b.t[2] += r.tj.z;
 }
 
-/// Linear contact of one neighbour pair (contact_law.hpp: contact_normal_force, contact_shear_update, the
-/// same operations in scalars). Returns false if the pair does not touch.
-[[gnu::always_inline]] inline bool contact_kernel(const KinRec* kin, const Vec3* shift, PairSlot& s, PairResult& out,
-                                                  double dt) {
-  const KinRec& a = kin[s.i];
-  const KinRec& b = kin[s.j];
-  double dx, dy, dz;
-  separation(a, b, shift, s.code, dx, dy, dz);
-  const double r2 = dx * dx + dy * dy + dz * dz;
-  const double rs = a.r + b.r;
-  if (r2 >= rs * rs) {
-    // Not touching: the shear history is reset (only written when set, to keep the line clean).
-    if (s.hx != 0.0 || s.hy != 0.0 || s.hz != 0.0) s.hx = s.hy = s.hz = 0.0;
-    return false;
-  }
-  const PairGeom g = pair_geom(a, b, r2, dx, dy, dz);
+/// Linear contact law on a pair's geometry (contact_law.hpp: contact_normal_force, contact_shear_update, the
+/// same operations in scalars); updates the shear history in the slot.
+[[gnu::always_inline]] inline void contact_law(const PairGeom& g, PairSlot& s, PairResult& out, double dt) {
   const double fn = contact_normal_force(s.kn, g.overlap, s.damp_n, g.vn);
   // Shear spring: rotate into the current plane, increment by −k_s v_t dt, cap total (spring + dashpot).
   double hx = s.hx, hy = s.hy, hz = s.hz;
@@ -167,6 +154,27 @@ inline void accumulate(Acc* acc, std::uint32_t i, std::uint32_t j, const PairRes
   out.f = {fn * g.nx + fx, fn * g.ny + fy, fn * g.nz + fz};
   out.ti = {-g.da * cx, -g.da * cy, -g.da * cz};
   out.tj = {-g.db * cx, -g.db * cy, -g.db * cz};
+}
+
+/// Not touching: the shear history is reset (only written when set, to keep the line clean).
+[[gnu::always_inline]] inline void reset_history(PairSlot& s) {
+  if (s.hx != 0.0 || s.hy != 0.0 || s.hz != 0.0) s.hx = s.hy = s.hz = 0.0;
+}
+
+/// Linear contact of one neighbour pair without a bond. Returns false if the pair does not touch.
+[[gnu::always_inline]] inline bool contact_kernel(const KinRec* kin, const Vec3* shift, PairSlot& s, PairResult& out,
+                                                  double dt) {
+  const KinRec& a = kin[s.i];
+  const KinRec& b = kin[s.j];
+  double dx, dy, dz;
+  separation(a, b, shift, s.code, dx, dy, dz);
+  const double r2 = dx * dx + dy * dy + dz * dz;
+  const double rs = a.r + b.r;
+  if (r2 >= rs * rs) {
+    reset_history(s);
+    return false;
+  }
+  contact_law(pair_geom(a, b, r2, dx, dy, dz), s, out, dt);
   return true;
 }
 
@@ -196,16 +204,10 @@ struct BondPtrs {
         bendy(x.bendy.data()), bendz(x.bendz.data()), params(x.params.data()), code(codes) {}
 };
 
-/// Parallel bond (parallel_bond.hpp: bond_load_update, the same operations in scalars). Returns 0 if broken
-/// before, 1 if it acts, 2 if it broke now.
-[[gnu::always_inline]] inline int bond_kernel(const KinRec* kin, const Vec3* shift, const BondPtrs& b, std::size_t m,
-                                              PairResult& out, double dt) {
-  if (b.state[m] != BondFailureMode::kIntact) return 0;
-  const KinRec& ka = kin[b.a[m]];
-  const KinRec& kb = kin[b.b[m]];
-  double dx, dy, dz;
-  separation(ka, kb, shift, b.code[m], dx, dy, dz);
-  const PairGeom g = pair_geom(ka, kb, dx * dx + dy * dy + dz * dz, dx, dy, dz);
+/// Parallel bond law on a pair's geometry (parallel_bond.hpp: bond_load_update, the same operations in
+/// scalars). Returns true if the bond still acts (out set), false if it broke in this step (state set).
+[[gnu::always_inline]] inline bool bond_law(const PairGeom& g, const KinRec& ka, const KinRec& kb, const BondPtrs& b,
+                                            std::size_t m, PairResult& out, double dt) {
   const BondParams& p = b.params[m];
   const double theta = g.spin * dt;
   BondLoad l;
@@ -234,7 +236,7 @@ struct BondPtrs {
   const BondFailureMode mode = bond_failure_fast(p, l);
   if (mode != BondFailureMode::kIntact) {
     b.state[m] = mode;
-    return 2;
+    return false;
   }
   const double cx = g.ny * l.fs.z - g.nz * l.fs.y, cy = g.nz * l.fs.x - g.nx * l.fs.z,
                cz = g.nx * l.fs.y - g.ny * l.fs.x;
@@ -242,7 +244,64 @@ struct BondPtrs {
   out.f = {l.fn * g.nx + l.fs.x, l.fn * g.ny + l.fs.y, l.fn * g.nz + l.fs.z};
   out.ti = {-g.da * cx - mox, -g.da * cy - moy, -g.da * cz - moz};
   out.tj = {-g.db * cx + mox, -g.db * cy + moy, -g.db * cz + moz};
-  return 1;
+  return true;
+}
+
+/// A bond that has no slot in the neighbour list (its ends are farther apart than the list's reach).
+/// Returns 0 if broken before, 1 if it acts, 2 if it broke now.
+[[gnu::always_inline]] inline int bond_kernel(const KinRec* kin, const Vec3* shift, const BondPtrs& b, std::size_t m,
+                                              PairResult& out, double dt) {
+  if (b.state[m] != BondFailureMode::kIntact) return 0;
+  const KinRec& ka = kin[b.a[m]];
+  const KinRec& kb = kin[b.b[m]];
+  double dx, dy, dz;
+  separation(ka, kb, shift, b.code[m], dx, dy, dz);
+  const PairGeom g = pair_geom(ka, kb, dx * dx + dy * dy + dz * dz, dx, dy, dz);
+  return bond_law(g, ka, kb, b, m, out, dt) ? 1 : 2;
+}
+
+/// One neighbour pair with everything it carries: the contact and, if the pair is bonded (bond index
+/// `m` fused into the slot at the last build), the bond, from one geometry. Contact and bond are summed
+/// into `out` (contact first); the separate forces go to fc / fb for the measurements. Returns the touch
+/// bits; a bond that broke now is appended to `failed`.
+[[gnu::always_inline]] inline std::uint8_t pair_kernel(const KinRec* kin, const Vec3* shift, PairSlot& s,
+                                                       const BondPtrs& b, std::uint32_t m, PairResult& out, Vec3* fc,
+                                                       Vec3* fb, double dt, std::vector<std::uint32_t>& failed) {
+  if (m == kNoBond || b.state[m] != BondFailureMode::kIntact) {
+    if (!contact_kernel(kin, shift, s, out, dt)) return 0;
+    *fc = out.f;
+    return kTouchContact;
+  }
+  const KinRec& ka = kin[s.i];
+  const KinRec& kb = kin[s.j];
+  double dx, dy, dz;
+  separation(ka, kb, shift, s.code, dx, dy, dz);
+  const double r2 = dx * dx + dy * dy + dz * dz;
+  const double rs = ka.r + kb.r;
+  const PairGeom g = pair_geom(ka, kb, r2, dx, dy, dz);
+  std::uint8_t bits = 0;
+  if (r2 < rs * rs) {
+    contact_law(g, s, out, dt);
+    *fc = out.f;
+    bits = kTouchContact;
+  } else {
+    reset_history(s);
+  }
+  PairResult rb;
+  if (bond_law(g, ka, kb, b, m, rb, dt)) {
+    fb[m] = rb.f;
+    if (bits) {
+      out.f += rb.f;
+      out.ti += rb.ti;
+      out.tj += rb.tj;
+    } else {
+      out = rb;
+    }
+    bits |= kTouchBond;
+  } else {
+    failed.push_back(m);
+  }
+  return bits;
 }
 
 inline void add_out(Acc& a, const PairOut& o, bool as_j) {
@@ -263,28 +322,28 @@ inline void add_out(Acc& a, const PairOut& o, bool as_j) {
   }
 }
 
-/// Contact and bond forces of one thread, added straight into the accumulators in pair order, then bond
-/// order (the reference summation order). A separate function with everything passed by value, so that
-/// the array bases live in registers (inside the OpenMP region they are shared and would be reloaded).
-[[gnu::noinline]] void direct_forces(const KinRec* kn, const Vec3* sh, PairSlot* ps, std::size_t np, std::uint8_t* tc,
-                                     Vec3* pf, Acc* ac, const BondPtrs bp, std::size_t nb, Vec3* bf, double dt,
+/// Contact and bond forces of one thread, added straight into the accumulators in pair order (each pair
+/// with its fused bond), then the loose bonds in bond order (the reference summation order). A separate
+/// function with everything passed by value, so that the array bases live in registers (inside the OpenMP
+/// region they are shared and would be reloaded).
+[[gnu::noinline]] void direct_forces(const KinRec* kn, const Vec3* sh, PairSlot* ps, const std::uint32_t* pb,
+                                     std::size_t np, std::uint8_t* tc, Vec3* pf, Acc* ac, const BondPtrs bp,
+                                     const std::uint32_t* loose, std::size_t nl, Vec3* bf, double dt,
                                      std::vector<std::uint32_t>& failed) {
   PairResult r;
   for (std::size_t k = 0; k < np; ++k) {
-    const bool on = contact_kernel(kn, sh, ps[k], r, dt);
-    tc[k] = on ? 1 : 0;
-    if (on) {
-      pf[k] = r.f;
-      accumulate(ac, ps[k].i, ps[k].j, r);
-    }
+    const std::uint8_t bits = pair_kernel(kn, sh, ps[k], bp, pb[k], r, pf + k, bf, dt, failed);
+    tc[k] = bits;
+    if (bits) accumulate(ac, ps[k].i, ps[k].j, r);
   }
-  for (std::size_t m = 0; m < nb; ++m) {
+  for (std::size_t q = 0; q < nl; ++q) {
+    const std::uint32_t m = loose[q];
     const int st = bond_kernel(kn, sh, bp, m, r, dt);
     if (st == 1) {
       bf[m] = r.f;
       accumulate(ac, bp.a[m], bp.b[m], r);
     } else if (st == 2) {
-      failed.push_back(static_cast<std::uint32_t>(m));
+      failed.push_back(m);
     }
   }
 }
@@ -428,7 +487,7 @@ void World::Impl::update_walls() {
       const PairSlot& s = pairs[k];
       const std::uint32_t other = (pair_inc[q] & 1U) ? s.i : s.j;
       if (p.has(other, kFlagDriven) && p.driver[other] == p.driver[i]) continue;
-      if (touch[k]) wall_states[w].stiffness_sum += s.kn;
+      if (touch[k] & kTouchContact) wall_states[w].stiffness_sum += s.kn;
     }
     for (std::uint32_t q = bond_start[i]; q < bond_start[i + 1]; ++q) {
       const std::size_t m = bond_inc[q] >> 1U;
@@ -469,6 +528,9 @@ void World::Impl::step_once() {
   const bool direct = nt == 1;
   if (!direct && pair_out.size() != np) pair_out.assign(np, PairOut{});
   if (!direct && bond_out.size() != nb) bond_out.assign(nb, PairOut{});
+  const std::uint32_t* const pb = pair_bond.data();
+  const std::uint32_t* const lb = loose_bonds.data();
+  const std::size_t nl = loose_bonds.size();
   if (thread_failed.size() < static_cast<std::size_t>(nt)) thread_failed.resize(static_cast<std::size_t>(nt));
   for (auto& v : thread_failed) v.clear();
   const double alpha = settings.local_damping;
@@ -485,7 +547,6 @@ void World::Impl::step_once() {
   const Vec3* const sh = shift.data();
   Vec3* const pf = pair_f.data();
   Vec3* const bf = bond_f.data();
-  last_direct = direct;
   const bool damped = alpha != 0.0;
   // Raw pointers to the particle arrays: stores into one must not force reloads of the others' bases.
   const ParticlePtrs P{p.x.data(),      p.y.data(),      p.z.data(),      p.vx.data(),     p.vy.data(),
@@ -513,8 +574,8 @@ void World::Impl::step_once() {
         const std::uint32_t inc = pair_inc[q];
         if (tc[inc >> 1U]) add_out(a, po[inc >> 1U], (inc & 1U) != 0);
       }
-      for (std::uint32_t q = bond_start[i], e = bond_start[i + 1]; q < e; ++q) {
-        const std::uint32_t inc = bond_inc[q];
+      for (std::uint32_t q = loose_start[i], e = loose_start[i + 1]; q < e; ++q) {
+        const std::uint32_t inc = loose_inc[q];
         if (bp.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
       }
       ac[i] = a;
@@ -530,7 +591,7 @@ void World::Impl::step_once() {
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];
     if (direct) {
-      direct_forces(kn, sh, ps, np, tc, pf, ac, bp, nb, bf, dt, failed);
+      direct_forces(kn, sh, ps, pb, np, tc, pf, ac, bp, lb, nl, bf, dt, failed);
       if (has_walls) {
         wall_forces();
         update_walls();
@@ -540,18 +601,20 @@ void World::Impl::step_once() {
 #pragma omp for schedule(static) nowait
       for (std::size_t k = 0; k < np; ++k) {
         PairResult r;
-        const bool on = contact_kernel(kn, sh, ps[k], r, dt);
-        tc[k] = on ? 1 : 0;
-        if (on) store(po[k], r);
+        const std::uint8_t bits = pair_kernel(kn, sh, ps[k], bp, pb[k], r, pf + k, bf, dt, failed);
+        tc[k] = bits;
+        if (bits) store(po[k], r);
       }
 #pragma omp for schedule(static)
-      for (std::size_t m = 0; m < nb; ++m) {
+      for (std::size_t q = 0; q < nl; ++q) {
         PairResult r;
+        const std::uint32_t m = lb[q];
         const int st = bond_kernel(kn, sh, bp, m, r, dt);
         if (st == 1) {
+          bf[m] = r.f;
           store(bo[m], r);
         } else if (st == 2) {
-          failed.push_back(static_cast<std::uint32_t>(m));
+          failed.push_back(m);
         }
       }
       if (has_walls) {

@@ -9,6 +9,11 @@
 
 namespace chanfrac::dem {
 
+/// pair_bond entry of a pair without a fused bond.
+inline constexpr std::uint32_t kNoBond = 0xFFFFFFFFU;
+/// Bits of World::Impl::touch: the pair's contact carried a force / its fused bond did.
+inline constexpr std::uint8_t kTouchContact = 1, kTouchBond = 2;
+
 /// Per-pair hot data of the half neighbour list (one cache line with the history).
 struct PairSlot {
   std::uint32_t i = 0, j = 0;  ///< i < j
@@ -64,29 +69,30 @@ struct World::Impl {
 
   // Neighbour list (sorted by (i, j)), outputs and per-particle incidence lists (CSR).
   std::vector<PairSlot> pairs;
-  std::vector<PairOut> pair_out;
+  std::vector<PairOut> pair_out;  ///< buffered path: per pair, contact + fused bond
   std::vector<std::uint32_t> pair_start, pair_inc;  ///< incidences k<<1 | (0: as i, 1: as j)
-  std::vector<PairOut> bond_out;
-  std::vector<std::uint32_t> bond_start, bond_inc;
+  /// Bonds are fused into the pair slot of their two particles (same image) at each build, so that the
+  /// geometry is computed once per pair: pair_bond[k] = bond index or kNoBond. Bonds without a slot (ends
+  /// farther apart than the list's reach) are "loose" and run in their own loop after the pairs.
+  std::vector<std::uint32_t> pair_bond, loose_bonds;
+  std::vector<PairOut> bond_out;  ///< buffered path: per loose bond
+  std::vector<std::uint32_t> bond_start, bond_inc;    ///< all intact bonds at the last build (servo stiffness)
+  std::vector<std::uint32_t> loose_start, loose_inc;  ///< loose bonds only (gather)
   std::vector<WallSlot> wall_slots;
   std::vector<std::uint32_t> driven;  ///< indices of driven particles
-  std::vector<std::uint8_t> touch;  ///< per pair: 1 if it carried a force last step
+  std::vector<std::uint8_t> touch;  ///< per pair: kTouchContact | kTouchBond of the last step
   std::vector<KinRec> kin;
   std::vector<Acc> acc;
-  /// Force on j of each pair / bond after the last step when it ran single-threaded (direct path);
-  /// the buffered path keeps it in pair_out / bond_out.
+  /// Contact force on j of each pair / bond force on j of each bond after the last step (both paths).
   std::vector<Vec3> pair_f, bond_f;
-  bool last_direct = true;
-  /// Force on j of pair k / bond m during the last step (zero if it carried none).
+  /// Force on j of pair k's contact / of bond m during the last step (zero if it carried none).
   [[nodiscard]] Vec3 pair_force(std::size_t k) const {
-    if (k >= touch.size() || !touch[k]) return {};
-    if (last_direct) return k < pair_f.size() ? pair_f[k] : Vec3{};
-    return k < pair_out.size() ? Vec3{pair_out[k].f[0], pair_out[k].f[1], pair_out[k].f[2]} : Vec3{};
+    if (k >= touch.size() || !(touch[k] & kTouchContact) || k >= pair_f.size()) return {};
+    return pair_f[k];
   }
   [[nodiscard]] Vec3 bond_force(std::size_t m) const {
-    if (m >= bonds.size() || bonds.state[m] != BondFailureMode::kIntact) return {};
-    if (last_direct) return m < bond_f.size() ? bond_f[m] : Vec3{};
-    return m < bond_out.size() ? Vec3{bond_out[m].f[0], bond_out[m].f[1], bond_out[m].f[2]} : Vec3{};
+    if (m >= bonds.size() || bonds.state[m] != BondFailureMode::kIntact || m >= bond_f.size()) return {};
+    return bond_f[m];
   }
   std::vector<double> rx, ry, rz;  ///< positions at the last build
   std::array<Vec3, 27> shift{};    ///< image code → shift vector
