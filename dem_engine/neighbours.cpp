@@ -224,7 +224,6 @@ void World::Impl::rebuild() {
     }
   }
   pairs.swap(fresh);
-  pair_out.clear();
   pair_f.assign(pairs.size(), Vec3{});
 
   // Incidence lists: each particle's pairs in increasing pair index (fixed summation order).
@@ -254,6 +253,30 @@ void World::Impl::rebuild() {
   build_csr(pairs.size(), [&](std::size_t k) { return Ends{pairs[k].i, pairs[k].j, true}; }, pair_start,
             pair_inc);
 
+  // Blocks: contiguous particle ranges; pairs are sorted by i, so each block's pairs are one range.
+  const auto nblk = static_cast<std::size_t>(settings.parallel_blocks);
+  block_lo.assign(nblk + 1, 0);
+  block_pair.assign(nblk + 1, 0);
+  for (std::size_t b = 0; b <= nblk; ++b) {
+    block_lo[b] = static_cast<std::uint32_t>(b * n / nblk);
+    block_pair[b] = pair_start.empty() ? 0 : [&] {
+      // first pair whose i is ≥ block_lo[b]
+      std::size_t lo = 0, hi = pairs.size();
+      while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (pairs[mid].i < block_lo[b]) lo = mid + 1; else hi = mid;
+      }
+      return static_cast<std::uint32_t>(lo);
+    }();
+  }
+  std::vector<std::uint8_t> crosses(pairs.size(), 0);
+  for (std::size_t b = 0; b < nblk; ++b) {
+    for (std::uint32_t k = block_pair[b]; k < block_pair[b + 1]; ++k) crosses[k] = pairs[k].j >= block_lo[b + 1];
+  }
+  build_csr(pairs.size(), [&](std::size_t k) { return Ends{pairs[k].i, pairs[k].j, crosses[k] != 0}; },
+            cross_start, cross_inc);
+  pair_out.assign(pairs.size(), PairOut{});
+
   bond_code.resize(bonds.size());
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     bond_code[k] = static_cast<std::uint8_t>(image_code(bonds.a[k], bonds.b[k]));
@@ -277,6 +300,15 @@ void World::Impl::rebuild() {
       }
     }
   }
+  block_bonds.assign(block_pair.size() - 1, 0);
+  for (std::size_t b = 0; b + 1 < block_pair.size(); ++b) {
+    for (std::uint32_t k = block_pair[b]; k < block_pair[b + 1]; ++k) {
+      if (pair_bond[k] != kNoBond) {
+        block_bonds[b] = 1;
+        break;
+      }
+    }
+  }
   loose_bonds.clear();
   for (std::size_t m = 0; m < bonds.size(); ++m) {
     if (bonds.state[m] == BondFailureMode::kIntact && !fused[m]) loose_bonds.push_back(static_cast<std::uint32_t>(m));
@@ -286,7 +318,7 @@ void World::Impl::rebuild() {
       loose_start, loose_inc);
   // loose_inc holds positions in loose_bonds; store bond indices instead (order is unchanged: ascending).
   for (auto& inc : loose_inc) inc = (loose_bonds[inc >> 1U] << 1U) | (inc & 1U);
-  bond_out.clear();
+  bond_out.assign(bonds.size(), PairOut{});
   bond_f.assign(bonds.size(), Vec3{});
 
   // Wall contact candidates, sorted by (wall, particle), history carried over.

@@ -1,8 +1,9 @@
 // One explicit time step.
 //  1. pack the kinematics into an AoS copy and initialise the per-particle accumulators (parallel);
-//  2. contact and bond kernels: with one thread they add straight into the accumulators in pair order;
-//     with more threads they write per-pair slots that each particle then gathers in the same order
-//     (pair index ascending, then bonds), so the sums and hence the trajectories are bitwise identical;
+//  2. contact + bond kernels per pair, block by block (WorldSettings::parallel_blocks): pairs inside a
+//     block add straight into the accumulators, pairs across blocks and loose bonds write per-pair slots
+//     that each particle gathers afterwards in index order; the summation order is fixed by the blocks,
+//     not by the threads, so the trajectories are bitwise identical for any thread count;
 //  3. wall contacts and servo (serial, fixed order);
 //  4. leapfrog update with local damping (parallel).
 #include <omp.h>
@@ -125,7 +126,7 @@ inline void accumulate(Acc* acc, std::uint32_t i, std::uint32_t j, const PairRes
 
 /// Linear contact law on a pair's geometry (contact_law.hpp: contact_normal_force, contact_shear_update, the
 /// same operations in scalars); updates the shear history in the slot.
-[[gnu::always_inline]] inline void contact_law(const PairGeom& g, PairSlot& s, PairResult& out, double dt) {
+[[gnu::always_inline]] inline void contact_law(const PairGeom g, PairSlot& s, PairResult& out, double dt) {
   const double fn = contact_normal_force(s.kn, g.overlap, s.damp_n, g.vn);
   // Shear spring: rotate into the current plane, increment by −k_s v_t dt, cap total (spring + dashpot).
   double hx = s.hx, hy = s.hy, hz = s.hz;
@@ -206,7 +207,7 @@ struct BondPtrs {
 
 /// Parallel bond law on a pair's geometry (parallel_bond.hpp: bond_load_update, the same operations in
 /// scalars). Returns true if the bond still acts (out set), false if it broke in this step (state set).
-[[gnu::always_inline]] inline bool bond_law(const PairGeom& g, const KinRec& ka, const KinRec& kb, const BondPtrs& b,
+[[gnu::always_inline]] inline bool bond_law(const PairGeom g, const KinRec& ka, const KinRec& kb, const BondPtrs& b,
                                             std::size_t m, PairResult& out, double dt) {
   const BondParams& p = b.params[m];
   const double theta = g.spin * dt;
@@ -322,28 +323,33 @@ inline void add_out(Acc& a, const PairOut& o, bool as_j) {
   }
 }
 
-/// Contact and bond forces of one thread, added straight into the accumulators in pair order (each pair
-/// with its fused bond), then the loose bonds in bond order (the reference summation order). A separate
-/// function with everything passed by value, so that the array bases live in registers (inside the OpenMP
-/// region they are shared and would be reloaded).
-[[gnu::noinline]] void direct_forces(const KinRec* kn, const Vec3* sh, PairSlot* ps, const std::uint32_t* pb,
-                                     std::size_t np, std::uint8_t* tc, Vec3* pf, Acc* ac, const BondPtrs bp,
-                                     const std::uint32_t* loose, std::size_t nl, Vec3* bf, double dt,
-                                     std::vector<std::uint32_t>& failed) {
+/// Forces of block b's pairs [k0, k1): a pair whose j is inside the block (j < hi) adds its force straight
+/// into the accumulators, in pair order; a pair that crosses into a later block stores it in po[k] for the
+/// gather. A separate function with everything passed by value, so that the array bases live in registers
+/// (inside the OpenMP region they are shared and would be reloaded after every store).
+/// kBonds = false: the block has no fused bond (the contact-only kernel, fewer live registers).
+template <bool kBonds>
+[[gnu::noinline, gnu::optimize("no-tree-slp-vectorize")]] void block_forces(const KinRec* kn, const Vec3* sh, PairSlot* ps, const std::uint32_t* pb,
+                                    std::size_t k0, std::size_t k1, std::uint32_t hi, std::uint8_t* tc, Vec3* pf,
+                                    PairOut* po, Acc* ac, const BondPtrs bp, Vec3* bf, double dt,
+                                    std::vector<std::uint32_t>& failed) {
   PairResult r;
-  for (std::size_t k = 0; k < np; ++k) {
-    const std::uint8_t bits = pair_kernel(kn, sh, ps[k], bp, pb[k], r, pf + k, bf, dt, failed);
+  for (std::size_t k = k0; k < k1; ++k) {
+    std::uint8_t bits = 0;
+    if constexpr (kBonds) {
+      bits = pair_kernel(kn, sh, ps[k], bp, pb[k], r, pf + k, bf, dt, failed);
+    } else {
+      if (contact_kernel(kn, sh, ps[k], r, dt)) {
+        pf[k] = r.f;
+        bits = kTouchContact;
+      }
+    }
     tc[k] = bits;
-    if (bits) accumulate(ac, ps[k].i, ps[k].j, r);
-  }
-  for (std::size_t q = 0; q < nl; ++q) {
-    const std::uint32_t m = loose[q];
-    const int st = bond_kernel(kn, sh, bp, m, r, dt);
-    if (st == 1) {
-      bf[m] = r.f;
-      accumulate(ac, bp.a[m], bp.b[m], r);
-    } else if (st == 2) {
-      failed.push_back(m);
+    if (!bits) continue;
+    if (ps[k].j < hi) {
+      accumulate(ac, ps[k].i, ps[k].j, r);
+    } else {
+      store(po[k], r);
     }
   }
 }
@@ -522,15 +528,11 @@ void World::Impl::step_once() {
   }
   if (need_rebuild) rebuild();
   const std::size_t n = p.size();
-  const std::size_t np = pairs.size();
-  const std::size_t nb = bonds.size();
   const int nt = threads();
-  const bool direct = nt == 1;
-  if (!direct && pair_out.size() != np) pair_out.assign(np, PairOut{});
-  if (!direct && bond_out.size() != nb) bond_out.assign(nb, PairOut{});
   const std::uint32_t* const pb = pair_bond.data();
   const std::uint32_t* const lb = loose_bonds.data();
   const std::size_t nl = loose_bonds.size();
+  const std::size_t nblk = block_pair.size() - 1;
   if (thread_failed.size() < static_cast<std::size_t>(nt)) thread_failed.resize(static_cast<std::size_t>(nt));
   for (auto& v : thread_failed) v.clear();
   const double alpha = settings.local_damping;
@@ -560,18 +562,19 @@ void World::Impl::step_once() {
   // fused into one loop (one barrier less per step; barriers are what costs on a loaded machine).
   const bool has_walls = !walls.empty();
 
+  // Every particle's forces are summed in one fixed order, whatever the number of threads: first its
+  // block's internal pairs in pair order (block_forces), then its cross-block pairs in pair order, then
+  // its loose bonds in bond order (gather). Hence 1 and N threads give bitwise-identical trajectories.
 #pragma omp parallel num_threads(nt) reduction(max : maxd2)
   {
     // Thread-local copy of the array bases (the shared one's address escapes into the OpenMP data block,
     // so the compiler would reload the bases after every store).
     const ParticlePtrs Pl = P;
     const Wall* const wl = walls.data();
-    // Gather of the buffered path: particle i sums its own pairs, then its bonds, in ascending index order
-    // (the order of the direct path), skipping pairs that carried no force.
     const auto gather = [&](std::size_t i) {
       Acc a = ac[i];
-      for (std::uint32_t q = pair_start[i], e = pair_start[i + 1]; q < e; ++q) {
-        const std::uint32_t inc = pair_inc[q];
+      for (std::uint32_t q = cross_start[i], e = cross_start[i + 1]; q < e; ++q) {
+        const std::uint32_t inc = cross_inc[q];
         if (tc[inc >> 1U]) add_out(a, po[inc >> 1U], (inc & 1U) != 0);
       }
       for (std::uint32_t q = loose_start[i], e = loose_start[i + 1]; q < e; ++q) {
@@ -590,49 +593,44 @@ void World::Impl::step_once() {
     }
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];
-    if (direct) {
-      direct_forces(kn, sh, ps, pb, np, tc, pf, ac, bp, lb, nl, bf, dt, failed);
-      if (has_walls) {
+    // A block's direct adds touch only its own particles, so blocks may go to any thread in any order.
+#pragma omp for schedule(dynamic, 1) nowait
+    for (std::size_t b = 0; b < nblk; ++b) {
+      if (block_bonds[b]) {
+        block_forces<true>(kn, sh, ps, pb, block_pair[b], block_pair[b + 1], block_lo[b + 1], tc, pf, po, ac, bp, bf,
+                           dt, failed);
+      } else {
+        block_forces<false>(kn, sh, ps, pb, block_pair[b], block_pair[b + 1], block_lo[b + 1], tc, pf, po, ac, bp,
+                            bf, dt, failed);
+      }
+    }
+#pragma omp for schedule(static)
+    for (std::size_t q = 0; q < nl; ++q) {
+      PairResult r;
+      const std::uint32_t m = lb[q];
+      const int st = bond_kernel(kn, sh, bp, m, r, dt);
+      if (st == 1) {
+        bf[m] = r.f;
+        store(bo[m], r);
+      } else if (st == 2) {
+        failed.push_back(m);
+      }
+    }
+    if (has_walls) {
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) gather(i);
+#pragma omp single
+      {
         wall_forces();
         update_walls();
       }
+#pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
     } else {
-#pragma omp for schedule(static) nowait
-      for (std::size_t k = 0; k < np; ++k) {
-        PairResult r;
-        const std::uint8_t bits = pair_kernel(kn, sh, ps[k], bp, pb[k], r, pf + k, bf, dt, failed);
-        tc[k] = bits;
-        if (bits) store(po[k], r);
-      }
 #pragma omp for schedule(static)
-      for (std::size_t q = 0; q < nl; ++q) {
-        PairResult r;
-        const std::uint32_t m = lb[q];
-        const int st = bond_kernel(kn, sh, bp, m, r, dt);
-        if (st == 1) {
-          bf[m] = r.f;
-          store(bo[m], r);
-        } else if (st == 2) {
-          failed.push_back(m);
-        }
-      }
-      if (has_walls) {
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) gather(i);
-#pragma omp single
-        {
-          wall_forces();
-          update_walls();
-        }
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
-      } else {
-#pragma omp for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-          gather(i);
-          maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
-        }
+      for (std::size_t i = 0; i < n; ++i) {
+        gather(i);
+        maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
       }
     }
   }

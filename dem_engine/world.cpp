@@ -29,6 +29,10 @@ void check_settings(const WorldSettings& s) {
     throw std::invalid_argument("NeighbourSettings.skin = " + std::to_string(s.neighbour.skin) +
                                 " m must be in [0, inf) (0 = automatic)");
   }
+  if (s.parallel_blocks < 1 || s.parallel_blocks > 4096) {
+    throw std::invalid_argument("WorldSettings.parallel_blocks = " + std::to_string(s.parallel_blocks) +
+                                " must be in [1, 4096]");
+  }
   const double lo[3] = {s.box.lo.x, s.box.lo.y, s.box.lo.z};
   const double hi[3] = {s.box.hi.x, s.box.hi.y, s.box.hi.z};
   for (std::size_t a = 0; a < 3; ++a) {

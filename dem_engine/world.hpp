@@ -40,6 +40,12 @@ struct WorldSettings {
   Box box{};
   NeighbourSettings neighbour{};
   int threads = 0;              ///< OpenMP threads for the force loops; 0 = OpenMP default
+  /// The particles (in index order, i.e. after sort_particles_spatially() in space) are cut into this
+  /// many contiguous blocks. Pairs inside a block add their forces directly (a block is one thread's
+  /// work), pairs across blocks go through a buffer that each particle gathers afterwards. This fixes
+  /// every particle's summation order, so results depend on this number and never on the thread count;
+  /// more threads than blocks bring no further speed-up. Allowed range [1, 4096].
+  int parallel_blocks = 4;
 };
 
 /// Which parallel-bond records exist (see World::bonds()); struct of arrays keyed by bond index.

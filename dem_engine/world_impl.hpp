@@ -69,13 +69,18 @@ struct World::Impl {
 
   // Neighbour list (sorted by (i, j)), outputs and per-particle incidence lists (CSR).
   std::vector<PairSlot> pairs;
-  std::vector<PairOut> pair_out;  ///< buffered path: per pair, contact + fused bond
+  std::vector<PairOut> pair_out;  ///< per cross-block pair: contact + fused bond (indexed by pair)
   std::vector<std::uint32_t> pair_start, pair_inc;  ///< incidences k<<1 | (0: as i, 1: as j)
+  /// Blocks (WorldSettings::parallel_blocks): block b owns particles [block_lo[b], block_lo[b+1]) and the
+  /// pairs [block_pair[b], block_pair[b+1]) whose i it owns; a pair with j ≥ block_lo[b+1] crosses.
+  std::vector<std::uint32_t> block_lo, block_pair;
+  std::vector<std::uint8_t> block_bonds;  ///< 1 if a pair of the block has a fused bond
+  std::vector<std::uint32_t> cross_start, cross_inc;  ///< cross-block pairs only (gather), k<<1 | side
   /// Bonds are fused into the pair slot of their two particles (same image) at each build, so that the
   /// geometry is computed once per pair: pair_bond[k] = bond index or kNoBond. Bonds without a slot (ends
   /// farther apart than the list's reach) are "loose" and run in their own loop after the pairs.
   std::vector<std::uint32_t> pair_bond, loose_bonds;
-  std::vector<PairOut> bond_out;  ///< buffered path: per loose bond
+  std::vector<PairOut> bond_out;  ///< per loose bond
   std::vector<std::uint32_t> bond_start, bond_inc;    ///< all intact bonds at the last build (servo stiffness)
   std::vector<std::uint32_t> loose_start, loose_inc;  ///< loose bonds only (gather)
   std::vector<WallSlot> wall_slots;

@@ -6,7 +6,7 @@
 // sensitive to other load on a shared machine) plus the contacts and neighbour pairs per particle at start
 // and the setup time (pack -> World, spatial sort, bonds, first neighbour list; not in the timed loop).
 // Usage: bench_dem [--pack tools/bench/pack.xyzr.gz] [--steps 5000] [--runs 3] [--threads 1,2]
-//                  [--case unbonded|bonded|both]
+//                  [--case unbonded|bonded|both] [--blocks B (WorldSettings::parallel_blocks; default the engine's)]
 #include <omp.h>
 
 #include <algorithm>
@@ -53,7 +53,7 @@ Pack read_pack(const std::string& path) {
   return p;
 }
 
-World make_world(const Pack& pack, int threads, bool bonded) {
+World make_world(const Pack& pack, int threads, bool bonded, int blocks) {
   // k_particle = kn_factor * D * E_c = 2e5 N/m so that the series contact is k_n = 1e5 N/m.
   Material m;
   m.name = "bench";
@@ -74,6 +74,7 @@ World make_world(const Pack& pack, int threads, bool bonded) {
   s.box = Box{{0.0, 0.0, 0.0}, {pack.side, pack.side, pack.side}, {true, true, true}};
   s.neighbour.skin = 0.15e-3;
   s.threads = threads;
+  if (blocks > 0) s.parallel_blocks = blocks;
   World w(s, {m});
   for (std::size_t k = 0; k < pack.v.size(); k += 7) {
     const auto i = w.add_particle({pack.v[k], pack.v[k + 1], pack.v[k + 2]}, pack.v[k + 3], 0);
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
     int runs = 3;
     std::vector<int> threads{1, 2};
     std::string which = "both";
+    int blocks = 0;  // 0 = the engine's default
     for (int a = 1; a + 1 < argc; a += 2) {
       const std::string k = argv[a], v = argv[a + 1];
       if (k == "--pack") {
@@ -113,6 +115,8 @@ int main(int argc, char** argv) {
         steps = std::stoul(v);
       } else if (k == "--runs") {
         runs = std::stoi(v);
+      } else if (k == "--blocks") {
+        blocks = std::stoi(v);
       } else if (k == "--case") {
         which = v;
       } else if (k == "--threads") {
@@ -128,12 +132,14 @@ int main(int argc, char** argv) {
     const double n = static_cast<double>(pack.v.size() / 7);
     {
       const auto t0 = std::chrono::steady_clock::now();
-      World w = make_world(pack, 1, false);
+      World w = make_world(pack, 1, false, blocks);
       const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::size_t pairs = 0;
       w.for_each_contact([&](const chanfrac::dem::ContactInfo&) { ++pairs; });
-      std::printf("chanfrac particles %.0f contacts_per_particle %.4f neighbour_pairs_per_particle %.4f setup_s %.3f\n",
-                  n, 2.0 * static_cast<double>(w.contact_count()) / n, static_cast<double>(pairs) / n, setup);
+      std::printf("chanfrac particles %.0f contacts_per_particle %.4f neighbour_pairs_per_particle %.4f setup_s %.3f "
+                  "parallel_blocks %d\n",
+                  n, 2.0 * static_cast<double>(w.contact_count()) / n, static_cast<double>(pairs) / n, setup,
+                  w.settings().parallel_blocks);
     }
     for (const bool bonded : {false, true}) {
       if ((bonded && which == "unbonded") || (!bonded && which == "bonded")) continue;
@@ -143,7 +149,7 @@ int main(int argc, char** argv) {
         double ke = 0.0;
         for (int r = 0; r < runs; ++r) {
           const auto s0 = std::chrono::steady_clock::now();
-          World w = make_world(pack, t, bonded);
+          World w = make_world(pack, t, bonded, blocks);
           setups.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
           bonds = w.bonds().size();
           const double c0 = cpu_seconds();

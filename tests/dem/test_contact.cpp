@@ -6,6 +6,7 @@
 #include <cstring>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "dem/dem_fixtures.hpp"
 #include "dem_engine/contact_law.hpp"
@@ -123,11 +124,12 @@ TEST_CASE("shear spring rotates with the contact plane: rigid rotation of a load
 
 namespace {
 
-World random_cluster(int threads, bool bonded, double damping) {
+World random_cluster(int threads, bool bonded, double damping, int blocks = 4) {
   Material m = simple_material(0.5, 5e5);
   WorldSettings s = free_settings(0.0);
   s.local_damping = damping;
   s.threads = threads;
+  s.parallel_blocks = blocks;
   World w(s, {m});
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -198,6 +200,49 @@ TEST_CASE("one and two threads give bitwise identical trajectories") {
   CHECK(std::memcmp(pa.fz.data(), pb.fz.data(), pa.size() * sizeof(double)) == 0);
   CHECK(a.bond_failures().size() == b.bond_failures().size());
   CHECK(a.wall_state(0).force == b.wall_state(0).force);
+}
+
+TEST_CASE("bitwise identical for 1, 2 and 3 threads whatever the block count, with a loose bond and a wall") {
+  for (const int blocks : {1, 4, 7}) {
+    CAPTURE(blocks);
+    std::vector<World> worlds;
+    for (const int threads : {1, 2, 3}) {
+      worlds.push_back(random_cluster(threads, true, 0.7, blocks));
+      World& w = worlds.back();
+      // Opposite corners of the cluster, ~8 mm apart: no neighbour slot, so the bond runs in the loose loop.
+      w.add_bond(0, w.particles().size() - 1);
+      Wall floor;
+      floor.point = {0.0, 0.0, -1.2e-3};
+      floor.normal = {0.0, 0.0, 1.0};
+      w.add_wall(floor);
+      w.set_gravity({0.0, 0.0, -9.81});
+      w.step(800);
+    }
+    const auto& p1 = worlds[0].particles();
+    for (std::size_t t = 1; t < worlds.size(); ++t) {
+      CAPTURE(t + 1);
+      const auto& pt = worlds[t].particles();
+      REQUIRE(p1.size() == pt.size());
+      CHECK(std::memcmp(p1.x.data(), pt.x.data(), p1.size() * sizeof(double)) == 0);
+      CHECK(std::memcmp(p1.vy.data(), pt.vy.data(), p1.size() * sizeof(double)) == 0);
+      CHECK(std::memcmp(p1.wz.data(), pt.wz.data(), p1.size() * sizeof(double)) == 0);
+      CHECK(std::memcmp(p1.tx.data(), pt.tx.data(), p1.size() * sizeof(double)) == 0);
+      CHECK(worlds[0].bond_failures().size() == worlds[t].bond_failures().size());
+      CHECK(worlds[0].wall_state(0).force == worlds[t].wall_state(0).force);
+      const auto& b1 = worlds[0].bonds();
+      const auto& bt = worlds[t].bonds();
+      CHECK(std::memcmp(b1.bendx.data(), bt.bendx.data(), b1.size() * sizeof(double)) == 0);
+    }
+    // The loose bond did act (it carries a normal force).
+    CHECK(worlds[0].bonds().fn.back() != 0.0);
+  }
+}
+
+TEST_CASE("parallel_blocks outside [1, 4096] is refused with its name and range") {
+  WorldSettings s = free_settings(0.0);
+  s.parallel_blocks = 0;
+  CHECK_THROWS_WITH_AS(World(s, {simple_material(0.5)}), doctest::Contains("parallel_blocks = 0 must be in [1, 4096]"),
+                       std::invalid_argument);
 }
 
 TEST_CASE("periodic boundary: a pair straddling the boundary behaves exactly as in the middle") {
