@@ -593,8 +593,9 @@ void World::Impl::step_once() {
     }
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];
-    // A block's direct adds touch only its own particles, so blocks may go to any thread in any order.
-#pragma omp for schedule(dynamic, 1) nowait
+    // A block's direct adds touch only its own particles, so blocks may go to any thread in any order;
+    // static, so that a thread's blocks are the particle range its static loops below also own (cache).
+#pragma omp for schedule(static) nowait
     for (std::size_t b = 0; b < nblk; ++b) {
       if (block_bonds[b]) {
         block_forces<true>(kn, sh, ps, pb, block_pair[b], block_pair[b + 1], block_lo[b + 1], tc, pf, po, ac, bp, bf,
