@@ -18,6 +18,7 @@
 
 #include "cli/json.hpp"
 #include "commands.hpp"
+#include "toml_reader.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_pillar.hpp"
 #include "dem_engine/vtk.hpp"
@@ -35,35 +36,6 @@ struct PillarOptions {
   bool quiet = false;
   bool vtk = false;
 };
-
-[[noreturn]] void fail_at(const std::string& src, const toml::node& at, const std::string& key, const std::string& what) {
-  throw UserError{fmt::format("{}:{}: {} {}", src, at.source().begin.line, key, what)};
-}
-
-void only_keys(const std::string& src, const toml::table& t, const std::string& prefix,
-               std::initializer_list<std::string_view> allowed) {
-  for (auto&& [k, v] : t) {
-    bool ok = false;
-    for (auto a : allowed) ok = ok || a == k.str();
-    if (!ok) {
-      std::string list;
-      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      fail_at(src, v, prefix + std::string(k.str()), fmt::format("is not a known key (allowed: {})", list));
-    }
-  }
-}
-
-std::optional<double> number(const std::string& src, const toml::table* t, const std::string& prefix,
-                             std::string_view key, double lo, double hi) {
-  if (t == nullptr) return std::nullopt;
-  const toml::node* n = t->get(key);
-  if (n == nullptr) return std::nullopt;
-  const std::string name = prefix + std::string(key);
-  if (!n->is_number()) fail_at(src, *n, name, "must be a number");
-  const double v = *n->value<double>();
-  if (!(v >= lo && v <= hi)) fail_at(src, *n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
-  return v;
-}
 
 /// Radius range [mm] of a mesh label (DESIGN.md §5).
 bool mesh_radii(std::string_view mesh, double& lo, double& hi) {
@@ -89,42 +61,31 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   } catch (const toml::parse_error& e) {
     throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
   }
-  only_keys(path, root, "", {"seed", "threads", "materials", "proppant_material", "pillar", "proppant", "loading", "pack"});
+  const TomlReader r(root, path, TomlReader::Bounds::closed);
+  r.only_keys(root, "", {"seed", "threads", "materials", "proppant_material", "pillar", "proppant", "loading", "pack"});
   dem::PillarSpec s;
   const toml::table* top = &root;
-  if (const auto v = number(path, top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
-  if (const auto v = number(path, top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
-  const auto str = [&](std::string_view key) -> std::optional<std::string> {
-    const toml::node* n = root.get(key);
-    if (n == nullptr) return std::nullopt;
-    if (!n->is_string()) fail_at(path, *n, std::string(key), "must be a string");
-    return *n->value<std::string>();
-  };
+  if (const auto v = r.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
+  if (const auto v = r.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  std::filesystem::path mat = str("materials").value_or("../materials/paper.mat");
+  std::filesystem::path mat = r.string(top, "materials").value_or("../materials/paper.mat");
   if (mat.is_relative()) mat = base / mat;
   const auto set = dem::load_materials(mat.string());
-  s.proppant = dem::find_material(set, str("proppant_material").value_or("proppant"));
+  s.proppant = dem::find_material(set, r.string(top, "proppant_material").value_or("proppant"));
 
-  const auto section = [&](std::string_view name) -> const toml::table* {
-    const toml::node* n = root.get(name);
-    if (n == nullptr) return nullptr;
-    if (!n->is_table()) fail_at(path, *n, std::string(name), "must be a table");
-    return n->as_table();
-  };
-  const toml::table* pil = section("pillar");
-  if (pil != nullptr) only_keys(path, *pil, "pillar.", {"radius_mm", "height_mm"});
-  if (const auto v = number(path, pil, "pillar.", "radius_mm", 1e-3, 1e3)) s.pillar_radius = *v * 1e-3;
-  if (const auto v = number(path, pil, "pillar.", "height_mm", 1e-3, 1e3)) s.pillar_height = *v * 1e-3;
+  const toml::table* pil = r.section("pillar");
+  if (pil != nullptr) r.only_keys(*pil, "pillar.", {"radius_mm", "height_mm"});
+  if (const auto v = r.number(pil, "pillar.", "radius_mm", 1e-3, 1e3)) s.pillar_radius = *v * 1e-3;
+  if (const auto v = r.number(pil, "pillar.", "height_mm", 1e-3, 1e3)) s.pillar_height = *v * 1e-3;
 
-  const toml::table* prop = section("proppant");
+  const toml::table* prop = r.section("proppant");
   if (prop != nullptr) {
-    only_keys(path, *prop, "proppant.", {"mesh", "radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
+    r.only_keys(*prop, "proppant.", {"mesh", "radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
   }
   std::string mesh = o.mesh;
   if (mesh.empty() && prop != nullptr) {
     if (const toml::node* n = prop->get("mesh")) {
-      if (!n->is_string()) fail_at(path, *n, "proppant.mesh", "must be a string (40/70, 30/50 or 20/40)");
+      if (!n->is_string()) r.fail(*n, "proppant.mesh", "must be a string (40/70, 30/50 or 20/40)");
       mesh = *n->value<std::string>();
     }
   }
@@ -136,40 +97,40 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
     s.r_min = lo * 1e-3;
     s.r_max = hi * 1e-3;
   }
-  if (const auto v = number(path, prop, "proppant.", "radius_min_mm", 1e-4, 100.0)) s.r_min = *v * 1e-3;
-  if (const auto v = number(path, prop, "proppant.", "radius_max_mm", 1e-4, 100.0)) s.r_max = *v * 1e-3;
-  if (const auto v = number(path, prop, "proppant.", "concentration_kg_m2", 1e-3, 1e3)) s.concentration = *v;
+  if (const auto v = r.number(prop, "proppant.", "radius_min_mm", 1e-4, 100.0)) s.r_min = *v * 1e-3;
+  if (const auto v = r.number(prop, "proppant.", "radius_max_mm", 1e-4, 100.0)) s.r_max = *v * 1e-3;
+  if (const auto v = r.number(prop, "proppant.", "concentration_kg_m2", 1e-3, 1e3)) s.concentration = *v;
   if (o.concentration > 0.0) s.concentration = o.concentration;
-  if (const auto v = number(path, prop, "proppant.", "bond_gap_ratio", 0.0, 1.0)) s.bond_gap_ratio = *v;
+  if (const auto v = r.number(prop, "proppant.", "bond_gap_ratio", 0.0, 1.0)) s.bond_gap_ratio = *v;
 
-  const toml::table* load = section("loading");
+  const toml::table* load = r.section("loading");
   if (load != nullptr) {
-    only_keys(path, *load, "loading.",
-              {"max_stress_MPa", "max_strain", "strain_rate_per_s", "platen_friction", "sample_interval", "damping",
-               "timestep_safety", "porosity_every_MPa"});
+    r.only_keys(*load, "loading.",
+                {"max_stress_MPa", "max_strain", "strain_rate_per_s", "platen_friction", "sample_interval", "damping",
+                 "timestep_safety", "porosity_every_MPa"});
   }
-  if (const auto v = number(path, load, "loading.", "max_stress_MPa", 1e-3, 1e4)) s.max_stress = *v * 1e6;
-  if (const auto v = number(path, load, "loading.", "max_strain", 1e-4, 0.94)) s.max_strain = *v;
-  if (const auto v = number(path, load, "loading.", "strain_rate_per_s", 1e-6, 1e6)) s.strain_rate = *v;
-  if (const auto v = number(path, load, "loading.", "platen_friction", 0.0, 10.0)) s.platen_friction = *v;
-  if (const auto v = number(path, load, "loading.", "sample_interval", 1.0, 1e9)) {
+  if (const auto v = r.number(load, "loading.", "max_stress_MPa", 1e-3, 1e4)) s.max_stress = *v * 1e6;
+  if (const auto v = r.number(load, "loading.", "max_strain", 1e-4, 0.94)) s.max_strain = *v;
+  if (const auto v = r.number(load, "loading.", "strain_rate_per_s", 1e-6, 1e6)) s.strain_rate = *v;
+  if (const auto v = r.number(load, "loading.", "platen_friction", 0.0, 10.0)) s.platen_friction = *v;
+  if (const auto v = r.number(load, "loading.", "sample_interval", 1.0, 1e9)) {
     s.sample_interval = static_cast<std::size_t>(*v);
   }
-  if (const auto v = number(path, load, "loading.", "damping", 0.0, 0.99)) s.damping = *v;
-  if (const auto v = number(path, load, "loading.", "timestep_safety", 1e-3, 1.0)) s.timestep_safety = *v;
+  if (const auto v = r.number(load, "loading.", "damping", 0.0, 0.99)) s.damping = *v;
+  if (const auto v = r.number(load, "loading.", "timestep_safety", 1e-3, 1.0)) s.timestep_safety = *v;
   double every = 5.0;
-  if (const auto v = number(path, load, "loading.", "porosity_every_MPa", 1e-3, 1e4)) every = *v;
+  if (const auto v = r.number(load, "loading.", "porosity_every_MPa", 1e-3, 1e4)) every = *v;
   s.porosity_stresses.clear();
   for (int k = 1; k * every <= s.max_stress * 1e-6 * (1.0 + 1e-12); ++k) s.porosity_stresses.push_back(k * every * 1e6);
 
-  const toml::table* pack = section("pack");
-  if (pack != nullptr) only_keys(path, *pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
-  if (const auto v = number(path, pack, "pack.", "growth_stages", 1.0, 1e4)) s.pack_growth_stages = static_cast<int>(*v);
-  if (const auto v = number(path, pack, "pack.", "relax_ratio", 1e-12, 1.0)) s.pack_relax_ratio = *v;
-  if (const auto v = number(path, pack, "pack.", "max_steps_per_stage", 1.0, 1e12)) {
+  const toml::table* pack = r.section("pack");
+  if (pack != nullptr) r.only_keys(*pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
+  if (const auto v = r.number(pack, "pack.", "growth_stages", 1.0, 1e4)) s.pack_growth_stages = static_cast<int>(*v);
+  if (const auto v = r.number(pack, "pack.", "relax_ratio", 1e-12, 1.0)) s.pack_relax_ratio = *v;
+  if (const auto v = r.number(pack, "pack.", "max_steps_per_stage", 1.0, 1e12)) {
     s.pack_max_steps_per_stage = static_cast<std::size_t>(*v);
   }
-  if (const auto v = number(path, pack, "pack.", "max_final_steps", 1.0, 1e12)) {
+  if (const auto v = r.number(pack, "pack.", "max_final_steps", 1.0, 1e12)) {
     s.pack_max_final_steps = static_cast<std::size_t>(*v);
   }
   s.strain_rate *= o.rate_factor;
