@@ -1,5 +1,6 @@
 // Measurements: exact lens volumes, measurement-sphere porosity, pillar layout and geometry.
 #include "dem_engine/measure.hpp"
+#include "dem_engine/require.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,15 +12,10 @@
 namespace chanfrac::dem {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return detail::format_number(v); }
 
 [[noreturn]] void bad(const std::string& field, double value, const std::string& range) {
-  throw std::invalid_argument(field + " = " + num(value) + " must be in " + range);
+  detail::reject("", field, value, "in " + range);
 }
 
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }

@@ -15,6 +15,7 @@
 #include "dem_engine/measure.hpp"
 #include "dem_engine/specimen.hpp"
 #include "dem_engine/world.hpp"
+#include "dem_engine/require.hpp"
 
 namespace chanfrac::dem {
 namespace {
@@ -26,7 +27,7 @@ double seconds_since(Clock::time_point t0) {
 }
 
 [[noreturn]] void bad(const std::string& field, double value, const std::string& range) {
-  throw std::invalid_argument("channel cell: " + field + " = " + std::to_string(value) + " must be " + range);
+  detail::reject("channel cell", field, value, range);
 }
 
 constexpr std::uint16_t kRock = 0;

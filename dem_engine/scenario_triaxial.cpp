@@ -13,6 +13,7 @@
 
 #include "dem_engine/specimen.hpp"
 #include "dem_engine/world.hpp"
+#include "dem_engine/require.hpp"
 
 namespace chanfrac::dem {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 [[noreturn]] void bad(const std::string& field, double value, const std::string& range) {
-  throw std::invalid_argument("triaxial: " + field + " = " + std::to_string(value) + " must be " + range);
+  detail::reject("triaxial", field, value, range);
 }
 
 /// Homogeneous strain that best explains the particle displacements since the reference.

@@ -1,5 +1,6 @@
 // Specimen builders: BCC rock lattices, radius-expansion packs, bond installation.
 #include "dem_engine/specimen.hpp"
+#include "dem_engine/require.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,15 +13,10 @@
 namespace chanfrac::dem {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return detail::format_number(v); }
 
 [[noreturn]] void bad(const std::string& field, double value, const std::string& range) {
-  throw std::invalid_argument(field + " = " + num(value) + " must be in " + range);
+  detail::reject("", field, value, "in " + range);
 }
 
 /// Uniform double in [0, 1) from the top 53 bits (portable across standard libraries).
