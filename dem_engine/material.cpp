@@ -98,4 +98,13 @@ BondLoad bond_load_update(const BondParams& p, const BondLoad& old, const Vec3& 
   return l;
 }
 
+Material with_contact_modulus(Material m, double contact_modulus) {
+  if (contact_modulus > 0.0) {
+    const double f = contact_modulus / m.contact_modulus;
+    m.contact_modulus = contact_modulus;
+    m.bond_modulus *= f;
+  }
+  return m;
+}
+
 }  // namespace chanfrac::dem

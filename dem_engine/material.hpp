@@ -34,6 +34,11 @@ struct Material {
 /// 0 < λ̄ ≤ 1).
 void validate(const Material& m);
 
+/// `m` with its contact modulus E_c set to `contact_modulus` and the bond modulus Ē_c scaled by the
+/// same factor (Table 1 ties both to one E_c, so a target E moves them together). Unchanged if
+/// contact_modulus <= 0.
+Material with_contact_modulus(Material m, double contact_modulus);
+
 /// Mass of a sphere m = ρ (4/3) π R³ [kg].
 double sphere_mass(double density, double radius);
 /// Moment of inertia of a solid sphere I = (2/5) m R² [kg·m²].

@@ -437,12 +437,7 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   res.target_solid_fraction = spec.concentration / (spec.proppant.density * h0);
 
   // ---- materials ---------------------------------------------------------------------------------
-  Material rock = spec.rock;
-  if (spec.rock_contact_modulus > 0.0) {
-    const double f = spec.rock_contact_modulus / rock.contact_modulus;
-    rock.contact_modulus = spec.rock_contact_modulus;
-    rock.bond_modulus *= f;
-  }
+  const Material rock = with_contact_modulus(spec.rock, spec.rock_contact_modulus);
   res.rock_contact_modulus = rock.contact_modulus;
   res.rock_bond_modulus = rock.bond_modulus;
 
@@ -474,20 +469,10 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   res.rock_bonds = install_bonds(world, 0, res.rock_particles, 1e-3 * R).bonds;
 
   // ---- pillar: radius expansion in the mould, then bonds --------------------------------------------
-  PackSpec ps;
-  ps.container = PackContainer::kCylinder;
-  ps.cylinder = {0.0, 0.0, c.r, 0.0, h0};
-  ps.r_min = spec.proppant_r_min;
-  ps.r_max = spec.proppant_r_max;
-  ps.target_solid_fraction = res.target_solid_fraction;
-  ps.material = spec.proppant;
-  ps.growth_stages = spec.pack_growth_stages;
-  ps.relax_ratio = spec.pack_relax_ratio;
-  ps.max_steps_per_stage = spec.pack_max_steps_per_stage;
-  ps.max_final_steps = spec.pack_max_final_steps;
-  ps.threads = spec.threads;
-  ps.seed = spec.seed;
-  const PackResult pack = pack_by_radius_expansion(ps);
+  const PackResult pack = pack_by_radius_expansion(
+      pillar_pack_spec(c.r, h0, spec.proppant_r_min, spec.proppant_r_max, res.target_solid_fraction, spec.proppant,
+                       {spec.pack_growth_stages, spec.pack_relax_ratio, spec.pack_max_steps_per_stage,
+                        spec.pack_max_final_steps, spec.threads, spec.seed}));
   res.pack_converged = pack.converged;
   res.pack_steps = pack.steps;
   double solid = 0.0, rsum = 0.0;

@@ -62,20 +62,10 @@ PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress) 
   res.target_solid_fraction = spec.concentration / (spec.proppant.density * h0);
 
   // ---- pack and bonds -------------------------------------------------------------------------------
-  PackSpec ps;
-  ps.container = PackContainer::kCylinder;
-  ps.cylinder = {0.0, 0.0, r, 0.0, h0};
-  ps.r_min = spec.r_min;
-  ps.r_max = spec.r_max;
-  ps.target_solid_fraction = res.target_solid_fraction;
-  ps.material = spec.proppant;
-  ps.growth_stages = spec.pack_growth_stages;
-  ps.relax_ratio = spec.pack_relax_ratio;
-  ps.max_steps_per_stage = spec.pack_max_steps_per_stage;
-  ps.max_final_steps = spec.pack_max_final_steps;
-  ps.threads = spec.threads;
-  ps.seed = spec.seed;
-  const PackResult pack = pack_by_radius_expansion(ps);
+  const PackResult pack = pack_by_radius_expansion(
+      pillar_pack_spec(r, h0, spec.r_min, spec.r_max, res.target_solid_fraction, spec.proppant,
+                       {spec.pack_growth_stages, spec.pack_relax_ratio, spec.pack_max_steps_per_stage,
+                        spec.pack_max_final_steps, spec.threads, spec.seed}));
   res.pack_solid_fraction = pack.solid_fraction;
   res.pack_converged = pack.converged;
   res.pack_max_overlap = pack.max_overlap / pack.mean_radius;

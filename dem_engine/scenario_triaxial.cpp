@@ -112,12 +112,7 @@ TriaxialResult run_triaxial(const TriaxialSpec& spec, const TriaxialCallback& pr
   TriaxialResult res;
 
   // ---- material --------------------------------------------------------------------------------
-  Material rock = spec.rock;
-  if (spec.contact_modulus > 0.0) {
-    const double f = spec.contact_modulus / rock.contact_modulus;
-    rock.contact_modulus = spec.contact_modulus;
-    rock.bond_modulus *= f;
-  }
+  const Material rock = with_contact_modulus(spec.rock, spec.contact_modulus);
   res.contact_modulus = rock.contact_modulus;
   res.bond_modulus = rock.bond_modulus;
 

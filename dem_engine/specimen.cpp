@@ -498,4 +498,22 @@ double contact_coordination(const World& world, std::size_t first, std::size_t c
   return ends / static_cast<double>(count);
 }
 
+PackSpec pillar_pack_spec(double radius, double height, double r_min, double r_max, double solid_fraction,
+                          const Material& proppant, const PackTuning& tuning) {
+  PackSpec ps;
+  ps.container = PackContainer::kCylinder;
+  ps.cylinder = {0.0, 0.0, radius, 0.0, height};
+  ps.r_min = r_min;
+  ps.r_max = r_max;
+  ps.target_solid_fraction = solid_fraction;
+  ps.material = proppant;
+  ps.growth_stages = tuning.growth_stages;
+  ps.relax_ratio = tuning.relax_ratio;
+  ps.max_steps_per_stage = tuning.max_steps_per_stage;
+  ps.max_final_steps = tuning.max_final_steps;
+  ps.threads = tuning.threads;
+  ps.seed = tuning.seed;
+  return ps;
+}
+
 }  // namespace chanfrac::dem

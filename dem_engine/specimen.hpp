@@ -135,6 +135,21 @@ struct PackSpec {
   std::uint64_t seed = 1;
 };
 
+/// The knobs of a radius-expansion pack that scenarios pass through from their own specs.
+struct PackTuning {
+  int growth_stages = 10;
+  double relax_ratio = 1e-3;
+  std::size_t max_steps_per_stage = 20000;
+  std::size_t max_final_steps = 100000;
+  int threads = 0;
+  std::uint64_t seed = 1;
+};
+
+/// Pack of a cylindrical proppant pillar: radius expansion in a mould of radius `radius` and height
+/// `height` (axis z through the origin, base z = 0) to `solid_fraction`.
+PackSpec pillar_pack_spec(double radius, double height, double r_min, double r_max, double solid_fraction,
+                          const Material& proppant, const PackTuning& tuning);
+
 /// Outcome of a pack: the spheres and how well the target was met.
 struct PackResult {
   SphereSet spheres;
