@@ -206,8 +206,12 @@ TEST_CASE("shipped table: porosity first falls, then rises with stress (weaker p
   const Shipped s = load();
   // A line (mesh, c, E, tau) along sigma shows the U if its minimum is interior and the porosity at the
   // last valid stage exceeds the minimum by more than 0.005 and by more than twice the seed spread.
-  Tally u;
+  // The first half (compaction: the minimum lies below the first valid stage) is checked on every line;
+  // the rise is what the paper attributes to pillar breakdown, and the paper finds less of it at larger
+  // tau: if the table shows U lines, their mean tau must not exceed the mean tau of all lines.
+  Tally u, falls;
   std::vector<std::string> u_lines;
+  double tau_all = 0.0, tau_u = 0.0;
   for (std::size_t m = 0; m < s.nm; ++m)
     for (std::size_t c = 0; c < s.nc; ++c)
       for (std::size_t e = 0; e < s.ne; ++e)
@@ -228,14 +232,22 @@ TEST_CASE("shipped table: porosity first falls, then rises with stress (weaker p
               fmt::format("{}: phi {:.4f} -> min {:.4f} -> last {:.4f}", s.where(m, c, e, tau), s.phi(nodes.front()),
                           s.phi(nodes[imin]), s.phi(nodes.back()));
           u.add(shape, what);
+          falls.add(imin > 0 && s.phi(nodes[imin]) < s.phi(nodes.front()) - 0.005, what);
+          tau_all += s.t.axes.tau[tau];
+          if (shape) tau_u += s.t.axes.tau[tau];
           if (shape && u_lines.size() < 8) u_lines.push_back(what);
         }
+  MESSAGE("lines whose porosity falls with stress (compaction): " << falls.text());
   MESSAGE("lines whose porosity falls then rises: " << u.text());
   for (const auto& l : u_lines) MESSAGE("  U: " << l);
   REQUIRE(u.total > 0);
+  CHECK(falls.fraction() >= 0.9);
   if (u.hold == 0) {
     WARN_MESSAGE(false, "no line of the table shows the paper's falling-then-rising porosity");
   } else {
-    CHECK(u.hold > 0);
+    const double mean_u = tau_u / static_cast<double>(u.hold), mean_all = tau_all / static_cast<double>(u.total);
+    MESSAGE(fmt::format("mean tau of the U lines {:.3f}, of all lines {:.3f}", mean_u, mean_all));
+    CHECK(mean_u <= mean_all);
   }
 }
+
