@@ -88,10 +88,7 @@ dem::ChannelCellSpec read_config(const std::string& path) {
   if (const auto v = c.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
 
   // Materials: a material file (paper Tables 1 and 2), path relative to the config file.
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  std::filesystem::path mat = c.string(top, "materials").value_or("../materials/paper.mat");
-  if (mat.is_relative()) mat = base / mat;
-  const auto set = dem::load_materials(mat.string());
+  const auto set = dem::load_materials(c.material_file());
   s.rock = dem::find_material(set, c.string(top, "rock_material").value_or("rock"));
   s.proppant = dem::find_material(set, c.string(top, "proppant_material").value_or("proppant"));
 

@@ -67,10 +67,7 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   const toml::table* top = &root;
   if (const auto v = r.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
   if (const auto v = r.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  std::filesystem::path mat = r.string(top, "materials").value_or("../materials/paper.mat");
-  if (mat.is_relative()) mat = base / mat;
-  const auto set = dem::load_materials(mat.string());
+  const auto set = dem::load_materials(r.material_file());
   s.proppant = dem::find_material(set, r.string(top, "proppant_material").value_or("proppant"));
 
   const toml::table* pil = r.section("pillar");

@@ -51,10 +51,7 @@ LoadedTriaxial read_triaxial_config(const std::string& path) {
   const toml::table* top = &root;
   if (const auto v = c.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
   if (const auto v = c.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  std::filesystem::path mat = c.string(top, "materials").value_or("../materials/paper.mat");
-  if (mat.is_relative()) mat = base / mat;
-  out.material_path = mat.string();
+  out.material_path = c.material_file();
   out.materials = dem::load_materials(out.material_path);
   out.rock_name = c.string(top, "rock_material").value_or("rock");
   s.rock = dem::find_material(out.materials, out.rock_name);

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 #include <toml++/toml.h>
 
+#include <filesystem>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -79,6 +80,14 @@ class TomlReader {
     if (n == nullptr) return std::nullopt;
     if (!n->is_string()) fail(*n, std::string(key), "must be a string");
     return *n->value<std::string>();
+  }
+
+  /// The material file named by `materials` at the top level (default ../materials/paper.mat), a
+  /// relative path taken relative to the config file's directory.
+  [[nodiscard]] std::string material_file() const {
+    std::filesystem::path mat = string(&root_, "materials").value_or("../materials/paper.mat");
+    if (mat.is_relative()) mat = std::filesystem::path(source_).parent_path() / mat;
+    return mat.string();
   }
 
  private:
