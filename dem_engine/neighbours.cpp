@@ -89,6 +89,14 @@ void World::Impl::find_pairs(double extra, std::vector<PairSlot>& out) const {
       const auto [mn, mx] = std::minmax_element(pos[a]->begin(), pos[a]->end());
       lo[ua] = *mn;
       const double len = *mx - *mn;
+      if (!(len / cutoff < 1e8)) {  // also NaN: an exploded particle, not a grid to build
+        const auto far = std::abs(*mx) > std::abs(*mn) ? mx : mn;
+        const auto i = static_cast<std::size_t>(far - pos[a]->begin());
+        throw std::runtime_error("neighbour list: particle " + std::to_string(i) + " is at " + std::to_string(*far) +
+                                 " m on axis " + std::to_string(a) + ", speed " +
+                                 std::to_string(std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i])) +
+                                 " m/s: the system blew up (time step too large for a crushed contact?)");
+      }
       cs[ua] = cutoff;
       nc[ua] = static_cast<int>(std::floor(len / cutoff)) + 1;
     }

@@ -238,6 +238,14 @@ TEST_CASE("bitwise identical for 1, 2 and 3 threads whatever the block count, wi
   }
 }
 
+TEST_CASE("a particle that flew off (blown-up system) stops the run with a message naming it") {
+  World w(free_settings(0.0), {simple_material(0.5)});
+  w.add_particle({0.0, 0.0, 0.0}, 1e-3, 0);
+  w.add_particle({0.0, 0.0, 3e5}, 1e-3, 0);  // 300 km away: 1e8 neighbour cells along z
+  w.set_timestep(1e-7);
+  CHECK_THROWS_WITH_AS(w.step(), doctest::Contains("particle 1 is at"), std::runtime_error);
+}
+
 TEST_CASE("parallel_blocks outside [1, 4096] is refused with its name and range") {
   WorldSettings s = free_settings(0.0);
   s.parallel_blocks = 0;
