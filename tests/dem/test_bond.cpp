@@ -109,6 +109,27 @@ TEST_CASE("bond pulled apart (kinematic): F = kn A u, breaks in tension when F/A
   CHECK(norm(pair_force(w)) == 0.0);
 }
 
+TEST_CASE("bond beyond the neighbour list's reach (loose loop): F = kn A u and tension failure at sigma_c") {
+  // A 5 mm gap is far beyond R_A + R_B + skin (skin 0.3 mm here), so the bond has no neighbour slot to be
+  // fused into and runs in the engine's separate loop for such bonds; the law must be the same.
+  Material m = simple_material(0.5, 2e6);
+  m.bond_shear_strength = 2e6;
+  const double r = 1e-3, gap_m = 5e-3, v_m_s = 1e-3;
+  const double area_m2 = kPi * r * r, kn_Pa_m = m.bond_modulus / (2.0 * r);
+  const double t_c_s = m.bond_tensile_strength / (kn_Pa_m * v_m_s);
+  const double dt_s = t_c_s / 2000.3;
+  World w = bonded_pair(m, r, r, gap_m, kFlagFixed, dt_s);
+  w.particles().set_velocity(1, {v_m_s, 0.0, 0.0});
+  std::vector<BondLoad> hist;
+  const std::size_t steps = run_to_failure(w, 4000, &hist);
+  REQUIRE(w.bond_failures().size() == 1);
+  const BondLoad before = hist[steps - 2];
+  CHECK(-before.fn == doctest::Approx(kn_Pa_m * area_m2 * v_m_s * static_cast<double>(steps - 1) * dt_s).epsilon(1e-9));
+  CHECK(static_cast<double>(steps) * dt_s == doctest::Approx(t_c_s).epsilon(0.005));
+  CHECK(w.bond_failures()[0].mode == BondFailureMode::kTension);
+  CHECK(w.bond_failures()[0].sigma == doctest::Approx(m.bond_tensile_strength).epsilon(0.005));
+}
+
 TEST_CASE("bond pulled apart by applied forces (free particles, quasi-static): breaks when F/A = sigma_c") {
   // A and B free, opposite applied forces ramped slowly with local damping 0.7: in equilibrium the bond
   // carries the applied force F(t), so failure must happen when F(t)/A = σ̄_c.
