@@ -283,7 +283,7 @@ void World::Impl::rebuild() {
   }
   build_csr(pairs.size(), [&](std::size_t k) { return Ends{pairs[k].i, pairs[k].j, crosses[k] != 0}; },
             cross_start, cross_inc);
-  pair_out.assign(pairs.size(), PairOut{});
+  pair_out.resize(pairs.size());  // read only where this step wrote it (touch bits), so no re-zeroing
 
   bond_code.resize(bonds.size());
   for (std::size_t k = 0; k < bonds.size(); ++k) {
@@ -326,7 +326,7 @@ void World::Impl::rebuild() {
       loose_start, loose_inc);
   // loose_inc holds positions in loose_bonds; store bond indices instead (order is unchanged: ascending).
   for (auto& inc : loose_inc) inc = (loose_bonds[inc >> 1U] << 1U) | (inc & 1U);
-  bond_out.assign(bonds.size(), PairOut{});
+  bond_out.resize(bonds.size());  // idem, loose bonds only
   bond_f.assign(bonds.size(), Vec3{});
 
   // Wall contact candidates, sorted by (wall, particle), history carried over.
