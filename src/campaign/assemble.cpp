@@ -51,6 +51,20 @@ Assembly assemble(const Plan& plan, const Store& store) {
     if (l.state == Lookup::State::ok) {
       results[i] = l.point.result;
       ++out.points_ok;
+      const auto& st = l.point.result.stages;
+      if (!st.empty() && std::isnan(st.back().rock_tensile_failures)) {
+        ++out.rock_failures_unknown;
+      } else if (!st.empty() && st.back().rock_tensile_failures + st.back().rock_shear_failures > 0) {
+        Assembly::RockFailure f{.key = points[i].key(), .first_stress_Pa = 0,
+                                .count = st.back().rock_tensile_failures + st.back().rock_shear_failures};
+        for (const StageRecord& r : st) {
+          if (r.rock_tensile_failures + r.rock_shear_failures > 0) {
+            f.first_stress_Pa = r.stress_Pa;
+            break;
+          }
+        }
+        out.rock_failures.push_back(f);
+      }
     } else if (l.state == Lookup::State::failed) {
       out.failed_keys.push_back(points[i].key());
       ++out.points_failed;

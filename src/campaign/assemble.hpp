@@ -26,6 +26,16 @@ struct Assembly {
   std::vector<std::string> failed_keys;
   std::vector<std::string> missing_keys;
   std::size_t valid_nodes = 0, nodes = 0;
+  /// Finished points whose rock plates lost bonds (a quality signal, not a validity rule: at small τ the
+  /// pillar stress can break the rock physically), with the largest cumulative count and where it first
+  /// happened. Points of store format 1 did not record it and are counted in rock_failures_unknown.
+  struct RockFailure {
+    std::string key;
+    double first_stress_Pa = 0;  ///< first stage with a rock bond failure
+    double count = 0;            ///< tensile + shear at the last stage
+  };
+  std::vector<RockFailure> rock_failures;
+  std::size_t rock_failures_unknown = 0;
 };
 
 /// Build the table from whatever the store holds (missing and failed points leave invalid nodes).

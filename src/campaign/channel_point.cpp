@@ -132,6 +132,8 @@ PointResult point_result(const dem::ChannelCellResult& r) {
     s.pillar_radius_m = st.pillar_radius;
     s.tensile_failures = static_cast<double>(st.tensile_failures);
     s.shear_failures = static_cast<double>(st.shear_failures);
+    s.rock_tensile_failures = static_cast<double>(st.rock_tensile_failures);
+    s.rock_shear_failures = static_cast<double>(st.rock_shear_failures);
     s.unbalanced_ratio = st.unbalanced_ratio;
     s.steps = static_cast<double>(st.steps);
     s.converged = st.converged;

@@ -32,6 +32,10 @@ struct StageRecord {
   double pillar_radius_m = 0;
   double tensile_failures = 0;
   double shear_failures = 0;
+  /// Cumulative rock-plate bond failures (tension, shear). A point file of format 1 did not record them:
+  /// NaN there.
+  double rock_tensile_failures = 0;
+  double rock_shear_failures = 0;
   double unbalanced_ratio = 0;
   double steps = 0;
   bool converged = false;

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -21,11 +22,15 @@ namespace chanfrac::campaign {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr std::string_view magic = "chanfrac-point 1";
+constexpr std::string_view magic = "chanfrac-point 2";
 constexpr std::string_view columns =
     "stress_Pa porosity channel_aperture_m pillar_aperture_m pillar_height_m pillar_radius_m "
-    "tensile_failures "
-    "shear_failures unbalanced_ratio steps converged";
+    "tensile_failures shear_failures rock_tensile_failures rock_shear_failures unbalanced_ratio steps converged";
+// Format 1: no rock failure counts.
+constexpr std::string_view magic_v1 = "chanfrac-point 1";
+constexpr std::string_view columns_v1 =
+    "stress_Pa porosity channel_aperture_m pillar_aperture_m pillar_height_m pillar_radius_m "
+    "tensile_failures shear_failures unbalanced_ratio steps converged";
 constexpr std::string_view point_suffix = ".point";
 constexpr std::string_view marker_suffix = ".running";
 constexpr std::string_view temp_tag = ".tmp-";
@@ -172,10 +177,11 @@ std::string format_point(const StoredPoint& p) {
     out += fmt::format("tau_actual {}\ninitial_bonds {}\nstages {}\ncolumns {}\n", num(p.result.tau_actual),
                        num(p.result.initial_bonds), p.result.stages.size(), columns);
     for (const StageRecord& r : p.result.stages) {
-      out += fmt::format("{} {} {} {} {} {} {} {} {} {} {}\n", num(r.stress_Pa), num(r.porosity),
+      out += fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {}\n", num(r.stress_Pa), num(r.porosity),
                          num(r.channel_aperture_m), num(r.pillar_aperture_m), num(r.pillar_height_m),
                          num(r.pillar_radius_m), num(r.tensile_failures), num(r.shear_failures),
-                         num(r.unbalanced_ratio), num(r.steps), r.converged ? 1 : 0);
+                         num(r.rock_tensile_failures), num(r.rock_shear_failures), num(r.unbalanced_ratio),
+                         num(r.steps), r.converged ? 1 : 0);
     }
   }
   out += fmt::format("end {}\n", hex(fnv1a(out)));
@@ -184,7 +190,9 @@ std::string format_point(const StoredPoint& p) {
 
 StoredPoint parse_point(std::string_view text) {
   Lines in(text);
-  if (in.next() != magic) throw std::runtime_error(fmt::format("first line is not '{}'", magic));
+  const std::string_view first = in.next();
+  const bool v1 = first == magic_v1;
+  if (first != magic && !v1) throw std::runtime_error(fmt::format("first line is not '{}'", magic));
   StoredPoint p;
   p.key = std::string(in.field("key"));
   {
@@ -213,20 +221,28 @@ StoredPoint parse_point(std::string_view text) {
     if (!(n >= 0 && n <= 1e6) || n != static_cast<double>(static_cast<std::size_t>(n))) {
       throw std::runtime_error("stage count is not a non-negative integer");
     }
-    if (in.field("columns") != columns) throw std::runtime_error("unexpected column list");
+    if (in.field("columns") != (v1 ? columns_v1 : columns)) throw std::runtime_error("unexpected column list");
+    const std::size_t ncol = v1 ? 11 : 13;
     for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
       const auto v = split(in.next(), ' ');
-      if (v.size() != 11) throw std::runtime_error(fmt::format("line {}: expected 11 values", in.line()));
+      if (v.size() != ncol) throw std::runtime_error(fmt::format("line {}: expected {} values", in.line(), ncol));
       StageRecord r;
-      double* fields[] = {&r.stress_Pa,          &r.porosity,
-                          &r.channel_aperture_m, &r.pillar_aperture_m,
-                          &r.pillar_height_m,    &r.pillar_radius_m,
-                          &r.tensile_failures,   &r.shear_failures,
-                          &r.unbalanced_ratio,   &r.steps};
-      for (std::size_t j = 0; j < 10; ++j) *fields[j] = parse_num(v[j], fmt::format("line {}", in.line()));
-      if (v[10] != "0" && v[10] != "1")
+      std::vector<double*> fields = {&r.stress_Pa,          &r.porosity,        &r.channel_aperture_m,
+                                     &r.pillar_aperture_m,  &r.pillar_height_m, &r.pillar_radius_m,
+                                     &r.tensile_failures,   &r.shear_failures};
+      if (v1) {
+        r.rock_tensile_failures = r.rock_shear_failures = std::numeric_limits<double>::quiet_NaN();
+      } else {
+        fields.push_back(&r.rock_tensile_failures);
+        fields.push_back(&r.rock_shear_failures);
+      }
+      fields.push_back(&r.unbalanced_ratio);
+      fields.push_back(&r.steps);
+      for (std::size_t j = 0; j < fields.size(); ++j) *fields[j] = parse_num(v[j], fmt::format("line {}", in.line()));
+      const std::string_view conv = v[ncol - 1];
+      if (conv != "0" && conv != "1")
         throw std::runtime_error(fmt::format("line {}: converged is not 0/1", in.line()));
-      r.converged = v[10] == "1";
+      r.converged = conv == "1";
       p.result.stages.push_back(r);
     }
   }

@@ -7,7 +7,7 @@
 // <dir>/.<key>.point.tmp-<host>-<pid>   temporary, renamed onto <key>.point once complete and fsync'ed
 //
 // Point file format (UTF-8 text, one record per line, numbers in shortest round-trip form):
-//   chanfrac-point 1
+//   chanfrac-point 2
 //   key m20-40_c8_E32_t0.75_s1
 //   spec_hash 9f3c0a1b2c3d4e5f          FNV-1a 64 of everything that determines the result (see spec_hash)
 //   plan default                        plan name (informative)
@@ -20,9 +20,12 @@
 //   initial_bonds 12345
 //   stages 24
 //   columns stress_Pa porosity channel_aperture_m pillar_aperture_m pillar_height_m pillar_radius_m
-//           tensile_failures shear_failures unbalanced_ratio steps converged        (one line)
-//   <stages rows of 11 space-separated values; converged is 0 or 1>
+//           tensile_failures shear_failures rock_tensile_failures rock_shear_failures
+//           unbalanced_ratio steps converged                                     (one line)
+//   <stages rows of 13 space-separated values; converged is 0 or 1>
 //   end 0123456789abcdef                FNV-1a 64 of every byte before this line
+// Format 1 (written before the rock-plate failure counts were recorded) is still read: the same lines
+// with 11 columns, no rock_* ones; its rock failure counts read as NaN (unknown).
 // A file that does not parse, lacks the end line or fails its checksum is "torn"; one whose key or
 // spec_hash differs from the plan's point is "foreign". Both are recomputed by `campaign run`.
 #include <cstdint>

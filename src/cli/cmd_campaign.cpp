@@ -104,6 +104,14 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
   fmt::print("table {}: {}/{} nodes valid; points ok {}, failed {}, missing {}\n", plan.output.string(),
              a.valid_nodes, a.nodes, a.points_ok, a.points_failed, a.points_missing);
   for (const auto& k : a.failed_keys) fmt::print("  failed: {}\n", k);
+  if (!a.rock_failures.empty()) {
+    const auto& f = a.rock_failures.front();
+    fmt::print("  rock plates broke bonds in {} of {} finished point(s), e.g. {} ({} bonds, from {} MPa)\n",
+               a.rock_failures.size(), a.points_ok, f.key, f.count, f.first_stress_Pa * 1e-6);
+  }
+  if (a.rock_failures_unknown > 0) {
+    fmt::print("  rock plate failures not recorded (point format 1) in {} point(s)\n", a.rock_failures_unknown);
+  }
   if (!a.missing_keys.empty()) {
     fmt::print("  missing: {} point(s), e.g. {} (run `chanfrac campaign run {}`)\n", a.missing_keys.size(),
                a.missing_keys.front(), plan.source);

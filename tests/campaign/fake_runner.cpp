@@ -25,6 +25,10 @@ campaign::PointResult fake_result(const campaign::PointSpec& spec) {
   if (auto it = spec.resolution.find("fake_unconverged_above_MPa"); it != spec.resolution.end()) {
     unconverged_above = it->second * 1e6;
   }
+  double rock_failures_above = std::numeric_limits<double>::infinity();  // seed 2 only
+  if (auto it = spec.resolution.find("fake_rock_failures_above_MPa"); it != spec.resolution.end() && spec.seed == 2) {
+    rock_failures_above = it->second * 1e6;
+  }
   const double lambda_scale = spec.modulus_Pa / 1e3;  // σ at which the "aperture" would halve
   for (double s : spec.stages_Pa) {
     campaign::StageRecord st;
@@ -36,6 +40,8 @@ campaign::PointResult fake_result(const campaign::PointSpec& spec) {
     st.pillar_radius_m = 5e-3 * (1.0 + 0.01 * s / 1e6 * d_ave / 1e-3);
     st.tensile_failures = std::floor(r.initial_bonds * 0.001 * s / 1e6);
     st.shear_failures = std::floor(r.initial_bonds * 0.0005 * s / 1e6);
+    st.rock_tensile_failures = s > rock_failures_above ? 3 : 0;
+    st.rock_shear_failures = s > rock_failures_above ? 1 : 0;
     st.unbalanced_ratio = 1e-5;
     st.steps = 1000.0 + s / 1e3;
     st.converged = s <= unconverged_above;

@@ -128,6 +128,30 @@ TEST_CASE("unconverged stages are kept but masked") {
   }
 }
 
+TEST_CASE("assembly lists the points whose rock plates lost bonds, with the first stress where they did") {
+  const Plan p = plan_in("rockfail", "fake_rock_failures_above_MPa = 35\n");
+  const Assembly a = run(p, 2).assembly;
+  std::size_t seed2 = 0;
+  for (const PointSpec& s : expand(p)) seed2 += s.seed == 2 ? 1 : 0;
+  REQUIRE(seed2 > 0);
+  CHECK(a.rock_failures.size() == seed2);
+  CHECK(a.rock_failures_unknown == 0);
+  double first_above = 0;
+  for (double s : p.stages_Pa) {
+    if (s > 35e6) {
+      first_above = s;
+      break;
+    }
+  }
+  for (const auto& f : a.rock_failures) {
+    CHECK(f.key.ends_with("_s2"));
+    CHECK(f.first_stress_Pa == first_above);
+    CHECK(f.count == 4);
+  }
+  CHECK(a.valid_nodes == a.nodes);  // a quality signal, not a validity rule
+  CHECK(run(plan_in("rockfree"), 1).assembly.rock_failures.empty());
+}
+
 TEST_CASE("a torn store file is reported and recomputed; nothing else is") {
   const Plan p = plan_in("torn");
   const RunSummary first = run(p, 2);

@@ -1,8 +1,11 @@
 // Store: exact round trip, torn and foreign files detected, atomic writes leave no temporaries, markers.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <limits>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "campaign/plan.hpp"
 #include "campaign/store.hpp"
@@ -26,6 +29,8 @@ TEST_CASE("a stored point reads back bit for bit") {
   r.stages[1].porosity = 0.1 + 0.2;  // not a short decimal
   r.stages[2].converged = false;
   r.stages[3].unbalanced_ratio = std::numeric_limits<double>::denorm_min();
+  r.stages[2].rock_tensile_failures = 426;
+  r.stages[3].rock_shear_failures = 31;
   StoredPoint p{.status = PointStatus::ok,
                 .key = r.spec.key(),
                 .spec_hash = spec_hash(r.spec),
@@ -46,6 +51,9 @@ TEST_CASE("a stored point reads back bit for bit") {
     CHECK(q.result.stages[i].channel_aperture_m == r.stages[i].channel_aperture_m);
     CHECK(q.result.stages[i].unbalanced_ratio == r.stages[i].unbalanced_ratio);
     CHECK(q.result.stages[i].converged == r.stages[i].converged);
+    CHECK(q.result.stages[i].rock_tensile_failures == r.stages[i].rock_tensile_failures);
+    CHECK(q.result.stages[i].rock_shear_failures == r.stages[i].rock_shear_failures);
+    CHECK(q.result.stages[i].steps == r.stages[i].steps);
   }
 
   StoredPoint f{.status = PointStatus::failed,
@@ -57,6 +65,32 @@ TEST_CASE("a stored point reads back bit for bit") {
                 .finished_utc = "t",
                 .result = {}};
   CHECK(parse_point(format_point(f)).message == f.message);
+}
+
+TEST_CASE("a format-1 point file (no rock failure counts) still reads, its rock counts unknown") {
+  std::string text =
+      "chanfrac-point 1\nkey m20-40_c10_E32_t0.3_s1\nspec_hash a5f568ea3f149638\nplan default\nstatus ok\n"
+      "host vm\nfinished_utc 2026-12-16T09:30:44Z\nwall_seconds 15.1\ntau_actual 0.3\ninitial_bonds 861\n"
+      "stages 1\ncolumns stress_Pa porosity channel_aperture_m pillar_aperture_m pillar_height_m pillar_radius_m "
+      "tensile_failures shear_failures unbalanced_ratio steps converged\n"
+      "2500000 0.3 0.0054 0.0055 0.0059 0.0049 2 1 0.00089 2800 1\n";
+  text += "end " + fmt::format("{:016x}", fnv1a(text)) + "\n";
+  const StoredPoint q = parse_point(text);
+  REQUIRE(q.result.stages.size() == 1);
+  const StageRecord& r = q.result.stages[0];
+  CHECK(r.channel_aperture_m == 0.0054);
+  CHECK(r.tensile_failures == 2);
+  CHECK(r.shear_failures == 1);
+  CHECK(r.unbalanced_ratio == 0.00089);
+  CHECK(r.steps == 2800);
+  CHECK(r.converged);
+  CHECK(std::isnan(r.rock_tensile_failures));
+  CHECK(std::isnan(r.rock_shear_failures));
+  // A format-2 header with format-1 rows is torn, not silently misread.
+  std::string mixed = text.substr(0, text.find("end "));
+  mixed.replace(0, 16, "chanfrac-point 2");
+  mixed += "end " + fmt::format("{:016x}", fnv1a(mixed)) + "\n";
+  CHECK_THROWS(parse_point(mixed));
 }
 
 TEST_CASE("every truncation and any flipped byte of a point file is detected as torn") {
