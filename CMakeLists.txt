@@ -19,15 +19,19 @@ option(CHANFRAC_NATIVE "Compile for the build machine's CPU (-march=native)" OFF
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
 
-# Provenance: the git commit baked into every table the campaign writes.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE CHANFRAC_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CHANFRAC_GIT_COMMIT)
-  set(CHANFRAC_GIT_COMMIT "unknown")
-endif()
-configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/chanfrac_version.hpp @ONLY)
+# Provenance: the git commit baked into every table the campaign writes, refreshed at every build
+# (cmake/version.cmake), not only at configure time.
+set(CHANFRAC_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/chanfrac_version.hpp)
+set(CHANFRAC_VERSION_ARGS -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DTEMPLATE=${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
+    -DOUTPUT=${CHANFRAC_VERSION_HEADER} -DPROJECT_VERSION=${PROJECT_VERSION})
+execute_process(COMMAND ${CMAKE_COMMAND} ${CHANFRAC_VERSION_ARGS} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake)
+add_custom_target(chanfrac_version_header
+                  COMMAND ${CMAKE_COMMAND} ${CHANFRAC_VERSION_ARGS} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+                  BYPRODUCTS ${CHANFRAC_VERSION_HEADER}
+                  COMMENT "Refreshing the git commit in chanfrac_version.hpp")
 add_library(chanfrac_version INTERFACE)
 target_include_directories(chanfrac_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+add_dependencies(chanfrac_version chanfrac_version_header)
 
 add_subdirectory(dem_engine)
 add_subdirectory(surrogate)

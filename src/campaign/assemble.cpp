@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -34,6 +35,19 @@ std::array<double, surrogate::field_count> stage_fields(const StageRecord& r, do
   return v;
 }
 
+/// "C" when every point was computed by the assembling build C, else "C; points computed by A (n), B (m)".
+std::string provenance_commit(const std::map<std::string, std::size_t>& builds) {
+  const std::string here = chanfrac::git_commit;
+  if (builds.empty() || (builds.size() == 1 && builds.begin()->first == here)) return here;
+  std::string out = here + "; points computed by ";
+  bool first = true;
+  for (const auto& [b, n] : builds) {
+    out += fmt::format("{}{} ({})", first ? "" : ", ", b, n);
+    first = false;
+  }
+  return out;
+}
+
 }  // namespace
 
 Assembly assemble(const Plan& plan, const Store& store) {
@@ -44,6 +58,7 @@ Assembly assemble(const Plan& plan, const Store& store) {
                     nk = plan.stages_Pa.size();
 
   Assembly out;
+  std::map<std::string, std::size_t> builds;  // computing binary -> points
   // Read every point once, in expansion order (mesh, c, E, τ, seed).
   std::vector<std::optional<PointResult>> results(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -51,6 +66,7 @@ Assembly assemble(const Plan& plan, const Store& store) {
     if (l.state == Lookup::State::ok) {
       results[i] = l.point.result;
       ++out.points_ok;
+      ++builds[l.point.build];
       const auto& st = l.point.result.stages;
       if (!st.empty() && std::isnan(st.back().rock_tensile_failures)) {
         ++out.rock_failures_unknown;
@@ -184,7 +200,7 @@ Assembly assemble(const Plan& plan, const Store& store) {
   }
   out.nodes = t.axes.size();
   t.provenance = surrogate::Provenance{.generator_version = std::string("chanfrac ") + chanfrac::version,
-                                       .git_commit = chanfrac::git_commit,
+                                       .git_commit = provenance_commit(builds),
                                        .created_utc = utc_now(),
                                        .plan_text = plan.text,
                                        .rock_model = plan.rock_model,

@@ -1,6 +1,8 @@
 // Store: text point files written with write-fsync-rename, running markers, lookups.
 #include "campaign/store.hpp"
 
+#include "chanfrac_version.hpp"
+
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
@@ -171,8 +173,8 @@ std::string format_point(const StoredPoint& p) {
   out += fmt::format("{}\nkey {}\nspec_hash {}\nplan {}\nstatus {}\n", magic, p.key, hex(p.spec_hash),
                      p.plan_name, p.status == PointStatus::ok ? "ok" : "failed");
   if (p.status == PointStatus::failed) out += fmt::format("message {}\n", escape(p.message));
-  out += fmt::format("host {}\nfinished_utc {}\nwall_seconds {}\n", p.host, p.finished_utc,
-                     num(p.result.wall_seconds));
+  out += fmt::format("host {}\nfinished_utc {}\nbuild {}\nwall_seconds {}\n", p.host, p.finished_utc,
+                     p.build.empty() ? "unknown" : p.build, num(p.result.wall_seconds));
   if (p.status == PointStatus::ok) {
     out += fmt::format("tau_actual {}\ninitial_bonds {}\nstages {}\ncolumns {}\n", num(p.result.tau_actual),
                        num(p.result.initial_bonds), p.result.stages.size(), columns);
@@ -213,6 +215,7 @@ StoredPoint parse_point(std::string_view text) {
   }
   p.host = std::string(in.field("host"));
   p.finished_utc = std::string(in.field("finished_utc"));
+  p.build = v1 ? std::string("unknown") : std::string(in.field("build"));
   p.result.wall_seconds = parse_num(in.field("wall_seconds"), "wall_seconds");
   if (p.status == PointStatus::ok) {
     p.result.tau_actual = parse_num(in.field("tau_actual"), "tau_actual");
@@ -309,6 +312,7 @@ void Store::write_ok(const PointResult& result, const std::string& plan_name) co
                 .message = {},
                 .host = host_name(),
                 .finished_utc = utc_now(),
+                .build = chanfrac::git_commit,
                 .result = result};
   write_atomic(point_file(p.key), format_point(p), true);
 }
@@ -322,6 +326,7 @@ void Store::write_failed(const PointSpec& spec, const std::string& plan_name,
                 .message = message.empty() ? std::string("unknown error") : message,
                 .host = host_name(),
                 .finished_utc = utc_now(),
+                .build = chanfrac::git_commit,
                 .result = {}};
   write_atomic(point_file(p.key), format_point(p), true);
 }

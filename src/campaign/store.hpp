@@ -15,6 +15,7 @@
 //   message <text>                      failed only; '\' and newlines escaped as \\ \n \r
 //   host node17
 //   finished_utc 2026-12-12T06:30:00Z
+//   build 5c736857fb39                  git commit of the chanfrac that computed it (format 2)
 //   wall_seconds 12.5
 //   tau_actual 0.7502
 //   initial_bonds 12345
@@ -56,6 +57,7 @@ struct StoredPoint {
   std::string message;  ///< why the point failed (status failed)
   std::string host;
   std::string finished_utc;
+  std::string build;   ///< git commit of the computing binary; "unknown" in format 1
   PointResult result;  ///< result.spec is not stored; the reader fills it from the plan
 };
 

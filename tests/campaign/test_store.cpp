@@ -39,7 +39,9 @@ TEST_CASE("a stored point reads back bit for bit") {
                 .host = "h",
                 .finished_utc = "2026-01-01T00:00:00Z",
                 .result = r};
+  p.build = "5c736857fb39-dirty";
   const StoredPoint q = parse_point(format_point(p));
+  CHECK(q.build == p.build);
   CHECK(q.key == p.key);
   CHECK(q.spec_hash == p.spec_hash);
   CHECK(q.result.tau_actual == r.tau_actual);
@@ -86,6 +88,7 @@ TEST_CASE("a format-1 point file (no rock failure counts) still reads, its rock 
   CHECK(r.converged);
   CHECK(std::isnan(r.rock_tensile_failures));
   CHECK(std::isnan(r.rock_shear_failures));
+  CHECK(q.build == "unknown");
   // A format-2 header with format-1 rows is torn, not silently misread.
   std::string mixed = text.substr(0, text.find("end "));
   mixed.replace(0, 16, "chanfrac-point 2");

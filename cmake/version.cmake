@@ -1,0 +1,17 @@
+# Regenerates chanfrac_version.hpp at every build (run by the chanfrac_version_header target), so the
+# commit baked into tables and `chanfrac --version` is the one built, not the one configured.
+# configure_file rewrites the header only when its content changes, so an unchanged commit rebuilds nothing.
+# Inputs: SOURCE_DIR, TEMPLATE, OUTPUT, PROJECT_VERSION.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SOURCE_DIR}
+                OUTPUT_VARIABLE CHANFRAC_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CHANFRAC_GIT_COMMIT)
+  set(CHANFRAC_GIT_COMMIT "unknown")
+else()
+  # Tracked files modified: say so, a table from uncommitted code is not reproducible from its commit.
+  execute_process(COMMAND git diff-index --quiet HEAD -- WORKING_DIRECTORY ${SOURCE_DIR}
+                  RESULT_VARIABLE dirty ERROR_QUIET)
+  if(dirty)
+    string(APPEND CHANFRAC_GIT_COMMIT "-dirty")
+  endif()
+endif()
+configure_file(${TEMPLATE} ${OUTPUT} @ONLY)
