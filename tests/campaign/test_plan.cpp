@@ -172,4 +172,19 @@ TEST_CASE("the shipped plans are valid and cover what the table needs") {
   CHECK(ci.concentration_kg_m2.size() == 1);
   CHECK(ci.tau.size() == 2);
   CHECK(ci.point_count() <= 4);
+
+  // The throughput plan and the platen-speed study measure the production settings: same resolution as
+  // the default plan except, in the study, the platen speed it varies.
+  const Plan tp = load_plan(dir + "throughput.toml");
+  CHECK(tp.resolution == d.resolution);
+  for (const char* g : {"A", "B", "C", "D"}) {
+    for (const char* v : {"1.0", "0.5", "0.2"}) {
+      const Plan st = load_plan(dir + "study/platen-" + g + "-v" + v + ".toml");
+      auto res = st.resolution;
+      CHECK(res.at("platen_max_speed_m_s") == std::stod(v));
+      res["platen_max_speed_m_s"] = d.resolution.at("platen_max_speed_m_s");
+      CHECK_MESSAGE(res == d.resolution, st.source);
+      CHECK(st.stages_Pa == d.stages_Pa);
+    }
+  }
 }
