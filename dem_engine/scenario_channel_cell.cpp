@@ -536,7 +536,7 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
     const double target = spec.stages[k];
     if (spec.density_scaling && k > 0) {
       res.max_density_scale =
-          std::max(res.max_density_scale, world.apply_density_scaling(res.timestep / spec.timestep_safety));
+          std::max(res.max_density_scale, world.apply_density_scaling(res.timestep / spec.timestep_safety, true));
     } else if (!spec.density_scaling && k > 0) {
       const double dt = std::min(res.timestep, spec.timestep_safety * world.critical_timestep());
       res.timestep = dt;

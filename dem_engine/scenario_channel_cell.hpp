@@ -41,7 +41,10 @@
 // each stage start, never increased); with density scaling (quasi-static, PFC style) Δt =
 // timestep_safety × Δt_p, Δt_p the critical step of the proppant particles alone, and every particle's
 // inertia is scaled so that its own critical step is at least Δt_p, i.e. it runs with the same safety
-// (World::apply_density_scaling(Δt / safety), re-applied at each stage start as contacts form); the
+// (World::apply_density_scaling(Δt / safety), re-applied at each stage start as contacts form, never
+// lowering a particle's factor: a rock grain torn out of a plate keeps the inertia it had while bonded,
+// so it stays stable when it is pinched against rock again within a stage; before 2026-12-16 the factor
+// was recomputed from scratch and such a grain, scaled for its few loose contacts, blew up); the
 // largest factor is recorded.
 //
 // Measurements at each stage (and once before loading, `initial`):

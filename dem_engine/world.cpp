@@ -430,7 +430,7 @@ double World::critical_timestep() {
   return dt;
 }
 
-double World::apply_density_scaling(double target_dt) {
+double World::apply_density_scaling(double target_dt, bool keep_larger) {
   if (!(target_dt > 0.0)) {
     throw std::invalid_argument("apply_density_scaling: target_dt = " + std::to_string(target_dt) +
                                 " s must be in (0, inf)");
@@ -443,6 +443,7 @@ double World::apply_density_scaling(double target_dt) {
     double f = 1.0;
     if (s.k[i] > 0.0) f = std::max(f, target_dt * target_dt * s.k[i] / p.mass[i]);
     if (s.krot[i] > 0.0) f = std::max(f, target_dt * target_dt * s.krot[i] / p.inertia[i]);
+    if (keep_larger) f = std::max(f, p.density_scale[i]);
     p.density_scale[i] = f;
     fmax = std::max(fmax, f);
   }

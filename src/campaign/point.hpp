@@ -10,6 +10,13 @@
 
 namespace chanfrac::campaign {
 
+/// Revision of the DEM model behind a point, part of its spec hash, so a stored point computed by code
+/// whose results differ on purpose is "foreign" and recomputed instead of mixed into a table.
+/// Bump it with every deliberate change of the channel cell's numerics; say what changed:
+///   1  up to 2026-12-16 10:50 UTC
+///   2  density scale of the channel cell never lowered between stages (loose rock grains stay stable)
+inline constexpr int point_model_revision = 2;
+
 struct PointSpec {
   std::string mesh;                 ///< label, e.g. "20/40"
   double d_min_m = 0, d_max_m = 0;  ///< proppant diameter range of the mesh

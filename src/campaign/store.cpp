@@ -163,6 +163,7 @@ std::uint64_t spec_hash(const PointSpec& s) {
   std::string canon = fmt::format("mesh={}\nd={:a},{:a}\nc={:a}\nE={:a}\ntau={:a}\nseed={}\nstages=", s.mesh,
                                   s.d_min_m, s.d_max_m, s.concentration_kg_m2, s.modulus_Pa, s.tau, s.seed);
   for (double st : s.stages_Pa) canon += fmt::format("{:a},", st);
+  canon += fmt::format("\nmodel_revision={}", point_model_revision);
   canon += "\nresolution=";
   for (const auto& [k, v] : s.resolution) canon += fmt::format("{}:{:a},", k, v);
   return fnv1a(canon);

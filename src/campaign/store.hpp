@@ -43,7 +43,7 @@ namespace chanfrac::campaign {
 std::uint64_t fnv1a(std::string_view data, std::uint64_t h = 0xcbf29ce484222325ULL);
 
 /// Hash of everything in the spec that determines the DEM result: mesh label and diameters, concentration,
-/// E, nominal τ, seed, stages and the resolution map (exact binary values).
+/// E, nominal τ, seed, stages, the resolution map (exact binary values) and point_model_revision.
 std::uint64_t spec_hash(const PointSpec& spec);
 
 enum class PointStatus { ok, failed };

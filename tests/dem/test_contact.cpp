@@ -283,3 +283,26 @@ TEST_CASE("periodic boundary: a pair straddling the boundary behaves exactly as 
   CHECK(norm(mid.particles().spin(0) - Vec3{3.0, -1.0, 2.0}) > 1e-3);  // the contact did act
   CHECK(norm(mid.displacement(1) - edge.displacement(1)) < 1e-12);
 }
+
+TEST_CASE("density scaling makes every particle's critical step the target; keep_larger never lowers it") {
+  const double r = 1e-3;
+  const Material m = simple_material();
+  World w(free_settings(0.0), {m});
+  const auto a = w.add_particle({0.0, 0.0, 0.0}, r, 0);
+  const auto b = w.add_particle({2.0 * r - 1e-6, 0.0, 0.0}, r, 0);
+  w.set_timestep(1e-9);
+  const double dt0 = w.critical_timestep();
+  const double target = 20.0 * dt0;
+  const double f = w.apply_density_scaling(target);
+  CHECK(f == doctest::Approx(400.0).epsilon(1e-9));  // (target / Δt_crit)²
+  CHECK(w.critical_timestep() == doctest::Approx(target).epsilon(1e-9));
+
+  // b leaves: without neighbours neither particle needs scaling ...
+  w.particles().z[b] = 50.0 * r;
+  w.invalidate_neighbours();
+  CHECK(w.apply_density_scaling(target, true) == doctest::Approx(400.0).epsilon(1e-9));
+  CHECK(w.particles().density_scale[a] == doctest::Approx(400.0).epsilon(1e-9));  // kept
+  CHECK(w.apply_density_scaling(target) == 1.0);
+  CHECK(w.particles().density_scale[a] == 1.0);  // recomputed from scratch
+  CHECK(w.particles().density_scale[b] == 1.0);
+}
