@@ -26,4 +26,4 @@ if(CHANFRAC_WITH_MPI)
 endif()
 
 # The paper's qualitative findings on the shipped table data/tables/default-grid.h5 (reads it; < 1 s).
-chanfrac_add_test(test_shipped_table SOURCES test_shipped_table.cpp LIBS surrogate model fmt::fmt LABELS "campaign;table")
+chanfrac_add_test(test_shipped_table SOURCES test_shipped_table.cpp LIBS campaign surrogate model fmt::fmt LABELS "campaign;table")

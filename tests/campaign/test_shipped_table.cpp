@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "campaign/plan.hpp"
+#include "campaign/store.hpp"
 #include "model/conductivity.hpp"
 #include "surrogate/table.hpp"
 #include "surrogate/table_io.hpp"
@@ -251,3 +253,42 @@ TEST_CASE("shipped table: porosity first falls, then rises with stress (weaker p
   }
 }
 
+
+// Not a finding of the paper but a condition of the table's w_f: the rock plates are glued to rigid
+// platens, so on an intact plate the channel aperture and the aperture at the pillar agree (≲ 1 % at
+// τ ≥ 0.5 in the platen-speed study, docs/resolution-study.md). A plate torn by the servo's accelerations
+// (1.0 m/s platen, before 2026-12-16) shows up as the two parting by 10-1000 %. Checked on the committed
+// per-point store, which keeps both apertures and the rock-plate bond failures.
+TEST_CASE("shipped store: the rock plates stay intact (channel aperture = aperture at the pillar, tau >= 0.5)") {
+  const fs::path plan_file = fs::path(CHANFRAC_SOURCE_DIR) / "data/plans/default.toml";
+  const campaign::Plan plan = campaign::load_plan(plan_file);
+  const campaign::Store store(fs::path(CHANFRAC_SOURCE_DIR) / plan.store);
+  Tally intact;
+  std::size_t with_rock_failures = 0, points = 0;
+  double worst = 0.0;
+  std::string worst_key;
+  for (const campaign::PointSpec& p : campaign::expand(plan)) {
+    const campaign::Lookup l = store.lookup(p);
+    if (l.state != campaign::Lookup::State::ok) continue;
+    ++points;
+    const auto& st = l.point.result.stages;
+    if (!st.empty() && st.back().rock_tensile_failures + st.back().rock_shear_failures > 0) ++with_rock_failures;
+    if (p.tau < 0.5) continue;
+    double gap = 0.0;
+    for (const campaign::StageRecord& r : st) {
+      gap = std::max(gap, std::abs(r.channel_aperture_m - r.pillar_aperture_m) / r.pillar_aperture_m);
+    }
+    if (gap > worst) {
+      worst = gap;
+      worst_key = p.key();
+    }
+    intact.add(gap <= 0.05, fmt::format("{}: apertures {:.1f} % apart", p.key(), 100.0 * gap));
+  }
+  REQUIRE_MESSAGE(points > 0, "the store holds no finished point: chanfrac campaign run data/plans/default.toml");
+  MESSAGE("points at tau >= 0.5 whose channel and pillar apertures stay within 5 %: " << intact.text());
+  MESSAGE(fmt::format("largest gap {:.1f} % ({}); points with rock-plate bond failures: {} of {} (at small tau the "
+                      "pillar stress, up to (1 + tau)/tau x sigma, breaks rock bonds physically)",
+                      100.0 * worst, worst_key, with_rock_failures, points));
+  CHECK(intact.total > 0);
+  CHECK(intact.fraction() >= 0.95);
+}
