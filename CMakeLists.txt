@@ -28,7 +28,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} ${CHANFRAC_VERSION_ARGS} -P ${PROJECT_S
 add_custom_target(chanfrac_version_header
                   COMMAND ${CMAKE_COMMAND} ${CHANFRAC_VERSION_ARGS} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
                   BYPRODUCTS ${CHANFRAC_VERSION_HEADER}
-                  COMMENT "Refreshing the git commit in chanfrac_version.hpp")
+                  COMMENT "Refreshing the git commit in chanfrac_version.hpp" VERBATIM)
 add_library(chanfrac_version INTERFACE)
 target_include_directories(chanfrac_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 add_dependencies(chanfrac_version chanfrac_version_header)

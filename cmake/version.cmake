@@ -7,9 +7,14 @@ execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SOURCE
 if(NOT CHANFRAC_GIT_COMMIT)
   set(CHANFRAC_GIT_COMMIT "unknown")
 else()
-  # Tracked files modified: say so, a table from uncommitted code is not reproducible from its commit.
-  execute_process(COMMAND git diff-index --quiet HEAD -- WORKING_DIRECTORY ${SOURCE_DIR}
-                  RESULT_VARIABLE dirty ERROR_QUIET)
+  # Tracked code modified: say so, a table from uncommitted code is not reproducible from its commit.
+  # Only code counts (the campaign rewrites tracked data: tables, store); the index is refreshed first
+  # so a file whose timestamp changed but not its content (touch, copies, cache restores) is clean.
+  execute_process(COMMAND git update-index -q --refresh WORKING_DIRECTORY ${SOURCE_DIR}
+                  OUTPUT_QUIET ERROR_QUIET)
+  execute_process(COMMAND git diff-index --quiet HEAD -- CMakeLists.txt CMakePresets.json cmake dem_engine src
+                          tools tests
+                  WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE dirty ERROR_QUIET)
   if(dirty)
     string(APPEND CHANFRAC_GIT_COMMIT "-dirty")
   endif()

@@ -43,8 +43,9 @@
 // inertia is scaled so that its own critical step is at least Δt_p, i.e. it runs with the same safety
 // (World::apply_density_scaling(Δt / safety), re-applied at each stage start as contacts form, never
 // lowering a particle's factor: a rock grain torn out of a plate keeps the inertia it had while bonded,
-// so it stays stable when it is pinched against rock again within a stage; before 2026-12-16 the factor
-// was recomputed from scratch and such a grain, scaled for its few loose contacts, blew up); the
+// which keeps it stable when it is pinched against rock again within a stage unless it gains more
+// stiffness than it had at any stage start; before 2026-12-16 the factor was recomputed from scratch
+// and such a grain, scaled for its few loose contacts, blew up. campaign::point_model_revision 2); the
 // largest factor is recorded.
 //
 // Measurements at each stage (and once before loading, `initial`):

@@ -191,7 +191,8 @@ class World {
   /// so every particle is stable at Δt_target (same K as critical_timestep). Returns max factor.
   /// keep_larger: never lower a particle's factor (density_scale_i = max(current, new)). A particle that
   /// lost its neighbours since the last call (a rock grain torn out of a bonded plate) then keeps the
-  /// inertia it had, and stays stable if it meets stiff neighbours again before the next call.
+  /// inertia it had, and stays stable if it meets neighbours again, up to the stiffness it had at an
+  /// earlier call, before the next call.
   double apply_density_scaling(double target_dt, bool keep_larger = false);
   /// mean_i |F_i| / mean_c |F_c|: unbalanced force over free particles vs. force magnitude over the
   /// touching contacts, intact bonds and wall contacts (last step). 0 if there is no contact force.

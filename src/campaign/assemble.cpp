@@ -199,7 +199,8 @@ Assembly assemble(const Plan& plan, const Store& store) {
     }
   }
   out.nodes = t.axes.size();
-  t.provenance = surrogate::Provenance{.generator_version = std::string("chanfrac ") + chanfrac::version,
+  t.provenance = surrogate::Provenance{.generator_version = fmt::format("chanfrac {} (point model revision {})",
+                                                                       chanfrac::version, point_model_revision),
                                        .git_commit = provenance_commit(builds),
                                        .created_utc = utc_now(),
                                        .plan_text = plan.text,

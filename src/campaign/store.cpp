@@ -195,7 +195,9 @@ StoredPoint parse_point(std::string_view text) {
   Lines in(text);
   const std::string_view first = in.next();
   const bool v1 = first == magic_v1;
-  if (first != magic && !v1) throw std::runtime_error(fmt::format("first line is not '{}'", magic));
+  if (first != magic && !v1) {
+    throw std::runtime_error(fmt::format("first line is not '{}' (or '{}')", magic, magic_v1));
+  }
   StoredPoint p;
   p.key = std::string(in.field("key"));
   {

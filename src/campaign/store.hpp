@@ -26,7 +26,9 @@
 //   <stages rows of 13 space-separated values; converged is 0 or 1>
 //   end 0123456789abcdef                FNV-1a 64 of every byte before this line
 // Format 1 (written before the rock-plate failure counts were recorded) is still read: the same lines
-// with 11 columns, no rock_* ones; its rock failure counts read as NaN (unknown).
+// with 11 columns, no rock_* ones; its rock failure counts read as NaN (unknown). Every format-1 file
+// predates point_model_revision 2, so in a campaign it looks up as foreign (recomputed); reading it is
+// for inspecting old stores (tools, tests).
 // A file that does not parse, lacks the end line or fails its checksum is "torn"; one whose key or
 // spec_hash differs from the plan's point is "foreign". Both are recomputed by `campaign run`.
 #include <cstdint>

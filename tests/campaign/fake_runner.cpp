@@ -40,7 +40,7 @@ campaign::PointResult fake_result(const campaign::PointSpec& spec) {
     st.pillar_radius_m = 5e-3 * (1.0 + 0.01 * s / 1e6 * d_ave / 1e-3);
     st.tensile_failures = std::floor(r.initial_bonds * 0.001 * s / 1e6);
     st.shear_failures = std::floor(r.initial_bonds * 0.0005 * s / 1e6);
-    st.rock_tensile_failures = s > rock_failures_above ? 3 : 0;
+    st.rock_tensile_failures = s > rock_failures_above ? std::floor(s / 10e6) : 0;  // cumulative, grows
     st.rock_shear_failures = s > rock_failures_above ? 1 : 0;
     st.unbalanced_ratio = 1e-5;
     st.steps = 1000.0 + s / 1e3;

@@ -146,7 +146,7 @@ TEST_CASE("assembly lists the points whose rock plates lost bonds, with the firs
   for (const auto& f : a.rock_failures) {
     CHECK(f.key.ends_with("_s2"));
     CHECK(f.first_stress_Pa == first_above);
-    CHECK(f.count == 4);
+    CHECK(f.count == std::floor(p.stages_Pa.back() / 10e6) + 1);  // the last stage's counts, not a sum
   }
   CHECK(a.valid_nodes == a.nodes);  // a quality signal, not a validity rule
   CHECK(run(plan_in("rockfree"), 1).assembly.rock_failures.empty());

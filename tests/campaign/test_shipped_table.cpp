@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -257,8 +258,9 @@ TEST_CASE("shipped table: porosity first falls, then rises with stress (weaker p
 // Not a finding of the paper but a condition of the table's w_f: the rock plates are glued to rigid
 // platens, so on an intact plate the channel aperture and the aperture at the pillar agree (≲ 1 % at
 // τ ≥ 0.5 in the platen-speed study, docs/resolution-study.md). A plate torn by the servo's accelerations
-// (1.0 m/s platen, before 2026-12-16) shows up as the two parting by 10-1000 %. Checked on the committed
-// per-point store, which keeps both apertures and the rock-plate bond failures.
+// (1.0 m/s platen, before 2026-12-16) shows up as the two parting by 10-1000 %, or as a blown-up
+// (failed) point. Checked on the committed per-point store, which keeps both apertures and the
+// rock-plate bond failures.
 TEST_CASE("shipped store: the rock plates stay intact (channel aperture = aperture at the pillar, tau >= 0.5)") {
   const fs::path plan_file = fs::path(CHANFRAC_SOURCE_DIR) / "data/plans/default.toml";
   const campaign::Plan plan = campaign::load_plan(plan_file);
@@ -269,14 +271,19 @@ TEST_CASE("shipped store: the rock plates stay intact (channel aperture = apertu
   std::string worst_key;
   for (const campaign::PointSpec& p : campaign::expand(plan)) {
     const campaign::Lookup l = store.lookup(p);
+    if (l.state == campaign::Lookup::State::failed && p.tau >= 0.5) {
+      intact.add(false, fmt::format("{}: failed ({})", p.key(), l.point.message));  // blown up: counts as torn
+    }
     if (l.state != campaign::Lookup::State::ok) continue;
     ++points;
     const auto& st = l.point.result.stages;
     if (!st.empty() && st.back().rock_tensile_failures + st.back().rock_shear_failures > 0) ++with_rock_failures;
     if (p.tau < 0.5) continue;
-    double gap = 0.0;
+    double gap = st.empty() ? std::numeric_limits<double>::infinity() : 0.0;  // no stage: nothing intact
     for (const campaign::StageRecord& r : st) {
-      gap = std::max(gap, std::abs(r.channel_aperture_m - r.pillar_aperture_m) / r.pillar_aperture_m);
+      const double g = std::abs(r.channel_aperture_m - r.pillar_aperture_m) / r.pillar_aperture_m;
+      gap = std::isfinite(g) ? std::max(gap, g) : std::numeric_limits<double>::infinity();  // NaN: a miss
+      if (!std::isfinite(gap)) break;
     }
     if (gap > worst) {
       worst = gap;
