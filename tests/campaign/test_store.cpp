@@ -38,6 +38,7 @@ TEST_CASE("a stored point reads back bit for bit") {
                 .message = {},
                 .host = "h",
                 .finished_utc = "2026-01-01T00:00:00Z",
+                .build = "test",
                 .result = r};
   p.build = "5c736857fb39-dirty";
   const StoredPoint q = parse_point(format_point(p));
@@ -65,6 +66,7 @@ TEST_CASE("a stored point reads back bit for bit") {
                 .message = "line one\nline two \\ end",
                 .host = "h",
                 .finished_utc = "t",
+                .build = "test",
                 .result = {}};
   CHECK(parse_point(format_point(f)).message == f.message);
 }
@@ -105,6 +107,7 @@ TEST_CASE("every truncation and any flipped byte of a point file is detected as 
                 .message = {},
                 .host = "h",
                 .finished_utc = "t",
+                .build = "test",
                 .result = r};
   const std::string text = format_point(p);
   for (std::size_t n = 0; n < text.size(); ++n) {
