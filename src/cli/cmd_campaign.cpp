@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -31,7 +32,15 @@ struct CampaignOptions {
 
 cp::Plan load(const CampaignOptions& o) {
   cp::Plan p = cp::load_plan(o.plan);
-  if (!o.out.empty()) p.output = o.out;
+  if (!o.out.empty()) {
+    p.output = o.out;
+    // The full grid goes beside it (T.h5 -> T-grid.h5), never over the plan's shipped grid file.
+    if (!p.output_grid.empty()) {
+      std::filesystem::path g = p.output;
+      g.replace_filename(g.stem().string() + "-grid" + g.extension().string());
+      p.output_grid = g;
+    }
+  }
   if (!o.store.empty()) p.store = o.store;
   return p;
 }
@@ -193,7 +202,7 @@ void setup_campaign(CLI::App& app) {
   plan_arg(run);
   run->add_option("--jobs,-j", opt->jobs, "Worker threads (per MPI rank under mpirun/srun)")
       ->capture_default_str();
-  run->add_option("--out", opt->out, "Table file (overrides the plan's `output`)");
+  run->add_option("--out", opt->out, "Table file (overrides the plan's `output`; a trimmed plan's full grid goes to T-grid.h5 beside it)");
   run->add_flag("--retry-failed", opt->retry_failed, "Recompute points stored as failed");
   run->add_flag("--no-mpi", opt->no_mpi, "Ignore an MPI launch environment and run locally");
   run->callback([opt] { run_run(*opt); });
@@ -204,7 +213,7 @@ void setup_campaign(CLI::App& app) {
 
   auto* assemble = cmd->add_subcommand("assemble", "Re-assemble the table from the store");
   plan_arg(assemble);
-  assemble->add_option("--out", opt->out, "Table file (overrides the plan's `output`)");
+  assemble->add_option("--out", opt->out, "Table file (overrides the plan's `output`; a trimmed plan's full grid goes to T-grid.h5 beside it)");
   assemble->callback([opt] { run_assemble(*opt); });
 
   auto* list = cmd->add_subcommand("list", "List the plan's point keys (dry run)");

@@ -3,6 +3,8 @@
 // so the test never depends on the DEM.
 #include <doctest/doctest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "campaign_test_util.hpp"
@@ -51,6 +53,24 @@ TEST_CASE("campaign list and status of the CI plan on an empty store") {
   CHECK(as.code == 1);  // a table with problems: every node invalid
   CHECK(as.text.find("0/6 nodes valid") != std::string::npos);
   CHECK(fs::exists(dir / "t.h5"));
+}
+
+TEST_CASE("--out moves a trimmed plan's full grid beside the table, never onto the plan's grid file") {
+  const auto dir = chanfrac::testing::scratch("cli-out-grid");
+  std::ifstream in(ci_plan);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string plan = text.str();
+  const std::string anchor = "\n[meshes.";
+  REQUIRE(plan.find(anchor) != std::string::npos);
+  plan.insert(plan.find(anchor), "\ntrim_table = true\noutput_grid = \"" + (dir / "plan-grid.h5").string() + "\"\n");
+  const fs::path plan_file = dir / "trimmed.toml";
+  std::ofstream(plan_file) << plan;
+  const Out as = cli(dir, {"campaign", "assemble", plan_file.string(), "--store", (dir / "store").string(), "--out",
+                           (dir / "t.h5").string()});
+  CHECK(as.code == 1);  // every node invalid: no trimmed table, but the grid with its mask
+  CHECK(fs::exists(dir / "t-grid.h5"));
+  CHECK_FALSE(fs::exists(dir / "plan-grid.h5"));
 }
 
 TEST_CASE("campaign status lists failed points; run on a finished store only assembles") {
