@@ -57,6 +57,7 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
   // Rank 0 decides what is pending; everyone gets the same list, so the split cannot disagree.
   std::vector<std::uint64_t> pending_index;
   std::uint64_t already_done = 0;
+  CostModel timings;
   if (rank == 0) {
     try {
       store.create();
@@ -64,6 +65,7 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
       Pending p = pending_points(plan, store, options.retry_failed);
       clear_old_markers(store, p);
       already_done = p.already_done;
+      timings = std::move(p.timings);  // the store's timings; the other ranks learn from their own points
       summary.recomputed = std::move(p.recomputed);
       // p.todo is in run order ([[priority]] first): map each key to its index in the expansion.
       std::map<std::string, std::size_t> index_of;
@@ -100,7 +102,8 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
   }
   PoolCounts counts;
   try {
-    counts = run_pool(mine, runner, store, plan.name, options.jobs, rank, size, options.on_event);
+    counts = run_pool(mine, runner, store, plan.name, options.jobs, rank, size, options.on_event,
+                      std::move(timings));
   } catch (const std::exception&) {
     MPI_Abort(MPI_COMM_WORLD, 3);
     throw;

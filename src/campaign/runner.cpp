@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -39,7 +40,7 @@ RunEvent event(RunEvent::Kind kind, std::string key, std::string message = {}, d
 
 PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& runner, const Store& store,
                     const std::string& plan_name, unsigned jobs, int rank, int ranks,
-                    const std::function<void(const RunEvent&)>& on_event) {
+                    const std::function<void(const RunEvent&)>& on_event, CostModel cost) {
   if (jobs < 1) throw std::invalid_argument(fmt::format("jobs = {} must be at least 1", jobs));
   if (points.empty()) return {};
   store.create();
@@ -49,6 +50,11 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
   std::exception_ptr fatal;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
+  const unsigned n = static_cast<unsigned>(std::min<std::size_t>(jobs, points.size()));
+  // Per point (guarded by mu): not started / running since started_at / done; for the ETA.
+  enum : char { kWaiting, kRunning, kDone };
+  std::vector<char> state(points.size(), kWaiting);
+  std::vector<Clock::time_point> started_at(points.size());
 
   auto emit = [&](RunEvent e) {  // called with mu held
     e.rank = rank;
@@ -56,8 +62,20 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
     e.done = counts.finished + counts.failed;
     e.todo = points.size();
     e.elapsed_s = seconds_since(t0);
-    e.eta_s =
-        e.done > 0 ? e.elapsed_s / static_cast<double>(e.done) * static_cast<double>(e.todo - e.done) : -1.0;
+    if (cost.samples() > 0) {
+      std::vector<const PointSpec*> left;
+      std::vector<double> ran;
+      const auto now = Clock::now();
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        if (state[i] == kDone) continue;
+        left.push_back(&points[i]);
+        ran.push_back(state[i] == kRunning ? std::chrono::duration<double>(now - started_at[i]).count() : 0.0);
+      }
+      e.eta_s = estimate_seconds_left(cost, left, ran, n);
+    } else {
+      e.eta_s = e.done > 0 ? e.elapsed_s / static_cast<double>(e.done) * static_cast<double>(e.todo - e.done)
+                           : -1.0;
+    }
     if (on_event) on_event(e);
   };
 
@@ -77,6 +95,8 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
       }
       {
         std::lock_guard lock(mu);
+        state[i] = kRunning;
+        started_at[i] = Clock::now();
         emit(event(RunEvent::Kind::started, key));
       }
       auto last_progress = Clock::now();
@@ -115,7 +135,9 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
         return;
       }
       std::lock_guard lock(mu);
+      state[i] = kDone;
       if (ok) {
+        cost.add(spec, result.wall_seconds);
         ++counts.finished;
         emit(event(RunEvent::Kind::finished, key, {}, 1.0));
       } else {
@@ -125,7 +147,6 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
     }
   };
 
-  const unsigned n = static_cast<unsigned>(std::min<std::size_t>(jobs, points.size()));
   if (n == 1) {
     work();
   } else {
@@ -143,6 +164,7 @@ Pending pending_points(const Plan& plan, const Store& store, bool retry_failed) 
     switch (l.state) {
       case Lookup::State::ok:
         ++out.already_done;
+        out.timings.add(spec, l.point.result.wall_seconds);
         break;
       case Lookup::State::failed:
         if (retry_failed) {
@@ -189,8 +211,8 @@ RunSummary run_local(const Plan& plan, const PointRunner& runner, const RunOptio
       options.on_event(e);
     }
   }
-  const PoolCounts counts =
-      run_pool(pending.todo, runner, store, plan.name, options.jobs, 0, 1, options.on_event);
+  const PoolCounts counts = run_pool(pending.todo, runner, store, plan.name, options.jobs, 0, 1,
+                                     options.on_event, std::move(pending.timings));
   RunSummary s;
   s.total = plan.point_count();
   s.already_done = pending.already_done;
@@ -233,12 +255,16 @@ CampaignStatus campaign_status(const Plan& plan) {
   const Store store(plan.store);
   CampaignStatus st;
   std::set<std::string> unfinished;
-  for (const PointSpec& spec : expand(plan)) {
+  const std::vector<PointSpec> all = expand(plan);
+  std::vector<const PointSpec*> left;
+  CostModel timings;
+  for (const PointSpec& spec : all) {
     ++st.total;
     const Lookup l = store.lookup(spec);
     switch (l.state) {
       case Lookup::State::ok:
         ++st.done;
+        timings.add(spec, l.point.result.wall_seconds);
         break;
       case Lookup::State::failed:
         ++st.failed;
@@ -252,8 +278,26 @@ CampaignStatus campaign_status(const Plan& plan) {
       case Lookup::State::missing:
         ++st.left;
         unfinished.insert(spec.key());
+        left.push_back(&spec);
         break;
     }
+  }
+  st.timed = timings.samples();
+  if (st.timed > 0) {
+    st.seconds_left_one_worker = estimate_seconds_left(timings, left, {}, 1);
+    std::map<std::pair<std::string, double>, CampaignStatus::LeftGroup> groups;
+    for (const PointSpec* p : left) {
+      const double t = timings.predict(*p);
+      st.longest_left = std::max(st.longest_left, t);
+      auto& g = groups[{p->mesh, p->tau}];
+      g.mesh = p->mesh;
+      g.tau = p->tau;
+      g.points += 1;
+      g.seconds += t;
+    }
+    for (auto& [k, g] : groups) st.left_groups.push_back(g);
+    std::stable_sort(st.left_groups.begin(), st.left_groups.end(),
+                     [](const auto& a, const auto& b) { return a.seconds > b.seconds; });
   }
   if (std::filesystem::is_directory(plan.store)) {
     for (RunningMarker& m : store.running()) {

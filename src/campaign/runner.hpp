@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "campaign/assemble.hpp"
+#include "campaign/cost.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/point.hpp"
 #include "campaign/store.hpp"
@@ -31,7 +32,7 @@ struct RunEvent {
   std::size_t done = 0;  ///< points of this process's share finished or failed so far
   std::size_t todo = 0;  ///< points in this process's share
   double elapsed_s = 0;  ///< since this process started working
-  double eta_s = -1;     ///< estimated seconds left for this share (< 0 while unknown)
+  double eta_s = -1;     ///< estimated seconds left for this share (< 0 while unknown; cost.hpp)
   int rank = 0;          ///< MPI rank (0 without MPI)
   int ranks = 1;         ///< MPI world size (1 without MPI)
 };
@@ -57,20 +58,23 @@ struct RunSummary {
 
 /// Run `points` (already filtered) with `jobs` threads, writing each to the store. Thread-safe use of
 /// `runner` is required when jobs > 1. Store I/O errors are fatal (rethrown after the workers stop);
-/// runner exceptions are recorded as failed points. Returns {finished, failed} counts.
+/// runner exceptions are recorded as failed points. Returns {finished, failed} counts. The ETA of the
+/// events comes from `cost` (timings of stored points, cost.hpp), updated with every point finished here;
+/// with no timing at all, from the mean time per point finished so far.
 struct PoolCounts {
   std::size_t finished = 0;
   std::size_t failed = 0;
 };
 PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& runner, const Store& store,
                     const std::string& plan_name, unsigned jobs, int rank, int ranks,
-                    const std::function<void(const RunEvent&)>& on_event);
+                    const std::function<void(const RunEvent&)>& on_event, CostModel cost = {});
 
 /// Split the plan's points into those to run and those already stored; torn/foreign files are listed.
 struct Pending {
   std::vector<PointSpec> todo;
   std::size_t already_done = 0;
   std::vector<std::string> recomputed;
+  CostModel timings;  ///< wall seconds of the finished (ok) points found in the store
 };
 Pending pending_points(const Plan& plan, const Store& store, bool retry_failed);
 
@@ -98,6 +102,18 @@ struct CampaignStatus {
   std::vector<std::string> failed_messages;   ///< parallel to failed_keys
   std::vector<RunningMarker> running_points;  ///< markers of points not yet finished (stale ones flagged)
   std::vector<std::string> torn;              ///< torn or foreign files (counted in left)
+  std::size_t timed = 0;                      ///< finished points whose timing the estimate uses
+  /// Predicted wall seconds of the points left (running ones in full), summed: divide by the workers
+  /// (cost.hpp); < 0 when no point has a timing yet.
+  double seconds_left_one_worker = -1;
+  double longest_left = 0;  ///< the costliest single point left [s]
+  struct LeftGroup {
+    std::string mesh;
+    double tau = 0;
+    std::size_t points = 0;
+    double seconds = 0;  ///< predicted, summed (one worker)
+  };
+  std::vector<LeftGroup> left_groups;  ///< the points left by (mesh, τ), costliest first
 };
 CampaignStatus campaign_status(const Plan& plan);
 

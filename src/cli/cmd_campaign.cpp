@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -166,6 +167,21 @@ void run_status(const CampaignOptions& o) {
     fmt::print("  failed: {}: {}\n", st.failed_keys[i], st.failed_messages[i]);
   }
   for (const auto& t : st.torn) fmt::print("  unreadable (will be recomputed): {}\n", t);
+  if (st.left > 0 && st.seconds_left_one_worker >= 0) {
+    // cost.hpp: per-(mesh, τ) medians of the stored timings, log-additive fit for the cells not yet timed.
+    const auto with = [&st](unsigned w) {
+      return duration(std::max(st.seconds_left_one_worker / w, st.longest_left));
+    };
+    fmt::print("time left, estimated from the timings of {} stored point(s) (as recorded, i.e. at the load of "
+               "the runs that computed them): {} with 1 worker, {} with 2, {} with 8\n",
+               st.timed, with(1), with(2), with(8));
+    for (std::size_t i = 0; i < st.left_groups.size() && i < 6; ++i) {
+      const auto& g = st.left_groups[i];
+      fmt::print("  {:>5.1f} % of it: {} point(s) {} tau {:g} (~{} each)\n",
+                 100.0 * g.seconds / st.seconds_left_one_worker, g.points, g.mesh, g.tau,
+                 duration(g.seconds / static_cast<double>(g.points)));
+    }
+  }
 }
 
 void run_assemble(const CampaignOptions& o) {
