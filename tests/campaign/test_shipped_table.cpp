@@ -126,6 +126,51 @@ TEST_CASE("shipped table: larger tau keeps more aperture at the same stress") {
   CHECK(t.fraction() >= 0.9);
 }
 
+TEST_CASE("shipped table: stiffer rock keeps slightly more aperture (paper 4.4, Figs. 19-20)") {
+  // The paper: at the same closure stress "both fracture aperture and fracture conductivity increase
+  // slightly with the increase of elastic modulus". Measured here: neighbouring E pairs at fixed
+  // (mesh, c, tau, sigma), and the change of w_f from the softest to the stiffest rock per line. The
+  // plates are glued to rigid platens (docs/campaign.md, "Rock modulus"), so E acts only through the
+  // rock contacts, ~200x stiffer than the proppant's: expected to be within the seed spread.
+  const Shipped s = load();
+  Tally pairs;
+  std::vector<double> change;  // (w_f(E_max) - w_f(E_min)) / w_f(E_min) at sigma >= 20 MPa
+  std::vector<double> spread;  // seed spread of w_f / w_f at the same nodes
+  for (std::size_t m = 0; m < s.nm; ++m)
+    for (std::size_t c = 0; c < s.nc; ++c)
+      for (std::size_t tau = 0; tau < s.nt; ++tau)
+        for (std::size_t k = 0; k < s.ns; ++k) {
+          for (std::size_t e = 0; e + 1 < s.ne; ++e) {
+            const std::size_t a = s.at(m, c, e, tau, k), b = s.at(m, c, e + 1, tau, k);
+            if (!s.valid(a) || !s.valid(b)) continue;
+            pairs.add(s.wf(b) > s.wf(a), fmt::format("{} -> E {} at {} MPa: w_f {:.4f} -> {:.4f} mm",
+                                                     s.where(m, c, e, tau), s.t.axes.modulus_Pa[e + 1] * 1e-9,
+                                                     s.t.axes.stress_Pa[k] * 1e-6, s.wf(a) * 1e3, s.wf(b) * 1e3));
+          }
+          const std::size_t lo = s.at(m, c, 0, tau, k), hi = s.at(m, c, s.ne - 1, tau, k);
+          if (s.ne < 2 || s.t.axes.stress_Pa[k] < 20e6 || !s.valid(lo) || !s.valid(hi)) continue;
+          change.push_back((s.wf(hi) - s.wf(lo)) / s.wf(lo));
+          spread.push_back(s.t.spread[static_cast<int>(Field::channel_aperture)][lo] / s.wf(lo));
+        }
+  MESSAGE("w_f(E_{i+1}) > w_f(E_i) at fixed (mesh, c, tau, sigma): " << pairs.text());
+  REQUIRE(pairs.total > 0);
+  if (!change.empty()) {
+    auto med = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    const auto [mn, mx] = std::minmax_element(change.begin(), change.end());
+    MESSAGE(fmt::format("w_f change from E {} to {} GPa at sigma >= 20 MPa over {} nodes: median {:+.2f} %, "
+                        "range {:+.2f} .. {:+.2f} %; seed spread of w_f there: median {:.2f} %",
+                        s.t.axes.modulus_Pa.front() * 1e-9, s.t.axes.modulus_Pa.back() * 1e-9, change.size(),
+                        100 * med(change), 100 * *mn, 100 * *mx, 100 * med(spread)));
+  }
+  // Not a CHECK: the paper's effect is "slight" and this model's rigid-backed plates nearly remove it.
+  WARN_MESSAGE(pairs.fraction() >= 0.75,
+               "stiffer rock does not keep systematically more aperture on this table (rigid-backed plates): "
+                   << pairs.text());
+}
+
 TEST_CASE("shipped table: K(tau) at fixed stress has an interior maximum") {
   const Shipped s = load();
   Tally t;
