@@ -2,7 +2,9 @@
 #include "campaign/cost.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <type_traits>
 
 namespace chanfrac::campaign {
 namespace {
@@ -24,7 +26,7 @@ double mean_value(const Map& m) {
 
 void CostModel::add(const PointSpec& spec, double wall_seconds) {
   if (!std::isfinite(wall_seconds) || !(wall_seconds > 0)) return;
-  timings_[{spec.mesh, spec.tau}].push_back(wall_seconds);
+  timings_[{spec.mesh, spec.concentration_kg_m2, spec.tau}].push_back(wall_seconds);
   ++samples_;
   fitted_ = false;
 }
@@ -32,38 +34,45 @@ void CostModel::add(const PointSpec& spec, double wall_seconds) {
 void CostModel::fit() const {
   log_median_.clear();
   a_mesh_.clear();
+  g_conc_.clear();
   b_tau_.clear();
   for (const auto& [cell, t] : timings_) log_median_[cell] = std::log(median(t));
-  // log t_mτ = a_m + b_τ by alternating means over the timed cells (a Gauss–Seidel solution of the
-  // least-squares normal equations; it converges for any connected set of cells, and the split of a
-  // constant between a and b does not change a prediction).
   for (const auto& [cell, l] : log_median_) {
-    a_mesh_[cell.first] = 0;
-    b_tau_[cell.second] = 0;
+    a_mesh_[std::get<0>(cell)] = 0;
+    g_conc_[std::get<1>(cell)] = 0;
+    b_tau_[std::get<2>(cell)] = 0;
   }
-  for (int it = 0; it < 200; ++it) {
-    std::map<std::string, std::pair<double, int>> sa;
+  // One axis at a time: its term = mean over its cells of (log median − the other two terms).
+  const auto sweep = [this](auto& terms, auto key, auto others) {
+    using Key = typename std::decay_t<decltype(terms)>::key_type;
+    std::map<Key, std::pair<double, int>> acc;
     for (const auto& [cell, l] : log_median_) {
-      auto& s = sa[cell.first];
-      s.first += l - b_tau_[cell.second];
-      s.second += 1;
-    }
-    for (auto& [m, a] : a_mesh_) a = sa[m].first / sa[m].second;
-    std::map<double, std::pair<double, int>> sb;
-    for (const auto& [cell, l] : log_median_) {
-      auto& s = sb[cell.second];
-      s.first += l - a_mesh_[cell.first];
-      s.second += 1;
+      auto& x = acc[key(cell)];
+      x.first += l - others(cell);
+      x.second += 1;
     }
     double change = 0;
-    for (auto& [t, b] : b_tau_) {
-      const double nb = sb[t].first / sb[t].second;
-      change = std::max(change, std::abs(nb - b));
-      b = nb;
+    for (auto& [k, v] : terms) {
+      const double nv = acc[k].first / acc[k].second;
+      change = std::max(change, std::abs(nv - v));
+      v = nv;
     }
-    if (change < 1e-12) break;
+    return change;
+  };
+  for (int it = 0; it < 500; ++it) {
+    double change = sweep(
+        a_mesh_, [](const Cell& c) { return std::get<0>(c); },
+        [this](const Cell& c) { return g_conc_[std::get<1>(c)] + b_tau_[std::get<2>(c)]; });
+    change = std::max(change, sweep(
+                                  g_conc_, [](const Cell& c) { return std::get<1>(c); },
+                                  [this](const Cell& c) { return a_mesh_[std::get<0>(c)] + b_tau_[std::get<2>(c)]; }));
+    change = std::max(change, sweep(
+                                  b_tau_, [](const Cell& c) { return std::get<2>(c); },
+                                  [this](const Cell& c) { return a_mesh_[std::get<0>(c)] + g_conc_[std::get<1>(c)]; }));
+    if (change < 1e-12) break;  // not reached in 500 sweeps: the terms are still a usable estimate
   }
   a_mean_ = mean_value(a_mesh_);
+  g_mean_ = mean_value(g_conc_);
   b_mean_ = mean_value(b_tau_);
   fitted_ = true;
 }
@@ -71,22 +80,24 @@ void CostModel::fit() const {
 double CostModel::predict(const PointSpec& spec) const {
   if (samples_ == 0) return -1.0;
   if (!fitted_) fit();
-  if (const auto c = log_median_.find({spec.mesh, spec.tau}); c != log_median_.end()) {
+  if (const auto c = log_median_.find({spec.mesh, spec.concentration_kg_m2, spec.tau}); c != log_median_.end()) {
     return std::exp(c->second);
   }
   const auto a = a_mesh_.find(spec.mesh);
+  const auto g = g_conc_.find(spec.concentration_kg_m2);
   const auto b = b_tau_.find(spec.tau);
-  return std::exp((a != a_mesh_.end() ? a->second : a_mean_) + (b != b_tau_.end() ? b->second : b_mean_));
+  return std::exp((a != a_mesh_.end() ? a->second : a_mean_) + (g != g_conc_.end() ? g->second : g_mean_) +
+                  (b != b_tau_.end() ? b->second : b_mean_));
 }
 
 double estimate_seconds_left(const CostModel& model, const std::vector<const PointSpec*>& remaining,
                              const std::vector<double>& elapsed, unsigned workers) {
   if (model.samples() == 0) return -1.0;
   if (remaining.empty()) return 0.0;
+  assert(elapsed.empty() || elapsed.size() == remaining.size());
   double sum = 0, longest = 0;
   for (std::size_t i = 0; i < remaining.size(); ++i) {
     const double ran = elapsed.empty() ? 0.0 : elapsed[i];
-    // A point that has run longer than predicted is assumed to be nearly done, not done.
     const double left = std::max(model.predict(*remaining[i]) - ran, 0.0);
     sum += left;
     longest = std::max(longest, left);

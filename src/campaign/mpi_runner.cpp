@@ -57,7 +57,7 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
   // Rank 0 decides what is pending; everyone gets the same list, so the split cannot disagree.
   std::vector<std::uint64_t> pending_index;
   std::uint64_t already_done = 0;
-  CostModel timings;
+  std::vector<double> stored_wall(all.size(), 0.0);  // the store's timings, for every rank's ETA
   if (rank == 0) {
     try {
       store.create();
@@ -65,7 +65,7 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
       Pending p = pending_points(plan, store, options.retry_failed);
       clear_old_markers(store, p);
       already_done = p.already_done;
-      timings = std::move(p.timings);  // the store's timings; the other ranks learn from their own points
+      stored_wall = std::move(p.stored_wall);
       summary.recomputed = std::move(p.recomputed);
       // p.todo is in run order ([[priority]] first): map each key to its index in the expansion.
       std::map<std::string, std::size_t> index_of;
@@ -94,6 +94,12 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
           "MPI_Bcast");
   }
   summary.already_done = header[1];
+  if (!all.empty()) {
+    check(MPI_Bcast(stored_wall.data(), static_cast<int>(all.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD),
+          "MPI_Bcast");
+  }
+  CostModel timings;
+  for (std::size_t i = 0; i < all.size(); ++i) timings.add(all[i], stored_wall[i]);
 
   std::vector<PointSpec> mine;
   for (std::size_t j = static_cast<std::size_t>(rank); j < pending_index.size();

@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <ctime>
+#include <iomanip>
 #include <cstdlib>
 #include <exception>
 #include <map>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -25,6 +28,15 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Seconds since the epoch of an ISO 8601 UTC time "YYYY-MM-DDTHH:MM:SSZ" (utc_now()); 0 if unreadable.
+double parse_utc(const std::string& text) {
+  std::tm tm{};
+  std::istringstream in(text);
+  in >> std::get_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  if (in.fail()) return 0.0;
+  return static_cast<double>(timegm(&tm));
 }
 
 RunEvent event(RunEvent::Kind kind, std::string key, std::string message = {}, double fraction = 0) {
@@ -161,10 +173,12 @@ Pending pending_points(const Plan& plan, const Store& store, bool retry_failed) 
   Pending out;
   for (PointSpec& spec : expand(plan)) {
     const Lookup l = store.lookup(spec);
+    out.stored_wall.push_back(0.0);
     switch (l.state) {
       case Lookup::State::ok:
         ++out.already_done;
         out.timings.add(spec, l.point.result.wall_seconds);
+        out.stored_wall.back() = l.point.result.wall_seconds;
         break;
       case Lookup::State::failed:
         if (retry_failed) {
@@ -282,12 +296,32 @@ CampaignStatus campaign_status(const Plan& plan) {
         break;
     }
   }
+  if (std::filesystem::is_directory(plan.store)) {
+    for (RunningMarker& m : store.running()) {
+      if (unfinished.count(m.key) == 0) continue;  // finished, or not this plan's point
+      if (!m.stale) ++st.running;
+      st.running_points.push_back(std::move(m));
+    }
+  }
   st.timed = timings.samples();
   if (st.timed > 0) {
-    st.seconds_left_one_worker = estimate_seconds_left(timings, left, {}, 1);
-    std::map<std::pair<std::string, double>, CampaignStatus::LeftGroup> groups;
+    // A point running on a live process has already spent the time since its marker was written.
+    std::map<std::string, double> running_for;
+    const auto now = static_cast<double>(std::time(nullptr));
+    for (const RunningMarker& m : st.running_points) {
+      const double t0 = parse_utc(m.started_utc);
+      if (!m.stale && t0 > 0 && now >= t0) running_for[m.key] = now - t0;
+    }
+    std::vector<double> elapsed;
     for (const PointSpec* p : left) {
-      const double t = timings.predict(*p);
+      const auto r = running_for.find(p->key());
+      elapsed.push_back(r != running_for.end() ? r->second : 0.0);
+    }
+    st.seconds_left_one_worker = estimate_seconds_left(timings, left, elapsed, 1);
+    std::map<std::pair<std::string, double>, CampaignStatus::LeftGroup> groups;
+    for (std::size_t i = 0; i < left.size(); ++i) {
+      const PointSpec* p = left[i];
+      const double t = std::max(timings.predict(*p) - elapsed[i], 0.0);
       st.longest_left = std::max(st.longest_left, t);
       auto& g = groups[{p->mesh, p->tau}];
       g.mesh = p->mesh;
@@ -299,13 +333,7 @@ CampaignStatus campaign_status(const Plan& plan) {
     std::stable_sort(st.left_groups.begin(), st.left_groups.end(),
                      [](const auto& a, const auto& b) { return a.seconds > b.seconds; });
   }
-  if (std::filesystem::is_directory(plan.store)) {
-    for (RunningMarker& m : store.running()) {
-      if (unfinished.count(m.key) == 0) continue;  // finished, or not this plan's point
-      if (!m.stale) ++st.running;
-      st.running_points.push_back(std::move(m));
-    }
-  }
+
   return st;
 }
 

@@ -75,6 +75,9 @@ struct Pending {
   std::size_t already_done = 0;
   std::vector<std::string> recomputed;
   CostModel timings;  ///< wall seconds of the finished (ok) points found in the store
+  /// Per point of expand(plan), in its order: the recorded wall seconds of a finished point, else 0 (the
+  /// MPI runner broadcasts these so that every rank's ETA uses the store's timings).
+  std::vector<double> stored_wall;
 };
 Pending pending_points(const Plan& plan, const Store& store, bool retry_failed);
 

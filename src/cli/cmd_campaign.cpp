@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "campaign/assemble.hpp"
 #include "campaign/channel_point.hpp"
@@ -172,9 +173,10 @@ void run_status(const CampaignOptions& o) {
     const auto with = [&st](unsigned w) {
       return duration(std::max(st.seconds_left_one_worker / w, st.longest_left));
     };
-    fmt::print("time left, estimated from the timings of {} stored point(s) (as recorded, i.e. at the load of "
-               "the runs that computed them): {} with 1 worker, {} with 2, {} with 8\n",
-               st.timed, with(1), with(2), with(8));
+    const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+    fmt::print("time left, estimated from the timings of {} stored point(s), as recorded (i.e. at the load of "
+               "the runs that computed them): {} with 1 worker, {} with 2{}\n",
+               st.timed, with(1), with(2), cores > 2 ? fmt::format(", {} with {}", with(cores), cores) : "");
     for (std::size_t i = 0; i < st.left_groups.size() && i < 6; ++i) {
       const auto& g = st.left_groups[i];
       fmt::print("  {:>5.1f} % of it: {} point(s) {} tau {:g} (~{} each)\n",

@@ -18,9 +18,10 @@ using namespace chanfrac::campaign;
 
 namespace {
 
-PointSpec spec(const std::string& mesh, double tau, std::uint64_t seed = 1) {
+PointSpec spec(const std::string& mesh, double tau, std::uint64_t seed = 1, double c = 8) {
   PointSpec p;
   p.mesh = mesh;
+  p.concentration_kg_m2 = c;
   p.tau = tau;
   p.seed = seed;
   return p;
@@ -43,19 +44,22 @@ TEST_CASE("a timed (mesh, τ) cell predicts the median of its timings; bad timin
   CHECK(m.predict(spec("20/40", 0.5)) == doctest::Approx(23.0).epsilon(1e-12));  // even count: mid-pair
 }
 
-TEST_CASE("an untimed cell is predicted from its mesh and τ terms: exact for a product cost") {
-  // t = A_mesh * B_tau: the fit recovers the two missing cells exactly (log-additive model).
+TEST_CASE("an untimed cell is predicted from its mesh, concentration and τ terms: exact for a product cost") {
+  // t = A_mesh * C_c * B_tau: the fit recovers the missing cells exactly (log-additive model).
   const std::map<std::string, double> A{{"40/70", 3.0}, {"30/50", 1.5}, {"20/40", 1.0}};
+  const std::map<double, double> C{{6.0, 0.8}, {8.0, 1.0}, {10.0, 1.9}};
   const std::map<double, double> B{{0.03, 20.0}, {0.1, 6.0}, {0.5, 1.0}, {1.0, 0.8}};
   CostModel m;
-  for (const auto& [mesh, a] : A) {
-    for (const auto& [tau, b] : B) {
-      if (mesh == "40/70" && tau < 0.3) continue;  // the costly cells not yet computed
-      m.add(spec(mesh, tau), 11.0 * a * b);
-    }
-  }
-  CHECK(m.predict(spec("40/70", 0.03)) == doctest::Approx(11.0 * 3.0 * 20.0).epsilon(1e-9));
-  CHECK(m.predict(spec("40/70", 0.1)) == doctest::Approx(11.0 * 3.0 * 6.0).epsilon(1e-9));
+  for (const auto& [mesh, a] : A)
+    for (const auto& [c, g] : C)
+      for (const auto& [tau, b] : B) {
+        if (mesh == "40/70" && tau < 0.3) continue;  // the costly cells not yet computed
+        if (mesh == "20/40" && c == 10.0) continue;  // nor 20/40 at 10 kg/m2
+        m.add(spec(mesh, tau, 1, c), 11.0 * a * g * b);
+      }
+  CHECK(m.predict(spec("40/70", 0.03, 1, 10)) == doctest::Approx(11.0 * 3.0 * 1.9 * 20.0).epsilon(1e-9));
+  CHECK(m.predict(spec("40/70", 0.1, 1, 6)) == doctest::Approx(11.0 * 3.0 * 0.8 * 6.0).epsilon(1e-9));
+  CHECK(m.predict(spec("20/40", 0.5, 1, 10)) == doctest::Approx(11.0 * 1.0 * 1.9 * 1.0).epsilon(1e-9));
   // A τ never timed takes the mean τ term (geometric mean of B), a mesh never timed the mean mesh term.
   const double gB = std::pow(20.0 * 6.0 * 1.0 * 0.8, 0.25);
   const double gA = std::pow(3.0 * 1.5 * 1.0, 1.0 / 3.0);
@@ -74,6 +78,7 @@ TEST_CASE("time left: predicted costs over the workers, never below the longest 
   CHECK(estimate_seconds_left(m, left, {}, 8) == doctest::Approx(40));
   CHECK(estimate_seconds_left(m, left, {5, 0, 0}, 1) == doctest::Approx(55));  // a has run 5 s
   CHECK(estimate_seconds_left(m, left, {50, 0, 0}, 1) == doctest::Approx(50));  // overdue: ~done, not < 0
+  CHECK(estimate_seconds_left(m, left, {0, 0, 30}, 2) == doctest::Approx(15));  // 30 / 2 > the 10 s left
   CHECK(estimate_seconds_left(m, {}, {}, 1) == 0);
   CHECK(estimate_seconds_left(CostModel{}, left, {}, 1) < 0);
 }
@@ -83,28 +88,31 @@ TEST_CASE("run_pool reports the ETA from the stored timings, then from its own p
   const Plan plan = parse_plan(testing::small_plan(dir), (dir / "small.toml").string());
   const std::vector<PointSpec> points = expand(plan);
   REQUIRE(points.size() == 24);
+  REQUIRE(points[1].mesh == points[0].mesh);  // the expansion's last axis is the seed: same cell
+  REQUIRE(points[1].tau == points[0].tau);
+  REQUIRE(points[1].concentration_kg_m2 == points[0].concentration_kg_m2);
   CostModel stored;
-  for (const PointSpec& p : points) stored.add(p, 100.0);  // as if a slower machine had timed them all
-  std::vector<RunEvent> events;
+  stored.add(points[0], 100.0);  // one timing, as if a slower machine had computed that point
+  std::vector<RunEvent> finished;
+  double first_eta = -2;
   const Store store(plan.store);
-  const PoolCounts c = run_pool(points, testing::fake_runner({}), store, plan.name, 2, 0, 1,
-                                [&events](const RunEvent& e) { events.push_back(e); }, stored);
+  const PoolCounts c = run_pool(
+      points, testing::fake_runner({}), store, plan.name, 1, 0, 1,
+      [&](const RunEvent& e) {
+        if (first_eta == -2) first_eta = e.eta_s;
+        if (e.kind == RunEvent::Kind::finished) finished.push_back(e);
+      },
+      stored);
   CHECK(c.finished == 24);
-  REQUIRE_FALSE(events.empty());
-  // First event: one point started a moment ago, 24 points of 100 s left on 2 workers.
-  CHECK(events.front().kind == RunEvent::Kind::started);
-  CHECK(events.front().eta_s == doctest::Approx(1200).epsilon(1e-3));
-  // The finished points' own timings (1 ms each) join their cells' medians: the ETA falls to 0.
-  CHECK(events.back().kind == RunEvent::Kind::finished);
-  CHECK(events.back().eta_s == 0);
-  double last_eta = 1e300;
-  bool never_rises = true;
-  for (const RunEvent& e : events) {
-    if (e.kind != RunEvent::Kind::finished) continue;
-    never_rises = never_rises && e.eta_s <= last_eta + 1e-9;
-    last_eta = e.eta_s;
-  }
-  CHECK(never_rises);
+  REQUIRE(finished.size() == 24);
+  // Before anything ran: every point is predicted at the one timing (100 s), one worker.
+  CHECK(first_eta == doctest::Approx(2400).epsilon(1e-3));
+  // After the first point (fake: 1 ms), its cell's median is (100 + 0.001) / 2 and the model predicts
+  // the whole table at that; a mean over this run's points would say 23 x 1 ms.
+  CHECK(finished[0].eta_s == doctest::Approx(23 * 50.0005).epsilon(1e-3));
+  // After the second (same cell): the median of {100, 0.001, 0.001} is 1 ms for every point.
+  CHECK(finished[1].eta_s == doctest::Approx(22 * 0.001).epsilon(1e-3));
+  CHECK(finished.back().eta_s == 0);
 }
 
 TEST_CASE("campaign status estimates the time left from the store's timings") {
@@ -121,8 +129,7 @@ TEST_CASE("campaign status estimates the time left from the store's timings") {
   CHECK(st.done == 12);
   CHECK(st.left == 12);
   CHECK(st.timed == 12);
-  CHECK(st.seconds_left_one_worker > 0);
-  CHECK(st.seconds_left_one_worker < 12 * 1.0);  // the fake's points take ~1 ms each
+  CHECK(st.seconds_left_one_worker == doctest::Approx(12 * 0.001));  // the fake's points take 1 ms each
   CHECK(st.longest_left > 0);
   std::size_t grouped = 0;
   double summed = 0;
