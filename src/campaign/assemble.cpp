@@ -81,6 +81,7 @@ Assembly assemble(const Plan& plan, const Store& store) {
         }
         out.rock_failures.push_back(f);
       }
+      if (st.size() < nk) out.closures.push_back({.key = points[i].key(), .closed_at_Pa = plan.stages_Pa[st.size()]});
     } else if (l.state == Lookup::State::failed) {
       out.failed_keys.push_back(points[i].key());
       ++out.points_failed;
@@ -274,68 +275,112 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
     });
     return bad;
   };
+  using Box = std::array<std::vector<char>, 5>;
   // Greedy: while the box holds an invalid node, drop the axis value whose slice has the largest
   // share of invalid nodes (ties: an interior value before an edge value, so the ranges survive;
-  // then σ, τ, E, c, mesh).
-  for (;;) {
-    std::array<std::vector<std::size_t>, 5> bad, total;
-    for (std::size_t d = 0; d < 5; ++d) {
-      bad[d].assign(n[d], 0);
-      total[d].assign(n[d], 0);
-    }
-    std::size_t invalid = 0;
-    for_each([&](const std::array<std::size_t, 5>& i) {
-      for (std::size_t d = 0; d < 5; ++d)
-        if (!keep[d][i[d]]) return;
-      const bool ok = t.valid[ax.index(i[0], i[1], i[2], i[3], i[4])] != 0;
-      invalid += ok ? 0 : 1;
+  // then σ, τ, E, c, mesh), among the values `droppable` allows. False if no allowed drop is left.
+  const auto shrink = [&](Box& box, auto&& droppable) {
+    for (;;) {
+      std::array<std::vector<std::size_t>, 5> bad, total;
       for (std::size_t d = 0; d < 5; ++d) {
-        ++total[d][i[d]];
-        bad[d][i[d]] += ok ? 0 : 1;
+        bad[d].assign(n[d], 0);
+        total[d].assign(n[d], 0);
       }
-    });
-    if (invalid == 0) break;
-    const std::array<std::size_t, 5> order{4, 3, 2, 1, 0};
-    std::size_t best_d = 5, best_i = 0;
-    double best_share = -1.0;
-    bool best_interior = false;
-    for (std::size_t d : order) {
-      std::size_t first = n[d], last = 0, kept = 0;
-      for (std::size_t i = 0; i < n[d]; ++i) {
-        if (!keep[d][i]) continue;
-        first = std::min(first, i);
-        last = i;
-        ++kept;
+      std::size_t invalid = 0;
+      for_each([&](const std::array<std::size_t, 5>& i) {
+        for (std::size_t d = 0; d < 5; ++d)
+          if (!box[d][i[d]]) return;
+        const bool ok = t.valid[ax.index(i[0], i[1], i[2], i[3], i[4])] != 0;
+        invalid += ok ? 0 : 1;
+        for (std::size_t d = 0; d < 5; ++d) {
+          ++total[d][i[d]];
+          bad[d][i[d]] += ok ? 0 : 1;
+        }
+      });
+      if (invalid == 0) return true;
+      const std::array<std::size_t, 5> order{4, 3, 2, 1, 0};
+      std::size_t best_d = 5, best_i = 0;
+      double best_share = -1.0;
+      bool best_interior = false;
+      for (std::size_t d : order) {
+        std::size_t first = n[d], last = 0, kept = 0;
+        for (std::size_t i = 0; i < n[d]; ++i) {
+          if (!box[d][i]) continue;
+          first = std::min(first, i);
+          last = i;
+          ++kept;
+        }
+        if (kept < 2) continue;  // an axis keeps at least one value
+        for (std::size_t i = 0; i < n[d]; ++i) {
+          if (!box[d][i] || bad[d][i] == 0) continue;
+          const bool interior = i != first && i != last;
+          if (!droppable(d, i, interior)) continue;
+          const double share = static_cast<double>(bad[d][i]) / static_cast<double>(total[d][i]);
+          if (share > best_share + 1e-12 || (std::abs(share - best_share) <= 1e-12 && interior && !best_interior)) {
+            best_share = share;
+            best_d = d;
+            best_i = i;
+            best_interior = interior;
+          }
+        }
       }
-      if (kept < 2) continue;  // an axis keeps at least one value
-      for (std::size_t i = 0; i < n[d]; ++i) {
-        if (!keep[d][i] || bad[d][i] == 0) continue;
-        const double share = static_cast<double>(bad[d][i]) / static_cast<double>(total[d][i]);
-        const bool interior = i != first && i != last;
-        if (share > best_share + 1e-12 || (std::abs(share - best_share) <= 1e-12 && interior && !best_interior)) {
-          best_share = share;
-          best_d = d;
-          best_i = i;
-          best_interior = interior;
+      if (best_d == 5) return false;
+      box[best_d][best_i] = 0;
+    }
+  };
+  // Grow (with a core): add back, axis by axis, every value outside the core that keeps the box fully
+  // valid, until nothing more fits.
+  const auto grow = [&](Box& box, const Box& candidates) {
+    for (bool grown = true; grown;) {
+      grown = false;
+      for (std::size_t d = 0; d < 5; ++d) {
+        for (std::size_t i = 0; i < n[d]; ++i) {
+          if (!candidates[d][i] || box[d][i]) continue;
+          box[d][i] = 1;
+          if (box_invalid(box) == 0) {
+            grown = true;
+          } else {
+            box[d][i] = 0;
+          }
         }
       }
     }
-    if (best_d == 5) throw std::runtime_error("the table holds no fully valid sub-grid");
-    keep[best_d][best_i] = 0;
+  };
+  const auto nodes = [&](const Box& box) {
+    std::size_t p = 1;
+    for (std::size_t d = 0; d < 5; ++d) p *= static_cast<std::size_t>(std::count(box[d].begin(), box[d].end(), 1));
+    return p;
+  };
+  if (!shrink(keep, [](std::size_t, std::size_t, bool) { return true; })) {
+    throw std::runtime_error("the table holds no fully valid sub-grid");
   }
-  // Grow (with a core): add back, axis by axis, every value outside the core that keeps the box fully
-  // valid, until nothing more fits.
-  for (bool grown = core != nullptr; grown;) {
-    grown = false;
-    for (std::size_t d = 0; d < 5; ++d) {
-      for (std::size_t i = 0; i < n[d]; ++i) {
-        if (!outside[d][i]) continue;
-        keep[d][i] = 1;
-        if (box_invalid(keep) == 0) {
-          outside[d][i] = 0;
-          grown = true;
-        } else {
-          keep[d][i] = 0;
+  if (core != nullptr) {
+    // What is left of the core after the shrink, on the axes the core lists: never dropped below.
+    Box core_values = keep;
+    const std::array<bool, 5> listed{!core->mesh.empty(), !core->concentration_kg_m2.empty(),
+                                     !core->modulus_Pa.empty(), !core->tau.empty(), false};
+    for (std::size_t d = 0; d < 5; ++d)
+      if (!listed[d]) core_values[d].assign(n[d], 0);
+    grow(keep, outside);
+    // Exchange: a value outside the box may come in if dropping edge values (never the core's, never
+    // leaving a hole inside an axis) makes room for more nodes than they cost; e.g. σ 60 MPa, where
+    // one 20/40 point at τ 0.3 did not converge, against the whole 20/40 mesh.
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (std::size_t d = 0; d < 5 && !improved; ++d) {
+        for (std::size_t i = 0; i < n[d] && !improved; ++i) {
+          if (!outside[d][i] || keep[d][i]) continue;
+          Box cand = keep;
+          cand[d][i] = 1;
+          const bool ok = shrink(cand, [&](std::size_t dd, std::size_t ii, bool interior) {
+            return !interior && !core_values[dd][ii] && !(dd == d && ii == i);
+          });
+          if (!ok) continue;
+          grow(cand, outside);
+          if (nodes(cand) > nodes(keep)) {
+            keep = cand;
+            improved = true;
+          }
         }
       }
     }

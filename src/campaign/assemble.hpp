@@ -36,6 +36,16 @@ struct Assembly {
   };
   std::vector<RockFailure> rock_failures;
   std::size_t rock_failures_unknown = 0;
+  /// Finished points whose record ends before the plan's last stage: the channel cell stops loading
+  /// when the plate faces meet over a crushed pillar (its only early stop;
+  /// dem::ChannelCellResult::closed_at_stress), at the stage after the last one recorded. Their nodes
+  /// from closed_at_Pa up are invalid because the fracture is closed there (no pillar slab, no
+  /// porosity), not because data is missing.
+  struct Closure {
+    std::string key;
+    double closed_at_Pa = 0;  ///< the first stage not recorded
+  };
+  std::vector<Closure> closures;
 };
 
 /// Build the table from whatever the store holds (missing and failed points leave invalid nodes).
@@ -51,7 +61,10 @@ Assembly assemble(const Plan& plan, const Store& store);
 /// the box starts from the core's axis values, is shrunk as above, then every other axis value that
 /// keeps the box fully valid is added back. So the table always covers what the campaign ran first
 /// (data/plans/default.toml: the Shengli wells' 30/50, 8 kg/m2, E 32-40 GPa) instead of whichever slice
-/// has the most nodes.
+/// has the most nodes. Then exchanges: a value outside the box comes in if dropping edge values (never
+/// interior ones, so no axis gets a gap; never the core's values on the axes the core lists) and
+/// growing again yields more nodes; repeated until none does. (The default table: σ 60 MPa, where a
+/// few τ 0.3 points did not converge or closed, traded for a whole mesh or concentration.)
 surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* core = nullptr);
 
 /// assemble() and write the table to plan.output (atomically, via surrogate::write_table): the full

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
@@ -122,6 +123,25 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
   }
   if (a.rock_failures_unknown > 0) {
     fmt::print("  rock plate failures not recorded (point format 1) in {} point(s)\n", a.rock_failures_unknown);
+  }
+  if (!a.closures.empty()) {
+    // By (mesh, c, τ) from the key "m<mesh>_c<c>_E<E>_t<τ>_s<seed>": the range of closing stresses.
+    std::map<std::string, std::pair<double, double>> by;
+    for (const auto& c : a.closures) {
+      const auto e = c.key.find("_E"), t = c.key.find("_t"), s = c.key.rfind("_s");
+      const std::string group = c.key.substr(0, e) + c.key.substr(t, s - t);
+      auto [it, fresh] = by.try_emplace(group, c.closed_at_Pa, c.closed_at_Pa);
+      it->second.first = std::min(it->second.first, c.closed_at_Pa);
+      it->second.second = std::max(it->second.second, c.closed_at_Pa);
+    }
+    fmt::print("  fracture closed (plate faces met over the crushed pillar; higher stages not loaded) in {} "
+               "point(s):\n",
+               a.closures.size());
+    for (const auto& [g, r] : by) {
+      fmt::print("    {}: at {} MPa\n", g,
+                 r.first == r.second ? fmt::format("{:g}", r.first * 1e-6)
+                                     : fmt::format("{:g}-{:g}", r.first * 1e-6, r.second * 1e-6));
+    }
   }
   if (!a.missing_keys.empty()) {
     fmt::print("  missing: {} point(s), e.g. {} (run `chanfrac campaign run {}`)\n", a.missing_keys.size(),

@@ -29,8 +29,13 @@ campaign::PointResult fake_result(const campaign::PointSpec& spec) {
   if (auto it = spec.resolution.find("fake_rock_failures_above_MPa"); it != spec.resolution.end() && spec.seed == 2) {
     rock_failures_above = it->second * 1e6;
   }
+  double closed_above = std::numeric_limits<double>::infinity();  // τ below 0.5 only, like a crushed pillar
+  if (auto it = spec.resolution.find("fake_closed_above_MPa"); it != spec.resolution.end() && spec.tau < 0.5) {
+    closed_above = it->second * 1e6;
+  }
   const double lambda_scale = spec.modulus_Pa / 1e3;  // σ at which the "aperture" would halve
   for (double s : spec.stages_Pa) {
+    if (s > closed_above) break;  // the plates met: the record ends, as in the channel cell
     campaign::StageRecord st;
     st.stress_Pa = s;
     st.porosity = (0.35 + 0.1 * std::exp(-s / 20e6) + 0.02 * spec.tau / (1.0 + spec.tau)) * (1.0 + jitter);

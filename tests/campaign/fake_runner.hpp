@@ -5,6 +5,8 @@
 //   tau_actual = τ (1 + 1e-3 sin 7τ)        depends on τ only, like a cell adjusted to a lattice
 //   field(σ)  = smooth in (d_ave, c, E, τ, σ) plus a seed-dependent jitter of ±1 %
 //   stages above resolution["fake_unconverged_above_MPa"] (if given) are reported as not converged
+//   points with τ < 0.5 stop recording above resolution["fake_closed_above_MPa"] (if given), as a
+//   channel cell does when its plate faces meet over a crushed pillar
 #include <string>
 
 #include "campaign/point.hpp"

@@ -232,3 +232,37 @@ TEST_CASE("with a core (the first [[priority]]) the trimmed table keeps the core
   CHECK(g.axes.concentration_kg_m2 == std::vector<double>{8});
   for (unsigned char v : g.valid) CHECK(v == 1);
 }
+
+TEST_CASE("with a core, an edge value is exchanged for a larger slice: sigma 60 against a whole mesh") {
+  surrogate::Axes ax;
+  ax.mesh = {{"30/50", 0.6e-3, 1.2e-3, 0.9e-3}, {"20/40", 0.84e-3, 1.68e-3, 1.26e-3}};
+  ax.concentration_kg_m2 = {8};
+  ax.modulus_Pa = {32e9};
+  ax.tau = {0.3, 0.5, 1.0};
+  ax.stress_Pa = {10e6, 20e6, 30e6, 40e6, 50e6, 60e6};
+  surrogate::Table t = surrogate::Table::allocate(ax);
+  for (std::size_t n = 0; n < ax.size(); ++n) {
+    for (std::size_t f = 0; f < surrogate::field_count; ++f) t.values[f][n] = 1.0;
+    t.valid[n] = 1;
+    t.seeds[n] = 2;
+  }
+  // One 20/40 node did not converge at the top stage (as m20-40_c8_E32_t0.3_s2 at 60 MPa).
+  t.valid[ax.index(1, 0, 0, 0, 5)] = 0;
+  Plan::Priority core;
+  core.mesh = {"30/50"};
+  core.tau = {0.3, 0.5, 1.0};
+  const surrogate::Table r = trim_to_valid(t, &core);
+  // Grow alone cannot add 20/40 (18 nodes, one invalid); dropping the edge sigma 60 (3 nodes of the
+  // core) to add the mesh gives 30 nodes instead of 18.
+  CHECK(r.axes.mesh.size() == 2);
+  CHECK(r.axes.tau.size() == 3);  // the core's tau are never traded
+  CHECK(r.axes.stress_Pa == std::vector<double>{10e6, 20e6, 30e6, 40e6, 50e6});
+  for (unsigned char v : r.valid) CHECK(v == 1);
+  // An interior hole is never traded (no gaps inside an axis): the mesh stays out.
+  surrogate::Table h = t;
+  h.valid[ax.index(1, 0, 0, 0, 5)] = 1;
+  h.valid[ax.index(1, 0, 0, 0, 2)] = 0;  // 20/40, tau 0.3, 30 MPa
+  const surrogate::Table rh = trim_to_valid(h, &core);
+  CHECK(rh.axes.mesh.size() == 1);
+  CHECK(rh.axes.stress_Pa.size() == 6);
+}

@@ -152,6 +152,26 @@ TEST_CASE("assembly lists the points whose rock plates lost bonds, with the firs
   CHECK(run(plan_in("rockfree"), 1).assembly.rock_failures.empty());
 }
 
+TEST_CASE("assembly lists the points whose fracture closed; their higher nodes are invalid, the rest valid") {
+  const Plan p = plan_in("closed", "fake_closed_above_MPa = 25\n");  // the fake closes τ 0.3 above 25 MPa
+  const Assembly a = run(p, 2).assembly;
+  std::size_t small_tau = 0;
+  for (const PointSpec& s : expand(p)) small_tau += s.tau < 0.5 ? 1 : 0;
+  REQUIRE(small_tau > 0);
+  CHECK(a.points_ok == expand(p).size());  // closed points are finished points, not failed or missing
+  CHECK(a.closures.size() == small_tau);
+  for (const auto& c : a.closures) {
+    CHECK(c.key.find("_t0.3_") != std::string::npos);
+    CHECK(c.closed_at_Pa == 30e6);  // stages 10, 20 recorded; 30 MPa is the first not loaded
+  }
+  const auto& ax = a.table.axes;
+  for (std::size_t k = 0; k < p.stages_Pa.size(); ++k) {
+    CHECK(a.table.valid[ax.index(0, 0, 0, 0, k)] == (p.stages_Pa[k] <= 25e6 ? 1 : 0));  // τ 0.3
+    CHECK(a.table.valid[ax.index(0, 0, 0, 1, k)] == 1);                                 // τ 0.75
+  }
+  CHECK(run(plan_in("open"), 1).assembly.closures.empty());
+}
+
 TEST_CASE("a torn store file is reported and recomputed; nothing else is") {
   const Plan p = plan_in("torn");
   const RunSummary first = run(p, 2);
