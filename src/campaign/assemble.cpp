@@ -2,6 +2,7 @@
 #include "campaign/assemble.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <array>
 #include <cmath>
@@ -81,7 +82,11 @@ Assembly assemble(const Plan& plan, const Store& store) {
         }
         out.rock_failures.push_back(f);
       }
-      if (st.size() < nk) out.closures.push_back({.key = points[i].key(), .closed_at_Pa = plan.stages_Pa[st.size()]});
+      if (st.size() < nk) {
+        out.closures.push_back({.key = points[i].key(), .mesh = points[i].mesh,
+                                .concentration_kg_m2 = points[i].concentration_kg_m2, .tau = points[i].tau,
+                                .closed_at_Pa = plan.stages_Pa[st.size()]});
+      }
     } else if (l.state == Lookup::State::failed) {
       out.failed_keys.push_back(points[i].key());
       ++out.points_failed;
@@ -232,6 +237,7 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
     any = true;
   });
   if (!any) throw std::runtime_error("the table holds no valid node (no finished, converged DEM point yet)");
+  const std::array<std::vector<char>, 5> holds_valid = keep;  // the values with at least one valid node
   // A core (the plan's first [[priority]]): start from its axis values only (empty lists: all).
   std::array<std::vector<char>, 5> outside;  // values the grow phase may try to add back
   for (std::size_t d = 0; d < 5; ++d) outside[d].assign(n[d], 0);
@@ -362,6 +368,17 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
     for (std::size_t d = 0; d < 5; ++d)
       if (!listed[d]) core_values[d].assign(n[d], 0);
     grow(keep, outside);
+    // The ends of every axis the core does not list, before the exchanges: the only values there that
+    // an exchange may trade (σ_min, σ_max).
+    Box ends;
+    for (std::size_t d = 0; d < 5; ++d) {
+      ends[d].assign(n[d], 0);
+      if (listed[d]) continue;
+      const auto first = std::find(keep[d].begin(), keep[d].end(), 1);
+      const auto last = std::find(keep[d].rbegin(), keep[d].rend(), 1);
+      if (first != keep[d].end()) ends[d][static_cast<std::size_t>(first - keep[d].begin())] = 1;
+      if (last != keep[d].rend()) ends[d][n[d] - 1 - static_cast<std::size_t>(last - keep[d].rbegin())] = 1;
+    }
     // Exchange: a value outside the box may come in if dropping edge values (never the core's, never
     // leaving a hole inside an axis) makes room for more nodes than they cost; e.g. σ 60 MPa, where
     // one 20/40 point at τ 0.3 did not converge, against the whole 20/40 mesh.
@@ -373,7 +390,8 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
           Box cand = keep;
           cand[d][i] = 1;
           const bool ok = shrink(cand, [&](std::size_t dd, std::size_t ii, bool interior) {
-            return !interior && !core_values[dd][ii] && !(dd == d && ii == i);
+            if (interior || core_values[dd][ii] || (dd == d && ii == i)) return false;
+            return listed[dd] || ends[dd][ii] != 0;
           });
           if (!ok) continue;
           grow(cand, outside);
@@ -384,6 +402,8 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
         }
       }
     }
+    // A value dropped earlier (by the shrink or an exchange) may fit again after the exchanges.
+    grow(keep, holds_valid);
   }
   std::array<std::vector<std::size_t>, 5> idx;
   for (std::size_t d = 0; d < 5; ++d)
@@ -437,7 +457,21 @@ Assembly assemble_and_write(const Plan& plan, const Store& store) {
   };
   if (plan.trim_table) {
     if (!plan.output_grid.empty()) write(plan.output_grid, a.table);
-    if (a.valid_nodes > 0) write(plan.output, trim_to_valid(a.table, plan.priority.empty() ? nullptr : &plan.priority.front()));
+    if (a.valid_nodes > 0) {
+      const surrogate::Table r = trim_to_valid(a.table, plan.priority.empty() ? nullptr : &plan.priority.front());
+      write(plan.output, r);
+      const surrogate::Axes& x = r.axes;
+      std::vector<std::string> meshes;
+      for (const auto& m : x.mesh) meshes.push_back(m.label);
+      std::vector<double> e_gpa, tau;
+      for (double e : x.modulus_Pa) e_gpa.push_back(e * 1e-9);
+      for (double t : x.tau) tau.push_back(std::round(t * 1e4) / 1e4);
+      a.trimmed = fmt::format("[{}, {}, {}, {}, {}] = {} nodes: mesh {}; c {} kg/m^2; E {} GPa; tau {}; sigma {:g}-{:g} MPa",
+                              x.mesh.size(), x.concentration_kg_m2.size(), x.modulus_Pa.size(), x.tau.size(),
+                              x.stress_Pa.size(), x.size(), fmt::join(meshes, ", "),
+                              fmt::join(x.concentration_kg_m2, ", "), fmt::join(e_gpa, ", "), fmt::join(tau, ", "),
+                              x.stress_Pa.front() * 1e-6, x.stress_Pa.back() * 1e-6);
+    }
   } else {
     write(plan.output, a.table);
   }

@@ -43,9 +43,13 @@ struct Assembly {
   /// porosity), not because data is missing.
   struct Closure {
     std::string key;
-    double closed_at_Pa = 0;  ///< the first stage not recorded
+    std::string mesh;
+    double concentration_kg_m2 = 0, tau = 0;  ///< nominal τ
+    double closed_at_Pa = 0;                  ///< the first stage not recorded
   };
   std::vector<Closure> closures;
+  /// With plan.trim_table: what assemble_and_write wrote to plan.output (shape and dropped values).
+  std::string trimmed;
 };
 
 /// Build the table from whatever the store holds (missing and failed points leave invalid nodes).
@@ -61,10 +65,13 @@ Assembly assemble(const Plan& plan, const Store& store);
 /// the box starts from the core's axis values, is shrunk as above, then every other axis value that
 /// keeps the box fully valid is added back. So the table always covers what the campaign ran first
 /// (data/plans/default.toml: the Shengli wells' 30/50, 8 kg/m2, E 32-40 GPa) instead of whichever slice
-/// has the most nodes. Then exchanges: a value outside the box comes in if dropping edge values (never
-/// interior ones, so no axis gets a gap; never the core's values on the axes the core lists) and
-/// growing again yields more nodes; repeated until none does. (The default table: σ 60 MPa, where a
-/// few τ 0.3 points did not converge or closed, traded for a whole mesh or concentration.)
+/// has the most nodes. Then exchanges: a value outside the box comes in if dropping edge values and
+/// growing again yields more nodes; repeated until none does. Only edge values are dropped (no new gap
+/// inside an axis), never the core's values on the axes the core lists, and on the other axes (σ
+/// always) only the two end values the box had before the exchanges: at most σ_min and σ_max are traded,
+/// so the stress range the core was run over survives (the default table trades σ 60 MPa, where a few
+/// τ 0.3 points closed or did not converge, for a whole concentration; A11-X6 at 56 MPa stays inside).
+/// Last, every value holding a valid node that keeps the box fully valid is added back.
 surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* core = nullptr);
 
 /// assemble() and write the table to plan.output (atomically, via surrogate::write_table): the full

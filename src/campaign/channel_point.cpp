@@ -165,7 +165,15 @@ PointRunner channel_cell_runner(const Plan& plan) {
       const double frac = setup ? 0.0 : (static_cast<double>(p.stage) + within) / n;
       progress(frac, fmt::format("stage {}/{} {:.1f} MPa", p.stage + 1, p.stage_count, p.target_stress * 1e-6));
     };
-    return point_result(dem::run_channel_cell(spec, cb));
+    const dem::ChannelCellResult r = dem::run_channel_cell(spec, cb);
+    // The assembly reads a record shorter than the plan's stages as "the fracture closed" (Assembly::
+    // closures): the channel cell's only early stop. Refuse anything else rather than mislabel it.
+    const bool short_record = r.stages.size() < spec.stages.size();
+    if (short_record != (r.closed_at_stress > 0.0)) {
+      throw std::logic_error(fmt::format("point {}: {} of {} stages recorded but closed_at_stress = {} Pa",
+                                         point.key(), r.stages.size(), spec.stages.size(), r.closed_at_stress));
+    }
+    return point_result(r);
   };
 }
 

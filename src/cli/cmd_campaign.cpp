@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <tuple>
 
 #include "campaign/assemble.hpp"
 #include "campaign/channel_point.hpp"
@@ -125,12 +126,10 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
     fmt::print("  rock plate failures not recorded (point format 1) in {} point(s)\n", a.rock_failures_unknown);
   }
   if (!a.closures.empty()) {
-    // By (mesh, c, τ) from the key "m<mesh>_c<c>_E<E>_t<τ>_s<seed>": the range of closing stresses.
-    std::map<std::string, std::pair<double, double>> by;
+    // By (mesh, c, τ): the range of closing stresses.
+    std::map<std::tuple<std::string, double, double>, std::pair<double, double>> by;
     for (const auto& c : a.closures) {
-      const auto e = c.key.find("_E"), t = c.key.find("_t"), s = c.key.rfind("_s");
-      const std::string group = c.key.substr(0, e) + c.key.substr(t, s - t);
-      auto [it, fresh] = by.try_emplace(group, c.closed_at_Pa, c.closed_at_Pa);
+      auto [it, fresh] = by.try_emplace({c.mesh, c.concentration_kg_m2, c.tau}, c.closed_at_Pa, c.closed_at_Pa);
       it->second.first = std::min(it->second.first, c.closed_at_Pa);
       it->second.second = std::max(it->second.second, c.closed_at_Pa);
     }
@@ -138,11 +137,12 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
                "point(s):\n",
                a.closures.size());
     for (const auto& [g, r] : by) {
-      fmt::print("    {}: at {} MPa\n", g,
+      fmt::print("    {} c {:g} kg/m^2 tau {:g}: at {} MPa\n", std::get<0>(g), std::get<1>(g), std::get<2>(g),
                  r.first == r.second ? fmt::format("{:g}", r.first * 1e-6)
                                      : fmt::format("{:g}-{:g}", r.first * 1e-6, r.second * 1e-6));
     }
   }
+  if (!a.trimmed.empty()) fmt::print("  {} (fully valid sub-grid): {}\n", plan.output.string(), a.trimmed);
   if (!a.missing_keys.empty()) {
     fmt::print("  missing: {} point(s), e.g. {} (run `chanfrac campaign run {}`)\n", a.missing_keys.size(),
                a.missing_keys.front(), plan.source);

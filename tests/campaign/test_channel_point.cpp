@@ -266,3 +266,32 @@ TEST_CASE("with a core, an edge value is exchanged for a larger slice: sigma 60 
   CHECK(rh.axes.mesh.size() == 1);
   CHECK(rh.axes.stress_Pa.size() == 6);
 }
+
+TEST_CASE("with a core, the exchange trades at most the end values of the stress axis") {
+  surrogate::Axes ax;
+  ax.mesh = {{"30/50", 0.6e-3, 1.2e-3, 0.9e-3}, {"20/40", 0.84e-3, 1.68e-3, 1.26e-3}};
+  ax.concentration_kg_m2 = {8};
+  ax.modulus_Pa = {32e9};
+  ax.tau = {0.3, 0.5, 1.0};
+  ax.stress_Pa = {10e6, 20e6, 30e6, 40e6, 50e6, 60e6, 70e6, 80e6};
+  surrogate::Table t = surrogate::Table::allocate(ax);
+  for (std::size_t n = 0; n < ax.size(); ++n) {
+    for (std::size_t f = 0; f < surrogate::field_count; ++f) t.values[f][n] = 1.0;
+    t.valid[n] = 1;
+    t.seeds[n] = 2;
+  }
+  // 20/40 at tau 0.3 closes from 70 MPa: adding the mesh would pay (2 x 3 x 6 = 36 nodes > 1 x 3 x 8)
+  // but needs sigma 70 and 80 traded; only the end value 80 may go, so the core's stress range stays.
+  t.valid[ax.index(1, 0, 0, 0, 6)] = t.valid[ax.index(1, 0, 0, 0, 7)] = 0;
+  Plan::Priority core;
+  core.mesh = {"30/50"};
+  core.tau = {0.3, 0.5, 1.0};
+  const surrogate::Table r = trim_to_valid(t, &core);
+  CHECK(r.axes.mesh.size() == 1);
+  CHECK(r.axes.stress_Pa.size() == 8);
+  // Closing only at 80 MPa: the end value is traded and the mesh comes in.
+  t.valid[ax.index(1, 0, 0, 0, 6)] = 1;
+  const surrogate::Table r2 = trim_to_valid(t, &core);
+  CHECK(r2.axes.mesh.size() == 2);
+  CHECK(r2.axes.stress_Pa.size() == 7);
+}

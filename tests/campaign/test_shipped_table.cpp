@@ -306,6 +306,32 @@ TEST_CASE("shipped table: porosity first falls, then rises with stress (weaker p
 // (1.0 m/s platen, before 2026-12-16) shows up as the two parting by 10-1000 %, or as a blown-up
 // (failed) point. Checked on the committed per-point store, which keeps both apertures and the
 // rock-plate bond failures.
+TEST_CASE("shipped table: default.h5 covers the README's main command (the Shengli A11 wells)") {
+  // `chanfrac design data/wells/shengli-a11.csv` reads data/tables/default.h5 (the trimmed, fully valid
+  // sub-grid): 30/50, 8 kg/m2 (the wells give no concentration), E 34 GPa, sigma 49-56 MPa, and a tau
+  // range around the band. The trimmer may trade axis values; this is what it must never trade away.
+  const fs::path trimmed = fs::path(CHANFRAC_SOURCE_DIR) / "data/tables/default.h5";
+  REQUIRE(fs::exists(trimmed));
+  const surrogate::Table t = surrogate::read_table(trimmed);
+  const auto& ax = t.axes;
+  bool has_3050 = false;
+  for (const auto& m : ax.mesh) has_3050 = has_3050 || m.label == "30/50";
+  CHECK(has_3050);
+  CHECK(std::find(ax.concentration_kg_m2.begin(), ax.concentration_kg_m2.end(), 8.0) != ax.concentration_kg_m2.end());
+  CHECK(ax.modulus_Pa.front() <= 34e9);
+  CHECK(ax.modulus_Pa.back() >= 34e9);
+  CHECK(ax.stress_Pa.front() <= 49e6);
+  CHECK(ax.stress_Pa.back() >= 56e6);
+  CHECK(ax.tau.front() <= 0.5);
+  CHECK(ax.tau.back() >= 2.0 - 1e-6);
+  std::size_t invalid = 0;
+  for (unsigned char v : t.valid) invalid += v ? 0 : 1;
+  CHECK(invalid == 0);
+  MESSAGE(fmt::format("default.h5: [{}, {}, {}, {}, {}], sigma {:g}-{:g} MPa, tau {:.3g}-{:.3g}", ax.mesh.size(),
+                      ax.concentration_kg_m2.size(), ax.modulus_Pa.size(), ax.tau.size(), ax.stress_Pa.size(),
+                      ax.stress_Pa.front() * 1e-6, ax.stress_Pa.back() * 1e-6, ax.tau.front(), ax.tau.back()));
+}
+
 TEST_CASE("shipped store: the rock plates stay intact (channel aperture = aperture at the pillar, tau >= 0.5)") {
   const fs::path plan_file = fs::path(CHANFRAC_SOURCE_DIR) / "data/plans/default.toml";
   const campaign::Plan plan = campaign::load_plan(plan_file);
