@@ -47,6 +47,7 @@ TEST_CASE("campaign list and status of the CI plan on an empty store") {
   CHECK(st.code == 0);
   CHECK(st.text.find("points 2: done 0, running 0, failed 0, left 2") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "store"));  // status only reads
+  CHECK(st.text.find("time left") == std::string::npos);  // nothing timed: no estimate, not "0s"
 
   const Out as = cli(dir, {"campaign", "assemble", ci_plan, "--store", (dir / "store").string(), "--out",
                            (dir / "t.h5").string()});
@@ -92,6 +93,19 @@ TEST_CASE("campaign status lists failed points; run on a finished store only ass
   CHECK(run.text.find("0 computed") != std::string::npos);
   CHECK(run.text.find("3/6 nodes valid") != std::string::npos);
   CHECK(run.text.find("failed: m20-40_c8_E32_t1_s1") != std::string::npos);
+}
+
+TEST_CASE("campaign status estimates the time left from the stored timings") {
+  const auto dir = chanfrac::testing::scratch("cli-time-left");
+  const std::string store = (dir / "store").string(), out = (dir / "t.h5").string();
+  REQUIRE(run_child({driver, ci_plan, "--store", store, "--out", out}, dir / "driver.txt") == 0);
+  fs::remove(fs::path(store) / "m20-40_c8_E32_t1_s1.point");  // one point left, one timed
+  const Out st = cli(dir, {"campaign", "status", ci_plan, "--store", store});
+  CAPTURE(st.text);
+  CHECK(st.code == 0);
+  CHECK(st.text.find("done 1, running 0, failed 0, left 1") != std::string::npos);
+  CHECK(st.text.find("time left, estimated from the timings of 1 stored point(s)") != std::string::npos);
+  CHECK(st.text.find("100.0 % of it: 1 point(s) 20/40 tau 1") != std::string::npos);
 }
 
 TEST_CASE("a bad plan exits with code 2 and a message naming file, key, value and range") {
