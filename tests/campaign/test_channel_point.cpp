@@ -19,6 +19,18 @@ using namespace chanfrac::campaign;
 
 namespace {
 
+/// A table on `ax` whose every node is valid (values 1, 2 seeds): the trimmer tests punch holes in it.
+surrogate::Table all_valid_table(const surrogate::Axes& ax) {
+  surrogate::Table t = surrogate::Table::allocate(ax);
+  for (std::size_t n = 0; n < ax.size(); ++n) {
+    for (std::size_t f = 0; f < surrogate::field_count; ++f) t.values[f][n] = 1.0;
+    t.valid[n] = 1;
+    t.seeds[n] = 2;
+  }
+  return t;
+}
+
+
 const std::string ci_plan = std::string(CHANFRAC_SOURCE_DIR) + "/data/plans/ci.toml";
 
 std::string error_of(const std::map<std::string, double>& res) {
@@ -240,12 +252,7 @@ TEST_CASE("with a core, an edge value is exchanged for a larger slice: sigma 60 
   ax.modulus_Pa = {32e9};
   ax.tau = {0.3, 0.5, 1.0};
   ax.stress_Pa = {10e6, 20e6, 30e6, 40e6, 50e6, 60e6};
-  surrogate::Table t = surrogate::Table::allocate(ax);
-  for (std::size_t n = 0; n < ax.size(); ++n) {
-    for (std::size_t f = 0; f < surrogate::field_count; ++f) t.values[f][n] = 1.0;
-    t.valid[n] = 1;
-    t.seeds[n] = 2;
-  }
+  surrogate::Table t = all_valid_table(ax);
   // One 20/40 node did not converge at the top stage (as m20-40_c8_E32_t0.3_s2 at 60 MPa).
   t.valid[ax.index(1, 0, 0, 0, 5)] = 0;
   Plan::Priority core;
@@ -274,12 +281,7 @@ TEST_CASE("with a core, the exchange trades at most the end values of the stress
   ax.modulus_Pa = {32e9};
   ax.tau = {0.3, 0.5, 1.0};
   ax.stress_Pa = {10e6, 20e6, 30e6, 40e6, 50e6, 60e6, 70e6, 80e6};
-  surrogate::Table t = surrogate::Table::allocate(ax);
-  for (std::size_t n = 0; n < ax.size(); ++n) {
-    for (std::size_t f = 0; f < surrogate::field_count; ++f) t.values[f][n] = 1.0;
-    t.valid[n] = 1;
-    t.seeds[n] = 2;
-  }
+  surrogate::Table t = all_valid_table(ax);
   // 20/40 at tau 0.3 closes from 70 MPa: adding the mesh would pay (2 x 3 x 6 = 36 nodes > 1 x 3 x 8)
   // but needs sigma 70 and 80 traded; only the end value 80 may go, so the core's stress range stays.
   t.valid[ax.index(1, 0, 0, 0, 6)] = t.valid[ax.index(1, 0, 0, 0, 7)] = 0;
