@@ -23,6 +23,11 @@ bool close_rel(double a, double b, double rel) {
   return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b));
 }
 
+/// The conductivity model's domain (model::evaluate requires 0 < φ < 1 and w_f > 0).
+bool inside_model(const StageRecord& r) {
+  return r.porosity > 0 && r.porosity < 1 && r.channel_aperture_m > 0;
+}
+
 std::array<double, surrogate::field_count> stage_fields(const StageRecord& r, double initial_bonds) {
   std::array<double, surrogate::field_count> v{};
   v[static_cast<int>(Field::porosity)] = r.porosity;
@@ -82,6 +87,17 @@ Assembly assemble(const Plan& plan, const Store& store) {
         }
         out.rock_failures.push_back(f);
       }
+      Assembly::OutsideModel om{.key = points[i].key(), .mesh = points[i].mesh,
+                                .concentration_kg_m2 = points[i].concentration_kg_m2, .tau = points[i].tau};
+      for (const StageRecord& r : st) {
+        if (inside_model(r)) continue;
+        if (om.stages++ == 0) {
+          om.first_stress_Pa = r.stress_Pa;
+          om.porosity = r.porosity;
+          om.channel_aperture_m = r.channel_aperture_m;
+        }
+      }
+      if (om.stages > 0) out.outside_model.push_back(std::move(om));
       if (st.size() < nk) {
         out.closures.push_back({.key = points[i].key(), .mesh = points[i].mesh,
                                 .concentration_kg_m2 = points[i].concentration_kg_m2, .tau = points[i].tau,
@@ -170,7 +186,7 @@ Assembly assemble(const Plan& plan, const Store& store) {
                 valid = false;
                 continue;
               }
-              valid = valid && r->stages[k].converged;
+              valid = valid && r->stages[k].converged && inside_model(r->stages[k]);
               samples.push_back(stage_fields(r->stages[k], r->initial_bonds));
             }
             const auto n = static_cast<double>(samples.size());

@@ -7,8 +7,9 @@
 // Node (mesh, c, E, τ, σ_k): every field is the mean over the seeds whose point finished and recorded
 // stage k (its stress must equal the plan's σ_k within 1e-9 relative), spread is the sample standard
 // deviation over those seeds (n − 1 in the denominator; 0 for one seed), seeds is their number. The
-// node is valid only if every seed of the plan finished, its stage k converged and all means and spreads
-// are finite. Nodes with no data
+// node is valid only if every seed of the plan finished, its stage k converged and lies inside the
+// conductivity model's domain (0 < porosity < 1, channel aperture > 0; see Assembly::outside_model), and all
+// means and spreads are finite. Nodes with no data
 // keep NaN values. Provenance: chanfrac version and git commit, UTC time, plan text, rock model, geometry.
 #include <cstddef>
 #include <string>
@@ -48,6 +49,20 @@ struct Assembly {
     double closed_at_Pa = 0;                  ///< the first stage not recorded
   };
   std::vector<Closure> closures;
+  /// Finished points with a recorded stage outside the conductivity model's domain (model::evaluate):
+  /// porosity not in (0, 1) or channel aperture not > 0. At τ ≤ 0.1 a crushed pillar of soft proppant
+  /// (E_c ≈ 85 MPa) overlaps until the measurement spheres are solid and records φ = 0 just before the
+  /// plates meet. Such a stage is data, not a fault, but a node with any seed outside the domain is invalid
+  /// (a surrogate would hand the model a value it must reject).
+  struct OutsideModel {
+    std::string key;
+    std::string mesh;
+    double concentration_kg_m2 = 0, tau = 0;  ///< nominal τ
+    double first_stress_Pa = 0;               ///< the first recorded stage outside the domain
+    double porosity = 0, channel_aperture_m = 0;  ///< recorded there
+    std::size_t stages = 0;                   ///< recorded stages outside the domain
+  };
+  std::vector<OutsideModel> outside_model;
   /// With plan.trim_table: what assemble_and_write wrote to plan.output (shape and dropped values).
   std::string trimmed;
 };

@@ -142,6 +142,32 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
                                      : fmt::format("{:g}-{:g}", r.first * 1e-6, r.second * 1e-6));
     }
   }
+  if (!a.outside_model.empty()) {
+    // By (mesh, c, τ): points, the first such stage, the recorded porosity and w_f ranges there.
+    struct Range {
+      std::size_t points = 0;
+      double s_lo = 1e300, s_hi = -1e300, phi_lo = 1e300, phi_hi = -1e300, w_lo = 1e300, w_hi = -1e300;
+    };
+    std::map<std::tuple<std::string, double, double>, Range> by;
+    for (const auto& o : a.outside_model) {
+      Range& r = by[{o.mesh, o.concentration_kg_m2, o.tau}];
+      r.points += 1;
+      r.s_lo = std::min(r.s_lo, o.first_stress_Pa), r.s_hi = std::max(r.s_hi, o.first_stress_Pa);
+      r.phi_lo = std::min(r.phi_lo, o.porosity), r.phi_hi = std::max(r.phi_hi, o.porosity);
+      r.w_lo = std::min(r.w_lo, o.channel_aperture_m), r.w_hi = std::max(r.w_hi, o.channel_aperture_m);
+    }
+    const auto span = [](double lo, double hi, double scale) {
+      return lo == hi ? fmt::format("{:.3g}", lo * scale) : fmt::format("{:.3g} to {:.3g}", lo * scale, hi * scale);
+    };
+    fmt::print("  stages outside the conductivity model (porosity not in (0, 1) or w_f <= 0: those nodes are "
+               "invalid) in {} point(s), e.g. {}:\n",
+               a.outside_model.size(), a.outside_model.front().key);
+    for (const auto& [g, r] : by) {
+      fmt::print("    {} c {:g} kg/m^2 tau {:g}: {} point(s) from {} MPa, porosity {}, w_f {} mm\n", std::get<0>(g),
+                 std::get<1>(g), std::get<2>(g), r.points, span(r.s_lo, r.s_hi, 1e-6), span(r.phi_lo, r.phi_hi, 1),
+                 span(r.w_lo, r.w_hi, 1e3));
+    }
+  }
   if (!a.trimmed.empty()) fmt::print("  {} (fully valid sub-grid): {}\n", plan.output.string(), a.trimmed);
   if (!a.missing_keys.empty()) {
     fmt::print("  missing: {} point(s), e.g. {} (run `chanfrac campaign run {}`)\n", a.missing_keys.size(),

@@ -33,12 +33,18 @@ campaign::PointResult fake_result(const campaign::PointSpec& spec) {
   if (auto it = spec.resolution.find("fake_closed_above_MPa"); it != spec.resolution.end() && spec.tau < 0.5) {
     closed_above = it->second * 1e6;
   }
+  double solid_above = std::numeric_limits<double>::infinity();  // seed 1 at τ below 0.5 only
+  if (auto it = spec.resolution.find("fake_solid_above_MPa");
+      it != spec.resolution.end() && spec.tau < 0.5 && spec.seed == 1) {
+    solid_above = it->second * 1e6;
+  }
   const double lambda_scale = spec.modulus_Pa / 1e3;  // σ at which the "aperture" would halve
   for (double s : spec.stages_Pa) {
     if (s > closed_above) break;  // the plates met: the record ends, as in the channel cell
     campaign::StageRecord st;
     st.stress_Pa = s;
     st.porosity = (0.35 + 0.1 * std::exp(-s / 20e6) + 0.02 * spec.tau / (1.0 + spec.tau)) * (1.0 + jitter);
+    if (s > solid_above) st.porosity = 0;
     st.channel_aperture_m = 6e-3 * spec.tau / (1.0 + spec.tau) / (1.0 + s / lambda_scale) * (1.0 + jitter);
     st.pillar_aperture_m = 6e-3 / (1.0 + 0.5 * s / lambda_scale) * (1.0 + jitter);
     st.pillar_height_m = st.pillar_aperture_m;

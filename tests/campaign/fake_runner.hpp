@@ -7,6 +7,8 @@
 //   stages above resolution["fake_unconverged_above_MPa"] (if given) are reported as not converged
 //   points with τ < 0.5 stop recording above resolution["fake_closed_above_MPa"] (if given), as a
 //   channel cell does when its plate faces meet over a crushed pillar
+//   seed 1 of points with τ < 0.5 records porosity 0 above resolution["fake_solid_above_MPa"] (if given),
+//   as a crushed soft pillar does when its measurement spheres are solid
 #include <string>
 
 #include "campaign/point.hpp"

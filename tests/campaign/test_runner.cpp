@@ -172,6 +172,40 @@ TEST_CASE("assembly lists the points whose fracture closed; their higher nodes a
   CHECK(run(plan_in("open"), 1).assembly.closures.empty());
 }
 
+TEST_CASE("a node with one seed outside the conductivity model (porosity 0) is invalid and its point listed") {
+  // Seed 1 of the τ 0.3 points records φ = 0 from 30 MPa; seed 2 stays porous, so the seeds' mean
+  // (about 0.2) would pass a rule on the mean: the rule must look at every seed.
+  const Plan p = plan_in("solid", "fake_solid_above_MPa = 25\n");
+  const Assembly a = run(p, 2).assembly;
+  std::size_t solid = 0;
+  for (const PointSpec& s : expand(p)) solid += (s.tau < 0.5 && s.seed == 1) ? 1 : 0;
+  REQUIRE(solid > 0);
+  CHECK(a.points_ok == expand(p).size());
+  CHECK(a.closures.empty());
+  REQUIRE(a.outside_model.size() == solid);
+  std::size_t above = 0;
+  for (double s : p.stages_Pa) above += s > 25e6 ? 1 : 0;
+  REQUIRE(above > 0);
+  for (const auto& o : a.outside_model) {
+    CHECK(o.key.find("_t0.3_") != std::string::npos);
+    CHECK(o.key.ends_with("_s1"));
+    CHECK(o.first_stress_Pa == 30e6);
+    CHECK(o.porosity == 0);
+    CHECK(o.channel_aperture_m > 0);
+    CHECK(o.stages == above);
+  }
+  const auto& ax = a.table.axes;
+  for (std::size_t k = 0; k < p.stages_Pa.size(); ++k) {
+    const std::size_t n = ax.index(0, 0, 0, 0, k);  // τ 0.3
+    CHECK(a.table.valid[n] == (p.stages_Pa[k] <= 25e6 ? 1 : 0));
+    if (p.stages_Pa[k] > 25e6) {
+      CHECK(a.table.values[static_cast<int>(surrogate::Field::porosity)][n] > 0);  // the mean alone passes
+    }
+    CHECK(a.table.valid[ax.index(0, 0, 0, 1, k)] == 1);  // τ 0.75
+  }
+  CHECK(a.valid_nodes + solid * above == a.nodes);  // one seed-1 point per (mesh, c, E) group at τ 0.3
+}
+
 TEST_CASE("a torn store file is reported and recomputed; nothing else is") {
   const Plan p = plan_in("torn");
   const RunSummary first = run(p, 2);
