@@ -102,7 +102,7 @@ double estimate_seconds_left(const CostModel& model, const std::vector<const Poi
     sum += left;
     longest = std::max(longest, left);
   }
-  return std::max(sum / static_cast<double>(std::max(workers, 1U)), longest);
+  return makespan_seconds(sum, longest, workers);
 }
 
 }  // namespace chanfrac::campaign

@@ -17,6 +17,7 @@
 // The timings are wall seconds as recorded by the store (PointResult::wall_seconds), which include the
 // contention of the run that computed them: an estimate for a run with as many workers per core.
 // Not thread-safe (predict fits lazily): callers serialise, as run_pool does under its mutex.
+#include <algorithm>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -48,6 +49,13 @@ class CostModel {
   mutable std::map<double, double> g_conc_, b_tau_;
   mutable double a_mean_ = 0, g_mean_ = 0, b_mean_ = 0;
 };
+
+/// The pool's time to finish work of `sum_seconds` (one worker) on `workers` workers: the sum divided by
+/// the workers, but never less than the longest single point (`longest_seconds`). < 0 stays < 0 (unknown).
+inline double makespan_seconds(double sum_seconds, double longest_seconds, unsigned workers) {
+  if (sum_seconds < 0) return sum_seconds;
+  return std::max(sum_seconds / static_cast<double>(std::max(workers, 1U)), longest_seconds);
+}
 
 /// Estimated seconds until `remaining` points are done by `workers` parallel workers: the predicted costs
 /// summed and divided by the workers, but never less than the longest single point. `elapsed` (same size

@@ -216,9 +216,7 @@ void run_status(const CampaignOptions& o) {
   for (const auto& t : st.torn) fmt::print("  unreadable (will be recomputed): {}\n", t);
   if (st.left > 0 && st.seconds_left_one_worker >= 0) {
     // cost.hpp: per-(mesh, τ) medians of the stored timings, log-additive fit for the cells not yet timed.
-    const auto with = [&st](unsigned w) {
-      return duration(std::max(st.seconds_left_one_worker / w, st.longest_left));
-    };
+    const auto with = [&st](unsigned w) { return duration(st.seconds_left(w)); };
     const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
     fmt::print("time left, estimated from the timings of {} stored point(s), as recorded (i.e. at the load of "
                "the runs that computed them): {} with 1 worker, {} with 2{}\n",

@@ -139,4 +139,17 @@ TEST_CASE("campaign status estimates the time left from the store's timings") {
   }
   CHECK(grouped == 12);
   CHECK(summed == doctest::Approx(st.seconds_left_one_worker));
+  // Per worker count: the sum spread over the workers, never below the longest point (makespan_seconds).
+  CHECK(st.seconds_left(1) == doctest::Approx(12 * 0.001));
+  CHECK(st.seconds_left(2) == doctest::Approx(6 * 0.001));
+  CHECK(st.seconds_left(100) == doctest::Approx(st.longest_left));
+  CHECK(CampaignStatus{}.seconds_left(2) < 0);  // unknown stays unknown
+}
+
+TEST_CASE("makespan_seconds: the work over the workers, never below the longest point") {
+  CHECK(makespan_seconds(100, 10, 1) == 100);
+  CHECK(makespan_seconds(100, 10, 4) == 25);
+  CHECK(makespan_seconds(100, 40, 4) == 40);
+  CHECK(makespan_seconds(100, 10, 0) == 100);  // 0 workers read as 1
+  CHECK(makespan_seconds(-1, 0, 2) == -1);
 }
