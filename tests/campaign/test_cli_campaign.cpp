@@ -108,6 +108,24 @@ TEST_CASE("campaign status estimates the time left from the stored timings") {
   CHECK(st.text.find("100.0 % of it: 1 point(s) 20/40 tau 1") != std::string::npos);
 }
 
+TEST_CASE("campaign assemble names the points with a stage outside the conductivity model") {
+  const auto dir = chanfrac::testing::scratch("cli-outside");
+  std::string text = read_file(ci_plan);
+  REQUIRE(text.find("tau = [0.5, 1.0]") != std::string::npos);
+  text.replace(text.find("tau = [0.5, 1.0]"), 16, "tau = [0.3, 1.0]");
+  text += "fake_solid_above_MPa = 20\n";  // the fake's seed 1 at tau 0.3 records porosity 0 from 30 MPa
+  chanfrac::testing::write_file(dir / "solid.toml", text);
+  const std::string store = (dir / "store").string(), out = (dir / "t.h5").string();
+  REQUIRE(run_child({driver, (dir / "solid.toml").string(), "--store", store, "--out", out}, dir / "driver.txt") == 0);
+  const Out as = cli(dir, {"campaign", "assemble", (dir / "solid.toml").string(), "--store", store, "--out", out});
+  CAPTURE(as.text);
+  CHECK(as.code == 0);  // every point finished: nodes invalid for a stated reason are not an error
+  CHECK(as.text.find("4/6 nodes valid") != std::string::npos);
+  CHECK(as.text.find("outside the conductivity model") != std::string::npos);
+  CHECK(as.text.find("in 1 point(s), e.g. m20-40_c8_E32_t0.3_s1") != std::string::npos);
+  CHECK(as.text.find("20/40 c 8 kg/m^2 tau 0.3: 1 point(s) from 30 MPa, porosity 0, w_f ") != std::string::npos);
+}
+
 TEST_CASE("a bad plan exits with code 2 and a message naming file, key, value and range") {
   const auto dir = chanfrac::testing::scratch("cli-bad");
   std::string text = read_file(ci_plan);
