@@ -66,7 +66,9 @@ struct Table {
   std::array<std::vector<double>, field_count> values;
   /// spread[f]: standard deviation over packing seeds (0 where one seed ran).
   std::array<std::vector<double>, field_count> spread;
-  std::vector<unsigned char> valid;  ///< 1 where the node holds a finished DEM result
+  /// 1 where the node holds a usable DEM result (campaign/assemble.hpp: every seed finished, its stage
+  /// converged and inside the conductivity model's domain, every value finite).
+  std::vector<unsigned char> valid;
   std::vector<int> seeds;            ///< number of seeds averaged per node
   Provenance provenance;
 

@@ -90,7 +90,7 @@ Assembly assemble(const Plan& plan, const Store& store) {
       Assembly::OutsideModel om{.key = points[i].key(), .mesh = points[i].mesh,
                                 .concentration_kg_m2 = points[i].concentration_kg_m2, .tau = points[i].tau};
       for (const StageRecord& r : st) {
-        if (inside_model(r)) continue;
+        if (inside_model(r) || !std::isfinite(r.porosity) || !std::isfinite(r.channel_aperture_m)) continue;
         if (om.stages++ == 0) {
           om.first_stress_Pa = r.stress_Pa;
           om.porosity = r.porosity;
@@ -252,7 +252,11 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
     for (std::size_t d = 0; d < 5; ++d) keep[d][i[d]] = 1;
     any = true;
   });
-  if (!any) throw std::runtime_error("the table holds no valid node (no finished, converged DEM point yet)");
+  if (!any) {
+    throw std::runtime_error(
+        "the table holds no valid node (no finished, converged DEM point inside the conductivity model's "
+        "domain yet)");
+  }
   const std::array<std::vector<char>, 5> holds_valid = keep;  // the values with at least one valid node
   // A core (the plan's first [[priority]]): start from its axis values only (empty lists: all).
   std::array<std::vector<char>, 5> outside;  // values the grow phase may try to add back

@@ -50,10 +50,14 @@ struct Assembly {
   };
   std::vector<Closure> closures;
   /// Finished points with a recorded stage outside the conductivity model's domain (model::evaluate):
-  /// porosity not in (0, 1) or channel aperture not > 0. At τ ≤ 0.1 a crushed pillar of soft proppant
-  /// (E_c ≈ 85 MPa) overlaps until the measurement spheres are solid and records φ = 0 just before the
-  /// plates meet. Such a stage is data, not a fault, but a node with any seed outside the domain is invalid
-  /// (a surrogate would hand the model a value it must reject).
+  /// finite porosity not in (0, 1) or finite channel aperture not > 0 (NaN stages are invalid too, by the
+  /// finiteness rule, but not listed here). Crushed pillars of the soft proppant (E_c ≈ 85 MPa) at small τ
+  /// (0.03 and 0.1; once at 0.3 and 60 MPa) overlap until the measurement spheres are solid and record
+  /// φ = 0, for one to six stages before the plates meet; where the plates already overlap, w_f < 0.
+  /// Such a stage is data, not a fault, but a node with any seed outside the domain is invalid: averaged
+  /// with a porous seed, the 0 would bias the node's mean (which alone would pass the model's check).
+  /// φ = 0 here is a saturated measurement of overlapping soft grains, not an impermeable pillar, so it
+  /// is not read as k_p = 0.
   struct OutsideModel {
     std::string key;
     std::string mesh;

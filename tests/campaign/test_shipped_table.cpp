@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/assemble.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/store.hpp"
 #include "model/conductivity.hpp"
@@ -369,4 +370,33 @@ TEST_CASE("shipped store: the rock plates stay intact (channel aperture = apertu
                       100.0 * worst, worst_key, with_rock_failures, points));
   CHECK(intact.total > 0);
   CHECK(intact.fraction() >= 0.95);
+}
+
+TEST_CASE("shipped grid: default-grid.h5 is what the committed store assembles to (mask and values)") {
+  // Catches a grid left behind by a change of the assembly rules or a store committed without its table.
+  const fs::path plan_file = fs::path(CHANFRAC_SOURCE_DIR) / "data/plans/default.toml";
+  campaign::Plan plan = campaign::load_plan(plan_file);
+  plan.store = fs::path(CHANFRAC_SOURCE_DIR) / plan.store;
+  const campaign::Assembly a = campaign::assemble(plan, campaign::Store(plan.store));
+  const Shipped s = load();
+  REQUIRE(a.table.axes.shape() == s.t.axes.shape());
+  std::size_t mask_diff = 0, value_diff = 0, valid = 0;
+  std::string first;
+  for (std::size_t n = 0; n < a.table.axes.size(); ++n) {
+    valid += a.table.valid[n];
+    if (a.table.valid[n] != s.t.valid[n]) {
+      if (mask_diff++ == 0) first = fmt::format("node {}: store says {}, shipped grid {}", n, a.table.valid[n], s.t.valid[n]);
+      continue;
+    }
+    if (!a.table.valid[n]) continue;
+    for (std::size_t f = 0; f < surrogate::field_count; ++f) {
+      if (a.table.values[f][n] != s.t.values[f][n] || a.table.spread[f][n] != s.t.spread[f][n]) ++value_diff;
+    }
+  }
+  MESSAGE(fmt::format("store: {} points ok, {} missing; {} of {} nodes valid; {} outside the conductivity model",
+                      a.points_ok, a.points_missing, valid, a.nodes, a.outside_model.size()));
+  CHECK_MESSAGE(mask_diff == 0, fmt::format("{} nodes differ in validity, first {} (re-run `chanfrac campaign "
+                                            "assemble data/plans/default.toml`)",
+                                            mask_diff, first));
+  CHECK(value_diff == 0);
 }
