@@ -469,6 +469,19 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
   return r;
 }
 
+std::string shape_text(const surrogate::Axes& x) {
+  std::vector<std::string> meshes;
+  for (const auto& m : x.mesh) meshes.push_back(m.label);
+  std::vector<double> e_gpa, tau;
+  for (double e : x.modulus_Pa) e_gpa.push_back(e * 1e-9);
+  for (double t : x.tau) tau.push_back(std::round(t * 1e4) / 1e4);
+  return fmt::format("[{}, {}, {}, {}, {}] = {} nodes: mesh {}; c {} kg/m^2; E {} GPa; tau {}; sigma {:g}-{:g} MPa",
+                     x.mesh.size(), x.concentration_kg_m2.size(), x.modulus_Pa.size(), x.tau.size(),
+                     x.stress_Pa.size(), x.size(), fmt::join(meshes, ", "), fmt::join(x.concentration_kg_m2, ", "),
+                     fmt::join(e_gpa, ", "), fmt::join(tau, ", "), x.stress_Pa.front() * 1e-6,
+                     x.stress_Pa.back() * 1e-6);
+}
+
 Assembly assemble_and_write(const Plan& plan, const Store& store) {
   Assembly a = assemble(plan, store);
   const auto write = [](const std::filesystem::path& file, const surrogate::Table& t) {
@@ -477,20 +490,38 @@ Assembly assemble_and_write(const Plan& plan, const Store& store) {
   };
   if (plan.trim_table) {
     if (!plan.output_grid.empty()) write(plan.output_grid, a.table);
+    std::vector<std::string> in_main;  // the meshes plan.output holds
     if (a.valid_nodes > 0) {
       const surrogate::Table r = trim_to_valid(a.table, plan.priority.empty() ? nullptr : &plan.priority.front());
       write(plan.output, r);
-      const surrogate::Axes& x = r.axes;
-      std::vector<std::string> meshes;
-      for (const auto& m : x.mesh) meshes.push_back(m.label);
-      std::vector<double> e_gpa, tau;
-      for (double e : x.modulus_Pa) e_gpa.push_back(e * 1e-9);
-      for (double t : x.tau) tau.push_back(std::round(t * 1e4) / 1e4);
-      a.trimmed = fmt::format("[{}, {}, {}, {}, {}] = {} nodes: mesh {}; c {} kg/m^2; E {} GPa; tau {}; sigma {:g}-{:g} MPa",
-                              x.mesh.size(), x.concentration_kg_m2.size(), x.modulus_Pa.size(), x.tau.size(),
-                              x.stress_Pa.size(), x.size(), fmt::join(meshes, ", "),
-                              fmt::join(x.concentration_kg_m2, ", "), fmt::join(e_gpa, ", "), fmt::join(tau, ", "),
-                              x.stress_Pa.front() * 1e-6, x.stress_Pa.back() * 1e-6);
+      a.trimmed = shape_text(r.axes);
+      for (const auto& m : r.axes.mesh) in_main.push_back(m.label);
+    }
+    if (!plan.output_per_mesh.empty()) {
+      for (const MeshClass& m : plan.meshes) {
+        Assembly::PerMesh pm{.mesh = m.label, .file = plan.per_mesh_file(m.label), .written = false, .shape = {}};
+        if (std::find(in_main.begin(), in_main.end(), m.label) != in_main.end()) {
+          std::filesystem::remove(pm.file);  // the main table holds this mesh: no copy, and no stale file
+          pm.shape = fmt::format("not written: {} holds {}", plan.output.string(), m.label);
+          a.per_mesh.push_back(std::move(pm));
+          continue;
+        }
+        Plan::Priority core = plan.priority.empty() ? Plan::Priority{} : plan.priority.front();
+        core.mesh = {m.label};
+        std::optional<surrogate::Table> r;
+        try {
+          r = trim_to_valid(a.table, &core);  // throws only when the core holds no valid node
+        } catch (const std::runtime_error& e) {
+          std::filesystem::remove(pm.file);  // never leave a table of an older store under this name
+          pm.shape = fmt::format("not written: {}", e.what());
+        }
+        if (r) {
+          write(pm.file, *r);
+          pm.written = true;
+          pm.shape = shape_text(r->axes);
+        }
+        a.per_mesh.push_back(std::move(pm));
+      }
     }
   } else {
     write(plan.output, a.table);

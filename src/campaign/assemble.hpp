@@ -12,6 +12,7 @@
 // means and spreads are finite. Nodes with no data
 // keep NaN values. Provenance: chanfrac version and git commit, UTC time, plan text, rock model, geometry.
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,14 @@ struct Assembly {
   std::vector<OutsideModel> outside_model;
   /// With plan.trim_table: what assemble_and_write wrote to plan.output (shape and dropped values).
   std::string trimmed;
+  /// With plan.output_per_mesh: per mesh of the plan, the file and its shape, or why it was not written.
+  struct PerMesh {
+    std::string mesh;
+    std::filesystem::path file;
+    bool written = false;
+    std::string shape;  ///< as `trimmed`, or the reason it was not written
+  };
+  std::vector<PerMesh> per_mesh;
 };
 
 /// Build the table from whatever the store holds (missing and failed points leave invalid nodes).
@@ -95,7 +104,15 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
 
 /// assemble() and write the table to plan.output (atomically, via surrogate::write_table): the full
 /// plan grid with its mask, or, with plan.trim_table, trim_to_valid(table, first [[priority]]) of it (full grid then also to
-/// plan.output_grid if set).
+/// plan.output_grid if set). With plan.output_per_mesh, also per mesh m that plan.output lacks:
+/// trim_to_valid with the first [[priority]] restricted to m as the core (so the table holds m; other
+/// meshes join only if the box stays fully valid), written to plan.per_mesh_file(m). A mesh plan.output
+/// holds, or whose core holds no valid node, gets no file (an older file of that name is removed, never
+/// left stale); Assembly::per_mesh says which and why. `chanfrac design` names the file for a well
+/// whose mesh its table lacks.
 Assembly assemble_and_write(const Plan& plan, const Store& store);
+
+/// "[nm, nc, ne, nt, ns] = N nodes: mesh ...; c ... kg/m^2; E ... GPa; tau ...; sigma a-b MPa".
+std::string shape_text(const surrogate::Axes& x);
 
 }  // namespace chanfrac::campaign

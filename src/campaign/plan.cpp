@@ -238,6 +238,16 @@ bool Plan::Priority::matches(const PointSpec& p) const {
          in(tau, p.tau);
 }
 
+std::filesystem::path Plan::per_mesh_file(const std::string& mesh_label) const {
+  std::string label = mesh_label;
+  std::replace(label.begin(), label.end(), '/', '-');
+  std::string out = output_per_mesh;
+  for (std::size_t at = out.find("{mesh}"); at != std::string::npos; at = out.find("{mesh}", at + label.size())) {
+    out.replace(at, 6, label);
+  }
+  return out;
+}
+
 std::size_t Plan::priority_rank(const PointSpec& p) const {
   for (std::size_t i = 0; i < priority.size(); ++i) {
     if (priority[i].matches(p)) return i;
@@ -260,7 +270,7 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   const Checker c(source);
   c.only_keys(root, "",
               {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution", "materials",
-               "priority", "trim_table", "output_grid"});
+               "priority", "trim_table", "output_grid", "output_per_mesh"});
 
   Plan p;
   p.source = source;
@@ -302,6 +312,13 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   if (const toml::node* n = root.get("output_grid")) {
     if (!p.trim_table) c.fail(*n, "output_grid", "needs trim_table = true (otherwise output is the full grid)");
     p.output_grid = c.string(*n, "output_grid");
+  }
+  if (const toml::node* n = root.get("output_per_mesh")) {
+    if (!p.trim_table) c.fail(*n, "output_per_mesh", "needs trim_table = true (per-mesh tables are trimmed)");
+    p.output_per_mesh = c.string(*n, "output_per_mesh");
+    if (p.output_per_mesh.find("{mesh}") == std::string::npos) {
+      c.fail(*n, "output_per_mesh", "must contain {mesh} (replaced by the mesh label, '/' as '-')");
+    }
   }
 
   if (const toml::node* pr = root.get("priority")) {

@@ -20,6 +20,9 @@
 //   materials = "../materials/paper.mat"    # optional; relative to the plan file (this default)
 //   trim_table = true                       # optional: output holds only axis values with valid nodes
 //   output_grid = "data/tables/x-grid.h5"   # optional with trim_table: the full grid with its mask
+//   output_per_mesh = "data/tables/x-{mesh}.h5"  # optional with trim_table: per mesh, the fully valid
+//                                           #   sub-grid grown from the first [[priority]] at that mesh
+//                                           #   ({mesh} → the label with '/' as '-', e.g. x-20-40.h5)
 //   [[priority]]                            # optional, repeatable: points matching all the lists given
 //   mesh = ["30/50"]                        #   run first, in the order of the [[priority]] tables
 //   modulus_GPa = [32, 40]                  #   (keys: mesh, concentration_kg_m2, modulus_GPa, tau;
@@ -74,6 +77,10 @@ struct Plan {
   std::map<std::string, double> resolution;
   bool trim_table = false;             ///< write output trimmed to the valid axis values
   std::filesystem::path output_grid;   ///< with trim_table: also the full plan grid (mask) here
+  /// With trim_table: a pattern holding "{mesh}"; per mesh a fully valid sub-grid that holds it (per_mesh_file).
+  std::string output_per_mesh;
+  /// output_per_mesh with "{mesh}" replaced by the label, '/' written as '-' ("20/40" → "20-40").
+  std::filesystem::path per_mesh_file(const std::string& mesh_label) const;
   std::filesystem::path materials;  ///< material file (rock, proppant), resolved against the plan's folder
 
   /// A [[priority]] table: empty lists match every value of that axis.

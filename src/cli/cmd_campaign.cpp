@@ -44,6 +44,11 @@ cp::Plan load(const CampaignOptions& o) {
       g.replace_filename(g.stem().string() + "-grid" + g.extension().string());
       p.output_grid = g;
     }
+    // Per-mesh tables too (T.h5 -> T-{mesh}.h5), never over the plan's shipped ones.
+    if (!p.output_per_mesh.empty()) {
+      const std::filesystem::path t = p.output;
+      p.output_per_mesh = (t.parent_path() / (t.stem().string() + "-{mesh}" + t.extension().string())).string();
+    }
   }
   if (!o.store.empty()) p.store = o.store;
   return p;
@@ -169,6 +174,9 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
     }
   }
   if (!a.trimmed.empty()) fmt::print("  {} (fully valid sub-grid): {}\n", plan.output.string(), a.trimmed);
+  for (const auto& pm : a.per_mesh) {
+    fmt::print("  {} (for {}): {}\n", pm.file.string(), pm.mesh, pm.shape);
+  }
   if (!a.missing_keys.empty()) {
     fmt::print("  missing: {} point(s), e.g. {} (run `chanfrac campaign run {}`)\n", a.missing_keys.size(),
                a.missing_keys.front(), plan.source);

@@ -72,6 +72,24 @@ std::vector<fs::path> default_table_candidates() {
   return c;
 }
 
+/// For a well whose mesh the table lacks: the campaign's per-mesh table beside it (T.h5 → T-20-40.h5,
+/// plan key output_per_mesh), if it exists; else the --extrapolate hint.
+std::string per_mesh_hint(const fs::path& table_file, const surrogate::Table& t, const std::string& mesh) {
+  const bool has = std::any_of(t.axes.mesh.begin(), t.axes.mesh.end(),
+                               [&mesh](const surrogate::Mesh& m) { return m.label == mesh; });
+  if (!has && !mesh.empty()) {
+    std::string label = mesh;
+    std::replace(label.begin(), label.end(), '/', '-');
+    const fs::path sibling =
+        table_file.parent_path() / (table_file.stem().string() + "-" + label + table_file.extension().string());
+    if (fs::exists(sibling)) {
+      return fmt::format("the table for {} is {}: run again with --table {}", mesh, sibling.string(),
+                         sibling.string());
+    }
+  }
+  return "--extrapolate clamps to the table's edge and flags the result";
+}
+
 fs::path resolve_table(const DesignOptions& o) {
   if (!o.table.empty()) {
     if (!fs::exists(o.table)) {
@@ -337,9 +355,8 @@ void run_design(const DesignOptions& o) {
     } catch (const surrogate::OutOfTable& e) {
       rejected.push_back(
           {w.line, w.id,
-           fmt::format("{}:{}: well '{}': outside the response table: {} (--extrapolate clamps to "
-                       "the table's edge and flags the result)",
-                       o.wells, w.line, w.id, e.what()),
+           fmt::format("{}:{}: well '{}': outside the response table: {} ({})", o.wells, w.line, w.id, e.what(),
+                       per_mesh_hint(table_file, s->table(), w.mesh)),
            "", ""});
     } catch (const std::exception& e) {
       rejected.push_back(

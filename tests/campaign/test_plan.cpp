@@ -188,3 +188,16 @@ TEST_CASE("the shipped plans are valid and cover what the table needs") {
     }
   }
 }
+
+TEST_CASE("output_per_mesh: needs trim_table and {mesh}; the file name writes '/' as '-'") {
+  const std::string top = "name = \"small\"\n";
+  check_error(replace(base_plan(), top, top + "output_per_mesh = \"t-{mesh}.h5\"\n"),
+              {"output_per_mesh", "needs trim_table = true"});
+  check_error(replace(base_plan(), top, top + "trim_table = true\noutput_per_mesh = \"t.h5\"\n"),
+              {"output_per_mesh", "must contain {mesh}"});
+  const Plan p = parse_plan(replace(base_plan(), top, top + "trim_table = true\noutput_per_mesh = \"d/t-{mesh}.h5\"\n"),
+                            "small.toml");
+  CHECK(p.per_mesh_file("20/40") == std::filesystem::path("d/t-20-40.h5"));
+  CHECK(p.per_mesh_file("40/70") == std::filesystem::path("d/t-40-70.h5"));
+  CHECK(parse_plan(base_plan(), "small.toml").output_per_mesh.empty());
+}

@@ -206,6 +206,39 @@ TEST_CASE("a node with one seed outside the conductivity model (porosity 0) is i
   CHECK(a.valid_nodes + solid * above == a.nodes);  // one seed-1 point per (mesh, c, E) group at τ 0.3
 }
 
+TEST_CASE("per-mesh tables: a mesh the main table lacks gets its own fully valid table, the others none") {
+  // The core is 40/70 (both E); one 20/40 point at 24 GPa fails, so 20/40 cannot join the main table
+  // (trading 24 GPa for it would not give more nodes). The 20/40 table is grown from 20/40 instead.
+  const auto dir = testing::scratch("per-mesh");
+  std::string text = testing::small_plan(dir);
+  const std::string anchor = "\n[meshes.";
+  REQUIRE(text.find(anchor) != std::string::npos);
+  text.insert(text.find(anchor), "\ntrim_table = true\noutput_per_mesh = \"" + (dir / "t-{mesh}.h5").string() +
+                                     "\"\n[[priority]]\nmesh = [\"40/70\"]\n");
+  const Plan p = parse_plan(text, (dir / "small.toml").string());
+  CHECK(p.per_mesh_file("20/40") == dir / "t-20-40.h5");
+  testing::write_file(dir / "t-40-70.h5", "stale");  // a file of an older store: must not survive
+  const std::string bad = "m20-40_c8_E24_t0.75_s1";
+  run(p, 2, {.sleep_ms = 0, .log_file = {}, .fail_key = bad});
+  const Assembly a = assemble_and_write(p, Store(p.store));
+  REQUIRE(a.per_mesh.size() == 2);
+  const surrogate::Table main = surrogate::read_table(p.output);
+  CHECK(main.axes.mesh.size() == 1);  // 40/70 only
+  CHECK(main.axes.modulus_Pa.size() == 2);
+  CHECK(a.per_mesh[0].mesh == "40/70");
+  CHECK_FALSE(a.per_mesh[0].written);
+  CHECK(a.per_mesh[0].shape.find("holds 40/70") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "t-40-70.h5"));
+  CHECK(a.per_mesh[1].mesh == "20/40");
+  REQUIRE(a.per_mesh[1].written);
+  const surrogate::Table m = surrogate::read_table(dir / "t-20-40.h5");
+  bool has_2040 = false;
+  for (const auto& x : m.axes.mesh) has_2040 = has_2040 || x.label == "20/40";
+  CHECK(has_2040);
+  for (unsigned char v : m.valid) CHECK(v == 1);
+  CHECK(a.per_mesh[1].shape == shape_text(m.axes));
+}
+
 TEST_CASE("a torn store file is reported and recomputed; nothing else is") {
   const Plan p = plan_in("torn");
   const RunSummary first = run(p, 2);

@@ -282,6 +282,32 @@ TEST_CASE("outside the table: rejected with a hint, designed and flagged with --
   CHECK(contains(x.out, "extrapolated (clamped to the table's edge)"));
 }
 
+TEST_CASE("a well whose mesh the table lacks is pointed to the campaign's per-mesh table beside it") {
+  auto axes = chanfrac::testing::small_axes();
+  REQUIRE(axes.mesh.front().label == "40/70");
+  axes.mesh.erase(axes.mesh.begin());
+  const fs::path t = work_dir() / "nofine.h5";
+  chanfrac::surrogate::write_table(t, chanfrac::testing::make_synthetic_table(axes, response));
+  const fs::path f = write_file("fine.csv", header + "FINE,channel,50,34,40/70\nOK,channel,50,34,30/50\n");
+  const std::string table_arg = " --table " + quoted(t);
+  const Run none = run(quoted(f) + table_arg);
+  INFO(none.all());
+  CHECK(none.code == 1);
+  CHECK(contains(none.out, "mesh '40/70' is not in the table"));
+  CHECK(contains(none.out, "--extrapolate"));  // no per-mesh table yet: the old hint
+  const fs::path sibling = work_dir() / "nofine-40-70.h5";
+  fs::copy_file(table_file(), sibling, fs::copy_options::overwrite_existing);
+  const Run hint = run(quoted(f) + table_arg);
+  INFO(hint.all());
+  CHECK(hint.code == 1);
+  CHECK(contains(hint.out, "the table for 40/70 is " + sibling.string() + ": run again with --table"));
+  CHECK(contains(hint.out, "== OK"));  // the other well is designed on the given table
+  const Run use = run(quoted(f) + " --table " + quoted(sibling));
+  INFO(use.all());
+  CHECK(use.code == 0);
+  CHECK(contains(use.out, "== FINE"));
+}
+
 TEST_CASE("lambda screen and lambda cross-check are warnings, not refusals") {
   const fs::path f = write_file("lambda.csv",
                                 "id,type,min_horizontal_stress_MPa,modulus_GPa,mesh,lambda_reported\n"
