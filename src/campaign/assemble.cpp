@@ -482,6 +482,51 @@ std::string shape_text(const surrogate::Axes& x) {
                      x.stress_Pa.back() * 1e-6);
 }
 
+namespace {
+
+/// Per mesh the main table lacks: trim_to_valid from the first [[priority]] restricted to that mesh, or,
+/// if that finds no fully valid box (the mesh has no valid node at the priority's c, E, τ), from the mesh
+/// alone. Files of meshes the main table holds, or with no valid node at all, are removed.
+template <class Write>
+std::vector<Assembly::PerMesh> write_per_mesh(const Plan& plan, const surrogate::Table& grid,
+                                              const surrogate::Table& main, const Write& write) {
+  std::vector<Assembly::PerMesh> out;
+  for (const MeshClass& m : plan.meshes) {
+    Assembly::PerMesh pm{.mesh = m.label, .file = plan.per_mesh_file(m.label), .written = false, .shape = {}};
+    const bool in_main = std::any_of(main.axes.mesh.begin(), main.axes.mesh.end(),
+                                     [&m](const surrogate::Mesh& x) { return x.label == m.label; });
+    std::optional<surrogate::Table> r;
+    if (in_main) {
+      pm.shape = fmt::format("not written: {} holds {}", plan.output.string(), m.label);
+    } else {
+      Plan::Priority core = plan.priority.empty() ? Plan::Priority{} : plan.priority.front();
+      core.mesh = {m.label};
+      try {
+        r = trim_to_valid(grid, &core);
+      } catch (const std::runtime_error&) {
+        try {
+          core = Plan::Priority{};
+          core.mesh = {m.label};
+          r = trim_to_valid(grid, &core);
+        } catch (const std::runtime_error& e) {
+          pm.shape = fmt::format("not written: {}", e.what());
+        }
+      }
+    }
+    if (r) {
+      write(pm.file, *r);
+      pm.written = true;
+      pm.shape = shape_text(r->axes);
+    } else {
+      std::filesystem::remove(pm.file);  // never leave a table of an older store under this name
+    }
+    out.push_back(std::move(pm));
+  }
+  return out;
+}
+
+}  // namespace
+
 Assembly assemble_and_write(const Plan& plan, const Store& store) {
   Assembly a = assemble(plan, store);
   const auto write = [](const std::filesystem::path& file, const surrogate::Table& t) {
@@ -490,38 +535,12 @@ Assembly assemble_and_write(const Plan& plan, const Store& store) {
   };
   if (plan.trim_table) {
     if (!plan.output_grid.empty()) write(plan.output_grid, a.table);
-    std::vector<std::string> in_main;  // the meshes plan.output holds
     if (a.valid_nodes > 0) {
+      // Throws if no fully valid sub-grid exists; per-mesh files are then left as they are, like plan.output.
       const surrogate::Table r = trim_to_valid(a.table, plan.priority.empty() ? nullptr : &plan.priority.front());
       write(plan.output, r);
       a.trimmed = shape_text(r.axes);
-      for (const auto& m : r.axes.mesh) in_main.push_back(m.label);
-    }
-    if (!plan.output_per_mesh.empty()) {
-      for (const MeshClass& m : plan.meshes) {
-        Assembly::PerMesh pm{.mesh = m.label, .file = plan.per_mesh_file(m.label), .written = false, .shape = {}};
-        if (std::find(in_main.begin(), in_main.end(), m.label) != in_main.end()) {
-          std::filesystem::remove(pm.file);  // the main table holds this mesh: no copy, and no stale file
-          pm.shape = fmt::format("not written: {} holds {}", plan.output.string(), m.label);
-          a.per_mesh.push_back(std::move(pm));
-          continue;
-        }
-        Plan::Priority core = plan.priority.empty() ? Plan::Priority{} : plan.priority.front();
-        core.mesh = {m.label};
-        std::optional<surrogate::Table> r;
-        try {
-          r = trim_to_valid(a.table, &core);  // throws only when the core holds no valid node
-        } catch (const std::runtime_error& e) {
-          std::filesystem::remove(pm.file);  // never leave a table of an older store under this name
-          pm.shape = fmt::format("not written: {}", e.what());
-        }
-        if (r) {
-          write(pm.file, *r);
-          pm.written = true;
-          pm.shape = shape_text(r->axes);
-        }
-        a.per_mesh.push_back(std::move(pm));
-      }
+      if (!plan.output_per_mesh.empty()) a.per_mesh = write_per_mesh(plan, a.table, r, write);
     }
   } else {
     write(plan.output, a.table);

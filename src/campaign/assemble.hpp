@@ -104,12 +104,12 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
 
 /// assemble() and write the table to plan.output (atomically, via surrogate::write_table): the full
 /// plan grid with its mask, or, with plan.trim_table, trim_to_valid(table, first [[priority]]) of it (full grid then also to
-/// plan.output_grid if set). With plan.output_per_mesh, also per mesh m that plan.output lacks:
-/// trim_to_valid with the first [[priority]] restricted to m as the core (so the table holds m; other
-/// meshes join only if the box stays fully valid), written to plan.per_mesh_file(m). A mesh plan.output
-/// holds, or whose core holds no valid node, gets no file (an older file of that name is removed, never
-/// left stale); Assembly::per_mesh says which and why. `chanfrac design` names the file for a well
-/// whose mesh its table lacks.
+/// plan.output_grid if set). With plan.output_per_mesh, whenever plan.output is written, also per mesh m
+/// that plan.output lacks: trim_to_valid with the first [[priority]] restricted to m as the core (or, if
+/// that finds no fully valid box, with m alone), so the table holds m and other meshes join only if the
+/// box stays fully valid; written to plan.per_mesh_file(m). A mesh plan.output holds, or with no valid
+/// node, gets no file (an older file of that name is removed, never left stale); Assembly::per_mesh says
+/// which and why. `chanfrac design` names the file for a well whose mesh its table lacks.
 Assembly assemble_and_write(const Plan& plan, const Store& store);
 
 /// "[nm, nc, ne, nt, ns] = N nodes: mesh ...; c ... kg/m^2; E ... GPa; tau ...; sigma a-b MPa".

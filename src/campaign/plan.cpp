@@ -316,8 +316,14 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   if (const toml::node* n = root.get("output_per_mesh")) {
     if (!p.trim_table) c.fail(*n, "output_per_mesh", "needs trim_table = true (per-mesh tables are trimmed)");
     p.output_per_mesh = c.string(*n, "output_per_mesh");
-    if (p.output_per_mesh.find("{mesh}") == std::string::npos) {
-      c.fail(*n, "output_per_mesh", "must contain {mesh} (replaced by the mesh label, '/' as '-')");
+    // One form, so `chanfrac design` can find the file beside the table it was given (T.h5 -> T-20-40.h5).
+    const std::filesystem::path want =
+        p.output.parent_path() / (p.output.stem().string() + "-{mesh}" + p.output.extension().string());
+    if (std::filesystem::path(p.output_per_mesh) != want) {
+      c.fail(*n, "output_per_mesh",
+             fmt::format("must be \"{}\" (the output's name with -{{mesh}} added; {{mesh}} is the label with "
+                         "'/' as '-')",
+                         want.string()));
     }
   }
 

@@ -20,9 +20,10 @@
 //   materials = "../materials/paper.mat"    # optional; relative to the plan file (this default)
 //   trim_table = true                       # optional: output holds only axis values with valid nodes
 //   output_grid = "data/tables/x-grid.h5"   # optional with trim_table: the full grid with its mask
-//   output_per_mesh = "data/tables/x-{mesh}.h5"  # optional with trim_table: per mesh, the fully valid
-//                                           #   sub-grid grown from the first [[priority]] at that mesh
-//                                           #   ({mesh} → the label with '/' as '-', e.g. x-20-40.h5)
+//   output_per_mesh = "data/tables/x-{mesh}.h5"  # optional with trim_table: per mesh the output lacks,
+//                                           #   a fully valid sub-grid that holds it ({mesh} → the label
+//                                           #   with '/' as '-', e.g. x-20-40.h5); must be the output's
+//                                           #   name with -{mesh} added (design looks for it there)
 //   [[priority]]                            # optional, repeatable: points matching all the lists given
 //   mesh = ["30/50"]                        #   run first, in the order of the [[priority]] tables
 //   modulus_GPa = [32, 40]                  #   (keys: mesh, concentration_kg_m2, modulus_GPa, tau;

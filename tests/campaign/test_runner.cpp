@@ -213,25 +213,26 @@ TEST_CASE("per-mesh tables: a mesh the main table lacks gets its own fully valid
   std::string text = testing::small_plan(dir);
   const std::string anchor = "\n[meshes.";
   REQUIRE(text.find(anchor) != std::string::npos);
-  text.insert(text.find(anchor), "\ntrim_table = true\noutput_per_mesh = \"" + (dir / "t-{mesh}.h5").string() +
+  text.insert(text.find(anchor), "\ntrim_table = true\noutput_per_mesh = \"" + (dir / "table-{mesh}.h5").string() +
                                      "\"\n[[priority]]\nmesh = [\"40/70\"]\n");
   const Plan p = parse_plan(text, (dir / "small.toml").string());
-  CHECK(p.per_mesh_file("20/40") == dir / "t-20-40.h5");
-  testing::write_file(dir / "t-40-70.h5", "stale");  // a file of an older store: must not survive
+  CHECK(p.per_mesh_file("20/40") == dir / "table-20-40.h5");
+  testing::write_file(dir / "table-40-70.h5", "stale");  // a file of an older store: must not survive
   const std::string bad = "m20-40_c8_E24_t0.75_s1";
   run(p, 2, {.sleep_ms = 0, .log_file = {}, .fail_key = bad});
   const Assembly a = assemble_and_write(p, Store(p.store));
   REQUIRE(a.per_mesh.size() == 2);
   const surrogate::Table main = surrogate::read_table(p.output);
-  CHECK(main.axes.mesh.size() == 1);  // 40/70 only
+  REQUIRE(main.axes.mesh.size() == 1);
+  CHECK(main.axes.mesh[0].label == "40/70");
   CHECK(main.axes.modulus_Pa.size() == 2);
   CHECK(a.per_mesh[0].mesh == "40/70");
   CHECK_FALSE(a.per_mesh[0].written);
   CHECK(a.per_mesh[0].shape.find("holds 40/70") != std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir / "t-40-70.h5"));
+  CHECK_FALSE(std::filesystem::exists(dir / "table-40-70.h5"));
   CHECK(a.per_mesh[1].mesh == "20/40");
   REQUIRE(a.per_mesh[1].written);
-  const surrogate::Table m = surrogate::read_table(dir / "t-20-40.h5");
+  const surrogate::Table m = surrogate::read_table(dir / "table-20-40.h5");
   bool has_2040 = false;
   for (const auto& x : m.axes.mesh) has_2040 = has_2040 || x.label == "20/40";
   CHECK(has_2040);
