@@ -400,3 +400,26 @@ TEST_CASE("shipped grid: default-grid.h5 is what the committed store assembles t
                                             mask_diff, first));
   CHECK(value_diff == 0);
 }
+
+TEST_CASE("shipped per-mesh tables: every mesh of the plan is in default.h5 or in its own fully valid table") {
+  const fs::path plan_file = fs::path(CHANFRAC_SOURCE_DIR) / "data/plans/default.toml";
+  const campaign::Plan plan = campaign::load_plan(plan_file);
+  REQUIRE_FALSE(plan.output_per_mesh.empty());
+  const surrogate::Table main = surrogate::read_table(fs::path(CHANFRAC_SOURCE_DIR) / plan.output);
+  for (const campaign::MeshClass& m : plan.meshes) {
+    const auto holds = [&m](const surrogate::Table& t) {
+      return std::any_of(t.axes.mesh.begin(), t.axes.mesh.end(),
+                         [&m](const surrogate::Mesh& x) { return x.label == m.label; });
+    };
+    const fs::path f = fs::path(CHANFRAC_SOURCE_DIR) / plan.per_mesh_file(m.label);
+    if (holds(main)) {
+      CHECK_MESSAGE(!fs::exists(f), fmt::format("{} duplicates default.h5", f.string()));
+      continue;
+    }
+    REQUIRE_MESSAGE(fs::exists(f), fmt::format("{} is in neither default.h5 nor {}", m.label, f.string()));
+    const surrogate::Table t = surrogate::read_table(f);
+    CHECK(holds(t));
+    CHECK(std::all_of(t.valid.begin(), t.valid.end(), [](unsigned char v) { return v == 1; }));
+    MESSAGE(fmt::format("{}: {}", f.filename().string(), campaign::shape_text(t.axes)));
+  }
+}
