@@ -1,6 +1,7 @@
 // Response-table model: flat indexing, field names/units, allocation and validation.
 #include "surrogate/table.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -51,6 +52,20 @@ void check_increasing(const std::vector<double>& v, const char* axis) {
 }
 
 }  // namespace
+
+bool Axes::has_mesh(const std::string& label) const {
+  return std::any_of(mesh.begin(), mesh.end(), [&label](const Mesh& m) { return m.label == label; });
+}
+
+std::string mesh_file_tag(const std::string& label) {
+  std::string tag = label;
+  std::replace(tag.begin(), tag.end(), '/', '-');
+  return tag;
+}
+
+std::filesystem::path sibling_table(const std::filesystem::path& table, const std::string& tag) {
+  return table.parent_path() / (table.stem().string() + "-" + tag + table.extension().string());
+}
 
 std::size_t Axes::size() const {
   const auto s = shape();

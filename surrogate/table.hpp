@@ -3,6 +3,7 @@
 // In memory everything is SI; HDF5 I/O is in table_io.hpp (the only place that includes HDF5).
 #include <array>
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,19 @@ struct Axes {
     return {mesh.size(), concentration_kg_m2.size(), modulus_Pa.size(), tau.size(), stress_Pa.size()};
   }
   std::size_t size() const;
+  /// True if the mesh axis holds the label (e.g. "20/40").
+  bool has_mesh(const std::string& label) const;
   /// Row-major flat index of node (im, ic, ie, it, is).
   std::size_t index(std::size_t im, std::size_t ic, std::size_t ie, std::size_t it, std::size_t is) const;
 };
+
+/// A mesh label as it appears in file names: '/' written as '-' ("20/40" → "20-40").
+std::string mesh_file_tag(const std::string& label);
+
+/// The table file beside `table` with "-<tag>" added to its name: ("d/t.h5", "grid") → "d/t-grid.h5",
+/// ("d/t.h5", "{mesh}") → "d/t-{mesh}.h5". The one rule for the campaign's companion tables (full grid,
+/// per-mesh tables), so `chanfrac design` finds what `campaign assemble` wrote.
+std::filesystem::path sibling_table(const std::filesystem::path& table, const std::string& tag);
 
 /// Fields stored per node. Names are the HDF5 dataset names under /fields.
 enum class Field : int {

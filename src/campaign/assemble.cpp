@@ -493,8 +493,7 @@ std::vector<Assembly::PerMesh> write_per_mesh(const Plan& plan, const surrogate:
   std::vector<Assembly::PerMesh> out;
   for (const MeshClass& m : plan.meshes) {
     Assembly::PerMesh pm{.mesh = m.label, .file = plan.per_mesh_file(m.label), .written = false, .shape = {}};
-    const bool in_main = std::any_of(main.axes.mesh.begin(), main.axes.mesh.end(),
-                                     [&m](const surrogate::Mesh& x) { return x.label == m.label; });
+    const bool in_main = main.axes.has_mesh(m.label);
     std::optional<surrogate::Table> r;
     if (in_main) {
       pm.shape = fmt::format("not written: {} holds {}", plan.output.string(), m.label);

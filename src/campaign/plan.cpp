@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include "surrogate/table.hpp"
 
 namespace chanfrac::campaign {
 namespace {
@@ -239,8 +240,7 @@ bool Plan::Priority::matches(const PointSpec& p) const {
 }
 
 std::filesystem::path Plan::per_mesh_file(const std::string& mesh_label) const {
-  std::string label = mesh_label;
-  std::replace(label.begin(), label.end(), '/', '-');
+  const std::string label = surrogate::mesh_file_tag(mesh_label);
   std::string out = output_per_mesh;
   for (std::size_t at = out.find("{mesh}"); at != std::string::npos; at = out.find("{mesh}", at + label.size())) {
     out.replace(at, 6, label);
@@ -317,8 +317,7 @@ Plan parse_plan(std::string_view text, const std::string& source) {
     if (!p.trim_table) c.fail(*n, "output_per_mesh", "needs trim_table = true (per-mesh tables are trimmed)");
     p.output_per_mesh = c.string(*n, "output_per_mesh");
     // One form, so `chanfrac design` can find the file beside the table it was given (T.h5 -> T-20-40.h5).
-    const std::filesystem::path want =
-        p.output.parent_path() / (p.output.stem().string() + "-{mesh}" + p.output.extension().string());
+    const std::filesystem::path want = surrogate::sibling_table(p.output, "{mesh}");
     if (std::filesystem::path(p.output_per_mesh) != want) {
       c.fail(*n, "output_per_mesh",
              fmt::format("must be \"{}\" (the output's name with -{{mesh}} added; {{mesh}} is the label with "

@@ -39,16 +39,9 @@ cp::Plan load(const CampaignOptions& o) {
   if (!o.out.empty()) {
     p.output = o.out;
     // The full grid goes beside it (T.h5 -> T-grid.h5), never over the plan's shipped grid file.
-    if (!p.output_grid.empty()) {
-      std::filesystem::path g = p.output;
-      g.replace_filename(g.stem().string() + "-grid" + g.extension().string());
-      p.output_grid = g;
-    }
+    if (!p.output_grid.empty()) p.output_grid = chanfrac::surrogate::sibling_table(p.output, "grid");
     // Per-mesh tables too (T.h5 -> T-{mesh}.h5), never over the plan's shipped ones.
-    if (!p.output_per_mesh.empty()) {
-      const std::filesystem::path t = p.output;
-      p.output_per_mesh = (t.parent_path() / (t.stem().string() + "-{mesh}" + t.extension().string())).string();
-    }
+    if (!p.output_per_mesh.empty()) p.output_per_mesh = chanfrac::surrogate::sibling_table(p.output, "{mesh}").string();
   }
   if (!o.store.empty()) p.store = o.store;
   return p;
@@ -168,7 +161,7 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
                "invalid) in {} point(s), e.g. {}:\n",
                a.outside_model.size(), a.outside_model.front().key);
     for (const auto& [g, r] : by) {
-      fmt::print("    {} c {:g} kg/m^2 tau {:g}: {} point(s) from {} MPa, porosity {}, w_f {} mm\n", std::get<0>(g),
+      fmt::print("    {} c {:g} kg/m^2 tau {:g}: {} point(s), first at {} MPa, porosity {}, w_f {} mm\n", std::get<0>(g),
                  std::get<1>(g), std::get<2>(g), r.points, span(r.s_lo, r.s_hi, 1e-6), span(r.phi_lo, r.phi_hi, 1),
                  span(r.w_lo, r.w_hi, 1e3));
     }

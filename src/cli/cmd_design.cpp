@@ -75,13 +75,8 @@ std::vector<fs::path> default_table_candidates() {
 /// For a well whose mesh the table lacks: the campaign's per-mesh table beside it (T.h5 → T-20-40.h5,
 /// plan key output_per_mesh), if it exists; else the --extrapolate hint.
 std::string per_mesh_hint(const fs::path& table_file, const surrogate::Table& t, const std::string& mesh) {
-  const bool has = std::any_of(t.axes.mesh.begin(), t.axes.mesh.end(),
-                               [&mesh](const surrogate::Mesh& m) { return m.label == mesh; });
-  if (!has && !mesh.empty()) {
-    std::string label = mesh;
-    std::replace(label.begin(), label.end(), '/', '-');
-    const fs::path sibling =
-        table_file.parent_path() / (table_file.stem().string() + "-" + label + table_file.extension().string());
+  if (!t.axes.has_mesh(mesh) && !mesh.empty()) {
+    const fs::path sibling = surrogate::sibling_table(table_file, surrogate::mesh_file_tag(mesh));
     if (fs::exists(sibling)) {
       return fmt::format("the table for {} is {}: run again with --table {}", mesh, sibling.string(),
                          sibling.string());

@@ -123,7 +123,7 @@ TEST_CASE("campaign assemble names the points with a stage outside the conductiv
   CHECK(as.text.find("4/6 nodes valid") != std::string::npos);
   CHECK(as.text.find("outside the conductivity model") != std::string::npos);
   CHECK(as.text.find("in 1 point(s), e.g. m20-40_c8_E32_t0.3_s1") != std::string::npos);
-  CHECK(as.text.find("20/40 c 8 kg/m^2 tau 0.3: 1 point(s) from 30 MPa, porosity 0, w_f ") != std::string::npos);
+  CHECK(as.text.find("20/40 c 8 kg/m^2 tau 0.3: 1 point(s), first at 30 MPa, porosity 0, w_f ") != std::string::npos);
 }
 
 TEST_CASE("a bad plan exits with code 2 and a message naming file, key, value and range") {

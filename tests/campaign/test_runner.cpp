@@ -233,9 +233,7 @@ TEST_CASE("per-mesh tables: a mesh the main table lacks gets its own fully valid
   CHECK(a.per_mesh[1].mesh == "20/40");
   REQUIRE(a.per_mesh[1].written);
   const surrogate::Table m = surrogate::read_table(dir / "table-20-40.h5");
-  bool has_2040 = false;
-  for (const auto& x : m.axes.mesh) has_2040 = has_2040 || x.label == "20/40";
-  CHECK(has_2040);
+  CHECK(m.axes.has_mesh("20/40"));
   for (unsigned char v : m.valid) CHECK(v == 1);
   CHECK(a.per_mesh[1].shape == shape_text(m.axes));
 }

@@ -315,9 +315,7 @@ TEST_CASE("shipped table: default.h5 covers the README's main command (the Sheng
   REQUIRE(fs::exists(trimmed));
   const surrogate::Table t = surrogate::read_table(trimmed);
   const auto& ax = t.axes;
-  bool has_3050 = false;
-  for (const auto& m : ax.mesh) has_3050 = has_3050 || m.label == "30/50";
-  CHECK(has_3050);
+  CHECK(ax.has_mesh("30/50"));
   CHECK(std::find(ax.concentration_kg_m2.begin(), ax.concentration_kg_m2.end(), 8.0) != ax.concentration_kg_m2.end());
   CHECK(ax.modulus_Pa.front() <= 34e9);
   CHECK(ax.modulus_Pa.back() >= 34e9);
@@ -396,7 +394,8 @@ TEST_CASE("shipped grid: default-grid.h5 is what the committed store assembles t
   MESSAGE(fmt::format("store: {} points ok, {} missing; {} of {} nodes valid; {} outside the conductivity model",
                       a.points_ok, a.points_missing, valid, a.nodes, a.outside_model.size()));
   CHECK_MESSAGE(mask_diff == 0, fmt::format("{} nodes differ in validity, first {} (re-run `chanfrac campaign "
-                                            "assemble data/plans/default.toml`)",
+                                            "assemble data/plans/default.toml`; while a campaign writes "
+                                            "into the store this is expected)",
                                             mask_diff, first));
   CHECK(value_diff == 0);
 }
@@ -407,10 +406,7 @@ TEST_CASE("shipped per-mesh tables: every mesh of the plan is in default.h5 or i
   REQUIRE_FALSE(plan.output_per_mesh.empty());
   const surrogate::Table main = surrogate::read_table(fs::path(CHANFRAC_SOURCE_DIR) / plan.output);
   for (const campaign::MeshClass& m : plan.meshes) {
-    const auto holds = [&m](const surrogate::Table& t) {
-      return std::any_of(t.axes.mesh.begin(), t.axes.mesh.end(),
-                         [&m](const surrogate::Mesh& x) { return x.label == m.label; });
-    };
+    const auto holds = [&m](const surrogate::Table& t) { return t.axes.has_mesh(m.label); };
     const fs::path f = fs::path(CHANFRAC_SOURCE_DIR) / plan.per_mesh_file(m.label);
     if (holds(main)) {
       CHECK_MESSAGE(!fs::exists(f), fmt::format("{} duplicates default.h5", f.string()));

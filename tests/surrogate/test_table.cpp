@@ -108,3 +108,19 @@ TEST_CASE("validate refuses non-increasing axes, bad meshes, wrong sizes and NaN
     CHECK_NOTHROW(validate(t));
   }
 }
+
+TEST_CASE("companion table names: mesh tags, sibling files, mesh lookup") {
+  using chanfrac::surrogate::mesh_file_tag;
+  using chanfrac::surrogate::sibling_table;
+  CHECK(mesh_file_tag("20/40") == "20-40");
+  CHECK(mesh_file_tag("40/70") == "40-70");
+  CHECK(sibling_table("data/tables/default.h5", "grid") == std::filesystem::path("data/tables/default-grid.h5"));
+  CHECK(sibling_table("data/tables/default.h5", mesh_file_tag("20/40")) ==
+        std::filesystem::path("data/tables/default-20-40.h5"));
+  CHECK(sibling_table("t.h5", "{mesh}") == std::filesystem::path("t-{mesh}.h5"));  // no folder
+  CHECK(sibling_table("d/t", "grid") == std::filesystem::path("d/t-grid"));        // no extension
+  const auto ax = chanfrac::testing::small_axes();
+  CHECK(ax.has_mesh("30/50"));
+  CHECK_FALSE(ax.has_mesh("99/99"));
+  CHECK_FALSE(ax.has_mesh(""));
+}
