@@ -72,14 +72,32 @@ std::vector<fs::path> default_table_candidates() {
   return c;
 }
 
-/// For a well whose mesh the table lacks: the campaign's per-mesh table beside it (T.h5 → T-20-40.h5,
-/// plan key output_per_mesh), if it exists; else the --extrapolate hint.
+/// For a well whose mesh the table lacks: a companion table that holds it (plan key output_per_mesh):
+/// T-<mesh>.h5 beside T.h5, or, when T is itself a per-mesh table B-<tag>.h5, B.h5 and B-<mesh>.h5. Each
+/// candidate that exists is read and used only if it holds the mesh; else the --extrapolate hint.
 std::string per_mesh_hint(const fs::path& table_file, const surrogate::Table& t, const std::string& mesh) {
   if (!t.axes.has_mesh(mesh) && !mesh.empty()) {
-    const fs::path sibling = surrogate::sibling_table(table_file, surrogate::mesh_file_tag(mesh));
-    if (fs::exists(sibling)) {
-      return fmt::format("the table for {} is {}: run again with --table {}", mesh, sibling.string(),
-                         sibling.string());
+    const std::string tag = surrogate::mesh_file_tag(mesh);
+    std::vector<fs::path> candidates{surrogate::sibling_table(table_file, tag)};
+    const std::string stem = table_file.stem().string();
+    for (const std::string& known : wells::known_meshes()) {  // strip a "-<tag>" the file name ends with
+      const std::string suffix = "-" + surrogate::mesh_file_tag(known);
+      if (stem.size() > suffix.size() && stem.ends_with(suffix)) {
+        const fs::path base = table_file.parent_path() /
+                              (stem.substr(0, stem.size() - suffix.size()) + table_file.extension().string());
+        candidates.push_back(base);
+        candidates.push_back(surrogate::sibling_table(base, tag));
+      }
+    }
+    for (const fs::path& c : candidates) {
+      std::error_code ec;
+      if (c == table_file || !fs::exists(c, ec)) continue;
+      try {
+        if (!surrogate::read_table(c).axes.has_mesh(mesh)) continue;
+      } catch (const std::exception&) {
+        continue;  // not a readable table: no hint from it
+      }
+      return fmt::format("the table for {} is {}: run again with --table {}", mesh, c.string(), c.string());
     }
   }
   return "--extrapolate clamps to the table's edge and flags the result";

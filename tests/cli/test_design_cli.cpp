@@ -306,6 +306,16 @@ TEST_CASE("a well whose mesh the table lacks is pointed to the campaign's per-me
   INFO(use.all());
   CHECK(use.code == 0);
   CHECK(contains(use.out, "== FINE"));
+
+  // Given a per-mesh table that holds only 40/70, a 30/50 well is pointed back to the main table.
+  auto fine_only = chanfrac::testing::small_axes();
+  fine_only.mesh.resize(1);
+  chanfrac::surrogate::write_table(sibling, chanfrac::testing::make_synthetic_table(fine_only, response));
+  const Run back = run(quoted(f) + " --table " + quoted(sibling));
+  INFO(back.all());
+  CHECK(back.code == 1);
+  CHECK(contains(back.out, "== FINE"));
+  CHECK(contains(back.out, "the table for 30/50 is " + t.string() + ": run again with --table"));
 }
 
 TEST_CASE("lambda screen and lambda cross-check are warnings, not refusals") {
