@@ -11,9 +11,9 @@ namespace chanfrac::dem {
 
 /// Parameters of one linear contact. SI.
 struct ContactParams {
-  double kn = 0.0;       ///< normal stiffness [N/m]
-  double ks = 0.0;       ///< shear stiffness [N/m]
-  double friction = 0.0; ///< Coulomb coefficient μ [-]
+  double kn = 0.0;        ///< normal stiffness [N/m]
+  double ks = 0.0;        ///< shear stiffness [N/m]
+  double friction = 0.0;  ///< Coulomb coefficient μ [-]
 };
 
 /// Contact of two particles: k = series(k_A, k_B) from each particle's own stiffness (PFC 4),

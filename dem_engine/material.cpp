@@ -31,8 +31,10 @@ void validate(const Material& m) {
   require(fin(m.ks_factor) && m.ks_factor >= 0.0, m, "ks_factor", m.ks_factor, "[0, inf)");
   require(fin(m.friction) && m.friction >= 0.0, m, "friction", m.friction, "[0, inf)");
   require(fin(m.bond_modulus) && m.bond_modulus >= 0.0, m, "bond_modulus", m.bond_modulus, "[0, inf) Pa");
-  require(fin(m.bond_kn_factor) && m.bond_kn_factor >= 0.0, m, "bond_kn_factor", m.bond_kn_factor, "[0, inf)");
-  require(fin(m.bond_ks_factor) && m.bond_ks_factor >= 0.0, m, "bond_ks_factor", m.bond_ks_factor, "[0, inf)");
+  require(fin(m.bond_kn_factor) && m.bond_kn_factor >= 0.0, m, "bond_kn_factor", m.bond_kn_factor,
+          "[0, inf)");
+  require(fin(m.bond_ks_factor) && m.bond_ks_factor >= 0.0, m, "bond_ks_factor", m.bond_ks_factor,
+          "[0, inf)");
   require(m.bond_tensile_strength >= 0.0, m, "bond_tensile_strength", m.bond_tensile_strength, "[0, inf] Pa");
   require(m.bond_shear_strength >= 0.0, m, "bond_shear_strength", m.bond_shear_strength, "[0, inf] Pa");
   require(m.bond_radius_multiplier > 0.0 && m.bond_radius_multiplier <= 1.0, m, "bond_radius_multiplier",

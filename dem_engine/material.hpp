@@ -16,16 +16,16 @@ namespace chanfrac::dem {
 /// (rock: bond_ks_factor = 1, bond_kn_factor = 2.6; proppant: both 1).
 struct Material {
   std::string name;
-  double density = 2650.0;            ///< ρ [kg/m³]
-  double contact_modulus = 0.0;       ///< E_c of the linear contact [Pa]
-  double kn_factor = 2.0;             ///< k_n = kn_factor · D · E_c [-]
-  double ks_factor = 2.0;             ///< k_s = ks_factor · D · E_c [-]
-  double friction = 0.5;              ///< μ [-]
-  double bond_modulus = 0.0;          ///< Ē_c of the parallel bond [Pa]
-  double bond_kn_factor = 1.0;        ///< k̄_n = bond_kn_factor · Ē_c / D [-]
-  double bond_ks_factor = 1.0;        ///< k̄_s = bond_ks_factor · Ē_c / D [-]
-  double bond_tensile_strength = 0.0; ///< σ̄_c [Pa]
-  double bond_shear_strength = 0.0;   ///< τ̄_c [Pa]
+  double density = 2650.0;              ///< ρ [kg/m³]
+  double contact_modulus = 0.0;         ///< E_c of the linear contact [Pa]
+  double kn_factor = 2.0;               ///< k_n = kn_factor · D · E_c [-]
+  double ks_factor = 2.0;               ///< k_s = ks_factor · D · E_c [-]
+  double friction = 0.5;                ///< μ [-]
+  double bond_modulus = 0.0;            ///< Ē_c of the parallel bond [Pa]
+  double bond_kn_factor = 1.0;          ///< k̄_n = bond_kn_factor · Ē_c / D [-]
+  double bond_ks_factor = 1.0;          ///< k̄_s = bond_ks_factor · Ē_c / D [-]
+  double bond_tensile_strength = 0.0;   ///< σ̄_c [Pa]
+  double bond_shear_strength = 0.0;     ///< τ̄_c [Pa]
   double bond_radius_multiplier = 1.0;  ///< λ̄ [-]
 };
 

@@ -17,7 +17,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// One key of the format: where it goes in Material and which values it accepts.
 struct KeySpec {
   const char* key;
-  double Material::* field;
+  double Material::*field;
   double lo;
   bool lo_open;  ///< lo excluded
   double hi;
@@ -41,8 +41,9 @@ constexpr std::array<KeySpec, 11> kKeys{{
 
 std::string range_text(const KeySpec& k) {
   std::ostringstream s;
-  s << (k.lo_open ? "(" : "[") << k.lo << ", " << (std::isinf(k.hi) ? std::string("inf") : std::to_string(k.hi))
-    << (k.hi_open ? ")" : "]") << " " << k.unit;
+  s << (k.lo_open ? "(" : "[") << k.lo << ", "
+    << (std::isinf(k.hi) ? std::string("inf") : std::to_string(k.hi)) << (k.hi_open ? ")" : "]") << " "
+    << k.unit;
   return s.str();
 }
 
@@ -89,7 +90,8 @@ std::vector<Material> parse_materials(std::string_view text, const std::string& 
     line = trim(line);
     if (line.empty()) continue;
     if (line.front() == '[') {
-      if (line.back() != ']' || line.size() < 3) fail(source_name, line_no, "malformed section header, expected [name]");
+      if (line.back() != ']' || line.size() < 3)
+        fail(source_name, line_no, "malformed section header, expected [name]");
       if (open) {
         finish(cur, source_name);
         out.push_back(cur.m);
@@ -118,7 +120,8 @@ std::vector<Material> parse_materials(std::string_view text, const std::string& 
       fail(source_name, line_no, "unknown key '" + key + "' (known keys: " + names + ")");
     }
     const KeySpec& spec = kKeys[idx];
-    if (cur.seen[idx]) fail(source_name, line_no, "key '" + key + "' given twice in material '" + cur.m.name + "'");
+    if (cur.seen[idx])
+      fail(source_name, line_no, "key '" + key + "' given twice in material '" + cur.m.name + "'");
     double v = 0.0;
     const auto res = std::from_chars(value.data(), value.data() + value.size(), v);
     if (res.ec != std::errc{} || res.ptr != value.data() + value.size()) {

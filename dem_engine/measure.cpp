@@ -30,8 +30,8 @@ double sphere_intersection_volume(double big_r, double small_r, double d) {
   if (d >= rr + r) return 0.0;
   if (d <= std::abs(rr - r)) return sphere_volume(std::min(rr, r));
   const double h = rr + r - d;
-  return std::numbers::pi * h * h * (d * d + 2.0 * d * r - 3.0 * r * r + 2.0 * d * rr + 6.0 * r * rr - 3.0 * rr * rr) /
-         (12.0 * d);
+  return std::numbers::pi * h * h *
+         (d * d + 2.0 * d * r - 3.0 * r * r + 2.0 * d * rr + 6.0 * r * rr - 3.0 * rr * rr) / (12.0 * d);
 }
 
 double solid_volume_in_sphere(const ParticleState& particles, const Box& box, const MeasurementSphere& s,
@@ -44,7 +44,8 @@ double solid_volume_in_sphere(const ParticleState& particles, const Box& box, co
     if (!box.periodic[a]) continue;
     period[a] = hi[a] - lo[a];
     if (!(s.radius < 0.5 * period[a])) {
-      bad("MeasurementSphere.radius", s.radius, "(0, half the periodic period = " + num(0.5 * period[a]) + ") m");
+      bad("MeasurementSphere.radius", s.radius,
+          "(0, half the periodic period = " + num(0.5 * period[a]) + ") m");
     }
   }
   const double c[3] = {s.centre.x, s.centre.y, s.centre.z};
@@ -93,7 +94,8 @@ double sphere_porosity(const ParticleState& particles, const Box& box, const Mea
 }
 
 PorosityMeasurement measure_porosity(const ParticleState& particles, const Box& box,
-                                     const std::vector<MeasurementSphere>& spheres, const ParticleFilter& filter) {
+                                     const std::vector<MeasurementSphere>& spheres,
+                                     const ParticleFilter& filter) {
   PorosityMeasurement m;
   if (spheres.empty()) throw std::invalid_argument("measure_porosity: no measurement sphere given");
   double solid = 0.0, total = 0.0;
@@ -183,7 +185,8 @@ PorosityMeasurement measure_union_porosity(const World& world, const std::vector
 double pillar_measurement_radius(const PillarSphereLayout& l) {
   if (!(l.pillar_radius > 0.0)) bad("PillarSphereLayout.pillar_radius", l.pillar_radius, "(0, inf) m");
   if (!(l.height > 0.0)) bad("PillarSphereLayout.height", l.height, "(0, inf) m");
-  if (!(l.requested_radius > 0.0)) bad("PillarSphereLayout.requested_radius", l.requested_radius, "(0, inf) m");
+  if (!(l.requested_radius > 0.0))
+    bad("PillarSphereLayout.requested_radius", l.requested_radius, "(0, inf) m");
   if (!(l.fit_height >= 0.0)) bad("PillarSphereLayout.fit_height", l.fit_height, "[0, inf) m (0 = height)");
   const double fit = l.fit_height > 0.0 ? l.fit_height : l.height;
   return std::min({l.requested_radius, l.pillar_radius / 3.0, fit / 6.0});
@@ -229,7 +232,8 @@ PillarGeometry measure_pillar_geometry(const ParticleState& p, double centre_x, 
     g.max_radius = std::max(g.max_radius, std::sqrt(q2) + r);
     ++g.particles;
   }
-  if (g.particles == 0) throw std::invalid_argument("measure_pillar_geometry: the filter selects no particle");
+  if (g.particles == 0)
+    throw std::invalid_argument("measure_pillar_geometry: the filter selects no particle");
   g.height = g.z_max - g.z_min;
   g.mean_radius = std::sqrt(2.0 * rho2 / wsum);
   return g;

@@ -79,9 +79,9 @@ void World::Impl::find_pairs(double extra, std::vector<PairSlot>& out) const {
       lo[ua] = axis_lo(box, a);
       const double len = axis_hi(box, a) - lo[ua];
       if (!(len >= 2.0 * cutoff)) {
-        throw std::invalid_argument("periodic box side " + std::to_string(len) + " m on axis " + std::to_string(a) +
-                                    " must be at least 2 x (largest diameter + skin) = " +
-                                    std::to_string(2.0 * cutoff) + " m");
+        throw std::invalid_argument(
+            "periodic box side " + std::to_string(len) + " m on axis " + std::to_string(a) +
+            " must be at least 2 x (largest diameter + skin) = " + std::to_string(2.0 * cutoff) + " m");
       }
       nc[ua] = static_cast<int>(std::floor(len / cutoff));
       cs[ua] = len / nc[ua];
@@ -92,10 +92,11 @@ void World::Impl::find_pairs(double extra, std::vector<PairSlot>& out) const {
       if (!(len / cutoff < 1e8)) {  // also NaN: an exploded particle, not a grid to build
         const auto far = std::abs(*mx) > std::abs(*mn) ? mx : mn;
         const auto i = static_cast<std::size_t>(far - pos[a]->begin());
-        throw std::runtime_error("neighbour list: particle " + std::to_string(i) + " is at " + std::to_string(*far) +
-                                 " m on axis " + std::to_string(a) + ", speed " +
-                                 std::to_string(std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i])) +
-                                 " m/s: the system blew up (time step too large for a crushed contact?)");
+        throw std::runtime_error(
+            "neighbour list: particle " + std::to_string(i) + " is at " + std::to_string(*far) +
+            " m on axis " + std::to_string(a) + ", speed " +
+            std::to_string(std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i])) +
+            " m/s: the system blew up (time step too large for a crushed contact?)");
       }
       cs[ua] = cutoff;
       nc[ua] = static_cast<int>(std::floor(len / cutoff)) + 1;
@@ -258,8 +259,12 @@ void World::Impl::rebuild() {
     std::uint32_t a, b;
     bool use;
   };
-  build_csr(pairs.size(), [&](std::size_t k) { return Ends{pairs[k].i, pairs[k].j, true}; }, pair_start,
-            pair_inc);
+  build_csr(
+      pairs.size(),
+      [&](std::size_t k) {
+        return Ends{pairs[k].i, pairs[k].j, true};
+      },
+      pair_start, pair_inc);
 
   // Blocks: contiguous particle ranges; pairs are sorted by i, so each block's pairs are one range.
   const auto nblk = static_cast<std::size_t>(settings.parallel_blocks);
@@ -272,17 +277,25 @@ void World::Impl::rebuild() {
       std::size_t lo = 0, hi = pairs.size();
       while (lo < hi) {
         const std::size_t mid = (lo + hi) / 2;
-        if (pairs[mid].i < block_lo[b]) lo = mid + 1; else hi = mid;
+        if (pairs[mid].i < block_lo[b])
+          lo = mid + 1;
+        else
+          hi = mid;
       }
       return static_cast<std::uint32_t>(lo);
     }();
   }
   std::vector<std::uint8_t> crosses(pairs.size(), 0);
   for (std::size_t b = 0; b < nblk; ++b) {
-    for (std::uint32_t k = block_pair[b]; k < block_pair[b + 1]; ++k) crosses[k] = pairs[k].j >= block_lo[b + 1];
+    for (std::uint32_t k = block_pair[b]; k < block_pair[b + 1]; ++k)
+      crosses[k] = pairs[k].j >= block_lo[b + 1];
   }
-  build_csr(pairs.size(), [&](std::size_t k) { return Ends{pairs[k].i, pairs[k].j, crosses[k] != 0}; },
-            cross_start, cross_inc);
+  build_csr(
+      pairs.size(),
+      [&](std::size_t k) {
+        return Ends{pairs[k].i, pairs[k].j, crosses[k] != 0};
+      },
+      cross_start, cross_inc);
   pair_out.resize(pairs.size());  // read only where this step wrote it (touch bits), so no re-zeroing
 
   bond_code.resize(bonds.size());
@@ -291,7 +304,9 @@ void World::Impl::rebuild() {
   }
   build_csr(
       bonds.size(),
-      [&](std::size_t k) { return Ends{bonds.a[k], bonds.b[k], bonds.state[k] == BondFailureMode::kIntact}; },
+      [&](std::size_t k) {
+        return Ends{bonds.a[k], bonds.b[k], bonds.state[k] == BondFailureMode::kIntact};
+      },
       bond_start, bond_inc);
   // Fuse each intact bond into the slot of its pair (same particles, same image); the rest are loose.
   pair_bond.assign(pairs.size(), kNoBond);
@@ -319,10 +334,14 @@ void World::Impl::rebuild() {
   }
   loose_bonds.clear();
   for (std::size_t m = 0; m < bonds.size(); ++m) {
-    if (bonds.state[m] == BondFailureMode::kIntact && !fused[m]) loose_bonds.push_back(static_cast<std::uint32_t>(m));
+    if (bonds.state[m] == BondFailureMode::kIntact && !fused[m])
+      loose_bonds.push_back(static_cast<std::uint32_t>(m));
   }
   build_csr(
-      loose_bonds.size(), [&](std::size_t q) { return Ends{bonds.a[loose_bonds[q]], bonds.b[loose_bonds[q]], true}; },
+      loose_bonds.size(),
+      [&](std::size_t q) {
+        return Ends{bonds.a[loose_bonds[q]], bonds.b[loose_bonds[q]], true};
+      },
       loose_start, loose_inc);
   // loose_inc holds positions in loose_bonds; store bond indices instead (order is unchanged: ascending).
   for (auto& inc : loose_inc) inc = (loose_bonds[inc >> 1U] << 1U) | (inc & 1U);
@@ -352,8 +371,9 @@ void World::Impl::rebuild() {
   {
     std::size_t o = 0;
     for (auto& s : wfresh) {
-      while (o < wall_slots.size() && (wall_slots[o].wall < s.wall ||
-                                       (wall_slots[o].wall == s.wall && wall_slots[o].particle < s.particle))) {
+      while (o < wall_slots.size() &&
+             (wall_slots[o].wall < s.wall ||
+              (wall_slots[o].wall == s.wall && wall_slots[o].particle < s.particle))) {
         ++o;
       }
       if (o < wall_slots.size() && wall_slots[o].wall == s.wall && wall_slots[o].particle == s.particle) {

@@ -29,10 +29,10 @@ BondParams make_bond_params(const Material& a, double radius_a, const Material& 
 /// Force and moment carried by a bond, acting on particle B (the opposite acts on A).
 ///   fn > 0 compression (P&C sign), fs ⟂ n, twist = M̄ · n, bend ⟂ n.
 struct BondLoad {
-  double fn = 0.0;   ///< F̄_n [N]
-  Vec3 fs{};         ///< F̄_s [N]
-  double twist = 0.0;///< M̄_twist [N·m]
-  Vec3 bend{};       ///< M̄_bend [N·m]
+  double fn = 0.0;     ///< F̄_n [N]
+  Vec3 fs{};           ///< F̄_s [N]
+  double twist = 0.0;  ///< M̄_twist [N·m]
+  Vec3 bend{};         ///< M̄_bend [N·m]
 };
 
 /// Peak stresses of a bond (P&C 2004 eq. 7): σ̄ = −F̄_n/A + |M̄_bend| R̄/I (tension positive),

@@ -12,9 +12,9 @@ namespace chanfrac::dem {
 /// Bit flags of a particle's group membership (ParticleState::flags).
 enum ParticleFlag : std::uint8_t {
   kFlagNone = 0,
-  kFlagFixed = 1U << 0,   ///< not integrated: position, velocity and spin stay as set by the caller
-  kFlagDriven = 1U << 1,  ///< moves rigidly with wall `driver[i]` (no spin); its force counts on that wall
-  kFlagTracked = 1U << 2, ///< marked for measurements (e.g. plate surface particles); no effect on dynamics
+  kFlagFixed = 1U << 0,    ///< not integrated: position, velocity and spin stay as set by the caller
+  kFlagDriven = 1U << 1,   ///< moves rigidly with wall `driver[i]` (no spin); its force counts on that wall
+  kFlagTracked = 1U << 2,  ///< marked for measurements (e.g. plate surface particles); no effect on dynamics
 };
 
 /// Spheres as a struct of arrays. All SI: m, m/s, rad/s, N, N·m, kg, kg·m².
@@ -26,21 +26,21 @@ enum ParticleFlag : std::uint8_t {
 /// caller-applied loads that persist across steps. `x0..z0` are reference positions for displacement
 /// output; `image_*` count periodic wraps so that the unwrapped position is x + image_x·L_x.
 struct ParticleState {
-  std::vector<double> x, y, z;        ///< position [m]
-  std::vector<double> vx, vy, vz;     ///< velocity [m/s]
-  std::vector<double> wx, wy, wz;     ///< angular velocity [rad/s]
-  std::vector<double> fx, fy, fz;     ///< resultant force of the last step [N]
-  std::vector<double> tx, ty, tz;     ///< resultant torque of the last step [N·m]
-  std::vector<double> ext_fx, ext_fy, ext_fz;  ///< applied force, persistent [N]
-  std::vector<double> ext_tx, ext_ty, ext_tz;  ///< applied torque, persistent [N·m]
-  std::vector<double> radius;         ///< [m]
-  std::vector<double> mass;           ///< physical mass [kg]
-  std::vector<double> inertia;        ///< physical moment of inertia [kg·m²]
-  std::vector<double> density_scale;  ///< inertial scaling factor (≥ 1 when scaled) [-]
-  std::vector<std::uint16_t> material;  ///< index into the World's material list
-  std::vector<std::uint8_t> flags;      ///< ParticleFlag bits
-  std::vector<std::int32_t> driver;     ///< wall index for kFlagDriven particles, else -1
-  std::vector<double> x0, y0, z0;       ///< reference position for displacement [m]
+  std::vector<double> x, y, z;                          ///< position [m]
+  std::vector<double> vx, vy, vz;                       ///< velocity [m/s]
+  std::vector<double> wx, wy, wz;                       ///< angular velocity [rad/s]
+  std::vector<double> fx, fy, fz;                       ///< resultant force of the last step [N]
+  std::vector<double> tx, ty, tz;                       ///< resultant torque of the last step [N·m]
+  std::vector<double> ext_fx, ext_fy, ext_fz;           ///< applied force, persistent [N]
+  std::vector<double> ext_tx, ext_ty, ext_tz;           ///< applied torque, persistent [N·m]
+  std::vector<double> radius;                           ///< [m]
+  std::vector<double> mass;                             ///< physical mass [kg]
+  std::vector<double> inertia;                          ///< physical moment of inertia [kg·m²]
+  std::vector<double> density_scale;                    ///< inertial scaling factor (≥ 1 when scaled) [-]
+  std::vector<std::uint16_t> material;                  ///< index into the World's material list
+  std::vector<std::uint8_t> flags;                      ///< ParticleFlag bits
+  std::vector<std::int32_t> driver;                     ///< wall index for kFlagDriven particles, else -1
+  std::vector<double> x0, y0, z0;                       ///< reference position for displacement [m]
   std::vector<std::int32_t> image_x, image_y, image_z;  ///< periodic wrap counters
 
   [[nodiscard]] std::size_t size() const { return x.size(); }

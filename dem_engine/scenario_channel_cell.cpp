@@ -13,9 +13,9 @@
 
 #include "dem_engine/contact_law.hpp"
 #include "dem_engine/measure.hpp"
+#include "dem_engine/require.hpp"
 #include "dem_engine/specimen.hpp"
 #include "dem_engine/world.hpp"
-#include "dem_engine/require.hpp"
 
 namespace chanfrac::dem {
 namespace {
@@ -139,7 +139,8 @@ VoidFraction void_fraction(const World& world, const Cell& c, const std::vector<
   const ParticleState& p = world.particles();
   // Hash grid of the proppant (wrapped x, y) with cells of the largest diameter.
   double rmax = 0.0;
-  for (std::size_t i = c.proppant_first; i < c.proppant_first + c.proppant_count; ++i) rmax = std::max(rmax, p.radius[i]);
+  for (std::size_t i = c.proppant_first; i < c.proppant_first + c.proppant_count; ++i)
+    rmax = std::max(rmax, p.radius[i]);
   const double h = 2.0 * rmax;
   struct Key {
     long x, y, z;
@@ -209,8 +210,9 @@ VoidFraction void_fraction(const World& world, const Cell& c, const std::vector<
 void measure(const World& world, const Cell& c, ChannelCellStage& s) {
   const ParticleState& p = world.particles();
   const double half = 0.5 * c.l;
-  s.channel_aperture =
-      face_gap(world, c, [&](double x, double y) { return std::min(half - std::abs(x), half - std::abs(y)) <= 0.51 * c.a; });
+  s.channel_aperture = face_gap(world, c, [&](double x, double y) {
+    return std::min(half - std::abs(x), half - std::abs(y)) <= 0.51 * c.a;
+  });
   const double rc2 = (0.75 * c.a) * (0.75 * c.a);
   s.pillar_aperture = face_gap(world, c, [&](double x, double y) { return x * x + y * y <= rc2; });
   s.profile = aperture_profile(world, c);
@@ -348,7 +350,8 @@ double channel_cell_side_nominal(double tau, double pillar_radius) {
 
 double channel_cell_tau(double cell_side, double pillar_radius) {
   if (!(pillar_radius > 0.0)) bad("pillar_radius", pillar_radius, "> 0 m");
-  if (!(cell_side >= 2.0 * pillar_radius * (1.0 - 1e-12))) bad("cell_side", cell_side, ">= 2 x pillar radius");
+  if (!(cell_side >= 2.0 * pillar_radius * (1.0 - 1e-12)))
+    bad("cell_side", cell_side, ">= 2 x pillar radius");
   const double q = std::numbers::pi * (pillar_radius / cell_side) * (pillar_radius / cell_side);
   return q / (1.0 - q);
 }
@@ -366,9 +369,11 @@ void validate(const ChannelCellSpec& s) {
   if (!(s.pillar_height > 0.0)) bad("pillar_height", s.pillar_height, "> 0 m");
   if (!(s.proppant_r_min > 0.0)) bad("proppant_r_min", s.proppant_r_min, "> 0 m");
   if (!(s.proppant_r_max >= s.proppant_r_min)) bad("proppant_r_max", s.proppant_r_max, ">= proppant_r_min");
-  if (!(s.proppant_r_max < 0.5 * s.pillar_height)) bad("proppant_r_max", s.proppant_r_max, "< pillar_height / 2");
+  if (!(s.proppant_r_max < 0.5 * s.pillar_height))
+    bad("proppant_r_max", s.proppant_r_max, "< pillar_height / 2");
   if (!(s.concentration > 0.0)) bad("concentration", s.concentration, "> 0 kg/m2");
-  if (!(s.bond_gap_ratio >= 0.0) || s.bond_gap_ratio > 1.0) bad("bond_gap_ratio", s.bond_gap_ratio, "in [0, 1]");
+  if (!(s.bond_gap_ratio >= 0.0) || s.bond_gap_ratio > 1.0)
+    bad("bond_gap_ratio", s.bond_gap_ratio, "in [0, 1]");
   if (!(s.rock_contact_modulus >= 0.0) || !std::isfinite(s.rock_contact_modulus)) {
     bad("rock_contact_modulus", s.rock_contact_modulus, ">= 0 Pa (0 = the material's value)");
   }
@@ -376,22 +381,28 @@ void validate(const ChannelCellSpec& s) {
   if (s.plate_layers < 2 || s.plate_layers > 100) bad("plate_layers", s.plate_layers, "in [2, 100]");
   if (s.stages.empty()) bad("stages (count)", 0.0, "at least one stage");
   for (std::size_t k = 0; k < s.stages.size(); ++k) {
-    if (!(s.stages[k] > 0.0) || !std::isfinite(s.stages[k])) bad("stages[" + std::to_string(k) + "]", s.stages[k], "> 0 Pa");
+    if (!(s.stages[k] > 0.0) || !std::isfinite(s.stages[k]))
+      bad("stages[" + std::to_string(k) + "]", s.stages[k], "> 0 Pa");
     if (k > 0 && !(s.stages[k] > s.stages[k - 1])) {
       bad("stages[" + std::to_string(k) + "]", s.stages[k], "> the previous stage (strictly increasing)");
     }
   }
-  if (!(s.servo_tolerance > 0.0) || s.servo_tolerance >= 1.0) bad("servo_tolerance", s.servo_tolerance, "in (0, 1)");
+  if (!(s.servo_tolerance > 0.0) || s.servo_tolerance >= 1.0)
+    bad("servo_tolerance", s.servo_tolerance, "in (0, 1)");
   if (!(s.unbalanced_threshold > 0.0)) bad("unbalanced_threshold", s.unbalanced_threshold, "> 0");
   if (s.max_steps_per_stage < 1) bad("max_steps_per_stage", 0.0, ">= 1");
   if (s.check_interval < 1) bad("check_interval", 0.0, ">= 1");
-  if (!(s.servo_relaxation > 0.0) || s.servo_relaxation > 1.0) bad("servo_relaxation", s.servo_relaxation, "in (0, 1]");
+  if (!(s.servo_relaxation > 0.0) || s.servo_relaxation > 1.0)
+    bad("servo_relaxation", s.servo_relaxation, "in (0, 1]");
   if (!(s.platen_max_speed > 0.0)) bad("platen_max_speed", s.platen_max_speed, "> 0 m/s");
   if (!(s.damping >= 0.0) || s.damping >= 1.0) bad("damping", s.damping, "in [0, 1)");
-  if (!(s.timestep_safety > 0.0) || s.timestep_safety > 1.0) bad("timestep_safety", s.timestep_safety, "in (0, 1]");
+  if (!(s.timestep_safety > 0.0) || s.timestep_safety > 1.0)
+    bad("timestep_safety", s.timestep_safety, "in (0, 1]");
   if (s.threads < 0) bad("threads", s.threads, ">= 0");
-  if (s.proppant.name.empty() && s.proppant.contact_modulus == 0.0) bad("proppant.contact_modulus", 0.0, "set (material not given)");
-  if (s.rock.name.empty() && s.rock.contact_modulus == 0.0) bad("rock.contact_modulus", 0.0, "set (material not given)");
+  if (s.proppant.name.empty() && s.proppant.contact_modulus == 0.0)
+    bad("proppant.contact_modulus", 0.0, "set (material not given)");
+  if (s.rock.name.empty() && s.rock.contact_modulus == 0.0)
+    bad("rock.contact_modulus", 0.0, "set (material not given)");
   validate(s.proppant);
   validate(s.rock);
   const double phi = s.concentration / (s.proppant.density * s.pillar_height);
@@ -469,10 +480,10 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   res.rock_bonds = install_bonds(world, 0, res.rock_particles, 1e-3 * R).bonds;
 
   // ---- pillar: radius expansion in the mould, then bonds --------------------------------------------
-  const PackResult pack = pack_by_radius_expansion(
-      pillar_pack_spec(c.r, h0, spec.proppant_r_min, spec.proppant_r_max, res.target_solid_fraction, spec.proppant,
-                       {spec.pack_growth_stages, spec.pack_relax_ratio, spec.pack_max_steps_per_stage,
-                        spec.pack_max_final_steps, spec.threads, spec.seed}));
+  const PackResult pack = pack_by_radius_expansion(pillar_pack_spec(
+      c.r, h0, spec.proppant_r_min, spec.proppant_r_max, res.target_solid_fraction, spec.proppant,
+      {spec.pack_growth_stages, spec.pack_relax_ratio, spec.pack_max_steps_per_stage,
+       spec.pack_max_final_steps, spec.threads, spec.seed}));
   res.pack_converged = pack.converged;
   res.pack_steps = pack.steps;
   double solid = 0.0, rsum = 0.0;
@@ -486,7 +497,8 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   c.proppant_first = add_spheres(world, pack.spheres, kProppant, kFlagNone);
   c.proppant_count = pack.spheres.size();
   res.proppant_particles = c.proppant_count;
-  const BondReport br = install_bonds(world, c.proppant_first, c.proppant_count, spec.bond_gap_ratio * r_mean);
+  const BondReport br =
+      install_bonds(world, c.proppant_first, c.proppant_count, spec.bond_gap_ratio * r_mean);
   res.initial_bonds = br.bonds;
   res.bond_coordination = br.coordination;
 
@@ -510,7 +522,8 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   // ---- before loading -------------------------------------------------------------------------------
   measure(world, c, res.initial);
   res.setup_seconds = seconds_since(t_start);
-  const auto report = [&](std::size_t k, double target, double ratio, std::size_t steps, const ChannelCellStage* done) {
+  const auto report = [&](std::size_t k, double target, double ratio, std::size_t steps,
+                          const ChannelCellStage* done) {
     if (!progress) return;
     ChannelCellProgress pr;
     pr.stage = k;
@@ -535,8 +548,8 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
     const auto t_stage = Clock::now();
     const double target = spec.stages[k];
     if (spec.density_scaling && k > 0) {
-      res.max_density_scale =
-          std::max(res.max_density_scale, world.apply_density_scaling(res.timestep / spec.timestep_safety, true));
+      res.max_density_scale = std::max(
+          res.max_density_scale, world.apply_density_scaling(res.timestep / spec.timestep_safety, true));
     } else if (!spec.density_scaling && k > 0) {
       const double dt = std::min(res.timestep, spec.timestep_safety * world.critical_timestep());
       res.timestep = dt;

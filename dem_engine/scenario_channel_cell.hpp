@@ -87,28 +87,28 @@ class World;
 /// Inputs of one channel-cell run. SI units; defaults are the paper's geometry with a coarse rock.
 struct ChannelCellSpec {
   // ---- geometry --------------------------------------------------------------------------------
-  double tau = 0.75;             ///< nominal τ = t_p/t_f, in (0, π/(4 − π)] [-]
-  double pillar_radius = 5e-3;   ///< r [m] (paper: 10 mm pillar diameter)
-  double pillar_height = 6e-3;   ///< h0 = w0 [m]
+  double tau = 0.75;            ///< nominal τ = t_p/t_f, in (0, π/(4 − π)] [-]
+  double pillar_radius = 5e-3;  ///< r [m] (paper: 10 mm pillar diameter)
+  double pillar_height = 6e-3;  ///< h0 = w0 [m]
 
   // ---- proppant pillar ---------------------------------------------------------------------------
-  Material proppant{};                 ///< paper Table 2 (data/materials/paper.mat [proppant])
-  double proppant_r_min = 0.42e-3;     ///< [m] (20/40: 0.42–0.84 mm radius)
-  double proppant_r_max = 0.84e-3;     ///< [m]
-  double concentration = 8.0;          ///< c, areal mass over the pillar footprint [kg/m²]
-  double bond_gap_ratio = 0.1;         ///< bond if gap ≤ ratio × mean proppant radius [-]
-  int pack_growth_stages = 10;         ///< radius expansion stages (PackSpec::growth_stages)
-  double pack_relax_ratio = 1e-3;      ///< PackSpec::relax_ratio [-]
+  Material proppant{};              ///< paper Table 2 (data/materials/paper.mat [proppant])
+  double proppant_r_min = 0.42e-3;  ///< [m] (20/40: 0.42–0.84 mm radius)
+  double proppant_r_max = 0.84e-3;  ///< [m]
+  double concentration = 8.0;       ///< c, areal mass over the pillar footprint [kg/m²]
+  double bond_gap_ratio = 0.1;      ///< bond if gap ≤ ratio × mean proppant radius [-]
+  int pack_growth_stages = 10;      ///< radius expansion stages (PackSpec::growth_stages)
+  double pack_relax_ratio = 1e-3;   ///< PackSpec::relax_ratio [-]
   std::size_t pack_max_steps_per_stage = 20000;
   std::size_t pack_max_final_steps = 100000;
 
   // ---- rock plates --------------------------------------------------------------------------------
-  Material rock{};                     ///< paper Table 1 (data/materials/paper.mat [rock])
+  Material rock{};  ///< paper Table 1 (data/materials/paper.mat [rock])
   /// E_c of the rock contacts [Pa] (the caller computes it from the target E and the calibration);
   /// the rock bond modulus Ē_c is scaled by the same factor. 0 = use rock.contact_modulus as given.
   double rock_contact_modulus = 0.0;
-  double rock_radius = 1e-3;           ///< R_rock [m] (paper: 0.2 mm; coarsened, see resolution study)
-  int plate_layers = 5;                ///< L ≥ 2 BCC layers per plate (odd: both faces corner layers)
+  double rock_radius = 1e-3;  ///< R_rock [m] (paper: 0.2 mm; coarsened, see resolution study)
+  int plate_layers = 5;       ///< L ≥ 2 BCC layers per plate (odd: both faces corner layers)
   /// true: keep the nominal cell side l of τ exactly and fit the rock radius to it instead,
   /// R = l √3 / (4 n) with n = max(2, round(l / a(rock_radius))) (raised while l < 2r is impossible:
   /// l ≥ 2r always holds for τ ≤ π/(4 − π)); the actual τ then equals the nominal one. Without it the
@@ -121,93 +121,93 @@ struct ChannelCellSpec {
   double servo_tolerance = 0.005;      ///< |σ_top − σ_k| < tol σ_k [-]
   double unbalanced_threshold = 1e-4;  ///< unbalanced-force ratio below this [-]
   std::size_t max_steps_per_stage = 200000;
-  std::size_t check_interval = 100;    ///< steps between equilibrium checks
-  double servo_relaxation = 0.2;       ///< α of the servo gain, (0, 1] [-]
-  double platen_max_speed = 0.5;       ///< |v| limit of the servo platen [m/s]
-  double damping = 0.7;                ///< local (Cundall) damping α [-]
-  bool density_scaling = true;         ///< quasi-static inertia scaling (recorded)
-  double timestep_safety = 0.8;        ///< Δt = safety × critical step [-]
+  std::size_t check_interval = 100;  ///< steps between equilibrium checks
+  double servo_relaxation = 0.2;     ///< α of the servo gain, (0, 1] [-]
+  double platen_max_speed = 0.5;     ///< |v| limit of the servo platen [m/s]
+  double damping = 0.7;              ///< local (Cundall) damping α [-]
+  bool density_scaling = true;       ///< quasi-static inertia scaling (recorded)
+  double timestep_safety = 0.8;      ///< Δt = safety × critical step [-]
 
-  int threads = 1;                     ///< OpenMP threads of the World (results do not depend on it)
+  int threads = 1;  ///< OpenMP threads of the World (results do not depend on it)
   std::uint64_t seed = 1;
 };
 
 /// A point of the aperture profile: distance from the pillar axis along a centre line and the gap.
 struct ApertureSample {
-  double distance = 0.0;  ///< [m]
-  double gap = 0.0;       ///< [m]
+  double distance = 0.0;    ///< [m]
+  double gap = 0.0;         ///< [m]
   std::size_t samples = 0;  ///< surface particles (top + bottom) in the bin
 };
 
 /// Measurements at one stress stage (or before loading). SI.
 struct ChannelCellStage {
-  double target_stress = 0.0;       ///< σ_k [Pa] (0 before loading)
-  double platen_stress = 0.0;       ///< top platen σ over l² [Pa]
+  double target_stress = 0.0;         ///< σ_k [Pa] (0 before loading)
+  double platen_stress = 0.0;         ///< top platen σ over l² [Pa]
   double bottom_platen_stress = 0.0;  ///< fixed bottom platen σ over l² [Pa]
-  double porosity = 0.0;            ///< pillar void fraction, mean over the measurement spheres [-]
-  double porosity_stddev = 0.0;     ///< spread over the spheres [-]
+  double porosity = 0.0;              ///< pillar void fraction, mean over the measurement spheres [-]
+  double porosity_stddev = 0.0;       ///< spread over the spheres [-]
   /// 1 − Σ lens volumes / sphere volume (measure_porosity): counts particle–particle overlaps twice, so
   /// it falls below `porosity` as the soft proppant overlaps and turns negative under heavy closure [-]
   double porosity_lens = 0.0;
-  double measurement_radius = 0.0;  ///< radius of the measurement spheres used [m]
-  double channel_aperture = 0.0;    ///< w_f at the cell boundary lines [m]
-  double pillar_aperture = 0.0;     ///< gap at the pillar axis [m]
-  std::vector<ApertureSample> profile;  ///< gap vs distance from the axis (Fig. 9)
-  double pillar_height = 0.0;       ///< P99(z + r) − P1(z − r) of the proppant [m]
-  double pillar_radius = 0.0;       ///< √(2 ⟨ρ²⟩) of the proppant centres [m]
+  double measurement_radius = 0.0;        ///< radius of the measurement spheres used [m]
+  double channel_aperture = 0.0;          ///< w_f at the cell boundary lines [m]
+  double pillar_aperture = 0.0;           ///< gap at the pillar axis [m]
+  std::vector<ApertureSample> profile;    ///< gap vs distance from the axis (Fig. 9)
+  double pillar_height = 0.0;             ///< P99(z + r) − P1(z − r) of the proppant [m]
+  double pillar_radius = 0.0;             ///< √(2 ⟨ρ²⟩) of the proppant centres [m]
   std::size_t tensile_failures = 0;       ///< cumulative, proppant bonds
   std::size_t shear_failures = 0;         ///< cumulative, proppant bonds
   std::size_t rock_tensile_failures = 0;  ///< cumulative, rock bonds
   std::size_t rock_shear_failures = 0;    ///< cumulative, rock bonds
-  double unbalanced_ratio = 0.0;    ///< at the end of the stage [-]
-  std::size_t steps = 0;            ///< steps of this stage
-  bool converged = false;           ///< both equilibrium criteria met within max_steps_per_stage
-  double wall_seconds = 0.0;        ///< elapsed time of the stage [s]
+  double unbalanced_ratio = 0.0;          ///< at the end of the stage [-]
+  std::size_t steps = 0;                  ///< steps of this stage
+  bool converged = false;                 ///< both equilibrium criteria met within max_steps_per_stage
+  double wall_seconds = 0.0;              ///< elapsed time of the stage [s]
 };
 
 /// Everything a run produces. SI.
 struct ChannelCellResult {
-  double cell_side = 0.0;          ///< l [m]
-  double tau_actual = 0.0;         ///< τ of the built cell (Eq. 5 with the actual l) [-]
-  double lattice_constant = 0.0;   ///< a = 4 R_rock/√3 [m]
-  double rock_radius = 0.0;        ///< R_rock used (spec.rock_radius, or fitted to l) [m]
-  double plate_thickness = 0.0;    ///< 2R + (L − 1) a/2 [m]
+  double cell_side = 0.0;              ///< l [m]
+  double tau_actual = 0.0;             ///< τ of the built cell (Eq. 5 with the actual l) [-]
+  double lattice_constant = 0.0;       ///< a = 4 R_rock/√3 [m]
+  double rock_radius = 0.0;            ///< R_rock used (spec.rock_radius, or fitted to l) [m]
+  double plate_thickness = 0.0;        ///< 2R + (L − 1) a/2 [m]
   double target_solid_fraction = 0.0;  ///< c / (ρ_s h0) [-]
   double pack_solid_fraction = 0.0;    ///< Σ (4/3) π r³ / (π r² h0) of the pillar as built [-]
   bool pack_converged = false;
   std::size_t pack_steps = 0;
   std::size_t rock_particles = 0;
   std::size_t proppant_particles = 0;
-  std::size_t initial_bonds = 0;        ///< proppant–proppant bonds installed
-  std::size_t rock_bonds = 0;           ///< bonds inside the two plates
-  double bond_coordination = 0.0;       ///< mean proppant bonds per proppant particle [-]
-  double rock_contact_modulus = 0.0;    ///< E_c used for the rock [Pa]
-  double rock_bond_modulus = 0.0;       ///< Ē_c used for the rock bonds [Pa]
-  double timestep = 0.0;                ///< Δt [s]
-  double max_density_scale = 1.0;       ///< largest inertia factor (1 = no scaling) [-]
-  ChannelCellStage initial;             ///< before loading (stress 0, after bond installation)
+  std::size_t initial_bonds = 0;      ///< proppant–proppant bonds installed
+  std::size_t rock_bonds = 0;         ///< bonds inside the two plates
+  double bond_coordination = 0.0;     ///< mean proppant bonds per proppant particle [-]
+  double rock_contact_modulus = 0.0;  ///< E_c used for the rock [Pa]
+  double rock_bond_modulus = 0.0;     ///< Ē_c used for the rock bonds [Pa]
+  double timestep = 0.0;              ///< Δt [s]
+  double max_density_scale = 1.0;     ///< largest inertia factor (1 = no scaling) [-]
+  ChannelCellStage initial;           ///< before loading (stress 0, after bond installation)
   /// One per ChannelCellSpec::stages, except when the plate faces meet over the pillar (the pillar is
   /// crushed flat, e.g. τ = 0.03 carries 34 σ): loading stops there and that stage and the later ones
   /// are not recorded (closed_at_stress says where).
   std::vector<ChannelCellStage> stages;
-  double closed_at_stress = 0.0;        ///< target σ at which the plates met [Pa]; 0 = never
+  double closed_at_stress = 0.0;  ///< target σ at which the plates met [Pa]; 0 = never
   std::size_t total_steps = 0;
-  double setup_seconds = 0.0;           ///< packing and assembly [s]
-  double wall_seconds = 0.0;            ///< whole run [s]
+  double setup_seconds = 0.0;  ///< packing and assembly [s]
+  double wall_seconds = 0.0;   ///< whole run [s]
 };
 
 /// Progress of a run, reported after the setup, every `check_interval` steps and at each stage end.
 struct ChannelCellProgress {
-  std::size_t stage = 0;           ///< index into spec.stages of the stage running
+  std::size_t stage = 0;  ///< index into spec.stages of the stage running
   std::size_t stage_count = 0;
-  double target_stress = 0.0;      ///< [Pa]
-  double platen_stress = 0.0;      ///< [Pa]
-  double unbalanced_ratio = 0.0;   ///< last check [-]
+  double target_stress = 0.0;     ///< [Pa]
+  double platen_stress = 0.0;     ///< [Pa]
+  double unbalanced_ratio = 0.0;  ///< last check [-]
   std::size_t stage_steps = 0;
   std::size_t particles = 0;
-  bool stage_done = false;         ///< this report closes the stage; `done_stage` is filled
+  bool stage_done = false;  ///< this report closes the stage; `done_stage` is filled
   const ChannelCellStage* done_stage = nullptr;
-  const World* world = nullptr;    ///< the simulation, for snapshots (valid during the call only)
+  const World* world = nullptr;  ///< the simulation, for snapshots (valid during the call only)
 };
 using ChannelCellCallback = std::function<void(const ChannelCellProgress&)>;
 

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "dem_engine/measure.hpp"
+#include "dem_engine/require.hpp"
 #include "dem_engine/specimen.hpp"
 #include "dem_engine/world.hpp"
-#include "dem_engine/require.hpp"
 
 namespace chanfrac::dem {
 namespace {
@@ -37,19 +37,23 @@ void validate(const PillarSpec& s) {
   if (phi < 0.05 || phi > 0.66) {
     bad("concentration / (proppant density x pillar height)", phi, "in [0.05, 0.66] (pack solid fraction)");
   }
-  if (!(s.bond_gap_ratio >= 0.0 && s.bond_gap_ratio <= 1.0)) bad("bond_gap_ratio", s.bond_gap_ratio, "in [0, 1]");
+  if (!(s.bond_gap_ratio >= 0.0 && s.bond_gap_ratio <= 1.0))
+    bad("bond_gap_ratio", s.bond_gap_ratio, "in [0, 1]");
   if (!(s.platen_friction >= 0.0)) bad("platen_friction", s.platen_friction, ">= 0");
   if (!(s.strain_rate > 0.0) || !std::isfinite(s.strain_rate)) bad("strain_rate", s.strain_rate, "> 0 1/s");
   if (!(s.max_stress > 0.0)) bad("max_stress", s.max_stress, "> 0 Pa");
   if (!(s.max_strain > 0.0 && s.max_strain < 0.95)) bad("max_strain", s.max_strain, "in (0, 0.95)");
   for (std::size_t k = 0; k < s.porosity_stresses.size(); ++k) {
-    if (!(s.porosity_stresses[k] > 0.0) || (k > 0 && !(s.porosity_stresses[k] > s.porosity_stresses[k - 1]))) {
-      bad("porosity_stresses[" + std::to_string(k) + "]", s.porosity_stresses[k], "> 0 and strictly increasing");
+    if (!(s.porosity_stresses[k] > 0.0) ||
+        (k > 0 && !(s.porosity_stresses[k] > s.porosity_stresses[k - 1]))) {
+      bad("porosity_stresses[" + std::to_string(k) + "]", s.porosity_stresses[k],
+          "> 0 and strictly increasing");
     }
   }
   if (s.sample_interval < 1) bad("sample_interval", 0.0, ">= 1");
   if (!(s.damping >= 0.0 && s.damping < 1.0)) bad("damping", s.damping, "in [0, 1)");
-  if (!(s.timestep_safety > 0.0 && s.timestep_safety <= 1.0)) bad("timestep_safety", s.timestep_safety, "in (0, 1]");
+  if (!(s.timestep_safety > 0.0 && s.timestep_safety <= 1.0))
+    bad("timestep_safety", s.timestep_safety, "in (0, 1]");
   if (s.threads < 0) bad("threads", s.threads, ">= 0");
 }
 
@@ -149,7 +153,8 @@ PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress) 
   while (true) {
     w.step(spec.sample_interval);
     res.steps += spec.sample_interval;
-    if (++samples % 10 == 0) res.max_density_scale = std::max(res.max_density_scale, w.apply_density_scaling(dt_p));
+    if (++samples % 10 == 0)
+      res.max_density_scale = std::max(res.max_density_scale, w.apply_density_scaling(dt_p));
     PillarSample s;
     s.step = w.step_count();
     const double gap = w.wall(w_top).point.z - w.wall(w_bottom).point.z;
@@ -160,13 +165,15 @@ PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress) 
     s.shear_failures = w.shear_failure_count();
     s.unbalanced_ratio = w.unbalanced_force_ratio();
     res.curve.push_back(s);
-    if (s.tensile_failures + s.shear_failures > 0 && res.first_failure_index == std::numeric_limits<std::size_t>::max()) {
+    if (s.tensile_failures + s.shear_failures > 0 &&
+        res.first_failure_index == std::numeric_limits<std::size_t>::max()) {
       res.first_failure_index = res.curve.size() - 1;
     }
     if (progress) progress({&res.curve.back(), nullptr, n, &w});
     const bool done_stress = s.stress >= spec.max_stress;
     const bool done_strain = s.strain >= spec.max_strain;
-    while (next_porosity < spec.porosity_stresses.size() && s.stress >= spec.porosity_stresses[next_porosity]) {
+    while (next_porosity < spec.porosity_stresses.size() &&
+           s.stress >= spec.porosity_stresses[next_porosity]) {
       // One measurement per crossing; several thresholds passed in one interval share it.
       std::size_t last = next_porosity;
       while (last + 1 < spec.porosity_stresses.size() && s.stress >= spec.porosity_stresses[last + 1]) ++last;
@@ -179,7 +186,8 @@ PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress) 
       break;
     }
   }
-  if (res.first_failure_index == std::numeric_limits<std::size_t>::max()) res.first_failure_index = res.curve.size();
+  if (res.first_failure_index == std::numeric_limits<std::size_t>::max())
+    res.first_failure_index = res.curve.size();
   res.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return res;
 }

@@ -42,21 +42,21 @@ class World;
 
 /// Inputs of one pillar compression. SI.
 struct PillarSpec {
-  Material proppant{};               ///< paper Table 2 (data/materials/paper.mat [proppant])
-  double r_min = 0.42e-3;            ///< [m] (20/40: 0.42–0.84 mm radius)
-  double r_max = 0.84e-3;            ///< [m]
-  double pillar_radius = 5e-3;       ///< r [m] (paper: 10 mm diameter)
-  double pillar_height = 6e-3;       ///< h0 [m]
-  double concentration = 8.0;        ///< c [kg/m²]
-  double bond_gap_ratio = 0.1;       ///< bond if gap ≤ ratio × mean radius [-]
+  Material proppant{};          ///< paper Table 2 (data/materials/paper.mat [proppant])
+  double r_min = 0.42e-3;       ///< [m] (20/40: 0.42–0.84 mm radius)
+  double r_max = 0.84e-3;       ///< [m]
+  double pillar_radius = 5e-3;  ///< r [m] (paper: 10 mm diameter)
+  double pillar_height = 6e-3;  ///< h0 [m]
+  double concentration = 8.0;   ///< c [kg/m²]
+  double bond_gap_ratio = 0.1;  ///< bond if gap ≤ ratio × mean radius [-]
   int pack_growth_stages = 10;
   double pack_relax_ratio = 1e-3;
   std::size_t pack_max_steps_per_stage = 20000;
   std::size_t pack_max_final_steps = 100000;
-  double platen_friction = 0.5;      ///< [-]
-  double strain_rate = 20.0;         ///< ε̇ [1/s]
-  double max_stress = 50e6;          ///< stop at this top-platen stress [Pa]
-  double max_strain = 0.8;           ///< or at this strain [-]
+  double platen_friction = 0.5;  ///< [-]
+  double strain_rate = 20.0;     ///< ε̇ [1/s]
+  double max_stress = 50e6;      ///< stop at this top-platen stress [Pa]
+  double max_strain = 0.8;       ///< or at this strain [-]
   std::vector<double> porosity_stresses{5e6, 10e6, 15e6, 20e6, 25e6, 30e6, 35e6, 40e6, 45e6, 50e6};  ///< [Pa]
   std::size_t sample_interval = 100;
   double damping = 0.7;
@@ -68,9 +68,9 @@ struct PillarSpec {
 /// One curve point.
 struct PillarSample {
   std::uint64_t step = 0;
-  double strain = 0.0;               ///< (h0 − gap)/h0 [-]
-  double stress = 0.0;               ///< top platen force / (π r²) [Pa]
-  double bottom_stress = 0.0;        ///< bottom platen alike [Pa]
+  double strain = 0.0;         ///< (h0 − gap)/h0 [-]
+  double stress = 0.0;         ///< top platen force / (π r²) [Pa]
+  double bottom_stress = 0.0;  ///< bottom platen alike [Pa]
   std::size_t tensile_failures = 0;
   std::size_t shear_failures = 0;
   double unbalanced_ratio = 0.0;
@@ -78,33 +78,33 @@ struct PillarSample {
 
 /// Measurements at a porosity stress (and at the start, stress 0).
 struct PillarState {
-  double target_stress = 0.0;        ///< the porosity_stresses value passed (0 = start; the end: max reached) [Pa]
-  double stress = 0.0;               ///< top platen [Pa]
+  double target_stress = 0.0;  ///< the porosity_stresses value passed (0 = start; the end: max reached) [Pa]
+  double stress = 0.0;         ///< top platen [Pa]
   double strain = 0.0;
-  double porosity = 0.0;             ///< union void fraction, mean over the 81 spheres [-]
+  double porosity = 0.0;  ///< union void fraction, mean over the 81 spheres [-]
   double porosity_stddev = 0.0;
-  double porosity_lens = 0.0;        ///< lens-volume sum (overlaps twice) [-]
-  double measurement_radius = 0.0;   ///< [m]
-  double height = 0.0;               ///< pillar height (particle extremes) [m]
-  double mean_radius = 0.0;          ///< spreading radius √(2⟨ρ²⟩) [m]
+  double porosity_lens = 0.0;       ///< lens-volume sum (overlaps twice) [-]
+  double measurement_radius = 0.0;  ///< [m]
+  double height = 0.0;              ///< pillar height (particle extremes) [m]
+  double mean_radius = 0.0;         ///< spreading radius √(2⟨ρ²⟩) [m]
   std::size_t tensile_failures = 0;
   std::size_t shear_failures = 0;
-  double max_bond_sigma = 0.0;       ///< largest σ̄ (tension positive) over the intact bonds [Pa]
-  double max_bond_tau = 0.0;         ///< largest τ̄ over the intact bonds [Pa]
+  double max_bond_sigma = 0.0;  ///< largest σ̄ (tension positive) over the intact bonds [Pa]
+  double max_bond_tau = 0.0;    ///< largest τ̄ over the intact bonds [Pa]
 };
 
 struct PillarResult {
   double target_solid_fraction = 0.0;
   double pack_solid_fraction = 0.0;
   bool pack_converged = false;
-  double pack_max_overlap = 0.0;     ///< / mean radius [-]
+  double pack_max_overlap = 0.0;  ///< / mean radius [-]
   std::size_t particles = 0;
   std::size_t bonds = 0;
   double bond_coordination = 0.0;
   double timestep = 0.0;
   double max_density_scale = 1.0;
   std::vector<PillarSample> curve;
-  std::vector<PillarState> states;   ///< start, each porosity stress passed, and the end
+  std::vector<PillarState> states;  ///< start, each porosity stress passed, and the end
   bool reached_max_stress = false;
   std::size_t first_failure_index = 0;  ///< curve index of the first bond failure (curve.size() if none)
   std::size_t steps = 0;
@@ -116,7 +116,7 @@ struct PillarProgress {
   const PillarSample* sample = nullptr;
   const PillarState* state = nullptr;  ///< set when a porosity state was just measured
   std::size_t particles = 0;
-  const World* world = nullptr;        ///< the simulation, for snapshots (valid during the call only)
+  const World* world = nullptr;  ///< the simulation, for snapshots (valid during the call only)
 };
 using PillarCallback = std::function<void(const PillarProgress&)>;
 

@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem_engine/require.hpp"
 #include "dem_engine/specimen.hpp"
 #include "dem_engine/world.hpp"
-#include "dem_engine/require.hpp"
 
 namespace chanfrac::dem {
 namespace {
@@ -85,10 +85,12 @@ void validate(const TriaxialSpec& s) {
   if (!(s.contact_modulus >= 0.0) || !std::isfinite(s.contact_modulus)) {
     bad("contact_modulus", s.contact_modulus, ">= 0 Pa (0 = the material's value)");
   }
-  if (!(s.particle_radius > 0.0) || !std::isfinite(s.particle_radius)) bad("particle_radius", s.particle_radius, "> 0 m");
+  if (!(s.particle_radius > 0.0) || !std::isfinite(s.particle_radius))
+    bad("particle_radius", s.particle_radius, "> 0 m");
   if (!(s.diameter >= 8.0 * s.particle_radius)) bad("diameter", s.diameter, ">= 8 particle radii");
   if (!(s.height >= 8.0 * s.particle_radius)) bad("height", s.height, ">= 8 particle radii");
-  if (!(s.radius_jitter >= 0.0 && s.radius_jitter < 0.5)) bad("radius_jitter", s.radius_jitter, "in [0, 0.5)");
+  if (!(s.radius_jitter >= 0.0 && s.radius_jitter < 0.5))
+    bad("radius_jitter", s.radius_jitter, "in [0, 0.5)");
   if (!(s.confining_stress >= 0.0) || !std::isfinite(s.confining_stress)) {
     bad("confining_stress", s.confining_stress, ">= 0 Pa");
   }
@@ -102,7 +104,8 @@ void validate(const TriaxialSpec& s) {
   }
   if (s.sample_interval < 1) bad("sample_interval", 0.0, ">= 1");
   if (!(s.damping >= 0.0 && s.damping < 1.0)) bad("damping", s.damping, "in [0, 1)");
-  if (!(s.timestep_safety > 0.0 && s.timestep_safety <= 1.0)) bad("timestep_safety", s.timestep_safety, "in (0, 1]");
+  if (!(s.timestep_safety > 0.0 && s.timestep_safety <= 1.0))
+    bad("timestep_safety", s.timestep_safety, "in (0, 1]");
   if (s.threads < 0) bad("threads", s.threads, ">= 0");
 }
 
@@ -267,7 +270,9 @@ TriaxialResult run_triaxial(const TriaxialSpec& spec, const TriaxialCallback& pr
   std::vector<double> ea, eap, er, q;
   for (std::size_t k = 0; k <= peak_index; ++k) {
     const TriaxialSample& s = res.curve[k];
-    if (s.deviator < spec.e_window_lo * res.peak_deviator || s.deviator > spec.e_window_hi * res.peak_deviator) continue;
+    if (s.deviator < spec.e_window_lo * res.peak_deviator ||
+        s.deviator > spec.e_window_hi * res.peak_deviator)
+      continue;
     ea.push_back(s.axial_strain);
     eap.push_back(s.axial_strain_platen);
     er.push_back(s.radial_strain);
@@ -298,9 +303,10 @@ CalibrationResult calibrate_rock(const CalibrationSpec& spec, const CalibrationC
     CalibrationIterate iter{ec, run_triaxial(t)};
     const double e = iter.result.young_modulus;
     if (!std::isfinite(e) || !(e > 0.0)) {
-      throw std::runtime_error("calibrate_rock: the triaxial test at E_c = " + std::to_string(ec) +
-                               " Pa gave no modulus (too few curve points in the E window; lower the strain rate "
-                               "or the sample interval)");
+      throw std::runtime_error(
+          "calibrate_rock: the triaxial test at E_c = " + std::to_string(ec) +
+          " Pa gave no modulus (too few curve points in the E window; lower the strain rate "
+          "or the sample interval)");
     }
     out.iterates.push_back(iter);
     if (progress) progress(out.iterates.back());

@@ -49,24 +49,24 @@ namespace chanfrac::dem {
 
 /// Inputs of one triaxial test. SI.
 struct TriaxialSpec {
-  Material rock{};                 ///< paper Table 1 (data/materials/paper.mat [rock])
-  double contact_modulus = 0.0;    ///< E_c [Pa]; Ē_c scaled by the same factor; 0 = rock's own value
-  double particle_radius = 1e-3;   ///< R [m]
-  double radius_jitter = 0.0;      ///< BccCylinderSpec::radius_jitter [-]
-  double diameter = 25e-3;         ///< D [m] (paper: 25 mm)
-  double height = 50e-3;           ///< H [m] (paper: 50 mm)
-  double confining_stress = 0.0;   ///< σ3 [Pa], ≥ 0 (0 = unconfined)
-  int lateral_walls = 24;          ///< N of the confining polygon, ≥ 8
-  double platen_friction = 0.0;    ///< μ of the platens [-]
-  double strain_rate = 1.0;        ///< ε̇ [1/s] (platen-based)
-  double max_strain = 0.03;        ///< stop at this axial strain [-]
-  double stop_fraction = 0.8;      ///< stop once q < fraction × peak after the peak [-]
-  double e_window_lo = 0.1;        ///< E fit window, fractions of the peak deviator [-]
+  Material rock{};                ///< paper Table 1 (data/materials/paper.mat [rock])
+  double contact_modulus = 0.0;   ///< E_c [Pa]; Ē_c scaled by the same factor; 0 = rock's own value
+  double particle_radius = 1e-3;  ///< R [m]
+  double radius_jitter = 0.0;     ///< BccCylinderSpec::radius_jitter [-]
+  double diameter = 25e-3;        ///< D [m] (paper: 25 mm)
+  double height = 50e-3;          ///< H [m] (paper: 50 mm)
+  double confining_stress = 0.0;  ///< σ3 [Pa], ≥ 0 (0 = unconfined)
+  int lateral_walls = 24;         ///< N of the confining polygon, ≥ 8
+  double platen_friction = 0.0;   ///< μ of the platens [-]
+  double strain_rate = 1.0;       ///< ε̇ [1/s] (platen-based)
+  double max_strain = 0.03;       ///< stop at this axial strain [-]
+  double stop_fraction = 0.8;     ///< stop once q < fraction × peak after the peak [-]
+  double e_window_lo = 0.1;       ///< E fit window, fractions of the peak deviator [-]
   double e_window_hi = 0.5;
-  std::size_t sample_interval = 50;            ///< steps between curve points
+  std::size_t sample_interval = 50;  ///< steps between curve points
   std::size_t max_consolidation_steps = 50000;
-  double damping = 0.7;            ///< local damping α [-]
-  double timestep_safety = 0.8;    ///< Δt = safety × critical step [-]
+  double damping = 0.7;          ///< local damping α [-]
+  double timestep_safety = 0.8;  ///< Δt = safety × critical step [-]
   int threads = 1;
   std::uint64_t seed = 1;
 };
@@ -89,23 +89,23 @@ struct TriaxialSample {
 struct TriaxialResult {
   std::size_t particles = 0;
   std::size_t bonds = 0;
-  double coordination = 0.0;         ///< bonds per particle [-]
-  double contact_modulus = 0.0;      ///< E_c used [Pa]
-  double bond_modulus = 0.0;         ///< Ē_c used [Pa]
-  double timestep = 0.0;             ///< Δt [s]
-  double strain_per_step = 0.0;      ///< ε̇ Δt [-]
+  double coordination = 0.0;     ///< bonds per particle [-]
+  double contact_modulus = 0.0;  ///< E_c used [Pa]
+  double bond_modulus = 0.0;     ///< Ē_c used [Pa]
+  double timestep = 0.0;         ///< Δt [s]
+  double strain_per_step = 0.0;  ///< ε̇ Δt [-]
   std::size_t consolidation_steps = 0;
-  bool consolidated = true;          ///< consolidation criteria met (true when σ3 = 0)
+  bool consolidated = true;  ///< consolidation criteria met (true when σ3 = 0)
   std::vector<TriaxialSample> curve;
-  double young_modulus = 0.0;        ///< E (gauge strain) [Pa]
-  double young_modulus_platen = 0.0; ///< E (platen strain) [Pa]
-  double poisson_ratio = 0.0;        ///< ν [-]
-  std::size_t fit_points = 0;        ///< curve points in the E window
-  double peak_deviator = 0.0;        ///< q_peak [Pa]
-  double peak_axial_stress = 0.0;    ///< σ_a at the peak [Pa] (= UCS when σ3 = 0)
-  double peak_strain = 0.0;          ///< ε_a (gauge) at the peak [-]
-  bool peak_reached = false;         ///< the deviator fell below stop_fraction × peak afterwards
-  std::size_t steps = 0;             ///< all steps
+  double young_modulus = 0.0;         ///< E (gauge strain) [Pa]
+  double young_modulus_platen = 0.0;  ///< E (platen strain) [Pa]
+  double poisson_ratio = 0.0;         ///< ν [-]
+  std::size_t fit_points = 0;         ///< curve points in the E window
+  double peak_deviator = 0.0;         ///< q_peak [Pa]
+  double peak_axial_stress = 0.0;     ///< σ_a at the peak [Pa] (= UCS when σ3 = 0)
+  double peak_strain = 0.0;           ///< ε_a (gauge) at the peak [-]
+  bool peak_reached = false;          ///< the deviator fell below stop_fraction × peak afterwards
+  std::size_t steps = 0;              ///< all steps
   double wall_seconds = 0.0;
 };
 
@@ -131,20 +131,20 @@ double least_squares_slope(const std::vector<double>& x, const std::vector<doubl
 /// origin, E_c1 = E_c0 · E_target / E(E_c0), is already exact up to the dynamic/rate error; further
 /// secant steps use the last two iterates).
 struct CalibrationSpec {
-  TriaxialSpec test{};             ///< the test run at every iterate (its contact_modulus = start)
-  double target_modulus = 32e9;    ///< E_target [Pa]
-  double tolerance = 0.02;         ///< |E − E_target| ≤ tolerance · E_target [-]
+  TriaxialSpec test{};           ///< the test run at every iterate (its contact_modulus = start)
+  double target_modulus = 32e9;  ///< E_target [Pa]
+  double tolerance = 0.02;       ///< |E − E_target| ≤ tolerance · E_target [-]
   int max_iterations = 6;
 };
 struct CalibrationIterate {
-  double contact_modulus = 0.0;    ///< E_c [Pa]
+  double contact_modulus = 0.0;  ///< E_c [Pa]
   TriaxialResult result;
 };
 struct CalibrationResult {
   std::vector<CalibrationIterate> iterates;
-  double contact_modulus = 0.0;    ///< E_c of the accepted iterate [Pa]
-  double bond_modulus = 0.0;       ///< Ē_c of the accepted iterate [Pa]
-  double young_modulus = 0.0;      ///< E it gave [Pa]
+  double contact_modulus = 0.0;  ///< E_c of the accepted iterate [Pa]
+  double bond_modulus = 0.0;     ///< Ē_c of the accepted iterate [Pa]
+  double young_modulus = 0.0;    ///< E it gave [Pa]
   double poisson_ratio = 0.0;
   double peak_axial_stress = 0.0;
   double modulus_per_contact_modulus = 0.0;  ///< E / E_c of the accepted iterate [-]

@@ -105,7 +105,8 @@ void jitter(SphereSet& set, double j, std::uint64_t seed) {
 }
 
 void check_region(const CylinderRegion& c, const char* field) {
-  if (!(c.radius > 0.0) || !std::isfinite(c.radius)) bad(std::string(field) + ".radius", c.radius, "(0, inf) m");
+  if (!(c.radius > 0.0) || !std::isfinite(c.radius))
+    bad(std::string(field) + ".radius", c.radius, "(0, inf) m");
   if (!(c.z_hi > c.z_lo)) {
     bad(std::string(field) + ".z_hi", c.z_hi, "(z_lo = " + num(c.z_lo) + ", inf) m");
   }
@@ -148,7 +149,8 @@ void check_pack(const PackSpec& s) {
   } else {
     check_region(s.box, "PackSpec.box");
     const double m = std::min({s.box.hi.x - s.box.lo.x, s.box.hi.y - s.box.lo.y, s.box.hi.z - s.box.lo.z});
-    if (!(m > 2.0 * s.r_max)) bad("PackSpec.box smallest side", m, "(2 r_max = " + num(2.0 * s.r_max) + ", inf) m");
+    if (!(m > 2.0 * s.r_max))
+      bad("PackSpec.box smallest side", m, "(2 r_max = " + num(2.0 * s.r_max) + ", inf) m");
   }
   if (!(s.target_solid_fraction >= 0.05 && s.target_solid_fraction <= 0.66)) {
     bad("PackSpec.target_solid_fraction", s.target_solid_fraction, "[0.05, 0.66]");
@@ -198,7 +200,8 @@ class InsertGrid {
     return std::clamp(static_cast<long>(std::floor(d / cell_)), 0L, static_cast<long>(n) - 1);
   }
   std::size_t index(long x, long y, long z) const {
-    return (static_cast<std::size_t>(z) * ny_ + static_cast<std::size_t>(y)) * nx_ + static_cast<std::size_t>(x);
+    return (static_cast<std::size_t>(z) * ny_ + static_cast<std::size_t>(y)) * nx_ +
+           static_cast<std::size_t>(x);
   }
   Vec3 lo_;
   double cell_;
@@ -235,7 +238,8 @@ double bcc_periodic_extent(double length, double radius) {
 }
 
 SphereSet bcc_box(const BccBoxSpec& spec) {
-  if (!(spec.radius > 0.0) || !std::isfinite(spec.radius)) bad("BccBoxSpec.radius", spec.radius, "(0, inf) m");
+  if (!(spec.radius > 0.0) || !std::isfinite(spec.radius))
+    bad("BccBoxSpec.radius", spec.radius, "(0, inf) m");
   check_region(spec.box, "BccBoxSpec.box");
   check_jitter(spec.radius_jitter, "BccBoxSpec.radius_jitter");
   SphereSet s = lattice(spec.radius, spec.box, spec.periodic_x, spec.periodic_y, {});
@@ -274,7 +278,8 @@ std::vector<Wall> mould_walls(const PackSpec& spec, double friction) {
     const CylinderRegion& c = spec.cylinder;
     const double rw = mould_apothem(spec);
     for (int k = 0; k < spec.mould_walls; ++k) {
-      const double th = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(spec.mould_walls);
+      const double th =
+          2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(spec.mould_walls);
       const Vec3 u{std::cos(th), std::sin(th), 0.0};
       make(Vec3{c.centre_x, c.centre_y, 0.5 * (c.z_lo + c.z_hi)} + rw * u, -u);
     }
@@ -346,7 +351,8 @@ PackResult pack_by_radius_expansion(const PackSpec& spec) {
     const double r = s0 * radii[i];
     bool placed = false;
     for (int attempt = 0; attempt < 100000 && !placed; ++attempt) {
-      Vec3 c{lo.x + r + (hi.x - lo.x - 2.0 * r) * uniform01(g), lo.y + r + (hi.y - lo.y - 2.0 * r) * uniform01(g),
+      Vec3 c{lo.x + r + (hi.x - lo.x - 2.0 * r) * uniform01(g),
+             lo.y + r + (hi.y - lo.y - 2.0 * r) * uniform01(g),
              lo.z + r + (hi.z - lo.z - 2.0 * r) * uniform01(g)};
       if (spec.container == PackContainer::kCylinder) {
         const double dx = c.x - spec.cylinder.centre_x, dy = c.y - spec.cylinder.centre_y;
@@ -454,7 +460,8 @@ std::size_t add_spheres(World& world, const SphereSet& set, std::uint16_t materi
                                 " centres but " + std::to_string(set.radii.size()) + " radii");
   }
   const std::size_t first = world.particles().size();
-  for (std::size_t i = 0; i < set.size(); ++i) world.add_particle(set.centres[i], set.radii[i], material, flags);
+  for (std::size_t i = 0; i < set.size(); ++i)
+    world.add_particle(set.centres[i], set.radii[i], material, flags);
   return first;
 }
 
@@ -462,15 +469,16 @@ BondReport install_bonds(World& world, std::size_t first, std::size_t count, dou
   const std::size_t n = world.particles().size();
   if (first > n || count > n - first) {
     throw std::invalid_argument("install_bonds: group [" + std::to_string(first) + ", " +
-                                std::to_string(first + count) + ") must lie in [0, " + std::to_string(n) + ")");
+                                std::to_string(first + count) + ") must lie in [0, " + std::to_string(n) +
+                                ")");
   }
-  if (!(gap_tolerance >= 0.0) || !std::isfinite(gap_tolerance)) bad("gap_tolerance", gap_tolerance, "[0, inf) m");
+  if (!(gap_tolerance >= 0.0) || !std::isfinite(gap_tolerance))
+    bad("gap_tolerance", gap_tolerance, "[0, inf) m");
   const auto in = [&](std::size_t i) { return i >= first && i < first + count; };
   const auto& mat = world.particles().material;
   BondReport rep;
-  rep.bonds = world.bond_neighbours(gap_tolerance, [&](std::size_t a, std::size_t b) {
-    return in(a) && in(b) && mat[a] == mat[b];
-  });
+  rep.bonds = world.bond_neighbours(
+      gap_tolerance, [&](std::size_t a, std::size_t b) { return in(a) && in(b) && mat[a] == mat[b]; });
   rep.particles = count;
   const BondArrays& b = world.bonds();
   std::vector<std::uint8_t> has(count, 0);

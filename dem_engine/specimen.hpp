@@ -110,12 +110,12 @@ enum class PackContainer : std::uint8_t { kCylinder, kBox };
 /// ratio (a few colliding pairs) stays O(1); it is at rest once the largest pair and wall overlaps
 /// are below 0.01 overlap_tolerance · r_mean (negligible contact forces), which also ends a stage.
 /// The pack is `converged` when it is at rest (ratio below relax_ratio, or that overlap criterion)
-/// and the largest pair and wall overlaps are below overlap_tolerance · r_mean. A target above the jamming fraction of the mould
-/// (measured: ≈ 0.55 for 20/40 in the 10 mm × 6 mm pillar mould, where the mould is only ~5 particle
-/// diameters tall) cannot be met without overlaps: the result is then a pre-compressed pack with
-/// converged = false and its max_overlap reported; the caller decides whether to accept it.
-/// The pack returns positions and radii; the real material is restored by adding them to the
-/// caller's World with add_spheres (so friction only acts from then on).
+/// and the largest pair and wall overlaps are below overlap_tolerance · r_mean. A target above the jamming
+/// fraction of the mould (measured: ≈ 0.55 for 20/40 in the 10 mm × 6 mm pillar mould, where the mould is
+/// only ~5 particle diameters tall) cannot be met without overlaps: the result is then a pre-compressed pack
+/// with converged = false and its max_overlap reported; the caller decides whether to accept it. The pack
+/// returns positions and radii; the real material is restored by adding them to the caller's World with
+/// add_spheres (so friction only acts from then on).
 struct PackSpec {
   PackContainer container = PackContainer::kCylinder;
   CylinderRegion cylinder{};           ///< used when container == kCylinder

@@ -18,7 +18,6 @@
 namespace chanfrac::dem {
 namespace {
 
-
 inline double sgn(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
 
 /// Relative kinematics of a pair at its contact point (centre line, middle of the overlap or gap),
@@ -32,8 +31,8 @@ struct PairGeom {
   double spin;        ///< ½ (ω_A + ω_B) · n
 };
 
-[[gnu::always_inline]] inline PairGeom pair_geom(const KinRec& a, const KinRec& b, double r2, double dx, double dy,
-                                                 double dz) {
+[[gnu::always_inline]] inline PairGeom pair_geom(const KinRec& a, const KinRec& b, double r2, double dx,
+                                                 double dy, double dz) {
   PairGeom g;
   const double r = std::sqrt(r2);
   const double ri = 1.0 / r;
@@ -76,8 +75,8 @@ struct PairGeom {
 }
 
 /// Separation vector B − A of a pair with periodic image code `code` (13 = no image).
-[[gnu::always_inline]] inline void separation(const KinRec& a, const KinRec& b, const Vec3* shift, std::uint32_t code,
-                                              double& dx, double& dy, double& dz) {
+[[gnu::always_inline]] inline void separation(const KinRec& a, const KinRec& b, const Vec3* shift,
+                                              std::uint32_t code, double& dx, double& dy, double& dz) {
   if (code == 13) {
     dx = b.x - a.x;
     dy = b.y - a.y;
@@ -163,8 +162,8 @@ inline void accumulate(Acc* acc, std::uint32_t i, std::uint32_t j, const PairRes
 }
 
 /// Linear contact of one neighbour pair without a bond. Returns false if the pair does not touch.
-[[gnu::always_inline]] inline bool contact_kernel(const KinRec* kin, const Vec3* shift, PairSlot& s, PairResult& out,
-                                                  double dt) {
+[[gnu::always_inline]] inline bool contact_kernel(const KinRec* kin, const Vec3* shift, PairSlot& s,
+                                                  PairResult& out, double dt) {
   const KinRec& a = kin[s.i];
   const KinRec& b = kin[s.j];
   double dx, dy, dz;
@@ -200,15 +199,25 @@ struct BondPtrs {
   const BondParams* params;
   const std::uint8_t* code;
   explicit BondPtrs(BondArrays& x, const std::uint8_t* codes)
-      : a(x.a.data()), b(x.b.data()), state(x.state.data()), fn(x.fn.data()), fsx(x.fsx.data()),
-        fsy(x.fsy.data()), fsz(x.fsz.data()), twist(x.twist.data()), bendx(x.bendx.data()),
-        bendy(x.bendy.data()), bendz(x.bendz.data()), params(x.params.data()), code(codes) {}
+      : a(x.a.data()),
+        b(x.b.data()),
+        state(x.state.data()),
+        fn(x.fn.data()),
+        fsx(x.fsx.data()),
+        fsy(x.fsy.data()),
+        fsz(x.fsz.data()),
+        twist(x.twist.data()),
+        bendx(x.bendx.data()),
+        bendy(x.bendy.data()),
+        bendz(x.bendz.data()),
+        params(x.params.data()),
+        code(codes) {}
 };
 
 /// Parallel bond law on a pair's geometry (parallel_bond.hpp: bond_load_update, the same operations in
 /// scalars). Returns true if the bond still acts (out set), false if it broke in this step (state set).
-[[gnu::always_inline]] inline bool bond_law(const PairGeom g, const KinRec& ka, const KinRec& kb, const BondPtrs& b,
-                                            std::size_t m, PairResult& out, double dt) {
+[[gnu::always_inline]] inline bool bond_law(const PairGeom g, const KinRec& ka, const KinRec& kb,
+                                            const BondPtrs& b, std::size_t m, PairResult& out, double dt) {
   const BondParams& p = b.params[m];
   const double theta = g.spin * dt;
   BondLoad l;
@@ -241,7 +250,8 @@ struct BondPtrs {
   }
   const double cx = g.ny * l.fs.z - g.nz * l.fs.y, cy = g.nz * l.fs.x - g.nx * l.fs.z,
                cz = g.nx * l.fs.y - g.ny * l.fs.x;
-  const double mox = l.twist * g.nx + l.bend.x, moy = l.twist * g.ny + l.bend.y, moz = l.twist * g.nz + l.bend.z;
+  const double mox = l.twist * g.nx + l.bend.x, moy = l.twist * g.ny + l.bend.y,
+               moz = l.twist * g.nz + l.bend.z;
   out.f = {l.fn * g.nx + l.fs.x, l.fn * g.ny + l.fs.y, l.fn * g.nz + l.fs.z};
   out.ti = {-g.da * cx - mox, -g.da * cy - moy, -g.da * cz - moz};
   out.tj = {-g.db * cx + mox, -g.db * cy + moy, -g.db * cz + moz};
@@ -250,8 +260,8 @@ struct BondPtrs {
 
 /// A bond that has no slot in the neighbour list (its ends are farther apart than the list's reach).
 /// Returns 0 if broken before, 1 if it acts, 2 if it broke now.
-[[gnu::always_inline]] inline int bond_kernel(const KinRec* kin, const Vec3* shift, const BondPtrs& b, std::size_t m,
-                                              PairResult& out, double dt) {
+[[gnu::always_inline]] inline int bond_kernel(const KinRec* kin, const Vec3* shift, const BondPtrs& b,
+                                              std::size_t m, PairResult& out, double dt) {
   if (b.state[m] != BondFailureMode::kIntact) return 0;
   const KinRec& ka = kin[b.a[m]];
   const KinRec& kb = kin[b.b[m]];
@@ -266,8 +276,9 @@ struct BondPtrs {
 /// into `out` (contact first); the separate forces go to fc / fb for the measurements. Returns the touch
 /// bits; a bond that broke now is appended to `failed`.
 [[gnu::always_inline]] inline std::uint8_t pair_kernel(const KinRec* kin, const Vec3* shift, PairSlot& s,
-                                                       const BondPtrs& b, std::uint32_t m, PairResult& out, Vec3* fc,
-                                                       Vec3* fb, double dt, std::vector<std::uint32_t>& failed) {
+                                                       const BondPtrs& b, std::uint32_t m, PairResult& out,
+                                                       Vec3* fc, Vec3* fb, double dt,
+                                                       std::vector<std::uint32_t>& failed) {
   if (m == kNoBond || b.state[m] != BondFailureMode::kIntact) {
     if (!contact_kernel(kin, shift, s, out, dt)) return 0;
     *fc = out.f;
@@ -329,10 +340,10 @@ inline void add_out(Acc& a, const PairOut& o, bool as_j) {
 /// (inside the OpenMP region they are shared and would be reloaded after every store).
 /// kBonds = false: the block has no fused bond (the contact-only kernel, fewer live registers).
 template <bool kBonds>
-[[gnu::noinline, gnu::optimize("no-tree-slp-vectorize")]] void block_forces(const KinRec* kn, const Vec3* sh, PairSlot* ps, const std::uint32_t* pb,
-                                    std::size_t k0, std::size_t k1, std::uint32_t hi, std::uint8_t* tc, Vec3* pf,
-                                    PairOut* po, Acc* ac, const BondPtrs bp, Vec3* bf, double dt,
-                                    std::vector<std::uint32_t>& failed) {
+[[gnu::noinline, gnu::optimize("no-tree-slp-vectorize")]] void block_forces(
+    const KinRec* kn, const Vec3* sh, PairSlot* ps, const std::uint32_t* pb, std::size_t k0, std::size_t k1,
+    std::uint32_t hi, std::uint8_t* tc, Vec3* pf, PairOut* po, Acc* ac, const BondPtrs bp, Vec3* bf,
+    double dt, std::vector<std::uint32_t>& failed) {
   PairResult r;
   for (std::size_t k = k0; k < k1; ++k) {
     std::uint8_t bits = 0;
@@ -365,8 +376,8 @@ struct ParticlePtrs {
 
 /// Leapfrog update of particle i from its summed force/torque; returns its squared drift since the last
 /// neighbour build. P is taken by value so that the compiler keeps the array bases in registers.
-[[gnu::always_inline]] inline double integrate_one(const ParticlePtrs P, const Acc* ac, const Wall* walls, double dt,
-                                                double alpha, bool damped, std::size_t i) {
+[[gnu::always_inline]] inline double integrate_one(const ParticlePtrs P, const Acc* ac, const Wall* walls,
+                                                   double dt, double alpha, bool damped, std::size_t i) {
   const Acc& a = ac[i];
   const double f0 = a.f[0], f1 = a.f[1], f2 = a.f[2], t0 = a.t[0], t1 = a.t[1], t2 = a.t[2];
   P.fx[i] = f0;
@@ -486,8 +497,9 @@ void World::Impl::update_walls() {
   for (std::uint32_t i : driven) {
     const auto w = static_cast<std::size_t>(p.driver[i]);
     const Acc& a = acc[i];
-    wall_states[w].force += Vec3{a.f[0] - p.ext_fx[i] - p.mass[i] * g.x, a.f[1] - p.ext_fy[i] - p.mass[i] * g.y,
-                                 a.f[2] - p.ext_fz[i] - p.mass[i] * g.z};
+    wall_states[w].force +=
+        Vec3{a.f[0] - p.ext_fx[i] - p.mass[i] * g.x, a.f[1] - p.ext_fy[i] - p.mass[i] * g.y,
+             a.f[2] - p.ext_fz[i] - p.mass[i] * g.z};
     for (std::uint32_t q = pair_start[i]; q < pair_start[i + 1]; ++q) {
       const std::uint32_t k = pair_inc[q] >> 1U;
       const PairSlot& s = pairs[k];
@@ -551,12 +563,13 @@ void World::Impl::step_once() {
   Vec3* const bf = bond_f.data();
   const bool damped = alpha != 0.0;
   // Raw pointers to the particle arrays: stores into one must not force reloads of the others' bases.
-  const ParticlePtrs P{p.x.data(),      p.y.data(),      p.z.data(),      p.vx.data(),     p.vy.data(),
-            p.vz.data(),     p.wx.data(),     p.wy.data(),     p.wz.data(),     p.fx.data(),
-            p.fy.data(),     p.fz.data(),     p.tx.data(),     p.ty.data(),     p.tz.data(),
-            p.ext_fx.data(), p.ext_fy.data(), p.ext_fz.data(), p.ext_tx.data(), p.ext_ty.data(),
-            p.ext_tz.data(), p.radius.data(), p.mass.data(),   p.inertia.data(), p.density_scale.data(),
-            rx.data(),       ry.data(),       rz.data(),       p.flags.data(),  p.driver.data()};
+  const ParticlePtrs P{
+      p.x.data(),      p.y.data(),      p.z.data(),      p.vx.data(),      p.vy.data(),
+      p.vz.data(),     p.wx.data(),     p.wy.data(),     p.wz.data(),      p.fx.data(),
+      p.fy.data(),     p.fz.data(),     p.tx.data(),     p.ty.data(),      p.tz.data(),
+      p.ext_fx.data(), p.ext_fy.data(), p.ext_fz.data(), p.ext_tx.data(),  p.ext_ty.data(),
+      p.ext_tz.data(), p.radius.data(), p.mass.data(),   p.inertia.data(), p.density_scale.data(),
+      rx.data(),       ry.data(),       rz.data(),       p.flags.data(),   p.driver.data()};
 
   // Without walls nothing needs the complete force set between the gather and the update, so the two are
   // fused into one loop (one barrier less per step; barriers are what costs on a loaded machine).
@@ -585,8 +598,8 @@ void World::Impl::step_once() {
     };
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      kn[i] = KinRec{Pl.x[i], Pl.y[i], Pl.z[i], Pl.radius[i], Pl.vx[i], Pl.vy[i], Pl.vz[i], 0.0,
-                     Pl.wx[i], Pl.wy[i], Pl.wz[i], 0.0};
+      kn[i] = KinRec{Pl.x[i],  Pl.y[i], Pl.z[i],  Pl.radius[i], Pl.vx[i], Pl.vy[i],
+                     Pl.vz[i], 0.0,     Pl.wx[i], Pl.wy[i],     Pl.wz[i], 0.0};
       const double mi = Pl.mass[i];
       ac[i] = Acc{{Pl.ext_fx[i] + mi * g.x, Pl.ext_fy[i] + mi * g.y, Pl.ext_fz[i] + mi * g.z},
                   {Pl.ext_tx[i], Pl.ext_ty[i], Pl.ext_tz[i]}};
@@ -598,11 +611,11 @@ void World::Impl::step_once() {
 #pragma omp for schedule(static) nowait
     for (std::size_t b = 0; b < nblk; ++b) {
       if (block_bonds[b]) {
-        block_forces<true>(kn, sh, ps, pb, block_pair[b], block_pair[b + 1], block_lo[b + 1], tc, pf, po, ac, bp, bf,
-                           dt, failed);
+        block_forces<true>(kn, sh, ps, pb, block_pair[b], block_pair[b + 1], block_lo[b + 1], tc, pf, po, ac,
+                           bp, bf, dt, failed);
       } else {
-        block_forces<false>(kn, sh, ps, pb, block_pair[b], block_pair[b + 1], block_lo[b + 1], tc, pf, po, ac, bp,
-                            bf, dt, failed);
+        block_forces<false>(kn, sh, ps, pb, block_pair[b], block_pair[b + 1], block_lo[b + 1], tc, pf, po, ac,
+                            bp, bf, dt, failed);
       }
     }
 #pragma omp for schedule(static)
@@ -626,7 +639,8 @@ void World::Impl::step_once() {
         update_walls();
       }
 #pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
+      for (std::size_t i = 0; i < n; ++i)
+        maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
     } else {
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {

@@ -38,11 +38,11 @@ struct Wall {
 
 /// What the particles did to a wall during the last step.
 struct WallState {
-  Vec3 force{};               ///< total force of the particles (and driven particles) on the wall [N]
-  double stiffness_sum = 0.0; ///< Σ k_n of its contacts [N/m]
-  std::size_t contacts = 0;   ///< number of touching particles
-  double stress = 0.0;        ///< force·(−n)/servo.area, compression positive (0 if area is 0) [Pa]
-  Vec3 displacement{};        ///< accumulated translation since the wall was added [m]
+  Vec3 force{};                ///< total force of the particles (and driven particles) on the wall [N]
+  double stiffness_sum = 0.0;  ///< Σ k_n of its contacts [N/m]
+  std::size_t contacts = 0;    ///< number of touching particles
+  double stress = 0.0;         ///< force·(−n)/servo.area, compression positive (0 if area is 0) [Pa]
+  Vec3 displacement{};         ///< accumulated translation since the wall was added [m]
 };
 
 }  // namespace chanfrac::dem

@@ -15,7 +15,8 @@ namespace {
 
 void check_settings(const WorldSettings& s) {
   if (!(s.timestep >= 0.0) || !std::isfinite(s.timestep)) {
-    throw std::invalid_argument("WorldSettings.timestep = " + std::to_string(s.timestep) + " s must be in [0, inf)");
+    throw std::invalid_argument("WorldSettings.timestep = " + std::to_string(s.timestep) +
+                                " s must be in [0, inf)");
   }
   if (!(s.local_damping >= 0.0 && s.local_damping < 1.0)) {
     throw std::invalid_argument("WorldSettings.local_damping = " + std::to_string(s.local_damping) +
@@ -87,9 +88,11 @@ void World::set_contact_damping(const ContactDamping& d) {
 void World::set_threads(int threads) { impl_->settings.threads = std::max(0, threads); }
 const std::vector<Material>& World::materials() const { return impl_->materials; }
 
-std::size_t World::add_particle(const Vec3& position, double radius, std::uint16_t material, std::uint8_t flags) {
+std::size_t World::add_particle(const Vec3& position, double radius, std::uint16_t material,
+                                std::uint8_t flags) {
   if (!(radius > 0.0) || !std::isfinite(radius)) {
-    throw std::invalid_argument("add_particle: radius = " + std::to_string(radius) + " m must be in (0, inf)");
+    throw std::invalid_argument("add_particle: radius = " + std::to_string(radius) +
+                                " m must be in (0, inf)");
   }
   if (material >= impl_->materials.size()) {
     throw std::invalid_argument("add_particle: material = " + std::to_string(material) + " must be in [0, " +
@@ -138,9 +141,12 @@ std::size_t World::remove_particles(const std::function<bool(std::size_t)>& remo
     }
     v.resize(kept);
   };
-  for (auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx, &p.ty,
-                  &p.tz, &p.ext_fx, &p.ext_fy, &p.ext_fz, &p.ext_tx, &p.ext_ty, &p.ext_tz, &p.radius, &p.mass,
-                  &p.inertia, &p.density_scale, &p.x0, &p.y0, &p.z0}) {
+  for (auto* v : {&p.x,      &p.y,      &p.z,      &p.vx,      &p.vy,
+                  &p.vz,     &p.wx,     &p.wy,     &p.wz,      &p.fx,
+                  &p.fy,     &p.fz,     &p.tx,     &p.ty,      &p.tz,
+                  &p.ext_fx, &p.ext_fy, &p.ext_fz, &p.ext_tx,  &p.ext_ty,
+                  &p.ext_tz, &p.radius, &p.mass,   &p.inertia, &p.density_scale,
+                  &p.x0,     &p.y0,     &p.z0}) {
     compact(*v);
   }
   compact(p.material);
@@ -220,9 +226,12 @@ std::vector<std::size_t> World::sort_particles_spatially() {
     auto old = v;
     for (std::size_t k = 0; k < n; ++k) v[k] = old[order[k]];
   };
-  for (auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx, &p.ty,
-                  &p.tz, &p.ext_fx, &p.ext_fy, &p.ext_fz, &p.ext_tx, &p.ext_ty, &p.ext_tz, &p.radius, &p.mass,
-                  &p.inertia, &p.density_scale, &p.x0, &p.y0, &p.z0}) {
+  for (auto* v : {&p.x,      &p.y,      &p.z,      &p.vx,      &p.vy,
+                  &p.vz,     &p.wx,     &p.wy,     &p.wz,      &p.fx,
+                  &p.fy,     &p.fz,     &p.tx,     &p.ty,      &p.tz,
+                  &p.ext_fx, &p.ext_fy, &p.ext_fz, &p.ext_tx,  &p.ext_ty,
+                  &p.ext_tz, &p.radius, &p.mass,   &p.inertia, &p.density_scale,
+                  &p.x0,     &p.y0,     &p.z0}) {
     permute(*v);
   }
   permute(p.material);
@@ -281,7 +290,8 @@ void World::reset_displacement_reference() {
 Vec3 World::displacement(std::size_t i) const {
   const auto& p = impl_->p;
   const Box& b = impl_->settings.box;
-  return {p.x[i] + p.image_x[i] * (b.hi.x - b.lo.x) - p.x0[i], p.y[i] + p.image_y[i] * (b.hi.y - b.lo.y) - p.y0[i],
+  return {p.x[i] + p.image_x[i] * (b.hi.x - b.lo.x) - p.x0[i],
+          p.y[i] + p.image_y[i] * (b.hi.y - b.lo.y) - p.y0[i],
           p.z[i] + p.image_z[i] * (b.hi.z - b.lo.z) - p.z0[i]};
 }
 
@@ -297,7 +307,8 @@ std::size_t World::add_bond(std::size_t a, std::size_t b) {
   bd.a.push_back(static_cast<std::uint32_t>(a));
   bd.b.push_back(static_cast<std::uint32_t>(b));
   bd.state.push_back(BondFailureMode::kIntact);
-  for (auto* v : {&bd.fn, &bd.fsx, &bd.fsy, &bd.fsz, &bd.twist, &bd.bendx, &bd.bendy, &bd.bendz}) v->push_back(0.0);
+  for (auto* v : {&bd.fn, &bd.fsx, &bd.fsy, &bd.fsz, &bd.twist, &bd.bendx, &bd.bendy, &bd.bendz})
+    v->push_back(0.0);
   const auto& p = im.p;
   bd.params.push_back(
       make_bond_params(im.materials[p.material[a]], p.radius[a], im.materials[p.material[b]], p.radius[b]));
@@ -305,7 +316,8 @@ std::size_t World::add_bond(std::size_t a, std::size_t b) {
   return bd.size() - 1;
 }
 
-std::size_t World::bond_neighbours(double gap_tolerance, const std::function<bool(std::size_t, std::size_t)>& accept) {
+std::size_t World::bond_neighbours(double gap_tolerance,
+                                   const std::function<bool(std::size_t, std::size_t)>& accept) {
   if (!(gap_tolerance >= 0.0)) {
     throw std::invalid_argument("bond_neighbours: gap_tolerance = " + std::to_string(gap_tolerance) +
                                 " m must be in [0, inf)");
@@ -345,14 +357,18 @@ std::size_t World::shear_failure_count() const { return impl_->shear_failures; }
 
 std::size_t World::add_wall(const Wall& wall) {
   const double nn = norm(wall.normal);
-  if (!(nn > 0.0) || !std::isfinite(nn)) throw std::invalid_argument("add_wall: normal must be a non-zero vector");
+  if (!(nn > 0.0) || !std::isfinite(nn))
+    throw std::invalid_argument("add_wall: normal must be a non-zero vector");
   if (!(wall.kn > 0.0) || !(wall.ks >= 0.0)) {
-    throw std::invalid_argument("add_wall: kn = " + std::to_string(wall.kn) + " N/m must be in (0, inf], ks = " +
-                                std::to_string(wall.ks) + " N/m in [0, inf]");
+    throw std::invalid_argument("add_wall: kn = " + std::to_string(wall.kn) +
+                                " N/m must be in (0, inf], ks = " + std::to_string(wall.ks) +
+                                " N/m in [0, inf]");
   }
-  if (wall.servo.enabled && (!(wall.servo.area > 0.0) || !(wall.servo.relaxation > 0.0 && wall.servo.relaxation <= 1.0) ||
-                             !(wall.servo.max_speed > 0.0))) {
-    throw std::invalid_argument("add_wall: servo needs area > 0 m^2, relaxation in (0, 1] and max_speed > 0 m/s");
+  if (wall.servo.enabled &&
+      (!(wall.servo.area > 0.0) || !(wall.servo.relaxation > 0.0 && wall.servo.relaxation <= 1.0) ||
+       !(wall.servo.max_speed > 0.0))) {
+    throw std::invalid_argument(
+        "add_wall: servo needs area > 0 m^2, relaxation in (0, 1] and max_speed > 0 m/s");
   }
   Wall w = wall;
   w.normal = wall.normal * (1.0 / nn);

@@ -33,13 +33,13 @@ struct NeighbourSettings {
 
 /// Global settings of a World. SI.
 struct WorldSettings {
-  double timestep = 0.0;        ///< Δt [s]; must be > 0 before stepping
-  double local_damping = 0.7;   ///< Cundall α: F_damp,k = −α |F_k| sign(v_k) per component [-]
-  ContactDamping damping{};     ///< viscous dashpots of contacts (0 = none)
-  Vec3 gravity{};               ///< [m/s²]
+  double timestep = 0.0;       ///< Δt [s]; must be > 0 before stepping
+  double local_damping = 0.7;  ///< Cundall α: F_damp,k = −α |F_k| sign(v_k) per component [-]
+  ContactDamping damping{};    ///< viscous dashpots of contacts (0 = none)
+  Vec3 gravity{};              ///< [m/s²]
   Box box{};
   NeighbourSettings neighbour{};
-  int threads = 0;              ///< OpenMP threads for the force loops; 0 = OpenMP default
+  int threads = 0;  ///< OpenMP threads for the force loops; 0 = OpenMP default
   /// The particles (in index order, i.e. after sort_particles_spatially() in space) are cut into this
   /// many contiguous blocks. Pairs inside a block add their forces directly (a block is one thread's
   /// work), pairs across blocks go through a buffer that each particle gathers afterwards. This fixes
@@ -63,11 +63,11 @@ struct BondArrays {
 
 /// One bond failure event.
 struct BondFailure {
-  std::size_t bond = 0;   ///< index in World::bonds()
+  std::size_t bond = 0;  ///< index in World::bonds()
   std::size_t a = 0, b = 0;
   BondFailureMode mode = BondFailureMode::kTension;
-  Vec3 position{};        ///< contact point [m]
-  double time = 0.0;      ///< simulated time [s]
+  Vec3 position{};    ///< contact point [m]
+  double time = 0.0;  ///< simulated time [s]
   std::uint64_t step = 0;
   double sigma = 0.0, tau = 0.0;  ///< peak stresses at failure [Pa]
 };
@@ -75,10 +75,10 @@ struct BondFailure {
 /// One particle–particle interaction as seen by measurements (after the last step).
 struct ContactInfo {
   std::size_t a = 0, b = 0;
-  Vec3 branch{};        ///< centre of B minus centre of A, periodic image resolved [m]
-  Vec3 normal{};        ///< unit branch vector
-  double overlap = 0.0; ///< R_A + R_B − |branch| [m] (negative = gap)
-  Vec3 force{};         ///< total force on B from A (contact + intact bond) [N]; −force acts on A
+  Vec3 branch{};         ///< centre of B minus centre of A, periodic image resolved [m]
+  Vec3 normal{};         ///< unit branch vector
+  double overlap = 0.0;  ///< R_A + R_B − |branch| [m] (negative = gap)
+  Vec3 force{};          ///< total force on B from A (contact + intact bond) [N]; −force acts on A
   bool touching = false;
   bool bonded = false;  ///< an intact bond joins the pair
 };
@@ -86,16 +86,16 @@ struct ContactInfo {
 /// One wall–particle contact (after the last step).
 struct WallContactInfo {
   std::size_t wall = 0, particle = 0;
-  Vec3 point{};   ///< contact point on the wall [m]
-  Vec3 force{};   ///< force on the particle [N]
+  Vec3 point{};  ///< contact point on the wall [m]
+  Vec3 force{};  ///< force on the particle [N]
   double overlap = 0.0;
 };
 
 /// Progress report of World::run.
 struct Progress {
-  std::uint64_t step = 0;          ///< World::step_count()
-  double time = 0.0;               ///< simulated time [s]
-  std::size_t steps_done = 0;      ///< steps of this run() call
+  std::uint64_t step = 0;      ///< World::step_count()
+  double time = 0.0;           ///< simulated time [s]
+  std::size_t steps_done = 0;  ///< steps of this run() call
   std::size_t steps_requested = 0;
 };
 /// Return false to stop the run early.
@@ -202,9 +202,9 @@ class World {
   /// Visits every pair of the neighbour list (touching or not) after the last step.
   void for_each_contact(const std::function<void(const ContactInfo&)>& visit) const;
   void for_each_wall_contact(const std::function<void(const WallContactInfo&)>& visit) const;
-  [[nodiscard]] Vec3 linear_momentum() const;              ///< Σ m v (physical masses) [kg m/s]
-  [[nodiscard]] Vec3 angular_momentum() const;             ///< Σ (x × m v + I ω) about the origin
-  [[nodiscard]] double kinetic_energy() const;             ///< ½ Σ (m v² + I ω²) [J]
+  [[nodiscard]] Vec3 linear_momentum() const;   ///< Σ m v (physical masses) [kg m/s]
+  [[nodiscard]] Vec3 angular_momentum() const;  ///< Σ (x × m v + I ω) about the origin
+  [[nodiscard]] double kinetic_energy() const;  ///< ½ Σ (m v² + I ω²) [J]
   [[nodiscard]] std::size_t neighbour_rebuilds() const;
   /// Minimum-image vector b − a for the box [m].
   [[nodiscard]] Vec3 separation(std::size_t a, std::size_t b) const;

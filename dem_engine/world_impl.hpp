@@ -20,8 +20,8 @@ struct PairSlot {
   std::uint32_t code = 13;     ///< periodic image code of j seen from i: (ox+1) + 3(oy+1) + 9(oz+1)
   std::uint32_t pad = 0;
   double kn = 0.0, ks = 0.0, mu = 0.0;
-  double damp_n = 0.0, damp_t = 0.0;  ///< m* γ_n, m* γ_t [kg/s]
-  double hx = 0.0, hy = 0.0, hz = 0.0; ///< shear spring force on j [N]
+  double damp_n = 0.0, damp_t = 0.0;    ///< m* γ_n, m* γ_t [kg/s]
+  double hx = 0.0, hy = 0.0, hz = 0.0;  ///< shear spring force on j [N]
 };
 
 /// Per-pair (or per-bond) output of the force kernel: force on j, torque on i and on j.
@@ -74,18 +74,18 @@ struct World::Impl {
   /// Blocks (WorldSettings::parallel_blocks): block b owns particles [block_lo[b], block_lo[b+1]) and the
   /// pairs [block_pair[b], block_pair[b+1]) whose i it owns; a pair with j ≥ block_lo[b+1] crosses.
   std::vector<std::uint32_t> block_lo, block_pair;
-  std::vector<std::uint8_t> block_bonds;  ///< 1 if a pair of the block has a fused bond
+  std::vector<std::uint8_t> block_bonds;              ///< 1 if a pair of the block has a fused bond
   std::vector<std::uint32_t> cross_start, cross_inc;  ///< cross-block pairs only (gather), k<<1 | side
   /// Bonds are fused into the pair slot of their two particles (same image) at each build, so that the
   /// geometry is computed once per pair: pair_bond[k] = bond index or kNoBond. Bonds without a slot (ends
   /// farther apart than the list's reach) are "loose" and run in their own loop after the pairs.
   std::vector<std::uint32_t> pair_bond, loose_bonds;
-  std::vector<PairOut> bond_out;  ///< per loose bond
-  std::vector<std::uint32_t> bond_start, bond_inc;    ///< all intact bonds at the last build (servo stiffness)
+  std::vector<PairOut> bond_out;                    ///< per loose bond
+  std::vector<std::uint32_t> bond_start, bond_inc;  ///< all intact bonds at the last build (servo stiffness)
   std::vector<std::uint32_t> loose_start, loose_inc;  ///< loose bonds only (gather)
   std::vector<WallSlot> wall_slots;
   std::vector<std::uint32_t> driven;  ///< indices of driven particles
-  std::vector<std::uint8_t> touch;  ///< per pair: kTouchContact | kTouchBond of the last step
+  std::vector<std::uint8_t> touch;    ///< per pair: kTouchContact | kTouchBond of the last step
   std::vector<KinRec> kin;
   std::vector<Acc> acc;
   /// Contact force on j of each pair / bond force on j of each bond after the last step (both paths).
@@ -99,8 +99,8 @@ struct World::Impl {
     if (m >= bonds.size() || bonds.state[m] != BondFailureMode::kIntact || m >= bond_f.size()) return {};
     return bond_f[m];
   }
-  std::vector<double> rx, ry, rz;  ///< positions at the last build
-  std::array<Vec3, 27> shift{};    ///< image code → shift vector
+  std::vector<double> rx, ry, rz;                         ///< positions at the last build
+  std::array<Vec3, 27> shift{};                           ///< image code → shift vector
   std::vector<std::vector<std::uint32_t>> thread_failed;  ///< per-thread broken bond indices
 
   int threads() const;

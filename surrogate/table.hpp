@@ -47,28 +47,28 @@ std::filesystem::path sibling_table(const std::filesystem::path& table, const st
 
 /// Fields stored per node. Names are the HDF5 dataset names under /fields.
 enum class Field : int {
-  porosity,            ///< pillar porosity φ [-]
-  channel_aperture,    ///< w_f midway between pillars [m]
-  pillar_aperture,     ///< aperture at the pillar [m]
-  pillar_height,       ///< [m]
-  pillar_radius,       ///< mean pillar radius (spreading) [m]
-  tensile_failures,    ///< cumulative tensile bond failures [-]
-  shear_failures,      ///< cumulative shear bond failures [-]
-  initial_bonds,       ///< bonds installed in the pillar before loading [-]
+  porosity,          ///< pillar porosity φ [-]
+  channel_aperture,  ///< w_f midway between pillars [m]
+  pillar_aperture,   ///< aperture at the pillar [m]
+  pillar_height,     ///< [m]
+  pillar_radius,     ///< mean pillar radius (spreading) [m]
+  tensile_failures,  ///< cumulative tensile bond failures [-]
+  shear_failures,    ///< cumulative shear bond failures [-]
+  initial_bonds,     ///< bonds installed in the pillar before loading [-]
 };
 inline constexpr std::size_t field_count = 8;
-const char* field_name(Field f);   ///< "porosity", "channel_aperture", ...
-const char* field_units(Field f);  ///< "1", "m", ...
+const char* field_name(Field f);                 ///< "porosity", "channel_aperture", ...
+const char* field_units(Field f);                ///< "1", "m", ...
 Field field_from_name(const std::string& name);  ///< throws std::invalid_argument listing valid names
 
 /// Free-form provenance written as root attributes.
 struct Provenance {
   std::string generator_version;
   std::string git_commit;
-  std::string created_utc;       ///< ISO 8601
-  std::string plan_text;         ///< the campaign plan, verbatim
-  std::string rock_model;        ///< e.g. "BCC bonded, R=0.5 mm, calibrated E_c"
-  std::string geometry;          ///< e.g. "periodic square cell, r=5 mm, h0=6 mm"
+  std::string created_utc;  ///< ISO 8601
+  std::string plan_text;    ///< the campaign plan, verbatim
+  std::string rock_model;   ///< e.g. "BCC bonded, R=0.5 mm, calibrated E_c"
+  std::string geometry;     ///< e.g. "periodic square cell, r=5 mm, h0=6 mm"
 };
 
 struct Table {
@@ -80,7 +80,7 @@ struct Table {
   /// 1 where the node holds a usable DEM result (campaign/assemble.hpp: every seed finished, its stage
   /// converged and inside the conductivity model's domain, every value finite).
   std::vector<unsigned char> valid;
-  std::vector<int> seeds;            ///< number of seeds averaged per node
+  std::vector<int> seeds;  ///< number of seeds averaged per node
   Provenance provenance;
 
   /// Allocate every field for the given axes (NaN values, zero spread, invalid mask).

@@ -6,13 +6,14 @@
 // sensitive to other load on a shared machine) plus the contacts and neighbour pairs per particle at start
 // and the setup time (pack -> World, spatial sort, bonds, first neighbour list; not in the timed loop).
 // Usage: bench_dem [--pack tools/bench/pack.xyzr.gz] [--steps 5000] [--runs 3] [--threads 1,2]
-//                  [--case unbonded|bonded|both] [--blocks B (WorldSettings::parallel_blocks; default the engine's)]
+//                  [--case unbonded|bonded|both] [--blocks B (WorldSettings::parallel_blocks; default the
+//                  engine's)]
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -136,10 +137,11 @@ int main(int argc, char** argv) {
       const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::size_t pairs = 0;
       w.for_each_contact([&](const chanfrac::dem::ContactInfo&) { ++pairs; });
-      std::printf("chanfrac particles %.0f contacts_per_particle %.4f neighbour_pairs_per_particle %.4f setup_s %.3f "
-                  "parallel_blocks %d\n",
-                  n, 2.0 * static_cast<double>(w.contact_count()) / n, static_cast<double>(pairs) / n, setup,
-                  w.settings().parallel_blocks);
+      std::printf(
+          "chanfrac particles %.0f contacts_per_particle %.4f neighbour_pairs_per_particle %.4f setup_s %.3f "
+          "parallel_blocks %d\n",
+          n, 2.0 * static_cast<double>(w.contact_count()) / n, static_cast<double>(pairs) / n, setup,
+          w.settings().parallel_blocks);
     }
     for (const bool bonded : {false, true}) {
       if ((bonded && which == "unbonded") || (!bonded && which == "bonded")) continue;
@@ -161,9 +163,11 @@ int main(int argc, char** argv) {
           rebuilds = w.neighbour_rebuilds();
           ke = w.kinetic_energy();
         }
-        std::printf("chanfrac %s %d %.4g   (per CPU-second %.4g; setup %.3f s; bonds %zu, list builds %zu, final KE %.6g J, runs %d)\n",
-                    bonded ? "bonded" : "unbonded", t, median(rates), median(cpu_rates), median(setups), bonds,
-                    rebuilds, ke, runs);
+        std::printf(
+            "chanfrac %s %d %.4g   (per CPU-second %.4g; setup %.3f s; bonds %zu, list builds %zu, final KE "
+            "%.6g J, runs %d)\n",
+            bonded ? "bonded" : "unbonded", t, median(rates), median(cpu_rates), median(setups), bonds,
+            rebuilds, ke, runs);
         std::fflush(stdout);
       }
     }

@@ -77,7 +77,8 @@ Assembly assemble(const Plan& plan, const Store& store) {
       if (!st.empty() && std::isnan(st.back().rock_tensile_failures)) {
         ++out.rock_failures_unknown;
       } else if (!st.empty() && st.back().rock_tensile_failures + st.back().rock_shear_failures > 0) {
-        Assembly::RockFailure f{.key = points[i].key(), .first_stress_Pa = 0,
+        Assembly::RockFailure f{.key = points[i].key(),
+                                .first_stress_Pa = 0,
                                 .count = st.back().rock_tensile_failures + st.back().rock_shear_failures};
         for (const StageRecord& r : st) {
           if (r.rock_tensile_failures + r.rock_shear_failures > 0) {
@@ -87,8 +88,10 @@ Assembly assemble(const Plan& plan, const Store& store) {
         }
         out.rock_failures.push_back(f);
       }
-      Assembly::OutsideModel om{.key = points[i].key(), .mesh = points[i].mesh,
-                                .concentration_kg_m2 = points[i].concentration_kg_m2, .tau = points[i].tau};
+      Assembly::OutsideModel om{.key = points[i].key(),
+                                .mesh = points[i].mesh,
+                                .concentration_kg_m2 = points[i].concentration_kg_m2,
+                                .tau = points[i].tau};
       for (const StageRecord& r : st) {
         if (inside_model(r) || !std::isfinite(r.porosity) || !std::isfinite(r.channel_aperture_m)) continue;
         if (om.stages++ == 0) {
@@ -99,8 +102,10 @@ Assembly assemble(const Plan& plan, const Store& store) {
       }
       if (om.stages > 0) out.outside_model.push_back(std::move(om));
       if (st.size() < nk) {
-        out.closures.push_back({.key = points[i].key(), .mesh = points[i].mesh,
-                                .concentration_kg_m2 = points[i].concentration_kg_m2, .tau = points[i].tau,
+        out.closures.push_back({.key = points[i].key(),
+                                .mesh = points[i].mesh,
+                                .concentration_kg_m2 = points[i].concentration_kg_m2,
+                                .tau = points[i].tau,
                                 .closed_at_Pa = plan.stages_Pa[st.size()]});
       }
     } else if (l.state == Lookup::State::failed) {
@@ -221,13 +226,14 @@ Assembly assemble(const Plan& plan, const Store& store) {
     }
   }
   out.nodes = t.axes.size();
-  t.provenance = surrogate::Provenance{.generator_version = fmt::format("chanfrac {} (point model revision {})",
-                                                                       chanfrac::version, point_model_revision),
-                                       .git_commit = provenance_commit(builds),
-                                       .created_utc = utc_now(),
-                                       .plan_text = plan.text,
-                                       .rock_model = plan.rock_model,
-                                       .geometry = plan.geometry};
+  t.provenance =
+      surrogate::Provenance{.generator_version = fmt::format("chanfrac {} (point model revision {})",
+                                                             chanfrac::version, point_model_revision),
+                            .git_commit = provenance_commit(builds),
+                            .created_utc = utc_now(),
+                            .plan_text = plan.text,
+                            .rock_model = plan.rock_model,
+                            .geometry = plan.geometry};
   out.table = std::move(t);
   return out;
 }
@@ -342,7 +348,8 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
           const bool interior = i != first && i != last;
           if (!droppable(d, i, interior)) continue;
           const double share = static_cast<double>(bad[d][i]) / static_cast<double>(total[d][i]);
-          if (share > best_share + 1e-12 || (std::abs(share - best_share) <= 1e-12 && interior && !best_interior)) {
+          if (share > best_share + 1e-12 ||
+              (std::abs(share - best_share) <= 1e-12 && interior && !best_interior)) {
             best_share = share;
             best_d = d;
             best_i = i;
@@ -374,7 +381,8 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
   };
   const auto nodes = [&](const Box& box) {
     std::size_t p = 1;
-    for (std::size_t d = 0; d < 5; ++d) p *= static_cast<std::size_t>(std::count(box[d].begin(), box[d].end(), 1));
+    for (std::size_t d = 0; d < 5; ++d)
+      p *= static_cast<std::size_t>(std::count(box[d].begin(), box[d].end(), 1));
     return p;
   };
   if (!shrink(keep, [](std::size_t, std::size_t, bool) { return true; })) {
@@ -434,16 +442,19 @@ surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* 
   const auto note = [&dropped](const std::string& name, const std::string& v) {
     dropped += fmt::format("{}{} {}", dropped.empty() ? "" : "; ", name, v);
   };
-  for (std::size_t i = 0; i < n[0]; ++i) keep[0][i] ? out.mesh.push_back(ax.mesh[i]) : note("mesh", ax.mesh[i].label);
+  for (std::size_t i = 0; i < n[0]; ++i)
+    keep[0][i] ? out.mesh.push_back(ax.mesh[i]) : note("mesh", ax.mesh[i].label);
   for (std::size_t i = 0; i < n[1]; ++i)
     keep[1][i] ? out.concentration_kg_m2.push_back(ax.concentration_kg_m2[i])
                : note("concentration_kg_m2", fmt::format("{}", ax.concentration_kg_m2[i]));
   for (std::size_t i = 0; i < n[2]; ++i)
-    keep[2][i] ? out.modulus_Pa.push_back(ax.modulus_Pa[i]) : note("modulus_GPa", fmt::format("{}", ax.modulus_Pa[i] * 1e-9));
+    keep[2][i] ? out.modulus_Pa.push_back(ax.modulus_Pa[i])
+               : note("modulus_GPa", fmt::format("{}", ax.modulus_Pa[i] * 1e-9));
   for (std::size_t i = 0; i < n[3]; ++i)
     keep[3][i] ? out.tau.push_back(ax.tau[i]) : note("tau", fmt::format("{:.6g}", ax.tau[i]));
   for (std::size_t i = 0; i < n[4]; ++i)
-    keep[4][i] ? out.stress_Pa.push_back(ax.stress_Pa[i]) : note("stress_MPa", fmt::format("{}", ax.stress_Pa[i] * 1e-6));
+    keep[4][i] ? out.stress_Pa.push_back(ax.stress_Pa[i])
+               : note("stress_MPa", fmt::format("{}", ax.stress_Pa[i] * 1e-6));
   surrogate::Table r = surrogate::Table::allocate(out);
   for (std::size_t a = 0; a < idx[0].size(); ++a)
     for (std::size_t b = 0; b < idx[1].size(); ++b)
@@ -475,11 +486,11 @@ std::string shape_text(const surrogate::Axes& x) {
   std::vector<double> e_gpa, tau;
   for (double e : x.modulus_Pa) e_gpa.push_back(e * 1e-9);
   for (double t : x.tau) tau.push_back(std::round(t * 1e4) / 1e4);
-  return fmt::format("[{}, {}, {}, {}, {}] = {} nodes: mesh {}; c {} kg/m^2; E {} GPa; tau {}; sigma {:g}-{:g} MPa",
-                     x.mesh.size(), x.concentration_kg_m2.size(), x.modulus_Pa.size(), x.tau.size(),
-                     x.stress_Pa.size(), x.size(), fmt::join(meshes, ", "), fmt::join(x.concentration_kg_m2, ", "),
-                     fmt::join(e_gpa, ", "), fmt::join(tau, ", "), x.stress_Pa.front() * 1e-6,
-                     x.stress_Pa.back() * 1e-6);
+  return fmt::format(
+      "[{}, {}, {}, {}, {}] = {} nodes: mesh {}; c {} kg/m^2; E {} GPa; tau {}; sigma {:g}-{:g} MPa",
+      x.mesh.size(), x.concentration_kg_m2.size(), x.modulus_Pa.size(), x.tau.size(), x.stress_Pa.size(),
+      x.size(), fmt::join(meshes, ", "), fmt::join(x.concentration_kg_m2, ", "), fmt::join(e_gpa, ", "),
+      fmt::join(tau, ", "), x.stress_Pa.front() * 1e-6, x.stress_Pa.back() * 1e-6);
 }
 
 namespace {
@@ -536,7 +547,8 @@ Assembly assemble_and_write(const Plan& plan, const Store& store) {
     if (!plan.output_grid.empty()) write(plan.output_grid, a.table);
     if (a.valid_nodes > 0) {
       // Throws if no fully valid sub-grid exists; per-mesh files are then left as they are, like plan.output.
-      const surrogate::Table r = trim_to_valid(a.table, plan.priority.empty() ? nullptr : &plan.priority.front());
+      const surrogate::Table r =
+          trim_to_valid(a.table, plan.priority.empty() ? nullptr : &plan.priority.front());
       write(plan.output, r);
       a.trimmed = shape_text(r.axes);
       if (!plan.output_per_mesh.empty()) a.per_mesh = write_per_mesh(plan, a.table, r, write);

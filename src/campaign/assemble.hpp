@@ -62,10 +62,10 @@ struct Assembly {
   struct OutsideModel {
     std::string key;
     std::string mesh;
-    double concentration_kg_m2 = 0, tau = 0;  ///< nominal τ
-    double first_stress_Pa = 0;               ///< the first recorded stage outside the domain
+    double concentration_kg_m2 = 0, tau = 0;      ///< nominal τ
+    double first_stress_Pa = 0;                   ///< the first recorded stage outside the domain
     double porosity = 0, channel_aperture_m = 0;  ///< recorded there
-    std::size_t stages = 0;                   ///< recorded stages outside the domain
+    std::size_t stages = 0;                       ///< recorded stages outside the domain
   };
   std::vector<OutsideModel> outside_model;
   /// With plan.trim_table: what assemble_and_write wrote to plan.output (shape and dropped values).
@@ -103,11 +103,11 @@ Assembly assemble(const Plan& plan, const Store& store);
 surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* core = nullptr);
 
 /// assemble() and write the table to plan.output (atomically, via surrogate::write_table): the full
-/// plan grid with its mask, or, with plan.trim_table, trim_to_valid(table, first [[priority]]) of it (full grid then also to
-/// plan.output_grid if set). With plan.output_per_mesh, whenever plan.output is written, also per mesh m
-/// that plan.output lacks: trim_to_valid with the first [[priority]] restricted to m as the core (or, if
-/// that finds no fully valid box, with m alone), so the table holds m and other meshes join only if the
-/// box stays fully valid; written to plan.per_mesh_file(m). A mesh plan.output holds, or with no valid
+/// plan grid with its mask, or, with plan.trim_table, trim_to_valid(table, first [[priority]]) of it (full
+/// grid then also to plan.output_grid if set). With plan.output_per_mesh, whenever plan.output is written,
+/// also per mesh m that plan.output lacks: trim_to_valid with the first [[priority]] restricted to m as the
+/// core (or, if that finds no fully valid box, with m alone), so the table holds m and other meshes join only
+/// if the box stays fully valid; written to plan.per_mesh_file(m). A mesh plan.output holds, or with no valid
 /// node, gets no file (an older file of that name is removed, never left stale); Assembly::per_mesh says
 /// which and why. `chanfrac design` names the file for a well whose mesh its table lacks.
 Assembly assemble_and_write(const Plan& plan, const Store& store);

@@ -36,13 +36,15 @@ const std::vector<Key>& keys() {
       {"unbalanced_threshold", 0.0, 1.0, false, [](auto& s, double v) { s.unbalanced_threshold = v; }},
       {"max_steps_per_stage", 0.0, 1e12, true,
        [](auto& s, double v) { s.max_steps_per_stage = static_cast<std::size_t>(v); }},
-      {"check_interval", 0.0, 1e9, true, [](auto& s, double v) { s.check_interval = static_cast<std::size_t>(v); }},
+      {"check_interval", 0.0, 1e9, true,
+       [](auto& s, double v) { s.check_interval = static_cast<std::size_t>(v); }},
       {"servo_relaxation", 0.0, 1.0, false, [](auto& s, double v) { s.servo_relaxation = v; }},
       {"platen_max_speed_m_s", 0.0, 1e3, false, [](auto& s, double v) { s.platen_max_speed = v; }},
       {"density_scaling", -1.0, 1.0, true, [](auto& s, double v) { s.density_scaling = v != 0.0; }},
       {"timestep_safety", 0.0, 1.0, false, [](auto& s, double v) { s.timestep_safety = v; }},
       {"threads", -1.0, 256.0, true, [](auto& s, double v) { s.threads = static_cast<int>(v); }},
-      {"pack_growth_stages", 0.0, 1e4, true, [](auto& s, double v) { s.pack_growth_stages = static_cast<int>(v); }},
+      {"pack_growth_stages", 0.0, 1e4, true,
+       [](auto& s, double v) { s.pack_growth_stages = static_cast<int>(v); }},
       {"pack_relax_ratio", 0.0, 1.0, false, [](auto& s, double v) { s.pack_relax_ratio = v; }},
       {"pack_max_steps_per_stage", 0.0, 1e12, true,
        [](auto& s, double v) { s.pack_max_steps_per_stage = static_cast<std::size_t>(v); }},
@@ -80,13 +82,13 @@ void check_resolution(const std::map<std::string, double>& resolution, const std
   for (const auto& [name, v] : resolution) {
     const Key* k = find_key(name);
     if (k == nullptr) {
-      throw std::invalid_argument(fmt::format("{}: resolution.{} is not a known key (known: {})", source, name,
-                                              key_list()));
+      throw std::invalid_argument(
+          fmt::format("{}: resolution.{} is not a known key (known: {})", source, name, key_list()));
     }
     if (!(v > k->lo && v <= k->hi) || (k->integer && v != std::round(v))) {
-      throw std::invalid_argument(fmt::format("{}: resolution.{} = {} is outside the allowed range ({}, {}]{}",
-                                              source, name, v, k->lo, k->hi,
-                                              k->integer ? " (a whole number)" : ""));
+      throw std::invalid_argument(
+          fmt::format("{}: resolution.{} = {} is outside the allowed range ({}, {}]{}", source, name, v,
+                      k->lo, k->hi, k->integer ? " (a whole number)" : ""));
     }
   }
   if (resolution.find("E_per_Ec") == resolution.end()) {
@@ -148,7 +150,8 @@ PointRunner channel_cell_runner(const Plan& plan) {
   try {
     set = dem::load_materials(plan.materials.string());
   } catch (const std::exception& e) {
-    throw std::invalid_argument(fmt::format("{}: materials = \"{}\": {}", plan.source, plan.materials.string(), e.what()));
+    throw std::invalid_argument(
+        fmt::format("{}: materials = \"{}\": {}", plan.source, plan.materials.string(), e.what()));
   }
   const dem::Material rock = dem::find_material(set, "rock");
   const dem::Material proppant = dem::find_material(set, "proppant");
@@ -158,12 +161,13 @@ PointRunner channel_cell_runner(const Plan& plan) {
     const double n = static_cast<double>(spec.stages.size());
     const auto cb = [&](const dem::ChannelCellProgress& p) {
       if (!progress) return;
-      const double within =
-          p.stage_done ? 1.0
-                       : std::min(1.0, static_cast<double>(p.stage_steps) / static_cast<double>(spec.max_steps_per_stage));
+      const double within = p.stage_done ? 1.0
+                                         : std::min(1.0, static_cast<double>(p.stage_steps) /
+                                                             static_cast<double>(spec.max_steps_per_stage));
       const bool setup = p.stage_done && p.done_stage != nullptr && p.done_stage->target_stress == 0.0;
       const double frac = setup ? 0.0 : (static_cast<double>(p.stage) + within) / n;
-      progress(frac, fmt::format("stage {}/{} {:.1f} MPa", p.stage + 1, p.stage_count, p.target_stress * 1e-6));
+      progress(frac,
+               fmt::format("stage {}/{} {:.1f} MPa", p.stage + 1, p.stage_count, p.target_stress * 1e-6));
     };
     const dem::ChannelCellResult r = dem::run_channel_cell(spec, cb);
     // The assembly reads a record shorter than the plan's stages as "the fracture closed" (Assembly::
@@ -171,7 +175,8 @@ PointRunner channel_cell_runner(const Plan& plan) {
     const bool short_record = r.stages.size() < spec.stages.size();
     if (short_record != (r.closed_at_stress > 0.0)) {
       throw std::logic_error(fmt::format("point {}: {} of {} stages recorded but closed_at_stress = {} Pa",
-                                         point.key(), r.stages.size(), spec.stages.size(), r.closed_at_stress));
+                                         point.key(), r.stages.size(), spec.stages.size(),
+                                         r.closed_at_stress));
     }
     return point_result(r);
   };

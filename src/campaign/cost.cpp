@@ -63,12 +63,14 @@ void CostModel::fit() const {
     double change = sweep(
         a_mesh_, [](const Cell& c) { return std::get<0>(c); },
         [this](const Cell& c) { return g_conc_[std::get<1>(c)] + b_tau_[std::get<2>(c)]; });
-    change = std::max(change, sweep(
-                                  g_conc_, [](const Cell& c) { return std::get<1>(c); },
-                                  [this](const Cell& c) { return a_mesh_[std::get<0>(c)] + b_tau_[std::get<2>(c)]; }));
-    change = std::max(change, sweep(
-                                  b_tau_, [](const Cell& c) { return std::get<2>(c); },
-                                  [this](const Cell& c) { return a_mesh_[std::get<0>(c)] + g_conc_[std::get<1>(c)]; }));
+    change = std::max(
+        change, sweep(
+                    g_conc_, [](const Cell& c) { return std::get<1>(c); },
+                    [this](const Cell& c) { return a_mesh_[std::get<0>(c)] + b_tau_[std::get<2>(c)]; }));
+    change = std::max(
+        change, sweep(
+                    b_tau_, [](const Cell& c) { return std::get<2>(c); },
+                    [this](const Cell& c) { return a_mesh_[std::get<0>(c)] + g_conc_[std::get<1>(c)]; }));
     if (change < 1e-12) break;  // not reached in 500 sweeps: the terms are still a usable estimate
   }
   a_mean_ = mean_value(a_mesh_);
@@ -80,7 +82,8 @@ void CostModel::fit() const {
 double CostModel::predict(const PointSpec& spec) const {
   if (samples_ == 0) return -1.0;
   if (!fitted_) fit();
-  if (const auto c = log_median_.find({spec.mesh, spec.concentration_kg_m2, spec.tau}); c != log_median_.end()) {
+  if (const auto c = log_median_.find({spec.mesh, spec.concentration_kg_m2, spec.tau});
+      c != log_median_.end()) {
     return std::exp(c->second);
   }
   const auto a = a_mesh_.find(spec.mesh);

@@ -242,7 +242,8 @@ bool Plan::Priority::matches(const PointSpec& p) const {
 std::filesystem::path Plan::per_mesh_file(const std::string& mesh_label) const {
   const std::string label = surrogate::mesh_file_tag(mesh_label);
   std::string out = output_per_mesh;
-  for (std::size_t at = out.find("{mesh}"); at != std::string::npos; at = out.find("{mesh}", at + label.size())) {
+  for (std::size_t at = out.find("{mesh}"); at != std::string::npos;
+       at = out.find("{mesh}", at + label.size())) {
     out.replace(at, 6, label);
   }
   return out;
@@ -269,8 +270,8 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   }
   const Checker c(source);
   c.only_keys(root, "",
-              {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution", "materials",
-               "priority", "trim_table", "output_grid", "output_per_mesh"});
+              {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution",
+               "materials", "priority", "trim_table", "output_grid", "output_per_mesh"});
 
   Plan p;
   p.source = source;
@@ -310,7 +311,8 @@ Plan parse_plan(std::string_view text, const std::string& source) {
     p.trim_table = *n->value<bool>();
   }
   if (const toml::node* n = root.get("output_grid")) {
-    if (!p.trim_table) c.fail(*n, "output_grid", "needs trim_table = true (otherwise output is the full grid)");
+    if (!p.trim_table)
+      c.fail(*n, "output_grid", "needs trim_table = true (otherwise output is the full grid)");
     p.output_grid = c.string(*n, "output_grid");
   }
   if (const toml::node* n = root.get("output_per_mesh")) {
@@ -347,13 +349,15 @@ Plan parse_plan(std::string_view text, const std::string& source) {
           const toml::node& e = (*n->as_array())[j];
           const std::string kj = fmt::format("{}.mesh[{}]", key, j);
           const std::string label = c.string(e, kj);
-          if (std::none_of(p.meshes.begin(), p.meshes.end(), [&](const MeshClass& m) { return m.label == label; })) {
+          if (std::none_of(p.meshes.begin(), p.meshes.end(),
+                           [&](const MeshClass& m) { return m.label == label; })) {
             c.fail(e, kj, "is not on axes.mesh");
           }
           q.mesh.push_back(label);
         }
       }
-      const auto list = [&](const char* name, const std::vector<double>& axis, double scale, std::vector<double>& out) {
+      const auto list = [&](const char* name, const std::vector<double>& axis, double scale,
+                            std::vector<double>& out) {
         const toml::node* n = t.get(name);
         if (n == nullptr) return;
         const std::string k = key + "." + name;

@@ -76,9 +76,10 @@ struct Plan {
   std::vector<double> stages_Pa;  ///< closure-stress stages, strictly increasing
   std::vector<std::uint64_t> seeds;
   std::map<std::string, double> resolution;
-  bool trim_table = false;             ///< write output trimmed to the valid axis values
-  std::filesystem::path output_grid;   ///< with trim_table: also the full plan grid (mask) here
-  /// With trim_table: a pattern holding "{mesh}"; per mesh a fully valid sub-grid that holds it (per_mesh_file).
+  bool trim_table = false;            ///< write output trimmed to the valid axis values
+  std::filesystem::path output_grid;  ///< with trim_table: also the full plan grid (mask) here
+  /// With trim_table: a pattern holding "{mesh}"; per mesh a fully valid sub-grid that holds it
+  /// (per_mesh_file).
   std::string output_per_mesh;
   /// output_per_mesh with "{mesh}" replaced by the label, '/' written as '-' ("20/40" → "20-40").
   std::filesystem::path per_mesh_file(const std::string& mesh_label) const;

@@ -21,12 +21,12 @@ struct PointSpec {
   std::string mesh;                 ///< label, e.g. "20/40"
   double d_min_m = 0, d_max_m = 0;  ///< proppant diameter range of the mesh
   double concentration_kg_m2 = 0;
-  double modulus_Pa = 0;            ///< target rock E
-  double tau = 0;                   ///< nominal τ from the plan
+  double modulus_Pa = 0;  ///< target rock E
+  double tau = 0;         ///< nominal τ from the plan
   std::uint64_t seed = 0;
-  std::vector<double> stages_Pa;    ///< closure stresses at which to record, increasing
+  std::vector<double> stages_Pa;             ///< closure stresses at which to record, increasing
   std::map<std::string, double> resolution;  ///< DEM resolution settings from the plan, by name
-  std::string key() const;          ///< stable file-name-safe identity, e.g. "m20-40_c8_E32_t0.75_s1"
+  std::string key() const;  ///< stable file-name-safe identity, e.g. "m20-40_c8_E32_t0.75_s1"
 };
 
 /// What the DEM records at one stress stage (SI).
@@ -50,7 +50,7 @@ struct StageRecord {
 
 struct PointResult {
   PointSpec spec;
-  double tau_actual = 0;       ///< τ of the cell actually built (adjusted to the rock lattice)
+  double tau_actual = 0;  ///< τ of the cell actually built (adjusted to the rock lattice)
   double initial_bonds = 0;
   std::vector<StageRecord> stages;
   double wall_seconds = 0;

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <ctime>
-#include <iomanip>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
+#include <iomanip>
 #include <map>
 #include <mutex>
 #include <set>
@@ -81,7 +81,8 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
       for (std::size_t i = 0; i < points.size(); ++i) {
         if (state[i] == kDone) continue;
         left.push_back(&points[i]);
-        ran.push_back(state[i] == kRunning ? std::chrono::duration<double>(now - started_at[i]).count() : 0.0);
+        ran.push_back(state[i] == kRunning ? std::chrono::duration<double>(now - started_at[i]).count()
+                                           : 0.0);
       }
       e.eta_s = estimate_seconds_left(cost, left, ran, n);
     } else {

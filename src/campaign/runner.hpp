@@ -110,7 +110,8 @@ struct CampaignStatus {
   /// (cost.hpp); < 0 when no point has a timing yet.
   double seconds_left_one_worker = -1;
   double longest_left = 0;  ///< the costliest single point left [s]
-  /// Time left with `workers` workers (makespan_seconds, the rule estimate_seconds_left applies); < 0 unknown.
+  /// Time left with `workers` workers (makespan_seconds, the rule estimate_seconds_left applies); < 0
+  /// unknown.
   double seconds_left(unsigned workers) const {
     return makespan_seconds(seconds_left_one_worker, longest_left, workers);
   }

@@ -27,7 +27,8 @@ namespace {
 constexpr std::string_view magic = "chanfrac-point 2";
 constexpr std::string_view columns =
     "stress_Pa porosity channel_aperture_m pillar_aperture_m pillar_height_m pillar_radius_m "
-    "tensile_failures shear_failures rock_tensile_failures rock_shear_failures unbalanced_ratio steps converged";
+    "tensile_failures shear_failures rock_tensile_failures rock_shear_failures unbalanced_ratio steps "
+    "converged";
 // Format 1: no rock failure counts.
 constexpr std::string_view magic_v1 = "chanfrac-point 1";
 constexpr std::string_view columns_v1 =
@@ -227,15 +228,17 @@ StoredPoint parse_point(std::string_view text) {
     if (!(n >= 0 && n <= 1e6) || n != static_cast<double>(static_cast<std::size_t>(n))) {
       throw std::runtime_error("stage count is not a non-negative integer");
     }
-    if (in.field("columns") != (v1 ? columns_v1 : columns)) throw std::runtime_error("unexpected column list");
+    if (in.field("columns") != (v1 ? columns_v1 : columns))
+      throw std::runtime_error("unexpected column list");
     const std::size_t ncol = v1 ? 11 : 13;
     for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
       const auto v = split(in.next(), ' ');
-      if (v.size() != ncol) throw std::runtime_error(fmt::format("line {}: expected {} values", in.line(), ncol));
+      if (v.size() != ncol)
+        throw std::runtime_error(fmt::format("line {}: expected {} values", in.line(), ncol));
       StageRecord r;
-      std::vector<double*> fields = {&r.stress_Pa,          &r.porosity,        &r.channel_aperture_m,
-                                     &r.pillar_aperture_m,  &r.pillar_height_m, &r.pillar_radius_m,
-                                     &r.tensile_failures,   &r.shear_failures};
+      std::vector<double*> fields = {&r.stress_Pa,         &r.porosity,        &r.channel_aperture_m,
+                                     &r.pillar_aperture_m, &r.pillar_height_m, &r.pillar_radius_m,
+                                     &r.tensile_failures,  &r.shear_failures};
       if (v1) {
         r.rock_tensile_failures = r.rock_shear_failures = std::numeric_limits<double>::quiet_NaN();
       } else {
@@ -244,7 +247,8 @@ StoredPoint parse_point(std::string_view text) {
       }
       fields.push_back(&r.unbalanced_ratio);
       fields.push_back(&r.steps);
-      for (std::size_t j = 0; j < fields.size(); ++j) *fields[j] = parse_num(v[j], fmt::format("line {}", in.line()));
+      for (std::size_t j = 0; j < fields.size(); ++j)
+        *fields[j] = parse_num(v[j], fmt::format("line {}", in.line()));
       const std::string_view conv = v[ncol - 1];
       if (conv != "0" && conv != "1")
         throw std::runtime_error(fmt::format("line {}: converged is not 0/1", in.line()));

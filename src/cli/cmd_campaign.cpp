@@ -41,7 +41,8 @@ cp::Plan load(const CampaignOptions& o) {
     // The full grid goes beside it (T.h5 -> T-grid.h5), never over the plan's shipped grid file.
     if (!p.output_grid.empty()) p.output_grid = chanfrac::surrogate::sibling_table(p.output, "grid");
     // Per-mesh tables too (T.h5 -> T-{mesh}.h5), never over the plan's shipped ones.
-    if (!p.output_per_mesh.empty()) p.output_per_mesh = chanfrac::surrogate::sibling_table(p.output, "{mesh}").string();
+    if (!p.output_per_mesh.empty())
+      p.output_per_mesh = chanfrac::surrogate::sibling_table(p.output, "{mesh}").string();
   }
   if (!o.store.empty()) p.store = o.store;
   return p;
@@ -121,19 +122,22 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
                a.rock_failures.size(), a.points_ok, f.key, f.count, f.first_stress_Pa * 1e-6);
   }
   if (a.rock_failures_unknown > 0) {
-    fmt::print("  rock plate failures not recorded (point format 1) in {} point(s)\n", a.rock_failures_unknown);
+    fmt::print("  rock plate failures not recorded (point format 1) in {} point(s)\n",
+               a.rock_failures_unknown);
   }
   if (!a.closures.empty()) {
     // By (mesh, c, τ): the range of closing stresses.
     std::map<std::tuple<std::string, double, double>, std::pair<double, double>> by;
     for (const auto& c : a.closures) {
-      auto [it, fresh] = by.try_emplace({c.mesh, c.concentration_kg_m2, c.tau}, c.closed_at_Pa, c.closed_at_Pa);
+      auto [it, fresh] =
+          by.try_emplace({c.mesh, c.concentration_kg_m2, c.tau}, c.closed_at_Pa, c.closed_at_Pa);
       it->second.first = std::min(it->second.first, c.closed_at_Pa);
       it->second.second = std::max(it->second.second, c.closed_at_Pa);
     }
-    fmt::print("  fracture closed (plate faces met over the crushed pillar; higher stages not loaded) in {} "
-               "point(s):\n",
-               a.closures.size());
+    fmt::print(
+        "  fracture closed (plate faces met over the crushed pillar; higher stages not loaded) in {} "
+        "point(s):\n",
+        a.closures.size());
     for (const auto& [g, r] : by) {
       fmt::print("    {} c {:g} kg/m^2 tau {:g}: at {} MPa\n", std::get<0>(g), std::get<1>(g), std::get<2>(g),
                  r.first == r.second ? fmt::format("{:g}", r.first * 1e-6)
@@ -155,15 +159,17 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
       r.w_lo = std::min(r.w_lo, o.channel_aperture_m), r.w_hi = std::max(r.w_hi, o.channel_aperture_m);
     }
     const auto span = [](double lo, double hi, double scale) {
-      return lo == hi ? fmt::format("{:.3g}", lo * scale) : fmt::format("{:.3g} to {:.3g}", lo * scale, hi * scale);
+      return lo == hi ? fmt::format("{:.3g}", lo * scale)
+                      : fmt::format("{:.3g} to {:.3g}", lo * scale, hi * scale);
     };
-    fmt::print("  stages outside the conductivity model (porosity not in (0, 1) or w_f <= 0: those nodes are "
-               "invalid) in {} point(s), e.g. {}:\n",
-               a.outside_model.size(), a.outside_model.front().key);
+    fmt::print(
+        "  stages outside the conductivity model (porosity not in (0, 1) or w_f <= 0: those nodes are "
+        "invalid) in {} point(s), e.g. {}:\n",
+        a.outside_model.size(), a.outside_model.front().key);
     for (const auto& [g, r] : by) {
-      fmt::print("    {} c {:g} kg/m^2 tau {:g}: {} point(s), first at {} MPa, porosity {}, w_f {} mm\n", std::get<0>(g),
-                 std::get<1>(g), std::get<2>(g), r.points, span(r.s_lo, r.s_hi, 1e-6), span(r.phi_lo, r.phi_hi, 1),
-                 span(r.w_lo, r.w_hi, 1e3));
+      fmt::print("    {} c {:g} kg/m^2 tau {:g}: {} point(s), first at {} MPa, porosity {}, w_f {} mm\n",
+                 std::get<0>(g), std::get<1>(g), std::get<2>(g), r.points, span(r.s_lo, r.s_hi, 1e-6),
+                 span(r.phi_lo, r.phi_hi, 1), span(r.w_lo, r.w_hi, 1e3));
     }
   }
   if (!a.trimmed.empty()) fmt::print("  {} (fully valid sub-grid): {}\n", plan.output.string(), a.trimmed);
@@ -219,9 +225,10 @@ void run_status(const CampaignOptions& o) {
     // cost.hpp: per-(mesh, τ) medians of the stored timings, log-additive fit for the cells not yet timed.
     const auto with = [&st](unsigned w) { return duration(st.seconds_left(w)); };
     const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
-    fmt::print("time left, estimated from the timings of {} stored point(s), as recorded (i.e. at the load of "
-               "the runs that computed them): {} with 1 worker, {} with 2{}\n",
-               st.timed, with(1), with(2), cores > 2 ? fmt::format(", {} with {}", with(cores), cores) : "");
+    fmt::print(
+        "time left, estimated from the timings of {} stored point(s), as recorded (i.e. at the load of "
+        "the runs that computed them): {} with 1 worker, {} with 2{}\n",
+        st.timed, with(1), with(2), cores > 2 ? fmt::format(", {} with {}", with(cores), cores) : "");
     for (std::size_t i = 0; i < st.left_groups.size() && i < 6; ++i) {
       const auto& g = st.left_groups[i];
       fmt::print("  {:>5.1f} % of it: {} point(s) {} tau {:g} (~{} each)\n",
@@ -265,7 +272,9 @@ void setup_campaign(CLI::App& app) {
   plan_arg(run);
   run->add_option("--jobs,-j", opt->jobs, "Worker threads (per MPI rank under mpirun/srun)")
       ->capture_default_str();
-  run->add_option("--out", opt->out, "Table file (overrides the plan's `output`; a trimmed plan's full grid goes to T-grid.h5 beside it)");
+  run->add_option(
+      "--out", opt->out,
+      "Table file (overrides the plan's `output`; a trimmed plan's full grid goes to T-grid.h5 beside it)");
   run->add_flag("--retry-failed", opt->retry_failed, "Recompute points stored as failed");
   run->add_flag("--no-mpi", opt->no_mpi, "Ignore an MPI launch environment and run locally");
   run->callback([opt] { run_run(*opt); });
@@ -276,7 +285,9 @@ void setup_campaign(CLI::App& app) {
 
   auto* assemble = cmd->add_subcommand("assemble", "Re-assemble the table from the store");
   plan_arg(assemble);
-  assemble->add_option("--out", opt->out, "Table file (overrides the plan's `output`; a trimmed plan's full grid goes to T-grid.h5 beside it)");
+  assemble->add_option(
+      "--out", opt->out,
+      "Table file (overrides the plan's `output`; a trimmed plan's full grid goes to T-grid.h5 beside it)");
   assemble->callback([opt] { run_assemble(*opt); });
 
   auto* list = cmd->add_subcommand("list", "List the plan's point keys (dry run)");

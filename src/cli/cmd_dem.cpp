@@ -6,8 +6,9 @@
 
 namespace chanfrac::cli {
 void setup_dem(CLI::App& app) {
-  auto* dem = app.add_subcommand("dem", "Run one DEM scenario from a config file (channel cell, rock "
-                                        "calibration, pillar compression); CSV/JSON out, VTK on request");
+  auto* dem = app.add_subcommand("dem",
+                                 "Run one DEM scenario from a config file (channel cell, rock "
+                                 "calibration, pillar compression); CSV/JSON out, VTK on request");
   dem->require_subcommand(1);
   setup_dem_cell(*dem);
   setup_dem_triaxial(*dem);

@@ -20,10 +20,10 @@
 
 #include "cli/json.hpp"
 #include "commands.hpp"
-#include "toml_reader.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/vtk.hpp"
+#include "toml_reader.hpp"
 
 namespace chanfrac::cli {
 namespace {
@@ -69,7 +69,6 @@ class Config : public TomlReader {
     }
     return out;
   }
-
 };
 
 dem::ChannelCellSpec read_config(const std::string& path) {
@@ -80,8 +79,9 @@ dem::ChannelCellSpec read_config(const std::string& path) {
     throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
   }
   const Config c(root, path);
-  c.only_keys(root, "", {"seed", "threads", "materials", "rock_material", "proppant_material", "cell", "proppant",
-                         "rock", "loading", "pack"});
+  c.only_keys(root, "",
+              {"seed", "threads", "materials", "rock_material", "proppant_material", "cell", "proppant",
+               "rock", "loading", "pack"});
   dem::ChannelCellSpec s;
   const toml::table* top = &root;
   if (const auto v = c.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
@@ -100,7 +100,8 @@ dem::ChannelCellSpec read_config(const std::string& path) {
 
   const toml::table* prop = c.section("proppant");
   if (prop != nullptr) {
-    c.only_keys(*prop, "proppant.", {"radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
+    c.only_keys(*prop, "proppant.",
+                {"radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
   }
   if (const auto v = c.number(prop, "proppant.", "radius_min_mm", 0.0, 100.0)) s.proppant_r_min = *v * 1e-3;
   if (const auto v = c.number(prop, "proppant.", "radius_max_mm", 0.0, 100.0)) s.proppant_r_max = *v * 1e-3;
@@ -109,36 +110,44 @@ dem::ChannelCellSpec read_config(const std::string& path) {
 
   const toml::table* rock = c.section("rock");
   if (rock != nullptr) {
-    c.only_keys(*rock, "rock.", {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "modulus_GPa", "E_per_Ec"});
+    c.only_keys(
+        *rock, "rock.",
+        {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "modulus_GPa", "E_per_Ec"});
   }
   if (const auto v = c.number(rock, "rock.", "radius_mm", 0.0, 100.0)) s.rock_radius = *v * 1e-3;
-  if (const auto v = c.number(rock, "rock.", "plate_layers", 1.0, 100.0)) s.plate_layers = static_cast<int>(*v);
+  if (const auto v = c.number(rock, "rock.", "plate_layers", 1.0, 100.0))
+    s.plate_layers = static_cast<int>(*v);
   if (const auto v = c.boolean(rock, "rock.", "fit_to_cell")) s.fit_rock_to_cell = *v;
   const auto ec = c.number(rock, "rock.", "contact_modulus_GPa", 0.0, 1e4);
   const auto e = c.number(rock, "rock.", "modulus_GPa", 0.0, 1e4);
   const auto ratio = c.number(rock, "rock.", "E_per_Ec", 0.0, 1e3);
   if (ec && (e || ratio)) {
-    throw UserError{fmt::format("{}: give either rock.contact_modulus_GPa or rock.modulus_GPa with rock.E_per_Ec", path)};
+    throw UserError{
+        fmt::format("{}: give either rock.contact_modulus_GPa or rock.modulus_GPa with rock.E_per_Ec", path)};
   }
   if (e.has_value() != ratio.has_value()) {
-    throw UserError{fmt::format("{}: rock.modulus_GPa and rock.E_per_Ec go together (E_c = E / E_per_Ec)", path)};
+    throw UserError{
+        fmt::format("{}: rock.modulus_GPa and rock.E_per_Ec go together (E_c = E / E_per_Ec)", path)};
   }
   if (ec) s.rock_contact_modulus = *ec * 1e9;
   if (e) s.rock_contact_modulus = *e * 1e9 / *ratio;
 
   const toml::table* load = c.section("loading");
   if (load != nullptr) {
-    c.only_keys(*load, "loading.",
-                {"stress_MPa", "servo_tolerance", "unbalanced_threshold", "max_steps_per_stage", "check_interval",
-                 "servo_relaxation", "platen_max_speed_m_s", "damping", "density_scaling", "timestep_safety"});
+    c.only_keys(
+        *load, "loading.",
+        {"stress_MPa", "servo_tolerance", "unbalanced_threshold", "max_steps_per_stage", "check_interval",
+         "servo_relaxation", "platen_max_speed_m_s", "damping", "density_scaling", "timestep_safety"});
   }
   s.stages = c.stages(load);
   if (const auto v = c.number(load, "loading.", "servo_tolerance", 0.0, 0.5)) s.servo_tolerance = *v;
-  if (const auto v = c.number(load, "loading.", "unbalanced_threshold", 0.0, 1.0)) s.unbalanced_threshold = *v;
+  if (const auto v = c.number(load, "loading.", "unbalanced_threshold", 0.0, 1.0))
+    s.unbalanced_threshold = *v;
   if (const auto v = c.number(load, "loading.", "max_steps_per_stage", 0.0, 1e12)) {
     s.max_steps_per_stage = static_cast<std::size_t>(*v);
   }
-  if (const auto v = c.number(load, "loading.", "check_interval", 0.0, 1e9)) s.check_interval = static_cast<std::size_t>(*v);
+  if (const auto v = c.number(load, "loading.", "check_interval", 0.0, 1e9))
+    s.check_interval = static_cast<std::size_t>(*v);
   if (const auto v = c.number(load, "loading.", "servo_relaxation", 0.0, 1.0)) s.servo_relaxation = *v;
   if (const auto v = c.number(load, "loading.", "platen_max_speed_m_s", 0.0, 1e3)) s.platen_max_speed = *v;
   if (const auto v = c.number(load, "loading.", "damping", -1e-300, 0.99)) s.damping = *v;
@@ -149,7 +158,8 @@ dem::ChannelCellSpec read_config(const std::string& path) {
   if (pack != nullptr) {
     c.only_keys(*pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
   }
-  if (const auto v = c.number(pack, "pack.", "growth_stages", 0.0, 1e4)) s.pack_growth_stages = static_cast<int>(*v);
+  if (const auto v = c.number(pack, "pack.", "growth_stages", 0.0, 1e4))
+    s.pack_growth_stages = static_cast<int>(*v);
   if (const auto v = c.number(pack, "pack.", "relax_ratio", 0.0, 1.0)) s.pack_relax_ratio = *v;
   if (const auto v = c.number(pack, "pack.", "max_steps_per_stage", 0.0, 1e12)) {
     s.pack_max_steps_per_stage = static_cast<std::size_t>(*v);
@@ -164,28 +174,34 @@ double mm(double m) { return m * 1e3; }
 double mpa(double pa) { return pa * 1e-6; }
 
 void print_stage(const dem::ChannelCellStage& st) {
-  fmt::print("{:8.2f} {:8.3f} {:8.3f} {:8.4f} {:8.4f} {:8.4f} {:8.4f} {:7.4f} {:6d} {:6d} {:9.2e} {:8d} {:>4} {:7.1f}\n",
-             mpa(st.target_stress), mpa(st.platen_stress), mpa(st.bottom_platen_stress), st.porosity,
-             mm(st.channel_aperture), mm(st.pillar_aperture), mm(st.pillar_height), mm(st.pillar_radius),
-             st.tensile_failures, st.shear_failures, st.unbalanced_ratio, st.steps, st.converged ? "yes" : "no",
-             st.wall_seconds);
+  fmt::print(
+      "{:8.2f} {:8.3f} {:8.3f} {:8.4f} {:8.4f} {:8.4f} {:8.4f} {:7.4f} {:6d} {:6d} {:9.2e} {:8d} {:>4} "
+      "{:7.1f}\n",
+      mpa(st.target_stress), mpa(st.platen_stress), mpa(st.bottom_platen_stress), st.porosity,
+      mm(st.channel_aperture), mm(st.pillar_aperture), mm(st.pillar_height), mm(st.pillar_radius),
+      st.tensile_failures, st.shear_failures, st.unbalanced_ratio, st.steps, st.converged ? "yes" : "no",
+      st.wall_seconds);
   std::fflush(stdout);
 }
 
-void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec& s, const dem::ChannelCellResult& r) {
+void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec& s,
+                   const dem::ChannelCellResult& r) {
   {
     auto f = fmt::output_file((dir / "stages.csv").string());
     f.print(
-        "stage,target_stress_MPa,platen_stress_MPa,bottom_platen_stress_MPa,porosity,porosity_stddev,porosity_lens,"
+        "stage,target_stress_MPa,platen_stress_MPa,bottom_platen_stress_MPa,porosity,porosity_stddev,"
+        "porosity_lens,"
         "measurement_radius_mm,channel_aperture_mm,pillar_aperture_mm,pillar_height_mm,pillar_radius_mm,"
-        "tensile_failures,shear_failures,rock_tensile_failures,rock_shear_failures,unbalanced_ratio,steps,converged,"
+        "tensile_failures,shear_failures,rock_tensile_failures,rock_shear_failures,unbalanced_ratio,steps,"
+        "converged,"
         "wall_seconds\n");
     const auto row = [&f](std::size_t k, const dem::ChannelCellStage& st) {
       f.print("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, mpa(st.target_stress),
-              mpa(st.platen_stress), mpa(st.bottom_platen_stress), st.porosity, st.porosity_stddev, st.porosity_lens,
-              mm(st.measurement_radius), mm(st.channel_aperture), mm(st.pillar_aperture), mm(st.pillar_height),
-              mm(st.pillar_radius), st.tensile_failures, st.shear_failures, st.rock_tensile_failures,
-              st.rock_shear_failures, st.unbalanced_ratio, st.steps, st.converged ? 1 : 0, st.wall_seconds);
+              mpa(st.platen_stress), mpa(st.bottom_platen_stress), st.porosity, st.porosity_stddev,
+              st.porosity_lens, mm(st.measurement_radius), mm(st.channel_aperture), mm(st.pillar_aperture),
+              mm(st.pillar_height), mm(st.pillar_radius), st.tensile_failures, st.shear_failures,
+              st.rock_tensile_failures, st.rock_shear_failures, st.unbalanced_ratio, st.steps,
+              st.converged ? 1 : 0, st.wall_seconds);
     };
     row(0, r.initial);
     for (std::size_t k = 0; k < r.stages.size(); ++k) row(k + 1, r.stages[k]);
@@ -212,14 +228,18 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
   f.print("  \"rock_contact_modulus_GPa\": {},\n  \"rock_bond_modulus_GPa\": {},\n",
           json_num(r.rock_contact_modulus * 1e-9), json_num(r.rock_bond_modulus * 1e-9));
   f.print("  \"target_solid_fraction\": {},\n  \"pack_solid_fraction\": {},\n  \"pack_converged\": {},\n",
-          json_num(r.target_solid_fraction), json_num(r.pack_solid_fraction), r.pack_converged ? "true" : "false");
-  f.print("  \"rock_particles\": {},\n  \"proppant_particles\": {},\n  \"initial_bonds\": {},\n  \"rock_bonds\": {},\n",
-          r.rock_particles, r.proppant_particles, r.initial_bonds, r.rock_bonds);
-  f.print("  \"timestep_s\": {},\n  \"max_density_scale\": {},\n  \"density_scaling\": {},\n  \"damping\": {},\n",
-          json_num(r.timestep), json_num(r.max_density_scale), s.density_scaling ? "true" : "false",
-          json_num(s.damping));
-  f.print("  \"seed\": {},\n  \"total_steps\": {},\n  \"setup_seconds\": {},\n  \"wall_seconds\": {}\n}}\n", s.seed,
-          r.total_steps, json_num(r.setup_seconds), json_num(r.wall_seconds));
+          json_num(r.target_solid_fraction), json_num(r.pack_solid_fraction),
+          r.pack_converged ? "true" : "false");
+  f.print(
+      "  \"rock_particles\": {},\n  \"proppant_particles\": {},\n  \"initial_bonds\": {},\n  \"rock_bonds\": "
+      "{},\n",
+      r.rock_particles, r.proppant_particles, r.initial_bonds, r.rock_bonds);
+  f.print(
+      "  \"timestep_s\": {},\n  \"max_density_scale\": {},\n  \"density_scaling\": {},\n  \"damping\": {},\n",
+      json_num(r.timestep), json_num(r.max_density_scale), s.density_scaling ? "true" : "false",
+      json_num(s.damping));
+  f.print("  \"seed\": {},\n  \"total_steps\": {},\n  \"setup_seconds\": {},\n  \"wall_seconds\": {}\n}}\n",
+          s.seed, r.total_steps, json_num(r.setup_seconds), json_num(r.wall_seconds));
 }
 
 void run_dem_cell(const DemCellOptions& o) {
@@ -232,16 +252,16 @@ void run_dem_cell(const DemCellOptions& o) {
   } else if (o.vtk) {
     throw UserError{"--vtk needs --out DIR (the snapshots are written there)"};
   }
-  fmt::print("channel cell: tau {} (nominal), r = {} mm, h0 = {} mm, seed {}\n", spec.tau, mm(spec.pillar_radius),
-             mm(spec.pillar_height), spec.seed);
+  fmt::print("channel cell: tau {} (nominal), r = {} mm, h0 = {} mm, seed {}\n", spec.tau,
+             mm(spec.pillar_radius), mm(spec.pillar_height), spec.seed);
   std::size_t snapshot = 0;
   const auto progress = [&](const dem::ChannelCellProgress& p) {
     if (!p.stage_done) return;
     if (p.done_stage->target_stress == 0.0) {
       fmt::print("setup done: {} particles; stages (stress MPa, porosity, apertures mm):\n", p.particles);
-      fmt::print("{:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>6} {:>6} {:>9} {:>8} {:>4} {:>7}\n", "target",
-                 "top", "bottom", "poros", "w_f", "w_pill", "h_pill", "r_pill", "tens", "shear", "unbal", "steps",
-                 "conv", "sec");
+      fmt::print("{:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>6} {:>6} {:>9} {:>8} {:>4} {:>7}\n",
+                 "target", "top", "bottom", "poros", "w_f", "w_pill", "h_pill", "r_pill", "tens", "shear",
+                 "unbal", "steps", "conv", "sec");
     }
     print_stage(*p.done_stage);
     if (o.vtk) {
@@ -252,17 +272,19 @@ void run_dem_cell(const DemCellOptions& o) {
   };
   const dem::ChannelCellResult r = dem::run_channel_cell(spec, progress);
   fmt::print("cell side l = {:.4f} mm (lattice a = {:.4f} mm, rock R = {:.4f} mm{}), tau actual = {:.4f}\n",
-             mm(r.cell_side), mm(r.lattice_constant), mm(r.rock_radius), spec.fit_rock_to_cell ? ", fitted to l" : "",
-             r.tau_actual);
-  fmt::print("particles: {} rock ({} layers, plate {:.3f} mm), {} proppant; bonds: {} rock, {} proppant "
-             "(coordination {:.2f})\n",
-             r.rock_particles, spec.plate_layers, mm(r.plate_thickness), r.proppant_particles, r.rock_bonds,
-             r.initial_bonds, r.bond_coordination);
+             mm(r.cell_side), mm(r.lattice_constant), mm(r.rock_radius),
+             spec.fit_rock_to_cell ? ", fitted to l" : "", r.tau_actual);
+  fmt::print(
+      "particles: {} rock ({} layers, plate {:.3f} mm), {} proppant; bonds: {} rock, {} proppant "
+      "(coordination {:.2f})\n",
+      r.rock_particles, spec.plate_layers, mm(r.plate_thickness), r.proppant_particles, r.rock_bonds,
+      r.initial_bonds, r.bond_coordination);
   fmt::print("pack: solid fraction {:.4f} (target {:.4f}), {} steps, converged {}\n", r.pack_solid_fraction,
              r.target_solid_fraction, r.pack_steps, r.pack_converged ? "yes" : "no");
   fmt::print("time step {:.3e} s, density scaling {} (max factor {:.3g}), damping {}\n", r.timestep,
              spec.density_scaling ? "on" : "off", r.max_density_scale, spec.damping);
-  fmt::print("cost: setup {:.2f} s, total {:.2f} s, {} steps\n", r.setup_seconds, r.wall_seconds, r.total_steps);
+  fmt::print("cost: setup {:.2f} s, total {:.2f} s, {} steps\n", r.setup_seconds, r.wall_seconds,
+             r.total_steps);
   if (!o.out.empty()) {
     write_outputs(dir, spec, r);
     fmt::print("wrote {}/stages.csv, profile.csv, cell.json\n", dir.string());
@@ -273,11 +295,15 @@ void run_dem_cell(const DemCellOptions& o) {
 
 void setup_dem_cell(CLI::App& dem) {
   auto opt = std::make_shared<DemCellOptions>();
-  CLI::App* sub = dem.add_subcommand("cell", "Run one channel-cell DEM simulation (pillar between rock plates)");
-  sub->add_option("config", opt->config, "TOML config (see data/dem/cell-ci.toml)")->required()->check(CLI::ExistingFile);
+  CLI::App* sub =
+      dem.add_subcommand("cell", "Run one channel-cell DEM simulation (pillar between rock plates)");
+  sub->add_option("config", opt->config, "TOML config (see data/dem/cell-ci.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", opt->out, "Directory for stages.csv, profile.csv, cell.json (and VTK)");
   sub->add_flag("--vtk", opt->vtk, "Also write particle/bond VTK snapshots per stage into --out");
-  sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config; results do not depend on it)")
+  sub->add_option("--threads", opt->threads,
+                  "OpenMP threads (overrides the config; results do not depend on it)")
       ->check(CLI::Range(0, 256));
   sub->callback([opt]() { run_dem_cell(*opt); });
 }

@@ -18,10 +18,10 @@
 
 #include "cli/json.hpp"
 #include "commands.hpp"
-#include "toml_reader.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_pillar.hpp"
 #include "dem_engine/vtk.hpp"
+#include "toml_reader.hpp"
 
 namespace chanfrac::cli {
 namespace {
@@ -62,7 +62,8 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
     throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
   }
   const TomlReader r(root, path, TomlReader::Bounds::closed);
-  r.only_keys(root, "", {"seed", "threads", "materials", "proppant_material", "pillar", "proppant", "loading", "pack"});
+  r.only_keys(root, "",
+              {"seed", "threads", "materials", "proppant_material", "pillar", "proppant", "loading", "pack"});
   dem::PillarSpec s;
   const toml::table* top = &root;
   if (const auto v = r.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
@@ -77,7 +78,8 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
 
   const toml::table* prop = r.section("proppant");
   if (prop != nullptr) {
-    r.only_keys(*prop, "proppant.", {"mesh", "radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
+    r.only_keys(*prop, "proppant.",
+                {"mesh", "radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
   }
   std::string mesh = o.mesh;
   if (mesh.empty() && prop != nullptr) {
@@ -103,8 +105,8 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   const toml::table* load = r.section("loading");
   if (load != nullptr) {
     r.only_keys(*load, "loading.",
-                {"max_stress_MPa", "max_strain", "strain_rate_per_s", "platen_friction", "sample_interval", "damping",
-                 "timestep_safety", "porosity_every_MPa"});
+                {"max_stress_MPa", "max_strain", "strain_rate_per_s", "platen_friction", "sample_interval",
+                 "damping", "timestep_safety", "porosity_every_MPa"});
   }
   if (const auto v = r.number(load, "loading.", "max_stress_MPa", 1e-3, 1e4)) s.max_stress = *v * 1e6;
   if (const auto v = r.number(load, "loading.", "max_strain", 1e-4, 0.94)) s.max_strain = *v;
@@ -118,11 +120,14 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   double every = 5.0;
   if (const auto v = r.number(load, "loading.", "porosity_every_MPa", 1e-3, 1e4)) every = *v;
   s.porosity_stresses.clear();
-  for (int k = 1; k * every <= s.max_stress * 1e-6 * (1.0 + 1e-12); ++k) s.porosity_stresses.push_back(k * every * 1e6);
+  for (int k = 1; k * every <= s.max_stress * 1e-6 * (1.0 + 1e-12); ++k)
+    s.porosity_stresses.push_back(k * every * 1e6);
 
   const toml::table* pack = r.section("pack");
-  if (pack != nullptr) r.only_keys(*pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
-  if (const auto v = r.number(pack, "pack.", "growth_stages", 1.0, 1e4)) s.pack_growth_stages = static_cast<int>(*v);
+  if (pack != nullptr)
+    r.only_keys(*pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
+  if (const auto v = r.number(pack, "pack.", "growth_stages", 1.0, 1e4))
+    s.pack_growth_stages = static_cast<int>(*v);
   if (const auto v = r.number(pack, "pack.", "relax_ratio", 1e-12, 1.0)) s.pack_relax_ratio = *v;
   if (const auto v = r.number(pack, "pack.", "max_steps_per_stage", 1.0, 1e12)) {
     s.pack_max_steps_per_stage = static_cast<std::size_t>(*v);
@@ -145,9 +150,11 @@ double mm(double m) { return m * 1e3; }
 
 void run_dem_pillar(const PillarOptions& o) {
   const dem::PillarSpec s = read_config(o.config, o);
-  fmt::print("pillar: r = {:.4g} mm, h0 = {:.4g} mm, radii {:.4g}-{:.4g} mm, c = {} kg/m2 (solid fraction {:.3f}), seed {}\n",
-             mm(s.pillar_radius), mm(s.pillar_height), mm(s.r_min), mm(s.r_max), s.concentration,
-             s.concentration / (s.proppant.density * s.pillar_height), s.seed);
+  fmt::print(
+      "pillar: r = {:.4g} mm, h0 = {:.4g} mm, radii {:.4g}-{:.4g} mm, c = {} kg/m2 (solid fraction {:.3f}), "
+      "seed {}\n",
+      mm(s.pillar_radius), mm(s.pillar_height), mm(s.r_min), mm(s.r_max), s.concentration,
+      s.concentration / (s.proppant.density * s.pillar_height), s.seed);
   std::fflush(stdout);
   if (o.vtk && o.out.empty()) throw UserError{"--vtk needs --out DIR (the snapshots are written there)"};
   if (o.vtk) std::filesystem::create_directories(o.out);
@@ -162,24 +169,30 @@ void run_dem_pillar(const PillarOptions& o) {
     }
     if (o.quiet) return;
     const auto& st = *p.state;
-    fmt::print("  stress {:7.2f} MPa strain {:6.4f} porosity {:6.4f} (lens {:7.4f}) height {:6.3f} mm radius {:6.3f} mm "
-               "failures {} tensile {} shear, max bond sigma {:.3g} tau {:.3g} MPa\n",
-               mpa(st.stress), st.strain, st.porosity, st.porosity_lens, mm(st.height), mm(st.mean_radius),
-               st.tensile_failures, st.shear_failures, mpa(st.max_bond_sigma), mpa(st.max_bond_tau));
+    fmt::print(
+        "  stress {:7.2f} MPa strain {:6.4f} porosity {:6.4f} (lens {:7.4f}) height {:6.3f} mm radius "
+        "{:6.3f} mm "
+        "failures {} tensile {} shear, max bond sigma {:.3g} tau {:.3g} MPa\n",
+        mpa(st.stress), st.strain, st.porosity, st.porosity_lens, mm(st.height), mm(st.mean_radius),
+        st.tensile_failures, st.shear_failures, mpa(st.max_bond_sigma), mpa(st.max_bond_tau));
     std::fflush(stdout);
   };
   const dem::PillarResult r = dem::run_pillar(s, progress);
   const auto& last = r.curve.back();
-  fmt::print("pack: solid fraction {:.4f} (target {:.4f}), converged {}, max overlap {:.4f} r_mean; {} particles, {} "
-             "bonds (coordination {:.2f})\n",
-             r.pack_solid_fraction, r.target_solid_fraction, r.pack_converged ? "yes" : "no", r.pack_max_overlap,
-             r.particles, r.bonds, r.bond_coordination);
-  fmt::print("end: stress {:.2f} MPa at strain {:.4f} ({}), failures {} tensile {} shear; first failure at {:.2f} MPa\n",
-             mpa(last.stress), last.strain, r.reached_max_stress ? "max stress reached" : "max strain reached",
-             last.tensile_failures, last.shear_failures,
-             r.first_failure_index < r.curve.size() ? mpa(r.curve[r.first_failure_index].stress) : -1.0);
-  fmt::print("cost: dt {:.3e} s (density scaling max {:.3g}), {} steps, setup {:.1f} s, total {:.1f} s\n", r.timestep,
-             r.max_density_scale, r.steps, r.setup_seconds, r.wall_seconds);
+  fmt::print(
+      "pack: solid fraction {:.4f} (target {:.4f}), converged {}, max overlap {:.4f} r_mean; {} particles, "
+      "{} "
+      "bonds (coordination {:.2f})\n",
+      r.pack_solid_fraction, r.target_solid_fraction, r.pack_converged ? "yes" : "no", r.pack_max_overlap,
+      r.particles, r.bonds, r.bond_coordination);
+  fmt::print(
+      "end: stress {:.2f} MPa at strain {:.4f} ({}), failures {} tensile {} shear; first failure at {:.2f} "
+      "MPa\n",
+      mpa(last.stress), last.strain, r.reached_max_stress ? "max stress reached" : "max strain reached",
+      last.tensile_failures, last.shear_failures,
+      r.first_failure_index < r.curve.size() ? mpa(r.curve[r.first_failure_index].stress) : -1.0);
+  fmt::print("cost: dt {:.3e} s (density scaling max {:.3g}), {} steps, setup {:.1f} s, total {:.1f} s\n",
+             r.timestep, r.max_density_scale, r.steps, r.setup_seconds, r.wall_seconds);
   if (o.out.empty()) return;
   const std::filesystem::path dir = o.out;
   std::filesystem::create_directories(dir);
@@ -187,34 +200,41 @@ void run_dem_pillar(const PillarOptions& o) {
     auto f = fmt::output_file((dir / "curve.csv").string());
     f.print("step,strain,stress_MPa,bottom_stress_MPa,tensile_failures,shear_failures,unbalanced_ratio\n");
     for (const auto& c : r.curve) {
-      f.print("{},{},{},{},{},{},{}\n", c.step, c.strain, mpa(c.stress), mpa(c.bottom_stress), c.tensile_failures,
-              c.shear_failures, c.unbalanced_ratio);
+      f.print("{},{},{},{},{},{},{}\n", c.step, c.strain, mpa(c.stress), mpa(c.bottom_stress),
+              c.tensile_failures, c.shear_failures, c.unbalanced_ratio);
     }
   }
   {
     auto f = fmt::output_file((dir / "states.csv").string());
-    f.print("target_stress_MPa,stress_MPa,strain,porosity,porosity_stddev,porosity_lens,measurement_radius_mm,height_mm,"
-            "mean_radius_mm,tensile_failures,shear_failures,max_bond_sigma_MPa,max_bond_tau_MPa\n");
+    f.print(
+        "target_stress_MPa,stress_MPa,strain,porosity,porosity_stddev,porosity_lens,measurement_radius_mm,"
+        "height_mm,"
+        "mean_radius_mm,tensile_failures,shear_failures,max_bond_sigma_MPa,max_bond_tau_MPa\n");
     for (const auto& st : r.states) {
-      f.print("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", mpa(st.target_stress), mpa(st.stress), st.strain, st.porosity,
-              st.porosity_stddev, st.porosity_lens, mm(st.measurement_radius), mm(st.height), mm(st.mean_radius),
-              st.tensile_failures, st.shear_failures, mpa(st.max_bond_sigma), mpa(st.max_bond_tau));
+      f.print("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", mpa(st.target_stress), mpa(st.stress), st.strain,
+              st.porosity, st.porosity_stddev, st.porosity_lens, mm(st.measurement_radius), mm(st.height),
+              mm(st.mean_radius), st.tensile_failures, st.shear_failures, mpa(st.max_bond_sigma),
+              mpa(st.max_bond_tau));
     }
   }
   auto f = fmt::output_file((dir / "pillar.json").string());
-  f.print("{{\n  \"radius_min_mm\": {},\n  \"radius_max_mm\": {},\n  \"concentration_kg_m2\": {},\n", json_num(mm(s.r_min)),
-          json_num(mm(s.r_max)), json_num(s.concentration));
+  f.print("{{\n  \"radius_min_mm\": {},\n  \"radius_max_mm\": {},\n  \"concentration_kg_m2\": {},\n",
+          json_num(mm(s.r_min)), json_num(mm(s.r_max)), json_num(s.concentration));
   f.print("  \"target_solid_fraction\": {},\n  \"pack_solid_fraction\": {},\n  \"pack_converged\": {},\n",
-          json_num(r.target_solid_fraction), json_num(r.pack_solid_fraction), r.pack_converged ? "true" : "false");
+          json_num(r.target_solid_fraction), json_num(r.pack_solid_fraction),
+          r.pack_converged ? "true" : "false");
   f.print("  \"particles\": {},\n  \"bonds\": {},\n  \"bond_coordination\": {},\n", r.particles, r.bonds,
           json_num(r.bond_coordination));
-  f.print("  \"strain_rate_per_s\": {},\n  \"timestep_s\": {},\n  \"max_density_scale\": {},\n", json_num(s.strain_rate),
-          json_num(r.timestep), json_num(r.max_density_scale));
-  f.print("  \"final_stress_MPa\": {},\n  \"final_strain\": {},\n  \"tensile_failures\": {},\n  \"shear_failures\": {},\n",
-          json_num(mpa(last.stress)), json_num(last.strain), last.tensile_failures, last.shear_failures);
-  f.print("  \"first_failure_stress_MPa\": {},\n  \"final_porosity\": {},\n  \"initial_porosity\": {},\n",
-          r.first_failure_index < r.curve.size() ? json_num(mpa(r.curve[r.first_failure_index].stress)) : "null",
-          json_num(r.states.back().porosity), json_num(r.states.front().porosity));
+  f.print("  \"strain_rate_per_s\": {},\n  \"timestep_s\": {},\n  \"max_density_scale\": {},\n",
+          json_num(s.strain_rate), json_num(r.timestep), json_num(r.max_density_scale));
+  f.print(
+      "  \"final_stress_MPa\": {},\n  \"final_strain\": {},\n  \"tensile_failures\": {},\n  "
+      "\"shear_failures\": {},\n",
+      json_num(mpa(last.stress)), json_num(last.strain), last.tensile_failures, last.shear_failures);
+  f.print(
+      "  \"first_failure_stress_MPa\": {},\n  \"final_porosity\": {},\n  \"initial_porosity\": {},\n",
+      r.first_failure_index < r.curve.size() ? json_num(mpa(r.curve[r.first_failure_index].stress)) : "null",
+      json_num(r.states.back().porosity), json_num(r.states.front().porosity));
   f.print("  \"final_max_bond_sigma_MPa\": {},\n  \"final_max_bond_tau_MPa\": {},\n",
           json_num(mpa(r.states.back().max_bond_sigma)), json_num(mpa(r.states.back().max_bond_tau)));
   f.print("  \"steps\": {},\n  \"wall_seconds\": {}\n}}\n", r.steps, json_num(r.wall_seconds));
@@ -225,16 +245,22 @@ void run_dem_pillar(const PillarOptions& o) {
 
 void setup_dem_pillar(CLI::App& dem) {
   auto opt = std::make_shared<PillarOptions>();
-  CLI::App* sub = dem.add_subcommand("pillar", "Unconfined compression of a bonded proppant pillar (stress-strain, porosity)");
-  sub->add_option("config", opt->config, "TOML config (see data/dem/pillar-ci.toml)")->required()->check(CLI::ExistingFile);
+  CLI::App* sub = dem.add_subcommand(
+      "pillar", "Unconfined compression of a bonded proppant pillar (stress-strain, porosity)");
+  sub->add_option("config", opt->config, "TOML config (see data/dem/pillar-ci.toml)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", opt->out, "Directory for curve.csv, states.csv, pillar.json");
   sub->add_option("--mesh", opt->mesh, "Override the mesh: 40/70, 30/50 or 20/40");
   sub->add_option("--concentration", opt->concentration, "Override the areal concentration [kg/m2]")
       ->check(CLI::Range(1e-3, 1e3));
-  sub->add_option("--rate-factor", opt->rate_factor, "Multiply the config's strain rate")->check(CLI::Range(1e-6, 1e6));
-  sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")->check(CLI::Range(0, 256));
+  sub->add_option("--rate-factor", opt->rate_factor, "Multiply the config's strain rate")
+      ->check(CLI::Range(1e-6, 1e6));
+  sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")
+      ->check(CLI::Range(0, 256));
   sub->add_flag("--quiet", opt->quiet, "Only the summary");
-  sub->add_flag("--vtk", opt->vtk, "Also write particle/bond VTK snapshots at every porosity state into --out");
+  sub->add_flag("--vtk", opt->vtk,
+                "Also write particle/bond VTK snapshots at every porosity state into --out");
   sub->callback([opt]() { run_dem_pillar(*opt); });
 }
 

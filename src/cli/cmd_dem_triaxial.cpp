@@ -21,9 +21,9 @@
 
 #include "cli/json.hpp"
 #include "commands.hpp"
-#include "toml_reader.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_triaxial.hpp"
+#include "toml_reader.hpp"
 
 namespace chanfrac::cli {
 namespace {
@@ -45,7 +45,8 @@ LoadedTriaxial read_triaxial_config(const std::string& path) {
     throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
   }
   const TomlReader c(root, path, TomlReader::Bounds::closed);
-  c.only_keys(root, "", {"seed", "threads", "materials", "rock_material", "sample", "rock", "loading", "fit"});
+  c.only_keys(root, "",
+              {"seed", "threads", "materials", "rock_material", "sample", "rock", "loading", "fit"});
   LoadedTriaxial out;
   dem::TriaxialSpec& s = out.spec;
   const toml::table* top = &root;
@@ -71,16 +72,18 @@ LoadedTriaxial read_triaxial_config(const std::string& path) {
 
   const toml::table* load = c.section("loading");
   if (load != nullptr) {
-    c.only_keys(*load, "loading.",
-                {"confining_MPa", "strain_rate_per_s", "max_strain", "stop_fraction", "platen_friction", "lateral_walls",
-                 "sample_interval", "max_consolidation_steps", "damping", "timestep_safety"});
+    c.only_keys(
+        *load, "loading.",
+        {"confining_MPa", "strain_rate_per_s", "max_strain", "stop_fraction", "platen_friction",
+         "lateral_walls", "sample_interval", "max_consolidation_steps", "damping", "timestep_safety"});
   }
   if (const auto v = c.number(load, "loading.", "confining_MPa", 0.0, 1e4)) s.confining_stress = *v * 1e6;
   if (const auto v = c.number(load, "loading.", "strain_rate_per_s", 1e-9, 1e6)) s.strain_rate = *v;
   if (const auto v = c.number(load, "loading.", "max_strain", 1e-6, 0.49)) s.max_strain = *v;
   if (const auto v = c.number(load, "loading.", "stop_fraction", 0.01, 0.99)) s.stop_fraction = *v;
   if (const auto v = c.number(load, "loading.", "platen_friction", 0.0, 10.0)) s.platen_friction = *v;
-  if (const auto v = c.number(load, "loading.", "lateral_walls", 8.0, 360.0)) s.lateral_walls = static_cast<int>(*v);
+  if (const auto v = c.number(load, "loading.", "lateral_walls", 8.0, 360.0))
+    s.lateral_walls = static_cast<int>(*v);
   if (const auto v = c.number(load, "loading.", "sample_interval", 1.0, 1e9)) {
     s.sample_interval = static_cast<std::size_t>(*v);
   }
@@ -107,8 +110,9 @@ double gpa(double pa) { return pa * 1e-9; }
 
 void write_curve(const std::filesystem::path& file, const dem::TriaxialResult& r) {
   auto f = fmt::output_file(file.string());
-  f.print("step,axial_strain,axial_strain_platen,radial_strain,axial_stress_MPa,lateral_stress_MPa,deviator_MPa,"
-          "tensile_failures,shear_failures,unbalanced_ratio\n");
+  f.print(
+      "step,axial_strain,axial_strain_platen,radial_strain,axial_stress_MPa,lateral_stress_MPa,deviator_MPa,"
+      "tensile_failures,shear_failures,unbalanced_ratio\n");
   for (const auto& s : r.curve) {
     f.print("{},{},{},{},{},{},{},{},{},{}\n", s.step, s.axial_strain, s.axial_strain_platen, s.radial_strain,
             mpa(s.axial_stress), mpa(s.lateral_stress), mpa(s.deviator), s.tensile_failures, s.shear_failures,
@@ -151,16 +155,21 @@ std::string result_json(const dem::TriaxialSpec& s, const dem::TriaxialResult& r
 void print_summary(const dem::TriaxialSpec& s, const dem::TriaxialResult& r) {
   fmt::print("sample: R = {} mm, D = {} mm, H = {} mm: {} particles, {} bonds (coordination {:.2f})\n",
              s.particle_radius * 1e3, s.diameter * 1e3, s.height * 1e3, r.particles, r.bonds, r.coordination);
-  fmt::print("E_c = {:.4g} GPa (bond {:.4g} GPa), sigma3 = {} MPa, strain rate {} /s = {:.3e} per step (dt {:.3e} s)\n",
-             gpa(r.contact_modulus), gpa(r.bond_modulus), mpa(s.confining_stress), s.strain_rate, r.strain_per_step,
-             r.timestep);
+  fmt::print(
+      "E_c = {:.4g} GPa (bond {:.4g} GPa), sigma3 = {} MPa, strain rate {} /s = {:.3e} per step (dt {:.3e} "
+      "s)\n",
+      gpa(r.contact_modulus), gpa(r.bond_modulus), mpa(s.confining_stress), s.strain_rate, r.strain_per_step,
+      r.timestep);
   fmt::print("E = {:.4g} GPa (E/E_c = {:.4f}; platen strain: {:.4g} GPa), nu = {:.4f}, fit points {}\n",
-             gpa(r.young_modulus), r.young_modulus / r.contact_modulus, gpa(r.young_modulus_platen), r.poisson_ratio,
-             r.fit_points);
-  fmt::print("peak: deviator {:.4g} MPa, axial stress {:.4g} MPa at strain {:.5f} ({}); bond failures {} tensile, {} shear\n",
-             mpa(r.peak_deviator), mpa(r.peak_axial_stress), r.peak_strain,
-             r.peak_reached ? "post-peak reached" : "max strain reached before the post-peak drop",
-             r.curve.empty() ? 0 : r.curve.back().tensile_failures, r.curve.empty() ? 0 : r.curve.back().shear_failures);
+             gpa(r.young_modulus), r.young_modulus / r.contact_modulus, gpa(r.young_modulus_platen),
+             r.poisson_ratio, r.fit_points);
+  fmt::print(
+      "peak: deviator {:.4g} MPa, axial stress {:.4g} MPa at strain {:.5f} ({}); bond failures {} tensile, "
+      "{} shear\n",
+      mpa(r.peak_deviator), mpa(r.peak_axial_stress), r.peak_strain,
+      r.peak_reached ? "post-peak reached" : "max strain reached before the post-peak drop",
+      r.curve.empty() ? 0 : r.curve.back().tensile_failures,
+      r.curve.empty() ? 0 : r.curve.back().shear_failures);
   fmt::print("cost: {} steps, {:.1f} s\n", r.steps, r.wall_seconds);
   std::fflush(stdout);
 }
@@ -186,7 +195,8 @@ void run_dem_triaxial(const TriaxialOptions& o) {
   const auto progress = [&](const dem::TriaxialProgress& p) {
     if (o.quiet) return;
     if (p.sample == nullptr) {
-      fmt::print("sample ready ({} particles); curve every 20th point: strain, q MPa, failures\n", p.particles);
+      fmt::print("sample ready ({} particles); curve every 20th point: strain, q MPa, failures\n",
+                 p.particles);
     } else if (shown++ % 20 == 0) {
       fmt::print("  {:9.6f} {:9.3f} {:6d} {:6d}\n", p.sample->axial_strain, mpa(p.sample->deviator),
                  p.sample->tensile_failures, p.sample->shear_failures);
@@ -225,7 +235,8 @@ std::string utc_now() {
   return buf;
 }
 
-void write_material_file(const std::string& path, const std::vector<dem::Material>& set, const std::string& header) {
+void write_material_file(const std::string& path, const std::vector<dem::Material>& set,
+                         const std::string& header) {
   auto f = fmt::output_file(path);
   f.print("{}", header);
   for (const dem::Material& m : set) {
@@ -246,27 +257,31 @@ void run_dem_calibrate(const CalibrateOptions& o) {
   cs.test = cfg.spec;
   cs.target_modulus = o.target_gpa * 1e9;
   cs.tolerance = o.tolerance;
-  const double ec0 = cfg.spec.contact_modulus > 0.0 ? cfg.spec.contact_modulus : cfg.spec.rock.contact_modulus;
-  fmt::print("calibrate-rock: target E = {} GPa within {:.1f} %, start E_c = {:.4g} GPa, test {}\n", o.target_gpa,
-             100.0 * o.tolerance, gpa(ec0), o.config);
+  const double ec0 =
+      cfg.spec.contact_modulus > 0.0 ? cfg.spec.contact_modulus : cfg.spec.rock.contact_modulus;
+  fmt::print("calibrate-rock: target E = {} GPa within {:.1f} %, start E_c = {:.4g} GPa, test {}\n",
+             o.target_gpa, 100.0 * o.tolerance, gpa(ec0), o.config);
   std::fflush(stdout);
   int k = 0;
   const auto progress = [&](const dem::CalibrationIterate& it) {
     const auto& r = it.result;
-    fmt::print("  iterate {}: E_c = {:.5g} GPa -> E = {:.5g} GPa (E/E_c {:.4f}), nu {:.4f}, peak {:.4g} MPa, {} steps, "
-               "{:.1f} s\n",
-               k++, gpa(it.contact_modulus), gpa(r.young_modulus), r.young_modulus / it.contact_modulus, r.poisson_ratio,
-               mpa(r.peak_axial_stress), r.steps, r.wall_seconds);
+    fmt::print(
+        "  iterate {}: E_c = {:.5g} GPa -> E = {:.5g} GPa (E/E_c {:.4f}), nu {:.4f}, peak {:.4g} MPa, {} "
+        "steps, "
+        "{:.1f} s\n",
+        k++, gpa(it.contact_modulus), gpa(r.young_modulus), r.young_modulus / it.contact_modulus,
+        r.poisson_ratio, mpa(r.peak_axial_stress), r.steps, r.wall_seconds);
     std::fflush(stdout);
   };
   const auto t0 = std::chrono::steady_clock::now();
   const dem::CalibrationResult res = dem::calibrate_rock(cs, progress);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fmt::print("{}: E_c = {:.5g} GPa, bond modulus {:.5g} GPa -> E = {:.5g} GPa ({:+.2f} % of target), nu = {:.4f}, "
-             "peak {:.4g} MPa; {} iterates, {:.1f} s\n",
-             res.converged ? "converged" : "NOT converged (closest iterate kept)", gpa(res.contact_modulus),
-             gpa(res.bond_modulus), gpa(res.young_modulus), 100.0 * (res.young_modulus / cs.target_modulus - 1.0),
-             res.poisson_ratio, mpa(res.peak_axial_stress), res.iterates.size(), secs);
+  fmt::print(
+      "{}: E_c = {:.5g} GPa, bond modulus {:.5g} GPa -> E = {:.5g} GPa ({:+.2f} % of target), nu = {:.4f}, "
+      "peak {:.4g} MPa; {} iterates, {:.1f} s\n",
+      res.converged ? "converged" : "NOT converged (closest iterate kept)", gpa(res.contact_modulus),
+      gpa(res.bond_modulus), gpa(res.young_modulus), 100.0 * (res.young_modulus / cs.target_modulus - 1.0),
+      res.poisson_ratio, mpa(res.peak_axial_stress), res.iterates.size(), secs);
   std::vector<dem::Material> set = cfg.materials;
   for (dem::Material& m : set) {
     if (m.name == cfg.rock_name) {
@@ -280,7 +295,8 @@ void run_dem_calibrate(const CalibrateOptions& o) {
       "# from {} (material [{}]): only contact_modulus and bond_modulus of [{}] changed (same factor).\n"
       "# Test: BCC cylinder R = {} mm, D = {} mm, H = {} mm, sigma3 = {} MPa, strain rate {} /s, E fit over\n"
       "# {}-{} % of the peak deviator against the gauge (particle-fit) axial strain.\n"
-      "# Result: E = {:.5g} GPa ({:+.2f} % of the target), E/E_c = {:.4f}, nu = {:.4f}, peak axial stress {:.4g} MPa,\n"
+      "# Result: E = {:.5g} GPa ({:+.2f} % of the target), E/E_c = {:.4f}, nu = {:.4f}, peak axial stress "
+      "{:.4g} MPa,\n"
       "# {} iterates, {}.\n"
       "# promise: young_modulus_GPa = {:.6g}\n"
       "# promise: poisson_ratio = {:.6g}\n"
@@ -288,9 +304,9 @@ void run_dem_calibrate(const CalibrateOptions& o) {
       o.config, o.target_gpa, o.tolerance, utc_now(), cfg.material_path, cfg.rock_name, cfg.rock_name,
       t.particle_radius * 1e3, t.diameter * 1e3, t.height * 1e3, mpa(t.confining_stress), t.strain_rate,
       100.0 * t.e_window_lo, 100.0 * t.e_window_hi, gpa(res.young_modulus),
-      100.0 * (res.young_modulus / cs.target_modulus - 1.0), res.modulus_per_contact_modulus, res.poisson_ratio,
-      mpa(res.peak_axial_stress), res.iterates.size(), res.converged ? "converged" : "NOT converged",
-      gpa(res.young_modulus), res.poisson_ratio, o.config);
+      100.0 * (res.young_modulus / cs.target_modulus - 1.0), res.modulus_per_contact_modulus,
+      res.poisson_ratio, mpa(res.peak_axial_stress), res.iterates.size(),
+      res.converged ? "converged" : "NOT converged", gpa(res.young_modulus), res.poisson_ratio, o.config);
   const std::string mat_out =
       o.material_out.empty() ? fmt::format("calibrated-E{}.mat", o.target_gpa) : o.material_out;
   write_material_file(mat_out, set, header);
@@ -309,7 +325,8 @@ void run_dem_calibrate(const CalibrateOptions& o) {
     f.print("  ]\n}}\n");
     fmt::print("wrote {}/calibration.json, curve_*.csv\n", dir.string());
   }
-  if (!res.converged) throw UserError{"calibrate-rock did not reach the tolerance (see the iterates above)", 1};
+  if (!res.converged)
+    throw UserError{"calibrate-rock did not reach the tolerance (see the iterates above)", 1};
 }
 
 }  // namespace
@@ -317,31 +334,39 @@ void run_dem_calibrate(const CalibrateOptions& o) {
 void setup_dem_triaxial(CLI::App& dem) {
   {
     auto opt = std::make_shared<TriaxialOptions>();
-    CLI::App* sub = dem.add_subcommand("triaxial", "Rock triaxial / unconfined compression test (E, nu, peak)");
+    CLI::App* sub =
+        dem.add_subcommand("triaxial", "Rock triaxial / unconfined compression test (E, nu, peak)");
     sub->add_option("config", opt->config, "TOML config (see data/dem/triaxial-ci.toml)")
         ->required()
         ->check(CLI::ExistingFile);
     sub->add_option("--out", opt->out, "Directory for curve.csv and triaxial.json");
-    sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")->check(CLI::Range(0, 256));
-    sub->add_option("--rate-factor", opt->rate_factor, "Multiply the config's strain rate (0.5 = the halving check)")
+    sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")
+        ->check(CLI::Range(0, 256));
+    sub->add_option("--rate-factor", opt->rate_factor,
+                    "Multiply the config's strain rate (0.5 = the halving check)")
         ->check(CLI::Range(1e-6, 1e6));
-    sub->add_option("--contact-modulus-GPa", opt->contact_modulus_gpa, "Override E_c (bond modulus scaled alike)")
+    sub->add_option("--contact-modulus-GPa", opt->contact_modulus_gpa,
+                    "Override E_c (bond modulus scaled alike)")
         ->check(CLI::Range(1e-6, 1e4));
     sub->add_flag("--quiet", opt->quiet, "Only the summary");
     sub->callback([opt]() { run_dem_triaxial(*opt); });
   }
   {
     auto opt = std::make_shared<CalibrateOptions>();
-    CLI::App* sub = dem.add_subcommand("calibrate-rock", "Find the rock E_c that gives a target E; write a material file");
+    CLI::App* sub = dem.add_subcommand("calibrate-rock",
+                                       "Find the rock E_c that gives a target E; write a material file");
     sub->add_option("config", opt->config, "Triaxial TOML config (default data/dem/triaxial-calibrate.toml)")
         ->check(CLI::ExistingFile);
     sub->add_option("--target-E-GPa", opt->target_gpa, "Target Young's modulus [GPa]")
         ->required()
         ->check(CLI::Range(1e-3, 1e4));
-    sub->add_option("--tolerance", opt->tolerance, "Relative tolerance on E (default 0.02)")->check(CLI::Range(1e-4, 0.5));
-    sub->add_option("--material-out", opt->material_out, "Material file to write (default calibrated-E<target>.mat)");
+    sub->add_option("--tolerance", opt->tolerance, "Relative tolerance on E (default 0.02)")
+        ->check(CLI::Range(1e-4, 0.5));
+    sub->add_option("--material-out", opt->material_out,
+                    "Material file to write (default calibrated-E<target>.mat)");
     sub->add_option("--out", opt->out, "Directory for calibration.json and the curves of every iterate");
-    sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")->check(CLI::Range(0, 256));
+    sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")
+        ->check(CLI::Range(0, 256));
     sub->callback([opt]() { run_dem_calibrate(*opt); });
   }
 }

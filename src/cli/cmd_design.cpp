@@ -366,11 +366,10 @@ void run_design(const DesignOptions& o) {
     try {
       done.push_back({&w, design::design_well(*s, w, opts)});
     } catch (const surrogate::OutOfTable& e) {
-      rejected.push_back(
-          {w.line, w.id,
-           fmt::format("{}:{}: well '{}': outside the response table: {} ({})", o.wells, w.line, w.id, e.what(),
-                       per_mesh_hint(table_file, s->table(), w.mesh)),
-           "", ""});
+      rejected.push_back({w.line, w.id,
+                          fmt::format("{}:{}: well '{}': outside the response table: {} ({})", o.wells,
+                                      w.line, w.id, e.what(), per_mesh_hint(table_file, s->table(), w.mesh)),
+                          "", ""});
     } catch (const std::exception& e) {
       rejected.push_back(
           {w.line, w.id, fmt::format("{}:{}: well '{}': {}", o.wells, w.line, w.id, e.what()), "", ""});

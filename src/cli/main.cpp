@@ -1,7 +1,7 @@
 // chanfrac: channel-fracturing design tool. Wires the subcommands; maps exceptions to exit codes:
 // 0 ok, 1 a result with problems (e.g. some wells rejected), 2 bad input, 3 internal error.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 

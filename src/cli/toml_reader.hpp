@@ -30,7 +30,8 @@ class TomlReader {
     throw UserError{fmt::format("{}:{}: {} {}", source_, at.source().begin.line, key, problem)};
   }
 
-  void only_keys(const toml::table& t, const std::string& prefix, std::initializer_list<std::string_view> allowed) const {
+  void only_keys(const toml::table& t, const std::string& prefix,
+                 std::initializer_list<std::string_view> allowed) const {
     for (auto&& [k, v] : t) {
       bool ok = false;
       for (auto a : allowed) ok = ok || a == k.str();
@@ -50,8 +51,8 @@ class TomlReader {
   }
 
   /// Number at `key` of `t` if present, checked against the reader's range convention.
-  [[nodiscard]] std::optional<double> number(const toml::table* t, const std::string& prefix, std::string_view key,
-                                             double lo, double hi) const {
+  [[nodiscard]] std::optional<double> number(const toml::table* t, const std::string& prefix,
+                                             std::string_view key, double lo, double hi) const {
     if (t == nullptr) return std::nullopt;
     const toml::node* n = t->get(key);
     if (n == nullptr) return std::nullopt;
@@ -59,14 +60,17 @@ class TomlReader {
     if (!n->is_number()) fail(*n, name, "must be a number");
     const double v = *n->value<double>();
     if (bounds_ == Bounds::open_low) {
-      if (!(v > lo && v <= hi)) fail(*n, name, fmt::format("= {} is outside the allowed range ({}, {}]", v, lo, hi));
+      if (!(v > lo && v <= hi))
+        fail(*n, name, fmt::format("= {} is outside the allowed range ({}, {}]", v, lo, hi));
     } else {
-      if (!(v >= lo && v <= hi)) fail(*n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
+      if (!(v >= lo && v <= hi))
+        fail(*n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
     }
     return v;
   }
 
-  [[nodiscard]] std::optional<bool> boolean(const toml::table* t, const std::string& prefix, std::string_view key) const {
+  [[nodiscard]] std::optional<bool> boolean(const toml::table* t, const std::string& prefix,
+                                            std::string_view key) const {
     if (t == nullptr) return std::nullopt;
     const toml::node* n = t->get(key);
     if (n == nullptr) return std::nullopt;

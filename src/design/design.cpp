@@ -1,4 +1,5 @@
-// τ-band design: dense scan and NLopt DIRECT-L (global) + BOBYQA (local) for τ*, GSL Brent for the band edges (method in the header).
+// τ-band design: dense scan and NLopt DIRECT-L (global) + BOBYQA (local) for τ*, GSL Brent for the band edges
+// (method in the header).
 #include "design/design.hpp"
 
 #include <gsl/gsl_errno.h>

@@ -26,11 +26,13 @@ campaign::PointResult fake_result(const campaign::PointSpec& spec) {
     unconverged_above = it->second * 1e6;
   }
   double rock_failures_above = std::numeric_limits<double>::infinity();  // seed 2 only
-  if (auto it = spec.resolution.find("fake_rock_failures_above_MPa"); it != spec.resolution.end() && spec.seed == 2) {
+  if (auto it = spec.resolution.find("fake_rock_failures_above_MPa");
+      it != spec.resolution.end() && spec.seed == 2) {
     rock_failures_above = it->second * 1e6;
   }
   double closed_above = std::numeric_limits<double>::infinity();  // τ below 0.5 only, like a crushed pillar
-  if (auto it = spec.resolution.find("fake_closed_above_MPa"); it != spec.resolution.end() && spec.tau < 0.5) {
+  if (auto it = spec.resolution.find("fake_closed_above_MPa");
+      it != spec.resolution.end() && spec.tau < 0.5) {
     closed_above = it->second * 1e6;
   }
   double solid_above = std::numeric_limits<double>::infinity();  // seed 1 at τ below 0.5 only

@@ -30,7 +30,6 @@ surrogate::Table all_valid_table(const surrogate::Axes& ax) {
   return t;
 }
 
-
 const std::string ci_plan = std::string(CHANFRAC_SOURCE_DIR) + "/data/plans/ci.toml";
 
 std::string error_of(const std::map<std::string, double>& res) {
@@ -50,13 +49,27 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   const dem::Material rock = dem::find_material(set, "rock");
   const dem::Material prop = dem::find_material(set, "proppant");
   PointSpec p = expand(plan).front();
-  p.resolution = {{"E_per_Ec", 4.0},          {"pillar_radius_mm", 4.5},        {"pillar_height_mm", 5.5},
-                  {"rock_radius_mm", 0.75},   {"plate_layers", 4},              {"fit_rock_to_cell", 1},
-                  {"bond_gap_ratio", 0.05},   {"damping", 0.2},                 {"servo_tolerance", 0.01},
-                  {"unbalanced_threshold", 2e-3}, {"max_steps_per_stage", 1234}, {"check_interval", 50},
-                  {"servo_relaxation", 0.3},  {"platen_max_speed_m_s", 0.25},   {"density_scaling", 0},
-                  {"timestep_safety", 0.5},   {"threads", 2},                   {"pack_growth_stages", 7},
-                  {"pack_relax_ratio", 5e-3}, {"pack_max_steps_per_stage", 999}, {"pack_max_final_steps", 777}};
+  p.resolution = {{"E_per_Ec", 4.0},
+                  {"pillar_radius_mm", 4.5},
+                  {"pillar_height_mm", 5.5},
+                  {"rock_radius_mm", 0.75},
+                  {"plate_layers", 4},
+                  {"fit_rock_to_cell", 1},
+                  {"bond_gap_ratio", 0.05},
+                  {"damping", 0.2},
+                  {"servo_tolerance", 0.01},
+                  {"unbalanced_threshold", 2e-3},
+                  {"max_steps_per_stage", 1234},
+                  {"check_interval", 50},
+                  {"servo_relaxation", 0.3},
+                  {"platen_max_speed_m_s", 0.25},
+                  {"density_scaling", 0},
+                  {"timestep_safety", 0.5},
+                  {"threads", 2},
+                  {"pack_growth_stages", 7},
+                  {"pack_relax_ratio", 5e-3},
+                  {"pack_max_steps_per_stage", 999},
+                  {"pack_max_final_steps", 777}};
   CHECK(p.resolution.size() == channel_resolution_keys().size());  // the test covers every key
   const dem::ChannelCellSpec s = channel_cell_spec(p, rock, prop, "p.toml");
   CHECK(s.pillar_radius == doctest::Approx(4.5e-3));
@@ -148,8 +161,9 @@ TEST_CASE("stage measurements map onto stage records") {
 
 TEST_CASE("[[priority]] runs the listed points first without changing the table order") {
   const auto dir = testing::scratch("priority");
-  const std::string text = testing::small_plan(dir) +
-                           "[[priority]]\nmesh = [\"20/40\"]\nmodulus_GPa = [32]\n[[priority]]\ntau = [1.2]\n";
+  const std::string text =
+      testing::small_plan(dir) +
+      "[[priority]]\nmesh = [\"20/40\"]\nmodulus_GPa = [32]\n[[priority]]\ntau = [1.2]\n";
   const Plan plan = parse_plan(text, "prio.toml");
   REQUIRE(plan.priority.size() == 2);
   const Pending p = pending_points(plan, Store(plan.store), false);
@@ -162,9 +176,10 @@ TEST_CASE("[[priority]] runs the listed points first without changing the table 
   CHECK(p.todo[12].key() == "m40-70_c8_E24_t0.3_s1");                // then table order
   CHECK(expand(plan).front().key() == "m40-70_c8_E24_t0.3_s1");
   // Values must lie on the axes.
-  CHECK_THROWS_WITH_AS(parse_plan(testing::small_plan(dir) + "[[priority]]\nmodulus_GPa = [33]\n", "prio.toml"),
-                       doctest::Contains("priority[0].modulus_GPa[0] = 33 is not a value of the corresponding axis"),
-                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(
+      parse_plan(testing::small_plan(dir) + "[[priority]]\nmodulus_GPa = [33]\n", "prio.toml"),
+      doctest::Contains("priority[0].modulus_GPa[0] = 33 is not a value of the corresponding axis"),
+      std::invalid_argument);
 }
 
 TEST_CASE("the trimmed table is a fully valid sub-grid, dropping the value with the most holes") {
@@ -182,7 +197,8 @@ TEST_CASE("the trimmed table is a fully valid sub-grid, dropping the value with 
       for (std::size_t is = 0; is < 2; ++is) {
         const std::size_t n = ax.index(1, 1, e, it, is);
         for (std::size_t f = 0; f < surrogate::field_count; ++f)
-          t.values[f][n] = 100.0 * static_cast<double>(e) + 10.0 * static_cast<double>(it) + static_cast<double>(is);
+          t.values[f][n] =
+              100.0 * static_cast<double>(e) + 10.0 * static_cast<double>(it) + static_cast<double>(is);
         t.valid[n] = 1;
         t.seeds[n] = 2;
       }
@@ -199,13 +215,15 @@ TEST_CASE("the trimmed table is a fully valid sub-grid, dropping the value with 
   CHECK(r.axes.stress_Pa == std::vector<double>{10e6, 20e6});
   for (unsigned char v : r.valid) CHECK(v == 1);
   CHECK(r.at(surrogate::Field::porosity, r.axes.index(0, 0, 1, 1, 0)) == 230.0);  // E 40, tau 1.0, 10 MPa
-  CHECK(r.provenance.plan_text.find("dropped: mesh 40/70; concentration_kg_m2 6; modulus_GPa 24; tau 0.1; tau 0.75; "
-                                    "stress_MPa 30") != std::string::npos);
+  CHECK(r.provenance.plan_text.find(
+            "dropped: mesh 40/70; concentration_kg_m2 6; modulus_GPa 24; tau 0.1; tau 0.75; "
+            "stress_MPa 30") != std::string::npos);
   surrogate::Table none = surrogate::Table::allocate(ax);
   CHECK_THROWS_AS((void)trim_to_valid(none), std::runtime_error);
 }
 
-TEST_CASE("with a core (the first [[priority]]) the trimmed table keeps the core's slice, grown where it can") {
+TEST_CASE(
+    "with a core (the first [[priority]]) the trimmed table keeps the core's slice, grown where it can") {
   surrogate::Axes ax;
   ax.mesh = {{"30/50", 0.6e-3, 1.2e-3, 0.9e-3}, {"20/40", 0.84e-3, 1.68e-3, 1.26e-3}};
   ax.concentration_kg_m2 = {6, 8, 10};

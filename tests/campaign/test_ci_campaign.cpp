@@ -30,8 +30,10 @@ struct Run {
 };
 
 Run campaign_run(const fs::path& dir, const std::string& tag, const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> args{exe, "campaign", "run", ci_plan, "--store", (dir / ("store-" + tag)).string(),
-                                "--out", (dir / (tag + ".h5")).string()};
+  std::vector<std::string> args{exe,       "campaign",
+                                "run",     ci_plan,
+                                "--store", (dir / ("store-" + tag)).string(),
+                                "--out",   (dir / (tag + ".h5")).string()};
   for (const auto& a : extra) args.push_back(a);
   const fs::path log = dir / (tag + ".txt");
   const int rc = run_child(args, log);
@@ -79,10 +81,12 @@ TEST_CASE("ci plan: campaign -> table -> design, 2 MPI ranks = 1 rank, SIGKILL +
     const std::string wells = std::string(CHANFRAC_SOURCE_DIR) + "/data/wells/shengli-a11.csv";
     std::string text = read_file(wells);
     const std::string header = text.substr(0, text.find("\nA11-X1") + 1);
-    testing::write_file(dir / "wells.csv",
-                        header + "CI-1,channel,3000,3050,20,1.4,1.4,30,10,0.1,0.1,2,2,40,,,20/40,32,0.28,8,5,6\n");
+    testing::write_file(
+        dir / "wells.csv",
+        header + "CI-1,channel,3000,3050,20,1.4,1.4,30,10,0.1,0.1,2,2,40,,,20/40,32,0.28,8,5,6\n");
     const fs::path log = dir / "design.txt";
-    const int rc = run_child({exe, "design", (dir / "wells.csv").string(), "--table", (dir / "ref.h5").string()}, log);
+    const int rc =
+        run_child({exe, "design", (dir / "wells.csv").string(), "--table", (dir / "ref.h5").string()}, log);
     const std::string out = read_file(log);
     INFO(out);
     CHECK(rc == 0);
@@ -97,8 +101,8 @@ TEST_CASE("ci plan: campaign -> table -> design, 2 MPI ranks = 1 rank, SIGKILL +
     const std::map<std::string, std::string> env{{"OMPI_ALLOW_RUN_AS_ROOT", "1"},
                                                  {"OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1"},
                                                  {"OMPI_MCA_rmaps_base_oversubscribe", "1"}};
-    const int rc = run_child({mpirun, "-np", "2", "--oversubscribe", exe, "campaign", "run", ci_plan, "--store",
-                              (dir / "store-mpi").string(), "--out", (dir / "mpi.h5").string()},
+    const int rc = run_child({mpirun, "-np", "2", "--oversubscribe", exe, "campaign", "run", ci_plan,
+                              "--store", (dir / "store-mpi").string(), "--out", (dir / "mpi.h5").string()},
                              log, env);
     const std::string out = read_file(log);
     INFO(out);

@@ -46,7 +46,7 @@ TEST_CASE("campaign list and status of the CI plan on an empty store") {
   const Out st = cli(dir, {"campaign", "status", ci_plan, "--store", (dir / "store").string()});
   CHECK(st.code == 0);
   CHECK(st.text.find("points 2: done 0, running 0, failed 0, left 2") != std::string::npos);
-  CHECK_FALSE(fs::exists(dir / "store"));  // status only reads
+  CHECK_FALSE(fs::exists(dir / "store"));                 // status only reads
   CHECK(st.text.find("time left") == std::string::npos);  // nothing timed: no estimate, not "0s"
 
   const Out as = cli(dir, {"campaign", "assemble", ci_plan, "--store", (dir / "store").string(), "--out",
@@ -64,11 +64,12 @@ TEST_CASE("--out moves a trimmed plan's full grid beside the table, never onto t
   std::string plan = text.str();
   const std::string anchor = "\n[meshes.";
   REQUIRE(plan.find(anchor) != std::string::npos);
-  plan.insert(plan.find(anchor), "\ntrim_table = true\noutput_grid = \"" + (dir / "plan-grid.h5").string() + "\"\n");
+  plan.insert(plan.find(anchor),
+              "\ntrim_table = true\noutput_grid = \"" + (dir / "plan-grid.h5").string() + "\"\n");
   const fs::path plan_file = dir / "trimmed.toml";
   std::ofstream(plan_file) << plan;
-  const Out as = cli(dir, {"campaign", "assemble", plan_file.string(), "--store", (dir / "store").string(), "--out",
-                           (dir / "t.h5").string()});
+  const Out as = cli(dir, {"campaign", "assemble", plan_file.string(), "--store", (dir / "store").string(),
+                           "--out", (dir / "t.h5").string()});
   CHECK(as.code == 1);  // every node invalid: no trimmed table, but the grid with its mask
   CHECK(fs::exists(dir / "t-grid.h5"));
   CHECK_FALSE(fs::exists(dir / "plan-grid.h5"));
@@ -116,14 +117,17 @@ TEST_CASE("campaign assemble names the points with a stage outside the conductiv
   text += "fake_solid_above_MPa = 20\n";  // the fake's seed 1 at tau 0.3 records porosity 0 from 30 MPa
   chanfrac::testing::write_file(dir / "solid.toml", text);
   const std::string store = (dir / "store").string(), out = (dir / "t.h5").string();
-  REQUIRE(run_child({driver, (dir / "solid.toml").string(), "--store", store, "--out", out}, dir / "driver.txt") == 0);
-  const Out as = cli(dir, {"campaign", "assemble", (dir / "solid.toml").string(), "--store", store, "--out", out});
+  REQUIRE(run_child({driver, (dir / "solid.toml").string(), "--store", store, "--out", out},
+                    dir / "driver.txt") == 0);
+  const Out as =
+      cli(dir, {"campaign", "assemble", (dir / "solid.toml").string(), "--store", store, "--out", out});
   CAPTURE(as.text);
   CHECK(as.code == 0);  // every point finished: nodes invalid for a stated reason are not an error
   CHECK(as.text.find("4/6 nodes valid") != std::string::npos);
   CHECK(as.text.find("outside the conductivity model") != std::string::npos);
   CHECK(as.text.find("in 1 point(s), e.g. m20-40_c8_E32_t0.3_s1") != std::string::npos);
-  CHECK(as.text.find("20/40 c 8 kg/m^2 tau 0.3: 1 point(s), first at 30 MPa, porosity 0, w_f ") != std::string::npos);
+  CHECK(as.text.find("20/40 c 8 kg/m^2 tau 0.3: 1 point(s), first at 30 MPa, porosity 0, w_f ") !=
+        std::string::npos);
 }
 
 TEST_CASE("a bad plan exits with code 2 and a message naming file, key, value and range") {

@@ -76,7 +76,7 @@ TEST_CASE("time left: predicted costs over the workers, never below the longest 
   CHECK(estimate_seconds_left(m, left, {}, 1) == doctest::Approx(60));
   CHECK(estimate_seconds_left(m, left, {}, 2) == doctest::Approx(40));  // 60 / 2 < the 40 s point
   CHECK(estimate_seconds_left(m, left, {}, 8) == doctest::Approx(40));
-  CHECK(estimate_seconds_left(m, left, {5, 0, 0}, 1) == doctest::Approx(55));  // a has run 5 s
+  CHECK(estimate_seconds_left(m, left, {5, 0, 0}, 1) == doctest::Approx(55));   // a has run 5 s
   CHECK(estimate_seconds_left(m, left, {50, 0, 0}, 1) == doctest::Approx(50));  // overdue: ~done, not < 0
   CHECK(estimate_seconds_left(m, left, {0, 0, 30}, 2) == doctest::Approx(15));  // 30 / 2 > the 10 s left
   CHECK(estimate_seconds_left(m, {}, {}, 1) == 0);

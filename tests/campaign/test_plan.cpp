@@ -197,10 +197,12 @@ TEST_CASE("output_per_mesh: needs trim_table and {mesh}; the file name writes '/
   const std::string want = (p0.output.parent_path() / "table-{mesh}.h5").string();
   check_error(replace(base_plan(), top, top + "trim_table = true\noutput_per_mesh = \"t.h5\"\n"),
               {"output_per_mesh", ("must be \"" + want + "\"").c_str()});
-  check_error(replace(base_plan(), top, top + "trim_table = true\noutput_per_mesh = \"/elsewhere/table-{mesh}.h5\"\n"),
+  check_error(replace(base_plan(), top,
+                      top + "trim_table = true\noutput_per_mesh = \"/elsewhere/table-{mesh}.h5\"\n"),
               {"output_per_mesh", "the output's name with -{mesh} added"});
-  const Plan p = parse_plan(replace(base_plan(), top, top + "trim_table = true\noutput_per_mesh = \"" + want + "\"\n"),
-                            "small.toml");
+  const Plan p =
+      parse_plan(replace(base_plan(), top, top + "trim_table = true\noutput_per_mesh = \"" + want + "\"\n"),
+                 "small.toml");
   CHECK(p.per_mesh_file("20/40") == p0.output.parent_path() / "table-20-40.h5");
   CHECK(p.per_mesh_file("40/70") == p0.output.parent_path() / "table-40-70.h5");
   CHECK(parse_plan(base_plan(), "small.toml").output_per_mesh.empty());

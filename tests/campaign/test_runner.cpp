@@ -172,7 +172,8 @@ TEST_CASE("assembly lists the points whose fracture closed; their higher nodes a
   CHECK(run(plan_in("open"), 1).assembly.closures.empty());
 }
 
-TEST_CASE("a node with one seed outside the conductivity model (porosity 0) is invalid and its point listed") {
+TEST_CASE(
+    "a node with one seed outside the conductivity model (porosity 0) is invalid and its point listed") {
   // Seed 1 of the τ 0.3 points records φ = 0 from 30 MPa; seed 2 stays porous, so the seeds' mean
   // (about 0.2) would pass a rule on the mean: the rule must look at every seed.
   const Plan p = plan_in("solid", "fake_solid_above_MPa = 25\n");
@@ -213,7 +214,8 @@ TEST_CASE("per-mesh tables: a mesh the main table lacks gets its own fully valid
   std::string text = testing::small_plan(dir);
   const std::string anchor = "\n[meshes.";
   REQUIRE(text.find(anchor) != std::string::npos);
-  text.insert(text.find(anchor), "\ntrim_table = true\noutput_per_mesh = \"" + (dir / "table-{mesh}.h5").string() +
+  text.insert(text.find(anchor), "\ntrim_table = true\noutput_per_mesh = \"" +
+                                     (dir / "table-{mesh}.h5").string() +
                                      "\"\n[[priority]]\nmesh = [\"40/70\"]\n");
   const Plan p = parse_plan(text, (dir / "small.toml").string());
   CHECK(p.per_mesh_file("20/40") == dir / "table-20-40.h5");

@@ -49,7 +49,8 @@ struct Shipped {
   double wf(std::size_t n) const { return t.at(Field::channel_aperture, n); }
   double phi_spread(std::size_t n) const { return t.spread[static_cast<int>(Field::porosity)][n]; }
   double K(std::size_t n, std::size_t m, std::size_t tau) const {
-    return model::evaluate(phi(n), wf(n), t.axes.mesh[m].d_ave_m, model::r_over_l_from_tau(t.axes.tau[tau])).K;
+    return model::evaluate(phi(n), wf(n), t.axes.mesh[m].d_ave_m, model::r_over_l_from_tau(t.axes.tau[tau]))
+        .K;
   }
   std::string where(std::size_t m, std::size_t c, std::size_t e, std::size_t tau) const {
     return fmt::format("{} c={} E={} tau={:.3g}", t.axes.mesh[m].label, t.axes.concentration_kg_m2[c],
@@ -144,9 +145,10 @@ TEST_CASE("shipped table: stiffer rock keeps slightly more aperture (paper 4.4, 
           for (std::size_t e = 0; e + 1 < s.ne; ++e) {
             const std::size_t a = s.at(m, c, e, tau, k), b = s.at(m, c, e + 1, tau, k);
             if (!s.valid(a) || !s.valid(b)) continue;
-            pairs.add(s.wf(b) > s.wf(a), fmt::format("{} -> E {} at {} MPa: w_f {:.4f} -> {:.4f} mm",
-                                                     s.where(m, c, e, tau), s.t.axes.modulus_Pa[e + 1] * 1e-9,
-                                                     s.t.axes.stress_Pa[k] * 1e-6, s.wf(a) * 1e3, s.wf(b) * 1e3));
+            pairs.add(s.wf(b) > s.wf(a),
+                      fmt::format("{} -> E {} at {} MPa: w_f {:.4f} -> {:.4f} mm", s.where(m, c, e, tau),
+                                  s.t.axes.modulus_Pa[e + 1] * 1e-9, s.t.axes.stress_Pa[k] * 1e-6,
+                                  s.wf(a) * 1e3, s.wf(b) * 1e3));
           }
           const std::size_t lo = s.at(m, c, 0, tau, k), hi = s.at(m, c, s.ne - 1, tau, k);
           if (s.ne < 2 || s.t.axes.stress_Pa[k] < 20e6 || !s.valid(lo) || !s.valid(hi)) continue;
@@ -161,10 +163,11 @@ TEST_CASE("shipped table: stiffer rock keeps slightly more aperture (paper 4.4, 
       return v[v.size() / 2];
     };
     const auto [mn, mx] = std::minmax_element(change.begin(), change.end());
-    MESSAGE(fmt::format("w_f change from E {} to {} GPa at sigma >= 20 MPa over {} nodes: median {:+.2f} %, "
-                        "range {:+.2f} .. {:+.2f} %; seed spread of w_f there: median {:.2f} %",
-                        s.t.axes.modulus_Pa.front() * 1e-9, s.t.axes.modulus_Pa.back() * 1e-9, change.size(),
-                        100 * med(change), 100 * *mn, 100 * *mx, 100 * med(spread)));
+    MESSAGE(
+        fmt::format("w_f change from E {} to {} GPa at sigma >= 20 MPa over {} nodes: median {:+.2f} %, "
+                    "range {:+.2f} .. {:+.2f} %; seed spread of w_f there: median {:.2f} %",
+                    s.t.axes.modulus_Pa.front() * 1e-9, s.t.axes.modulus_Pa.back() * 1e-9, change.size(),
+                    100 * med(change), 100 * *mn, 100 * *mx, 100 * med(spread)));
   }
   // Not a CHECK: the paper's effect is "slight" and this model's rigid-backed plates nearly remove it.
   WARN_MESSAGE(pairs.fraction() >= 0.75,
@@ -196,17 +199,18 @@ TEST_CASE("shipped table: K(tau) at fixed stress has an interior maximum") {
             }
           }
           const bool interior = best > 0 && best + 1 < taus.size();
-          t.add(interior, fmt::format("{} c={} E={} sigma={} MPa: argmax at tau {:.3g} of [{:.3g}, {:.3g}]",
-                                      s.t.axes.mesh[m].label, s.t.axes.concentration_kg_m2[c],
-                                      s.t.axes.modulus_Pa[e] * 1e-9, s.t.axes.stress_Pa[k] * 1e-6,
-                                      s.t.axes.tau[taus[best]], s.t.axes.tau[taus.front()], s.t.axes.tau[taus.back()]));
+          t.add(interior,
+                fmt::format("{} c={} E={} sigma={} MPa: argmax at tau {:.3g} of [{:.3g}, {:.3g}]",
+                            s.t.axes.mesh[m].label, s.t.axes.concentration_kg_m2[c],
+                            s.t.axes.modulus_Pa[e] * 1e-9, s.t.axes.stress_Pa[k] * 1e-6,
+                            s.t.axes.tau[taus[best]], s.t.axes.tau[taus.front()], s.t.axes.tau[taus.back()]));
           if (interior) argmax.push_back(s.t.axes.tau[taus[best]]);
         }
   std::sort(argmax.begin(), argmax.end());
   MESSAGE("K(tau) lines with the maximum inside the tau axis: " << t.text());
   if (!argmax.empty()) {
     MESSAGE("tau of the interior maxima: min " << argmax.front() << ", median " << argmax[argmax.size() / 2]
-                                                << ", max " << argmax.back());
+                                               << ", max " << argmax.back());
   }
   if (t.total == 0) {
     WARN_MESSAGE(false, "the table holds no stress with 3 or more valid tau: the finding cannot be checked");
@@ -225,10 +229,11 @@ TEST_CASE("shipped table: conductivity rises with proppant size and with concent
           for (std::size_t m = 0; m + 1 < s.nm; ++m) {
             const std::size_t a = s.at(m, c, e, tau, k), b = s.at(m + 1, c, e, tau, k);
             if (!s.valid(a) || !s.valid(b)) continue;
-            size.add(s.K(b, m + 1, tau) > s.K(a, m, tau),
-                     fmt::format("{} -> {} at tau {:.3g}, {} MPa: K {:.4g} -> {:.4g} um2.cm", s.t.axes.mesh[m].label,
-                                 s.t.axes.mesh[m + 1].label, s.t.axes.tau[tau], s.t.axes.stress_Pa[k] * 1e-6,
-                                 s.K(a, m, tau) * 1e14, s.K(b, m + 1, tau) * 1e14));
+            size.add(
+                s.K(b, m + 1, tau) > s.K(a, m, tau),
+                fmt::format("{} -> {} at tau {:.3g}, {} MPa: K {:.4g} -> {:.4g} um2.cm",
+                            s.t.axes.mesh[m].label, s.t.axes.mesh[m + 1].label, s.t.axes.tau[tau],
+                            s.t.axes.stress_Pa[k] * 1e-6, s.K(a, m, tau) * 1e14, s.K(b, m + 1, tau) * 1e14));
           }
   for (std::size_t m = 0; m < s.nm; ++m)
     for (std::size_t e = 0; e < s.ne; ++e)
@@ -240,13 +245,14 @@ TEST_CASE("shipped table: conductivity rises with proppant size and with concent
             conc.add(s.K(b, m, tau) > s.K(a, m, tau),
                      fmt::format("{} c {} -> {} at tau {:.3g}, {} MPa: K {:.4g} -> {:.4g} um2.cm",
                                  s.t.axes.mesh[m].label, s.t.axes.concentration_kg_m2[c],
-                                 s.t.axes.concentration_kg_m2[c + 1], s.t.axes.tau[tau], s.t.axes.stress_Pa[k] * 1e-6,
-                                 s.K(a, m, tau) * 1e14, s.K(b, m, tau) * 1e14));
+                                 s.t.axes.concentration_kg_m2[c + 1], s.t.axes.tau[tau],
+                                 s.t.axes.stress_Pa[k] * 1e-6, s.K(a, m, tau) * 1e14, s.K(b, m, tau) * 1e14));
           }
   MESSAGE("K rises with the next coarser mesh (same c, E, tau, sigma): " << size.text());
   MESSAGE("K rises with the next higher concentration (same mesh, E, tau, sigma): " << conc.text());
   if (size.total == 0) WARN_MESSAGE(false, "the table holds no pair of meshes at equal (c, E, tau, sigma)");
-  if (conc.total == 0) WARN_MESSAGE(false, "the table holds no pair of concentrations at equal (mesh, E, tau, sigma)");
+  if (conc.total == 0)
+    WARN_MESSAGE(false, "the table holds no pair of concentrations at equal (mesh, E, tau, sigma)");
   if (size.total > 0) CHECK(size.fraction() >= 0.9);
   if (conc.total > 0) CHECK(conc.fraction() >= 0.9);
 }
@@ -278,8 +284,8 @@ TEST_CASE("shipped table: porosity first falls, then rises with stress (weaker p
           const bool shape = imin > 0 && imin + 1 < nodes.size() && rise > 0.005 &&
                              rise > 2.0 * std::max(s.phi_spread(nodes.back()), s.phi_spread(nodes[imin]));
           const std::string what =
-              fmt::format("{}: phi {:.4f} -> min {:.4f} -> last {:.4f}", s.where(m, c, e, tau), s.phi(nodes.front()),
-                          s.phi(nodes[imin]), s.phi(nodes.back()));
+              fmt::format("{}: phi {:.4f} -> min {:.4f} -> last {:.4f}", s.where(m, c, e, tau),
+                          s.phi(nodes.front()), s.phi(nodes[imin]), s.phi(nodes.back()));
           u.add(shape, what);
           falls.add(imin > 0 && s.phi(nodes[imin]) < s.phi(nodes.front()) - 0.005, what);
           tau_all += s.t.axes.tau[tau];
@@ -294,12 +300,12 @@ TEST_CASE("shipped table: porosity first falls, then rises with stress (weaker p
   if (u.hold == 0) {
     WARN_MESSAGE(false, "no line of the table shows the paper's falling-then-rising porosity");
   } else {
-    const double mean_u = tau_u / static_cast<double>(u.hold), mean_all = tau_all / static_cast<double>(u.total);
+    const double mean_u = tau_u / static_cast<double>(u.hold),
+                 mean_all = tau_all / static_cast<double>(u.total);
     MESSAGE(fmt::format("mean tau of the U lines {:.3f}, of all lines {:.3f}", mean_u, mean_all));
     CHECK(mean_u <= mean_all);
   }
 }
-
 
 // Not a finding of the paper but a condition of the table's w_f: the rock plates are glued to rigid
 // platens, so on an intact plate the channel aperture and the aperture at the pillar agree (≲ 1 % at
@@ -316,7 +322,8 @@ TEST_CASE("shipped table: default.h5 covers the README's main command (the Sheng
   const surrogate::Table t = surrogate::read_table(trimmed);
   const auto& ax = t.axes;
   CHECK(ax.has_mesh("30/50"));
-  CHECK(std::find(ax.concentration_kg_m2.begin(), ax.concentration_kg_m2.end(), 8.0) != ax.concentration_kg_m2.end());
+  CHECK(std::find(ax.concentration_kg_m2.begin(), ax.concentration_kg_m2.end(), 8.0) !=
+        ax.concentration_kg_m2.end());
   CHECK(ax.modulus_Pa.front() <= 34e9);
   CHECK(ax.modulus_Pa.back() >= 34e9);
   CHECK(ax.stress_Pa.front() <= 49e6);
@@ -326,12 +333,14 @@ TEST_CASE("shipped table: default.h5 covers the README's main command (the Sheng
   std::size_t invalid = 0;
   for (unsigned char v : t.valid) invalid += v ? 0 : 1;
   CHECK(invalid == 0);
-  MESSAGE(fmt::format("default.h5: [{}, {}, {}, {}, {}], sigma {:g}-{:g} MPa, tau {:.3g}-{:.3g}", ax.mesh.size(),
-                      ax.concentration_kg_m2.size(), ax.modulus_Pa.size(), ax.tau.size(), ax.stress_Pa.size(),
-                      ax.stress_Pa.front() * 1e-6, ax.stress_Pa.back() * 1e-6, ax.tau.front(), ax.tau.back()));
+  MESSAGE(fmt::format("default.h5: [{}, {}, {}, {}, {}], sigma {:g}-{:g} MPa, tau {:.3g}-{:.3g}",
+                      ax.mesh.size(), ax.concentration_kg_m2.size(), ax.modulus_Pa.size(), ax.tau.size(),
+                      ax.stress_Pa.size(), ax.stress_Pa.front() * 1e-6, ax.stress_Pa.back() * 1e-6,
+                      ax.tau.front(), ax.tau.back()));
 }
 
-TEST_CASE("shipped store: the rock plates stay intact (channel aperture = aperture at the pillar, tau >= 0.5)") {
+TEST_CASE(
+    "shipped store: the rock plates stay intact (channel aperture = aperture at the pillar, tau >= 0.5)") {
   const fs::path plan_file = fs::path(CHANFRAC_SOURCE_DIR) / "data/plans/default.toml";
   const campaign::Plan plan = campaign::load_plan(plan_file);
   const campaign::Store store(fs::path(CHANFRAC_SOURCE_DIR) / plan.store);
@@ -342,12 +351,14 @@ TEST_CASE("shipped store: the rock plates stay intact (channel aperture = apertu
   for (const campaign::PointSpec& p : campaign::expand(plan)) {
     const campaign::Lookup l = store.lookup(p);
     if (l.state == campaign::Lookup::State::failed && p.tau >= 0.5) {
-      intact.add(false, fmt::format("{}: failed ({})", p.key(), l.point.message));  // blown up: counts as torn
+      intact.add(false,
+                 fmt::format("{}: failed ({})", p.key(), l.point.message));  // blown up: counts as torn
     }
     if (l.state != campaign::Lookup::State::ok) continue;
     ++points;
     const auto& st = l.point.result.stages;
-    if (!st.empty() && st.back().rock_tensile_failures + st.back().rock_shear_failures > 0) ++with_rock_failures;
+    if (!st.empty() && st.back().rock_tensile_failures + st.back().rock_shear_failures > 0)
+      ++with_rock_failures;
     if (p.tau < 0.5) continue;
     double gap = st.empty() ? std::numeric_limits<double>::infinity() : 0.0;  // no stage: nothing intact
     for (const campaign::StageRecord& r : st) {
@@ -361,11 +372,13 @@ TEST_CASE("shipped store: the rock plates stay intact (channel aperture = apertu
     }
     intact.add(gap <= 0.05, fmt::format("{}: apertures {:.1f} % apart", p.key(), 100.0 * gap));
   }
-  REQUIRE_MESSAGE(points > 0, "the store holds no finished point: chanfrac campaign run data/plans/default.toml");
+  REQUIRE_MESSAGE(points > 0,
+                  "the store holds no finished point: chanfrac campaign run data/plans/default.toml");
   MESSAGE("points at tau >= 0.5 whose channel and pillar apertures stay within 5 %: " << intact.text());
-  MESSAGE(fmt::format("largest gap {:.1f} % ({}); points with rock-plate bond failures: {} of {} (at small tau the "
-                      "pillar stress, up to (1 + tau)/tau x sigma, breaks rock bonds physically)",
-                      100.0 * worst, worst_key, with_rock_failures, points));
+  MESSAGE(fmt::format(
+      "largest gap {:.1f} % ({}); points with rock-plate bond failures: {} of {} (at small tau the "
+      "pillar stress, up to (1 + tau)/tau x sigma, breaks rock bonds physically)",
+      100.0 * worst, worst_key, with_rock_failures, points));
   CHECK(intact.total > 0);
   CHECK(intact.fraction() >= 0.95);
 }
@@ -383,7 +396,8 @@ TEST_CASE("shipped grid: default-grid.h5 is what the committed store assembles t
   for (std::size_t n = 0; n < a.table.axes.size(); ++n) {
     valid += a.table.valid[n];
     if (a.table.valid[n] != s.t.valid[n]) {
-      if (mask_diff++ == 0) first = fmt::format("node {}: store says {}, shipped grid {}", n, a.table.valid[n], s.t.valid[n]);
+      if (mask_diff++ == 0)
+        first = fmt::format("node {}: store says {}, shipped grid {}", n, a.table.valid[n], s.t.valid[n]);
       continue;
     }
     if (!a.table.valid[n]) continue;
@@ -391,16 +405,19 @@ TEST_CASE("shipped grid: default-grid.h5 is what the committed store assembles t
       if (a.table.values[f][n] != s.t.values[f][n] || a.table.spread[f][n] != s.t.spread[f][n]) ++value_diff;
     }
   }
-  MESSAGE(fmt::format("store: {} points ok, {} missing; {} of {} nodes valid; {} outside the conductivity model",
-                      a.points_ok, a.points_missing, valid, a.nodes, a.outside_model.size()));
-  CHECK_MESSAGE(mask_diff == 0, fmt::format("{} nodes differ in validity, first {} (re-run `chanfrac campaign "
-                                            "assemble data/plans/default.toml`; while a campaign writes "
-                                            "into the store this is expected)",
-                                            mask_diff, first));
+  MESSAGE(
+      fmt::format("store: {} points ok, {} missing; {} of {} nodes valid; {} outside the conductivity model",
+                  a.points_ok, a.points_missing, valid, a.nodes, a.outside_model.size()));
+  CHECK_MESSAGE(mask_diff == 0,
+                fmt::format("{} nodes differ in validity, first {} (re-run `chanfrac campaign "
+                            "assemble data/plans/default.toml`; while a campaign writes "
+                            "into the store this is expected)",
+                            mask_diff, first));
   CHECK(value_diff == 0);
 }
 
-TEST_CASE("shipped per-mesh tables: every mesh of the plan is in default.h5 or in its own fully valid table") {
+TEST_CASE(
+    "shipped per-mesh tables: every mesh of the plan is in default.h5 or in its own fully valid table") {
   const fs::path plan_file = fs::path(CHANFRAC_SOURCE_DIR) / "data/plans/default.toml";
   const campaign::Plan plan = campaign::load_plan(plan_file);
   REQUIRE_FALSE(plan.output_per_mesh.empty());

@@ -75,7 +75,8 @@ TEST_CASE("a format-1 point file (no rock failure counts) still reads, its rock 
   std::string text =
       "chanfrac-point 1\nkey m20-40_c10_E32_t0.3_s1\nspec_hash a5f568ea3f149638\nplan default\nstatus ok\n"
       "host vm\nfinished_utc 2026-12-16T09:30:44Z\nwall_seconds 15.1\ntau_actual 0.3\ninitial_bonds 861\n"
-      "stages 1\ncolumns stress_Pa porosity channel_aperture_m pillar_aperture_m pillar_height_m pillar_radius_m "
+      "stages 1\ncolumns stress_Pa porosity channel_aperture_m pillar_aperture_m pillar_height_m "
+      "pillar_radius_m "
       "tensile_failures shear_failures unbalanced_ratio steps converged\n"
       "2500000 0.3 0.0054 0.0055 0.0059 0.0049 2 1 0.00089 2800 1\n";
   text += "end " + fmt::format("{:016x}", fnv1a(text)) + "\n";

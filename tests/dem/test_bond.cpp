@@ -53,7 +53,8 @@ std::size_t run_to_failure(World& w, std::size_t max_steps, std::vector<BondLoad
 
 }  // namespace
 
-TEST_CASE("bond geometry: R = lambda min(R_A, R_B), A = pi R^2, I = pi R^4/4, J = pi R^4/2, k = E/(R_A+R_B)") {
+TEST_CASE(
+    "bond geometry: R = lambda min(R_A, R_B), A = pi R^2, I = pi R^4/4, J = pi R^4/2, k = E/(R_A+R_B)") {
   Material m = simple_material();
   m.bond_radius_multiplier = 0.8;
   m.bond_kn_factor = 2.6;
@@ -67,7 +68,8 @@ TEST_CASE("bond geometry: R = lambda min(R_A, R_B), A = pi R^2, I = pi R^4/4, J 
   CHECK(p.ks == doctest::Approx(1e8 / 1.6e-3));
 }
 
-TEST_CASE("bond pulled apart (kinematic): F = kn A u, breaks in tension when F/A reaches sigma_c; failure logged") {
+TEST_CASE(
+    "bond pulled apart (kinematic): F = kn A u, breaks in tension when F/A reaches sigma_c; failure logged") {
   // Unequal radii and lambda = 0.8 so that R̄ = λ̄ min(R_A, R_B) is exercised. B separates at v.
   Material m = simple_material(0.5, 2e6);
   m.bond_radius_multiplier = 0.8;
@@ -124,7 +126,8 @@ TEST_CASE("bond beyond the neighbour list's reach (loose loop): F = kn A u and t
   const std::size_t steps = run_to_failure(w, 4000, &hist);
   REQUIRE(w.bond_failures().size() == 1);
   const BondLoad before = hist[steps - 2];
-  CHECK(-before.fn == doctest::Approx(kn_Pa_m * area_m2 * v_m_s * static_cast<double>(steps - 1) * dt_s).epsilon(1e-9));
+  CHECK(-before.fn ==
+        doctest::Approx(kn_Pa_m * area_m2 * v_m_s * static_cast<double>(steps - 1) * dt_s).epsilon(1e-9));
   CHECK(static_cast<double>(steps) * dt_s == doctest::Approx(t_c_s).epsilon(0.005));
   CHECK(w.bond_failures()[0].mode == BondFailureMode::kTension);
   CHECK(w.bond_failures()[0].sigma == doctest::Approx(m.bond_tensile_strength).epsilon(0.005));
@@ -328,7 +331,8 @@ TEST_CASE("bonded touching pair: bilinear oscillator, bond + contact in compress
   const BondParams p = w.bonds().params[0];
   const double kn = make_contact_params(m, r, m, r).kn;
   const double mstar = 0.5 * sphere_mass(m.density, r);
-  const double t_exp = kPi * std::sqrt(mstar / (p.kn * p.area + kn)) + kPi * std::sqrt(mstar / (p.kn * p.area));
+  const double t_exp =
+      kPi * std::sqrt(mstar / (p.kn * p.area + kn)) + kPi * std::sqrt(mstar / (p.kn * p.area));
   w.set_timestep(t_exp / 400.0);
   w.particles().set_velocity(0, {v0, 0.0, 0.0});  // start in compression
   w.particles().set_velocity(1, {-v0, 0.0, 0.0});

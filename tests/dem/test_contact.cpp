@@ -249,8 +249,8 @@ TEST_CASE("a particle that flew off (blown-up system) stops the run with a messa
 TEST_CASE("parallel_blocks outside [1, 4096] is refused with its name and range") {
   WorldSettings s = free_settings(0.0);
   s.parallel_blocks = 0;
-  CHECK_THROWS_WITH_AS(World(s, {simple_material(0.5)}), doctest::Contains("parallel_blocks = 0 must be in [1, 4096]"),
-                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(World(s, {simple_material(0.5)}),
+                       doctest::Contains("parallel_blocks = 0 must be in [1, 4096]"), std::invalid_argument);
 }
 
 TEST_CASE("periodic boundary: a pair straddling the boundary behaves exactly as in the middle") {

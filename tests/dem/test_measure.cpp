@@ -51,7 +51,8 @@ ParticleState fcc(double a, int m) {
   for (int i = -m; i <= m; ++i) {
     for (int j = -m; j <= m; ++j) {
       for (int k = -m; k <= m; ++k) {
-        for (const Vec3& b : basis) p.push_back(a * (Vec3{double(i), double(j), double(k)} + b), r, 1.0, 1.0, 0);
+        for (const Vec3& b : basis)
+          p.push_back(a * (Vec3{double(i), double(j), double(k)} + b), r, 1.0, 1.0, 0);
       }
     }
   }
@@ -64,9 +65,11 @@ TEST_CASE("sphere_intersection_volume: closed form against quadrature and the li
   const double big = 1.3, small = 0.7;
   for (double d : {0.61, 0.8, 1.0, 1.4, 1.9}) {
     CAPTURE(d);
-    CHECK(sphere_intersection_volume(big, small, d) == doctest::Approx(lens_by_quadrature(big, small, d)).epsilon(1e-6));
+    CHECK(sphere_intersection_volume(big, small, d) ==
+          doctest::Approx(lens_by_quadrature(big, small, d)).epsilon(1e-6));
     // symmetric in the two radii
-    CHECK(sphere_intersection_volume(small, big, d) == doctest::Approx(sphere_intersection_volume(big, small, d)));
+    CHECK(sphere_intersection_volume(small, big, d) ==
+          doctest::Approx(sphere_intersection_volume(big, small, d)));
   }
   // equal spheres: V = π (4R + d)(2R − d)² / 12
   const double r = 0.5, d = 0.3;
@@ -76,7 +79,8 @@ TEST_CASE("sphere_intersection_volume: closed form against quadrature and the li
   CHECK(sphere_intersection_volume(big, small, 2.5) == 0.0);
   CHECK(sphere_intersection_volume(big, small, big + small) == 0.0);
   CHECK(sphere_intersection_volume(big, small, 0.2) == doctest::Approx(sphere_volume(small)));
-  CHECK(sphere_intersection_volume(big, small, 0.6 + 1e-9) == doctest::Approx(sphere_volume(small)).epsilon(1e-6));
+  CHECK(sphere_intersection_volume(big, small, 0.6 + 1e-9) ==
+        doctest::Approx(sphere_volume(small)).epsilon(1e-6));
   CHECK_THROWS_AS(sphere_intersection_volume(-1.0, 1.0, 0.5), std::invalid_argument);
 }
 
@@ -138,7 +142,8 @@ TEST_CASE("periodic box: images count, results are invariant under lattice trans
 TEST_CASE("measure_porosity: mean, pooled, stddev and the particle filter") {
   const double r = 1e-3;
   const ParticleState p = simple_cubic(r, 8);
-  const std::vector<MeasurementSphere> spheres{{{0, 0, 0}, 5 * r}, {{1e-3, 0, 0}, 5 * r}, {{0, 2e-3, 1e-3}, 5 * r}};
+  const std::vector<MeasurementSphere> spheres{
+      {{0, 0, 0}, 5 * r}, {{1e-3, 0, 0}, 5 * r}, {{0, 2e-3, 1e-3}, 5 * r}};
   const PorosityMeasurement m = measure_porosity(p, Box{}, spheres);
   REQUIRE(m.per_sphere.size() == 3);
   double mean = 0.0;

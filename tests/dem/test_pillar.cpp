@@ -16,7 +16,8 @@ namespace {
 
 PillarSpec loose_2040(double strength) {
   PillarSpec s;
-  s.proppant = find_material(load_materials(std::string(CHANFRAC_SOURCE_DIR) + "/data/materials/paper.mat"), "proppant");
+  s.proppant = find_material(load_materials(std::string(CHANFRAC_SOURCE_DIR) + "/data/materials/paper.mat"),
+                             "proppant");
   s.proppant.bond_tensile_strength = strength;
   s.proppant.bond_shear_strength = strength;
   s.r_min = 0.42e-3;
@@ -40,7 +41,9 @@ TEST_CASE("pillar: bad specs name the field") {
   CHECK_THROWS_WITH_AS(run_pillar(s), doctest::Contains("porosity_stresses"), std::invalid_argument);
 }
 
-TEST_CASE("pillar (20/40, 8 kg/m2, Table 2 bonds): stress rises monotonically while no bond fails; 50 MPa reached") {
+TEST_CASE(
+    "pillar (20/40, 8 kg/m2, Table 2 bonds): stress rises monotonically while no bond fails; 50 MPa "
+    "reached") {
   PillarSpec s = loose_2040(500e6);
   s.concentration = 8.0;  // solid fraction 0.503: a connected bonded network (coordination ~4)
   const PillarResult r = run_pillar(s);
@@ -59,7 +62,9 @@ TEST_CASE("pillar (20/40, 8 kg/m2, Table 2 bonds): stress rises monotonically wh
   CHECK(r.states.back().max_bond_sigma < 500e6);
 }
 
-TEST_CASE("pillar (loose 20/40, 6 kg/m2, Table 2 bonds): no bond fails; unbonded grains slip by < 2 % of the stress") {
+TEST_CASE(
+    "pillar (loose 20/40, 6 kg/m2, Table 2 bonds): no bond fails; unbonded grains slip by < 2 % of the "
+    "stress") {
   // At solid fraction 0.377 most grains have fewer than two bonds (coordination ~1.7): they rearrange
   // under load, and the platen stress dips by up to ~1 % at such events although no bond breaks.
   const PillarResult r = run_pillar(loose_2040(500e6));
@@ -73,7 +78,8 @@ TEST_CASE("pillar (loose 20/40, 6 kg/m2, Table 2 bonds): no bond fails; unbonded
   }
 }
 
-TEST_CASE("pillar (loose 20/40, weak bonds): failures of both modes appear by 50 MPa, stress monotone before") {
+TEST_CASE(
+    "pillar (loose 20/40, weak bonds): failures of both modes appear by 50 MPa, stress monotone before") {
   const PillarResult r = run_pillar(loose_2040(5e6));
   REQUIRE(!r.curve.empty());
   const PillarSample& last = r.curve.back();

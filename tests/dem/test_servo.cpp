@@ -101,7 +101,8 @@ TEST_CASE("servo wall on an elastic lattice converges to the target stress withi
   c.world.wall(c.top).servo.target_stress = 2.0 * sigma1;
   REQUIRE(settle(c, 1e-3, 200000) < 200000);
   CHECK(c.world.wall_state(c.top).stress == doctest::Approx(2.0 * sigma1).epsilon(0.005));
-  CHECK(-c.world.wall_state(c.top).displacement.z == doctest::Approx(2.0 * f_col * c.compliance).epsilon(0.01));
+  CHECK(-c.world.wall_state(c.top).displacement.z ==
+        doctest::Approx(2.0 * f_col * c.compliance).epsilon(0.01));
 }
 
 TEST_CASE("servo on the lattice: one and two threads give the same wall trajectory bit for bit") {

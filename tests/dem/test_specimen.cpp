@@ -20,8 +20,8 @@ std::size_t pairs_within(const SphereSet& s, double tol, double px = 0.0, double
   std::size_t n = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     for (std::size_t j = i + 1; j < s.size(); ++j) {
-      const Vec3 d{min_image(s.centres[j].x - s.centres[i].x, px), min_image(s.centres[j].y - s.centres[i].y, py),
-                   s.centres[j].z - s.centres[i].z};
+      const Vec3 d{min_image(s.centres[j].x - s.centres[i].x, px),
+                   min_image(s.centres[j].y - s.centres[i].y, py), s.centres[j].z - s.centres[i].z};
       if (norm(d) - s.radii[i] - s.radii[j] <= tol) ++n;
     }
   }
@@ -72,8 +72,8 @@ TEST_CASE("BCC box: nearest neighbours touch, 8 of them inside, periodic continu
   double dmin = 1e9;
   for (std::size_t i = 0; i < s.size(); ++i) {
     for (std::size_t j = i + 1; j < s.size(); ++j) {
-      const Vec3 d{min_image(s.centres[j].x - s.centres[i].x, L), min_image(s.centres[j].y - s.centres[i].y, L),
-                   s.centres[j].z - s.centres[i].z};
+      const Vec3 d{min_image(s.centres[j].x - s.centres[i].x, L),
+                   min_image(s.centres[j].y - s.centres[i].y, L), s.centres[j].z - s.centres[i].z};
       const double dist = norm(d);
       dmin = std::min(dmin, dist);
       if (dist < 2 * r * (1 + 1e-9)) {
@@ -204,7 +204,8 @@ TEST_CASE("radius expansion: cylinder pack hits the target solid fraction with o
     for (std::size_t i = 0; i < p.spheres.size(); ++i) {
       const Vec3& c = p.spheres.centres[i];
       // inside the 32-gon mould (circumradius rw / cos(π/32)) up to the overlap tolerance
-      CHECK(std::hypot(c.x, c.y) + p.spheres.radii[i] <= rw / std::cos(std::numbers::pi / 32) + 0.01 * p.mean_radius);
+      CHECK(std::hypot(c.x, c.y) + p.spheres.radii[i] <=
+            rw / std::cos(std::numbers::pi / 32) + 0.01 * p.mean_radius);
       CHECK(c.z - p.spheres.radii[i] >= -0.01 * p.mean_radius);
       CHECK(c.z + p.spheres.radii[i] <= 3e-3 + 0.01 * p.mean_radius);
     }
@@ -275,5 +276,6 @@ TEST_CASE("radius expansion: bad specs name the field") {
                        std::invalid_argument);
   spec.target_solid_fraction = 0.5;
   spec.mould_walls = 12;
-  CHECK_THROWS_WITH_AS(pack_by_radius_expansion(spec), doctest::Contains("mould_walls"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(pack_by_radius_expansion(spec), doctest::Contains("mould_walls"),
+                       std::invalid_argument);
 }

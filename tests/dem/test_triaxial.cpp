@@ -17,7 +17,8 @@ using namespace chanfrac::dem;
 namespace {
 
 Material paper_rock() {
-  return find_material(load_materials(std::string(CHANFRAC_SOURCE_DIR) + "/data/materials/paper.mat"), "rock");
+  return find_material(load_materials(std::string(CHANFRAC_SOURCE_DIR) + "/data/materials/paper.mat"),
+                       "rock");
 }
 
 /// A small unconfined sample (R = 1 mm, D = 12 mm, H = 24 mm: 280 particles), elastic part only.
@@ -102,7 +103,8 @@ TEST_CASE("triaxial: confinement is held by the servo walls") {
 TEST_CASE("calibrated material file: a short triaxial run gives the promised E within 10 %") {
   const std::string path = std::string(CHANFRAC_SOURCE_DIR) + "/data/materials/calibrated-E32.mat";
   std::ifstream in(path);
-  REQUIRE_MESSAGE(in.good(), "missing " << path << " (made by chanfrac dem calibrate-rock --target-E-GPa 32)");
+  REQUIRE_MESSAGE(in.good(),
+                  "missing " << path << " (made by chanfrac dem calibrate-rock --target-E-GPa 32)");
   double promised = 0.0;
   std::string line;
   while (std::getline(in, line)) {

@@ -114,7 +114,8 @@ TEST_CASE("companion table names: mesh tags, sibling files, mesh lookup") {
   using chanfrac::surrogate::sibling_table;
   CHECK(mesh_file_tag("20/40") == "20-40");
   CHECK(mesh_file_tag("40/70") == "40-70");
-  CHECK(sibling_table("data/tables/default.h5", "grid") == std::filesystem::path("data/tables/default-grid.h5"));
+  CHECK(sibling_table("data/tables/default.h5", "grid") ==
+        std::filesystem::path("data/tables/default-grid.h5"));
   CHECK(sibling_table("data/tables/default.h5", mesh_file_tag("20/40")) ==
         std::filesystem::path("data/tables/default-20-40.h5"));
   CHECK(sibling_table("t.h5", "{mesh}") == std::filesystem::path("t-{mesh}.h5"));  // no folder
