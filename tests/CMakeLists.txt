@@ -20,6 +20,7 @@ endfunction()
 
 add_subdirectory(model)
 add_subdirectory(surrogate)
+add_subdirectory(text)
 add_subdirectory(wells)
 add_subdirectory(design)
 add_subdirectory(dem)

@@ -14,6 +14,7 @@
 
 #include "model/conductivity.hpp"
 #include "model/units.hpp"
+#include "text/suggest.hpp"
 
 namespace chanfrac::wells {
 
@@ -294,9 +295,11 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
             std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return c.spec.name == cell; });
         if (it == cols.end()) {
           std::string known;
-          for (const auto& c : cols) known += (known.empty() ? "" : ", ") + std::string(c.spec.name);
-          throw std::runtime_error(name + ":" + std::to_string(line_no) + ": unknown column '" + cell +
-                                   "' (known columns: " + known + "; see data/wells/README.md)");
+          std::vector<std::string> names;
+          for (const auto& c : cols) known += (known.empty() ? "" : ", ") + names.emplace_back(c.spec.name);
+          throw std::runtime_error(name + ":" + std::to_string(line_no) + ": unknown column '" + cell + "'" +
+                                   text::did_you_mean(cell, names) + " (known columns: " + known +
+                                   "; see data/wells/README.md)");
         }
         if (seen[cell]++) {
           throw std::runtime_error(name + ":" + std::to_string(line_no) + ": column '" + cell +
