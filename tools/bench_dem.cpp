@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "dem_engine/world.hpp"
+#include "tool_args.hpp"
 
 namespace {
 
@@ -100,7 +101,19 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+constexpr const char* usage =
+    "bench_dem: particle-steps per second of the DEM engine on the reference pack (docs/performance.md).\n"
+    "Usage: bench_dem [--pack FILE.xyzr.gz] [--steps 5000] [--runs 3] [--threads 1,2]\n"
+    "                 [--case unbonded|bonded|both] [--blocks B]\n"
+    "  --pack     sphere pack, 'side' then x y z r vx vy vz per sphere (default tools/bench/pack.xyzr.gz)\n"
+    "  --steps    time steps per run;  --runs  runs per case (the median is printed)\n"
+    "  --threads  comma-separated OpenMP thread counts;  --case  unbonded, bonded (P&C bonds) or both\n"
+    "  --blocks   WorldSettings::parallel_blocks (default: the engine's)\n"
+    "Example: bench_dem --steps 2000 --runs 3 --threads 1\n"
+    "Runs for minutes: a benchmark, never a test. Exit codes: 0 ok, 2 bad option, 3 error.\n";
+
 int main(int argc, char** argv) {
+  if (chanfrac::tools::help_or_version(argc, argv, "bench_dem", usage)) return 0;
   try {
     std::string pack_path = std::string(CHANFRAC_SOURCE_DIR) + "/tools/bench/pack.xyzr.gz";
     std::size_t steps = 5000;
@@ -108,6 +121,8 @@ int main(int argc, char** argv) {
     std::vector<int> threads{1, 2};
     std::string which = "both";
     int blocks = 0;  // 0 = the engine's default
+    if (argc % 2 == 0)
+      throw std::invalid_argument(std::string("option ") + argv[argc - 1] + " needs a value");
     for (int a = 1; a + 1 < argc; a += 2) {
       const std::string k = argv[a], v = argv[a + 1];
       if (k == "--pack") {
@@ -172,8 +187,11 @@ int main(int argc, char** argv) {
       }
     }
     return 0;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "bench_dem: " << e.what() << " (see bench_dem --help)\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "bench_dem: " << e.what() << '\n';
-    return 1;
+    return 3;
   }
 }

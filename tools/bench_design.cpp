@@ -13,6 +13,7 @@
 #include "design/design.hpp"
 #include "support/synthetic_table.hpp"
 #include "surrogate/interpolator.hpp"
+#include "tool_args.hpp"
 #include "wells/wells.hpp"
 
 namespace {
@@ -28,8 +29,16 @@ double response(chanfrac::surrogate::Field f, const chanfrac::surrogate::Mesh& m
 
 }  // namespace
 
+constexpr const char* usage =
+    "bench_design: in-process wall time of `design` for the wells of a well file on a SYNTHETIC table of\n"
+    "the production shape (timing only). Process wall time of `chanfrac design`: tools/bench_startup.py.\n"
+    "Usage: bench_design [RUNS (default 11, at least 5)] [WELLS.csv (default data/wells/shengli-a11.csv)]\n"
+    "Example: bench_design 21\n"
+    "Exit codes: 0 ok, 3 error.\n";
+
 int main(int argc, char** argv) {
   using namespace chanfrac;
+  if (tools::help_or_version(argc, argv, "bench_design", usage)) return 0;
   const int runs = argc > 1 ? std::max(5, std::atoi(argv[1])) : 11;
   const std::string file =
       argc > 2 ? argv[2] : std::string(CHANFRAC_SOURCE_DIR) + "/data/wells/shengli-a11.csv";
@@ -54,7 +63,7 @@ int main(int argc, char** argv) {
                 ms[ms.size() / 2], wf.wells.size(), ms.front(), ms.back(), checksum / runs);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_design: %s\n", e.what());
-    return 1;
+    return 3;
   }
   return 0;
 }
