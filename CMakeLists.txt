@@ -37,6 +37,7 @@ add_subdirectory(dem_engine)
 add_subdirectory(surrogate)
 add_subdirectory(src)
 add_subdirectory(tools)
+include(cmake/install.cmake)
 
 if(CHANFRAC_BUILD_TESTS)
   enable_testing()

@@ -5,6 +5,11 @@ find_package(doctest REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(GSL REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# HDF5 statically by default: Debian's shared libhdf5 needs libcurl and its TLS, Kerberos and LDAP stack
+# (~30 libraries, for the ROS3 driver chanfrac never uses) at every process start; the static archive
+# brings only the objects chanfrac calls (no curl), plus libsz, libaec and libz. README "Install".
+option(CHANFRAC_HDF5_STATIC "Link HDF5 statically (faster start-up, no libcurl)" ON)
+set(HDF5_USE_STATIC_LIBRARIES ${CHANFRAC_HDF5_STATIC})
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(tomlplusplus REQUIRED)

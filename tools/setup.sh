@@ -1,13 +1,22 @@
 #!/usr/bin/env bash
 # Installs every Debian package chanfrac needs (build, tests, report, MPI campaign) and builds it.
-# Usage: tools/setup.sh [preset]   (preset: release (default), ci, dev, asan-ubsan)
+# Usage: tools/setup.sh [preset] [--slurm]   (preset: release (default), ci, dev, asan-ubsan)
+#   --slurm also installs slurm-wlm and munge for tools/slurm/local_cluster.sh (not needed to build or test)
 # Debian 12. Runs as root or with sudo. Nothing is downloaded from outside Debian's archive.
 set -euo pipefail
-preset=${1:-release}
+preset=release slurm=0
+for a in "$@"; do
+  case $a in
+    --slurm) slurm=1 ;;
+    *) preset=$a ;;
+  esac
+done
 here=$(cd "$(dirname "$0")/.." && pwd)
 packages=(build-essential cmake ninja-build pkg-config git
   libnlopt-cxx-dev libeigen3-dev libgsl-dev libhdf5-dev libcli11-dev libfmt-dev doctest-dev
-  libtomlplusplus-dev libopenmpi-dev openmpi-bin gnuplot-nox)
+  libtomlplusplus-dev libopenmpi-dev openmpi-bin gnuplot-nox
+  help2man man-db)   # the man page at build time; `man -l` in tests/cli/test_install.sh
+if ((slurm)); then packages+=(slurm-wlm munge); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,12 +1,13 @@
-# campaign: plan expansion, per-point store, local pool and MPI runners, table assembly.
-# MPI is included in exactly one file (mpi_runner.cpp).
+# campaign: plan expansion, per-point store, local thread-pool runner, table assembly (no MPI).
 find_package(Threads REQUIRED)
 add_library(campaign STATIC point.cpp plan.cpp store.cpp runner.cpp cost.cpp assemble.cpp channel_point.cpp)
 target_include_directories(campaign PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(campaign PUBLIC surrogate dem_engine Threads::Threads
                       PRIVATE chanfrac_warnings chanfrac_options chanfrac_version fmt::fmt tomlplusplus::tomlplusplus)
+
+# campaign_mpi: the same campaign across MPI ranks, on top of campaign. MPI is included in exactly one file
+# (mpi_runner.cpp) and linked only by chanfrac-mpi-campaign and the tests' driver, never by chanfrac.
 if(CHANFRAC_WITH_MPI)
-  target_sources(campaign PRIVATE mpi_runner.cpp)
-  target_link_libraries(campaign PRIVATE MPI::MPI_C)
-  target_compile_definitions(campaign PUBLIC CHANFRAC_HAVE_MPI=1)
+  add_library(campaign_mpi STATIC mpi_runner.cpp)
+  target_link_libraries(campaign_mpi PUBLIC campaign PRIVATE MPI::MPI_C chanfrac_warnings chanfrac_options fmt::fmt)
 endif()

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <exception>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 namespace chanfrac::campaign::mpi {
@@ -42,9 +43,15 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (size == 1) {
-    RunOptions local = options;
-    local.use_mpi = false;
-    return run_local(plan, runner, local);
+    // srun without an MPI plugin starts N singletons: each would run the whole plan into the same store.
+    if (launch_world_size() > 1) {
+      throw std::runtime_error(fmt::format(
+          "launched as {} tasks, but MPI sees a world of 1 rank: the launcher did not wire MPI up (with "
+          "Slurm "
+          "use `srun --mpi=pmix`, or set MpiDefault=pmix); refusing to run the whole plan once per task",
+          launch_world_size()));
+    }
+    return run_local(plan, runner, options);
   }
 
   const Store store(plan.store);

@@ -1,7 +1,8 @@
 #pragma once
-// The distributed campaign (DESIGN.md §8) over MPI ranks (OpenMPI's mpirun, Slurm's srun). The only
-// file that includes MPI is mpi_runner.cpp; this header is MPI-free and exists only in MPI builds
-// (CHANFRAC_HAVE_MPI).
+// The distributed campaign (DESIGN.md §8) over MPI ranks (OpenMPI's mpirun, Slurm's srun): library
+// campaign_mpi, built with CHANFRAC_WITH_MPI and linked only by chanfrac-mpi-campaign (and test drivers).
+// It uses the local pieces of runner.hpp (pending points, thread pool, assembly); nothing calls back. The
+// only file that includes MPI is mpi_runner.cpp; this header is MPI-free.
 //
 // Scheme: rank 0 removes stale temporaries and decides which points are pending (one scan of the store),
 // broadcasts their indices, and every rank takes the pending points i with i mod size == rank (static

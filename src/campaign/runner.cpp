@@ -17,10 +17,6 @@
 #include <stdexcept>
 #include <thread>
 
-#ifdef CHANFRAC_HAVE_MPI
-#include "campaign/mpi_runner.hpp"
-#endif
-
 namespace chanfrac::campaign {
 namespace {
 
@@ -249,21 +245,6 @@ int launch_world_size() {
   long n = std::max({env("OMPI_COMM_WORLD_SIZE"), env("PMI_SIZE"), env("PMIX_SIZE")});
   if (n == 0 && std::getenv("SLURM_STEP_ID") != nullptr) n = env("SLURM_NTASKS");
   return static_cast<int>(std::max(1L, std::min(n, 1L << 30)));
-}
-
-RunSummary run_campaign(const Plan& plan, const PointRunner& runner, const RunOptions& options) {
-  if (options.use_mpi && launch_world_size() > 1) {
-#ifdef CHANFRAC_HAVE_MPI
-    return mpi::run_campaign_mpi(plan, runner, options);
-#else
-    // Every copy would run the whole plan: refuse rather than compute everything N times.
-    throw std::runtime_error(fmt::format(
-        "launched as {} MPI ranks, but this chanfrac was built without MPI (CHANFRAC_WITH_MPI=OFF); rebuild "
-        "with MPI or run one process with --jobs N (or --no-mpi)",
-        launch_world_size()));
-#endif
-  }
-  return run_local(plan, runner, options);
 }
 
 CampaignStatus campaign_status(const Plan& plan) {

@@ -1,8 +1,11 @@
 #pragma once
 // Running a campaign (DESIGN.md §8): expand the plan, skip the points the store already holds, run the
-// rest on a local thread pool or across MPI ranks, record every point (finished or failed) in the store,
-// then assemble and write the table. Results depend only on the points' specs, never on the number of
-// threads or ranks or on the order in which points finish.
+// rest on a local thread pool (run_local, here) or across MPI ranks (mpi::run_campaign_mpi in
+// mpi_runner.hpp, library campaign_mpi, which builds on this file's pieces), record every point (finished or
+// failed) in the store, then assemble and write the table. Which of the two runs is the caller's choice
+// (the chanfrac CLI: local threads, and an MPI launch is handed to chanfrac-mpi-campaign); this library
+// never links MPI. Results depend only on the points' specs, never on the number of threads or ranks or on
+// the order in which points finish.
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -40,7 +43,6 @@ struct RunEvent {
 struct RunOptions {
   unsigned jobs = 1;          ///< worker threads per process (per rank under MPI)
   bool retry_failed = false;  ///< recompute points stored as failed
-  bool use_mpi = true;        ///< use MPI when the process was launched by mpirun/srun with > 1 rank
   /// Called for every event, serialised (never concurrently); must not throw.
   std::function<void(const RunEvent&)> on_event;
 };
@@ -91,12 +93,8 @@ RunSummary run_local(const Plan& plan, const PointRunner& runner, const RunOptio
 
 /// Number of ranks the launcher started, from the environment: OMPI_COMM_WORLD_SIZE (mpirun), PMI_SIZE or
 /// PMIX_SIZE (srun, Hydra), or SLURM_NTASKS inside a Slurm job step (SLURM_STEP_ID set); 1 otherwise.
+/// A caller that sees more than one rank and runs locally would compute the whole plan once per copy.
 int launch_world_size();
-
-/// The whole campaign, then assembly and write_table on the root. Runs across MPI ranks (mpi_runner.hpp)
-/// when options.use_mpi and launch_world_size() > 1; a build without MPI refuses such a launch
-/// (std::runtime_error) instead of running the whole plan once per copy.
-RunSummary run_campaign(const Plan& plan, const PointRunner& runner, const RunOptions& options);
 
 /// What `campaign status` shows.
 struct CampaignStatus {

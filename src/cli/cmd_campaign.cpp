@@ -18,6 +18,7 @@
 #include "campaign/channel_point.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/runner.hpp"
+#include "cli/campaign_command.hpp"
 #include "commands.hpp"
 
 namespace chanfrac::cli {
@@ -182,15 +183,26 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
   }
 }
 
-void run_run(const CampaignOptions& o) {
+/// The same run for chanfrac-mpi-campaign: the plan and the options given.
+std::vector<std::string> mpi_arguments(const CampaignOptions& o) {
+  std::vector<std::string> a{o.plan, "--jobs", std::to_string(o.jobs)};
+  if (!o.out.empty()) a.insert(a.end(), {"--out", o.out});
+  if (!o.store.empty()) a.insert(a.end(), {"--store", o.store});
+  if (o.retry_failed) a.emplace_back("--retry-failed");
+  return a;
+}
+
+void run_run(const CampaignOptions& o, const CampaignBackend& backend) {
   if (o.jobs < 1) throw std::invalid_argument(fmt::format("--jobs {} must be at least 1", o.jobs));
+  if (backend.hand_mpi_launch_over && !o.no_mpi && cp::launch_world_size() > 1) {
+    exec_mpi_campaign(mpi_arguments(o));  // does not return
+  }
   const cp::Plan plan = load(o);
   auto view = std::make_shared<ProgressView>();
   cp::RunOptions ro{.jobs = o.jobs,
                     .retry_failed = o.retry_failed,
-                    .use_mpi = !o.no_mpi,
                     .on_event = [view](const cp::RunEvent& e) { (*view)(e); }};
-  const cp::RunSummary s = cp::run_campaign(plan, cp::channel_cell_runner(plan), ro);
+  const cp::RunSummary s = backend.run(plan, cp::channel_cell_runner(plan), ro);
   view->finish();
   if (!s.root) return;
   fmt::print("campaign {}: {} points, {} already in {}, {} computed, {} failed in this run{}\n", plan.name,
@@ -207,8 +219,18 @@ void run_run(const CampaignOptions& o) {
   }
 }
 
+/// `status` and `assemble` read the store: a store that does not exist is bad input, not "0 done".
+void require_store(const CampaignOptions& o, const cp::Plan& plan) {
+  if (std::filesystem::is_directory(plan.store)) return;
+  const std::string from = o.store.empty() ? fmt::format("the store of plan {}", o.plan) : "--store";
+  throw UserError{fmt::format(
+      "{} '{}' does not exist or is not a directory{}", from, plan.store.string(),
+      o.store.empty() ? fmt::format("; run `chanfrac campaign run {}` first", o.plan) : std::string{})};
+}
+
 void run_status(const CampaignOptions& o) {
   const cp::Plan plan = load(o);
+  require_store(o, plan);
   const cp::CampaignStatus st = cp::campaign_status(plan);
   fmt::print("plan {} ({}), store {}\n", plan.name, plan.source, plan.store.string());
   fmt::print("points {}: done {}, running {}, failed {}, left {}\n", st.total, st.done, st.running, st.failed,
@@ -240,6 +262,7 @@ void run_status(const CampaignOptions& o) {
 
 void run_assemble(const CampaignOptions& o) {
   const cp::Plan plan = load(o);
+  require_store(o, plan);
   const cp::Assembly a = cp::assemble_and_write(plan, cp::Store(plan.store));
   print_assembly(plan, a);
   if (a.points_failed > 0 || a.points_missing > 0) {
@@ -254,44 +277,82 @@ void run_list(const CampaignOptions& o) {
   fmt::print(stderr, "{} points, {} stages each\n", plan.point_count(), plan.stages_Pa.size());
 }
 
-}  // namespace
+/// The plan argument and --store of every campaign command.
+void add_plan_options(CLI::App* sub, const std::shared_ptr<CampaignOptions>& opt) {
+  sub->add_option("plan", opt->plan, "Campaign plan (TOML), e.g. data/plans/default.toml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--store", opt->store, "Store directory (overrides the plan's `store`)");
+}
 
-void setup_campaign(CLI::App& app) {
-  auto* cmd = app.add_subcommand("campaign",
-                                 "Generate the DEM response table from a plan (resumable; threads or MPI)");
-  cmd->require_subcommand(1);
-  auto opt = std::make_shared<CampaignOptions>();
-  auto plan_arg = [opt](CLI::App* sub) {
-    sub->add_option("plan", opt->plan, "Campaign plan (TOML), e.g. data/plans/default.toml")
-        ->required()
-        ->check(CLI::ExistingFile);
-    sub->add_option("--store", opt->store, "Store directory (overrides the plan's `store`)");
-  };
-
-  auto* run = cmd->add_subcommand("run", "Run the plan's unfinished points, then assemble the table");
-  plan_arg(run);
+void add_run_options(CLI::App* run, const std::shared_ptr<CampaignOptions>& opt,
+                     const CampaignBackend& backend) {
+  add_plan_options(run, opt);
   run->add_option("--jobs,-j", opt->jobs, "Worker threads (per MPI rank under mpirun/srun)")
       ->capture_default_str();
   run->add_option(
       "--out", opt->out,
       "Table file (overrides the plan's `output`; a trimmed plan's full grid goes to T-grid.h5 beside it)");
   run->add_flag("--retry-failed", opt->retry_failed, "Recompute points stored as failed");
-  run->add_flag("--no-mpi", opt->no_mpi, "Ignore an MPI launch environment and run locally");
-  run->callback([opt] { run_run(*opt); });
+  if (backend.hand_mpi_launch_over) {
+    run->add_flag("--no-mpi", opt->no_mpi,
+                  "Ignore an MPI launch environment and run locally (else an mpirun/srun launch runs "
+                  "chanfrac-mpi-campaign)");
+  }
+  run->callback([opt, backend] { run_run(*opt, backend); });
+}
+
+constexpr const char* run_examples =
+    "Examples:\n"
+    "  chanfrac campaign run data/plans/ci.toml --jobs 2\n"
+    "  mpirun -np 4 chanfrac-mpi-campaign data/plans/default.toml    (or: mpirun -np 4 chanfrac campaign run "
+    "...)\n"
+    "  PLAN=data/plans/ci.toml sbatch --ntasks=2 tools/slurm/campaign.sbatch";
+
+}  // namespace
+
+void setup_campaign_run(CLI::App& cmd, const CampaignBackend& backend) {
+  add_run_options(&cmd, std::make_shared<CampaignOptions>(), backend);
+  cmd.footer(
+      "Examples:\n"
+      "  mpirun -np 4 chanfrac-mpi-campaign data/plans/default.toml\n"
+      "  srun chanfrac-mpi-campaign data/plans/default.toml --jobs 2    (tools/slurm/campaign.sbatch)\n"
+      "  chanfrac campaign status data/plans/default.toml");
+}
+
+void setup_campaign(CLI::App& app, const CampaignBackend& backend) {
+  auto* cmd = app.add_subcommand("campaign",
+                                 "Generate the DEM response table from a plan (resumable; threads or MPI)");
+  cmd->require_subcommand(1);
+  cmd->footer(
+      "Examples:\n"
+      "  chanfrac campaign list data/plans/ci.toml\n"
+      "  chanfrac campaign run data/plans/ci.toml --jobs 2\n"
+      "  chanfrac campaign status data/plans/default.toml");
+  auto opt = std::make_shared<CampaignOptions>();
+
+  auto* run = cmd->add_subcommand("run", "Run the plan's unfinished points, then assemble the table");
+  add_run_options(run, opt, backend);
+  run->footer(run_examples);
 
   auto* status = cmd->add_subcommand("status", "Show done/running/failed/left points of a plan");
-  plan_arg(status);
+  add_plan_options(status, opt);
+  status->footer(
+      "Examples:\n  chanfrac campaign status data/plans/default.toml\n"
+      "  chanfrac campaign status data/plans/ci.toml --store /scratch/ci-store");
   status->callback([opt] { run_status(*opt); });
 
   auto* assemble = cmd->add_subcommand("assemble", "Re-assemble the table from the store");
-  plan_arg(assemble);
+  add_plan_options(assemble, opt);
   assemble->add_option(
       "--out", opt->out,
       "Table file (overrides the plan's `output`; a trimmed plan's full grid goes to T-grid.h5 beside it)");
+  assemble->footer("Example:\n  chanfrac campaign assemble data/plans/ci.toml --out /tmp/ci.h5");
   assemble->callback([opt] { run_assemble(*opt); });
 
   auto* list = cmd->add_subcommand("list", "List the plan's point keys (dry run)");
-  plan_arg(list);
+  add_plan_options(list, opt);
+  list->footer("Example:\n  chanfrac campaign list data/plans/ci.toml | wc -l");
   list->callback([opt] { run_list(*opt); });
 }
 

@@ -146,6 +146,9 @@ void setup_conductivity(CLI::App& app) {
   geometry->require_option(1);
 
   sub->add_option("--format", opts->format, "output format: text or json")->capture_default_str();
+  sub->footer(
+      "Examples:\n  chanfrac conductivity --porosity 0.35 --aperture-mm 4 --mesh 20/40 --tau 0.75\n  "
+      "chanfrac conductivity --porosity 0.3 --aperture-mm 2.5 --d-ave-mm 0.45 --r-over-l 0.3 --format json");
   sub->callback([opts] { run_conductivity(*opts); });
 }
 

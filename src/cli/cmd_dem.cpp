@@ -10,6 +10,9 @@ void setup_dem(CLI::App& app) {
                                  "Run one DEM scenario from a config file (channel cell, rock "
                                  "calibration, pillar compression); CSV/JSON out, VTK on request");
   dem->require_subcommand(1);
+  dem->footer(
+      "Examples:\n  chanfrac dem cell data/dem/cell-ci.toml --out /tmp/cell\n  chanfrac dem pillar "
+      "data/dem/pillar-ci.toml");
   setup_dem_cell(*dem);
   setup_dem_triaxial(*dem);
   setup_dem_pillar(*dem);

@@ -305,6 +305,7 @@ void setup_dem_cell(CLI::App& dem) {
   sub->add_option("--threads", opt->threads,
                   "OpenMP threads (overrides the config; results do not depend on it)")
       ->check(CLI::Range(0, 256));
+  sub->footer("Example:\n  chanfrac dem cell data/dem/cell-ci.toml --out /tmp/cell --threads 2");
   sub->callback([opt]() { run_dem_cell(*opt); });
 }
 

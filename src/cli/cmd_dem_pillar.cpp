@@ -261,6 +261,7 @@ void setup_dem_pillar(CLI::App& dem) {
   sub->add_flag("--quiet", opt->quiet, "Only the summary");
   sub->add_flag("--vtk", opt->vtk,
                 "Also write particle/bond VTK snapshots at every porosity state into --out");
+  sub->footer("Example:\n  chanfrac dem pillar data/dem/pillar-ci.toml --out /tmp/pillar");
   sub->callback([opt]() { run_dem_pillar(*opt); });
 }
 

@@ -349,6 +349,7 @@ void setup_dem_triaxial(CLI::App& dem) {
                     "Override E_c (bond modulus scaled alike)")
         ->check(CLI::Range(1e-6, 1e4));
     sub->add_flag("--quiet", opt->quiet, "Only the summary");
+    sub->footer("Example:\n  chanfrac dem triaxial data/dem/triaxial-ci.toml --out /tmp/triaxial");
     sub->callback([opt]() { run_dem_triaxial(*opt); });
   }
   {
@@ -367,6 +368,7 @@ void setup_dem_triaxial(CLI::App& dem) {
     sub->add_option("--out", opt->out, "Directory for calibration.json and the curves of every iterate");
     sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")
         ->check(CLI::Range(0, 256));
+    sub->footer("Example:\n  chanfrac dem calibrate-rock --target-E-GPa 32 --material-out rock-32GPa.mat");
     sub->callback([opt]() { run_dem_calibrate(*opt); });
   }
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "cli/json.hpp"
+#include "cli/table_path.hpp"
 #include "commands.hpp"
 #include "design/design.hpp"
 #include "model/units.hpp"
@@ -29,10 +31,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* default_table_rel = "data/tables/default.h5";
 constexpr const char* make_table_hint =
     "make one with `chanfrac campaign run data/plans/default.toml` "
-    "or pass --table FILE";
+    "or pass --table FILE (or set CHANFRAC_TABLE)";
 
 struct DesignOptions {
   std::string wells;
@@ -55,22 +56,6 @@ struct Designed {
   const wells::Well* well;
   design::Result result;
 };
-
-/// Default table search: ./data/tables/default.h5, then data/tables/default.h5 under each of the first
-/// four folders above the executable (build/src/cli/chanfrac or build/<name>/src/cli/chanfrac → source tree).
-std::vector<fs::path> default_table_candidates() {
-  std::vector<fs::path> c{fs::current_path() / default_table_rel};
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    fs::path dir = exe.parent_path();
-    for (int up = 0; up < 4 && dir.has_parent_path() && dir != dir.root_path(); ++up) {
-      dir = dir.parent_path();
-      c.push_back(dir / default_table_rel);
-    }
-  }
-  return c;
-}
 
 /// For a well whose mesh the table lacks: a companion table that holds it (plan key output_per_mesh):
 /// T-<mesh>.h5 beside T.h5, or, when T is itself a per-mesh table B-<tag>.h5, B.h5 and B-<mesh>.h5. Each
@@ -101,21 +86,6 @@ std::string per_mesh_hint(const fs::path& table_file, const surrogate::Table& t,
     }
   }
   return "--extrapolate clamps to the table's edge and flags the result";
-}
-
-fs::path resolve_table(const DesignOptions& o) {
-  if (!o.table.empty()) {
-    if (!fs::exists(o.table)) {
-      throw UserError{fmt::format("response table '{}' does not exist; {}", o.table, make_table_hint)};
-    }
-    return o.table;
-  }
-  std::string looked;
-  for (const auto& p : default_table_candidates()) {
-    if (fs::exists(p)) return p;
-    looked += fmt::format("\n  {}", p.lexically_normal().string());
-  }
-  throw UserError{fmt::format("no response table found; looked in:{}\n{}", looked, make_table_hint)};
 }
 
 double um2cm(double K) { return units::um2_cm_from_m3(K); }
@@ -333,6 +303,15 @@ void print_csv(const std::vector<Designed>& done, const std::vector<Rejected>& r
   for (const auto& x : rejected) fmt::print(stderr, "rejected: {}\n", x.message);
 }
 
+/// The well file given as `-`.
+std::string read_stdin() {
+  std::string text;
+  char buf[1 << 16];
+  for (std::size_t got = 0; (got = std::fread(buf, 1, sizeof buf, stdin)) > 0;) text.append(buf, got);
+  if (std::ferror(stdin)) throw std::runtime_error("<stdin>: cannot read the well file from standard input");
+  return text;
+}
+
 // ---------------------------------------------------------------------------------------------------
 void run_design(const DesignOptions& o) {
   if (!(o.band_fraction > 0.0 && o.band_fraction < 1.0)) {
@@ -343,11 +322,12 @@ void run_design(const DesignOptions& o) {
   }
   wells::WellFile file;
   try {
-    file = wells::read_wells(o.wells);
+    file = o.wells == "-" ? wells::parse_wells(read_stdin(), "<stdin>") : wells::read_wells(o.wells);
   } catch (const std::runtime_error& e) {
     throw UserError{e.what()};
   }
-  const fs::path table_file = resolve_table(o);
+  const std::string source = o.wells == "-" ? "<stdin>" : o.wells;  // the well file in messages
+  const fs::path table_file = resolve_table(o.table, make_table_hint);
   std::optional<surrogate::Surrogate> s;
   try {
     s.emplace(surrogate::read_table(table_file));
@@ -367,12 +347,12 @@ void run_design(const DesignOptions& o) {
       done.push_back({&w, design::design_well(*s, w, opts)});
     } catch (const surrogate::OutOfTable& e) {
       rejected.push_back({w.line, w.id,
-                          fmt::format("{}:{}: well '{}': outside the response table: {} ({})", o.wells,
-                                      w.line, w.id, e.what(), per_mesh_hint(table_file, s->table(), w.mesh)),
+                          fmt::format("{}:{}: well '{}': outside the response table: {} ({})", source, w.line,
+                                      w.id, e.what(), per_mesh_hint(table_file, s->table(), w.mesh)),
                           "", ""});
     } catch (const std::exception& e) {
       rejected.push_back(
-          {w.line, w.id, fmt::format("{}:{}: well '{}': {}", o.wells, w.line, w.id, e.what()), "", ""});
+          {w.line, w.id, fmt::format("{}:{}: well '{}': {}", source, w.line, w.id, e.what()), "", ""});
     }
   }
   std::sort(rejected.begin(), rejected.end(),
@@ -403,17 +383,24 @@ void setup_design(CLI::App& app) {
   auto opt = std::make_shared<DesignOptions>();
   auto* sub = app.add_subcommand(
       "design", "optimal time ratio tau, tau band and recommended tau for every well of a well CSV");
-  sub->add_option("WELLS", opt->wells, "well CSV (format: data/wells/README.md)")->required();
-  sub->add_option(
-      "--table", opt->table,
-      "response table (HDF5); default: ./data/tables/default.h5, then data/tables/default.h5 under "
-      "the first four folders above the executable");
+  sub->add_option("WELLS", opt->wells, "well CSV (format: data/wells/README.md); - reads standard input")
+      ->required();
+  sub->add_option("--table", opt->table,
+                  "response table (HDF5); default: $CHANFRAC_TABLE, else tables/default.h5 in the install's "
+                  "share/chanfrac, else data/tables/default.h5 in the source tree");
   sub->add_option("--band-fraction", opt->band_fraction, "f: the band is where K >= f K(tau*), f in (0, 1)")
       ->default_val(0.9);
   sub->add_flag(
       "--extrapolate", opt->extrapolate,
       "clamp wells outside the table to its edge (flagged in the output) instead of rejecting them");
   sub->add_option("--format", opt->format, "output format: text, json or csv")->default_val("text");
+  sub->footer(
+      "Examples:\n"
+      "  chanfrac design wells.csv\n"
+      "  chanfrac design wells.csv --format json --band-fraction 0.85\n"
+      "  chanfrac design - --format csv < wells.csv > designs.csv\n"
+      "  CHANFRAC_TABLE=my.h5 chanfrac design wells.csv        (or --table my.h5)\n"
+      "Well columns: data/wells/README.md (installed: share/chanfrac/wells/README.md).");
   sub->callback([opt] { run_design(*opt); });
 }
 

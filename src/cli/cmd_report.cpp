@@ -113,6 +113,9 @@ void setup_report(CLI::App& app) {
                   "Convergence tolerance on max |index(2N) - index(N)|")
       ->capture_default_str();
   sub->add_option("--gnuplot", opt->gnuplot, "gnuplot executable")->capture_default_str();
+  sub->footer(
+      "Example:\n  chanfrac report --table data/tables/default.h5 --wells data/wells/shengli-a11.csv --out "
+      "/tmp/report");
   sub->callback([opt] { run_report(*opt); });
 }
 

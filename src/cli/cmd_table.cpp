@@ -232,12 +232,16 @@ void run_table_info(const TableInfoOptions& o) {
 
 void setup_table(CLI::App& app) {
   CLI::App* table = app.add_subcommand("table", "Inspect DEM response tables (HDF5, DESIGN.md section 6)");
+  table->footer("Example:\n  chanfrac table info data/tables/default.h5");
   table->require_subcommand(1);
   auto info_opts = std::make_shared<TableInfoOptions>();
   CLI::App* info = table->add_subcommand(
       "info", "Schema, provenance, axes with units, field ranges over valid nodes, valid fraction and seeds");
   info->add_option("FILE", info_opts->file, "response table (.h5)")->required();
   info->add_option("--format", info_opts->format, "output format: text or json")->capture_default_str();
+  info->footer(
+      "Examples:\n  chanfrac table info data/tables/default.h5\n  chanfrac table info "
+      "share/chanfrac/tables/default-20-40.h5 --format json");
   info->callback([info_opts] { run_table_info(*info_opts); });
 }
 

@@ -12,9 +12,12 @@ namespace chanfrac::cli {
 void setup_conductivity(CLI::App& app);
 void setup_table(CLI::App& app);
 void setup_design(CLI::App& app);
-void setup_campaign(CLI::App& app);
+/// `chanfrac campaign ...` is set up by setup_campaign in campaign_command.hpp (it takes its runner).
 void setup_report(CLI::App& app);
 void setup_dem(CLI::App& app);
+/// `chanfrac completion bash|commands`: the bash completion script and the command list, generated from
+/// the command tree `app` (file cmd_completion.cpp).
+void setup_completion(CLI::App& app);
 /// `chanfrac dem cell`: registered on the `dem` subcommand by setup_dem (file cmd_dem_cell.cpp).
 void setup_dem_cell(CLI::App& dem);
 /// `chanfrac dem triaxial` and `chanfrac dem calibrate-rock` (file cmd_dem_triaxial.cpp).

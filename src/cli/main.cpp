@@ -1,38 +1,119 @@
-// chanfrac: channel-fracturing design tool. Wires the subcommands; maps exceptions to exit codes:
-// 0 ok, 1 a result with problems (e.g. some wells rejected), 2 bad input, 3 internal error.
+// Entry point of chanfrac and chanfrac-mpi-campaign (program.hpp says which commands each has). Parses,
+// runs the command, maps exceptions to exit codes (exit_code_of, the one place; exit_codes.hpp) and checks
+// that standard output was written: a full disk or a closed pipe is an error, not a silent exit 0.
 #include <fmt/core.h>
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 
-#include "chanfrac_version.hpp"
+#include "cli/cli_tree.hpp"
+#include "cli/exit_codes.hpp"
 #include "commands.hpp"
+#include "program.hpp"
+#include "text/suggest.hpp"
+
+namespace {
+
+using namespace chanfrac::cli;
+
+/// Prints what went wrong and returns the exit code: the only mapping from exceptions to exit codes.
+int exit_code_of(const std::exception_ptr& error, const std::string& program) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const UserError& e) {
+    fmt::print(stderr, "{}: {}\n", program, e.message);
+    return e.code;
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "{}: {}\n", program, e.what());
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "{}: error: {}\n", program, e.what());
+    return exit_internal;
+  } catch (...) {
+    fmt::print(stderr, "{}: error: unknown exception\n", program);
+    return exit_internal;
+  }
+}
+
+/// The command the parse reached (the deepest subcommand given) and its path, e.g. "chanfrac campaign run".
+CLI::App* reached(CLI::App& app, std::string& path) {
+  CLI::App* cur = &app;
+  path = app.get_name();
+  for (auto subs = cur->get_subcommands(); !subs.empty(); subs = cur->get_subcommands()) {
+    cur = subs.front();
+    path += " " + cur->get_name();
+  }
+  return cur;
+}
+
+/// A did-you-mean message for a parse error caused by an unknown command or option, if one is close.
+std::optional<std::string> typo_message(CLI::App& app) {
+  std::string path;
+  CLI::App* cur = reached(app, path);
+  for (const std::string& token : cur->remaining()) {
+    if (token.size() > 1 && token[0] == '-') {
+      const std::string name = token.substr(0, token.find('='));
+      if (const auto c = chanfrac::text::closest(name, option_names(*cur))) {
+        return fmt::format("{}: unknown option '{}' (did you mean '{}'?); see `{} --help`", path, name, *c,
+                           path);
+      }
+    } else if (!commands_of(*cur).empty()) {
+      const auto names = command_names(*cur);
+      return fmt::format("{}: unknown command '{}'{}; commands: {}; see `{} --help`", path, token,
+                         chanfrac::text::did_you_mean(token, names), fmt::join(names, ", "), path);
+    }
+  }
+  return std::nullopt;
+}
+
+int parse_error_exit(CLI::App& app, const CLI::ParseError& e) {
+  if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version: printed to stdout
+  if (const auto m = typo_message(app)) {
+    fmt::print(stderr, "{}\n", *m);
+    return exit_bad_input;
+  }
+  app.exit(e);  // CLI11's message and "Run with --help for more information."
+  return exit_bad_input;
+}
+
+/// Every command's help ends with the exit codes (after the command's own examples, if it has any).
+void add_exit_codes(CLI::App& app) {
+  const std::string own = app.get_footer();
+  app.footer((own.empty() ? std::string(exit_codes_help) : own + "\n\n" + exit_codes_help) + "\n");
+  for (CLI::App* sub : commands_of(app)) add_exit_codes(*sub);
+}
+
+/// Flushes standard output; a write that failed (disk full, closed pipe) turns an answer into exit 3.
+int checked_stdout(int code, const std::string& program) {
+  errno = 0;
+  if (std::fflush(stdout) == 0 && std::ferror(stdout) == 0) return code;
+  const int err = errno;
+  fmt::print(stderr, "{}: error: cannot write standard output: {}\n", program,
+             err != 0 ? std::strerror(err) : "write error");
+  return code >= exit_bad_input ? code : exit_internal;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"chanfrac: design channel-fracturing treatments (optimal time ratio τ = t_p/t_f)"};
-  app.set_version_flag("--version", std::string(chanfrac::version) + " (" + chanfrac::git_commit + ")");
-  app.require_subcommand(1);
-  chanfrac::cli::setup_conductivity(app);
-  chanfrac::cli::setup_table(app);
-  chanfrac::cli::setup_design(app);
-  chanfrac::cli::setup_campaign(app);
-  chanfrac::cli::setup_report(app);
-  chanfrac::cli::setup_dem(app);
+  CLI::App app;
+  setup_program(app);
+  add_exit_codes(app);
+  int code = exit_ok;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help / --version exit 0; every other parse problem is bad input (exit 2), message from CLI11.
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  } catch (const chanfrac::cli::UserError& e) {
-    fmt::print(stderr, "chanfrac: {}\n", e.message);
-    return e.code;
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "chanfrac: {}\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "chanfrac: error: {}\n", e.what());
-    return 3;
+    code = parse_error_exit(app, e);
+  } catch (...) {
+    code = exit_code_of(std::current_exception(), app.get_name());
   }
-  return 0;
+  return checked_stdout(code, app.get_name());
 }

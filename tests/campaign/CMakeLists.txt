@@ -5,12 +5,19 @@ target_link_libraries(campaign_fake PUBLIC campaign PRIVATE chanfrac_warnings ch
 
 add_executable(campaign_driver campaign_driver.cpp)
 target_link_libraries(campaign_driver PRIVATE campaign_fake campaign chanfrac_warnings chanfrac_options)
+if(CHANFRAC_WITH_MPI)
+  target_link_libraries(campaign_driver PRIVATE campaign_mpi)
+  target_compile_definitions(campaign_driver PRIVATE CHANFRAC_HAVE_MPI=1)
+endif()
 
 chanfrac_add_test(test_campaign SOURCES test_plan.cpp test_store.cpp test_runner.cpp test_resume.cpp test_channel_point.cpp test_cost.cpp
                   LIBS campaign campaign_fake model surrogate)
 target_compile_definitions(test_campaign PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>"
                            CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_campaign campaign_driver)
+if(CHANFRAC_WITH_MPI)
+  target_compile_definitions(test_campaign PRIVATE CHANFRAC_HAVE_MPI=1)
+endif()
 
 # The CLI end to end (needs the chanfrac executable; points come from campaign_driver).
 chanfrac_add_test(test_campaign_cli SOURCES test_cli_campaign.cpp LIBS surrogate)

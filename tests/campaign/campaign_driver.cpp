@@ -1,13 +1,18 @@
 // Test driver: `campaign_driver PLAN [--jobs N] [--sleep-ms M] [--log FILE] [--fail KEY] [--store DIR]
-// [--out FILE]` runs the campaign library's run_campaign with the fake runner (fake_runner.hpp), locally or
-// across MPI ranks exactly like `chanfrac campaign run`. Prints one line per finished point and a summary.
+// [--out FILE]` runs the campaign with the fake runner (fake_runner.hpp): locally (campaign::run_local), or
+// across MPI ranks (mpi::run_campaign_mpi, as chanfrac-mpi-campaign does) when launched as several ranks.
+// Prints one line per finished point and a summary.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include "campaign/plan.hpp"
 #include "campaign/runner.hpp"
+#ifdef CHANFRAC_HAVE_MPI
+#include "campaign/mpi_runner.hpp"
+#endif
 #include "fake_runner.hpp"
 
 int main(int argc, char** argv) {
@@ -44,7 +49,15 @@ int main(int argc, char** argv) {
         std::printf("rank %d/%d: %zu/%zu %s\n", e.rank, e.ranks, e.done, e.todo, e.key.c_str());
       }
     };
-    const campaign::RunSummary s = campaign::run_campaign(plan, testing::fake_runner(fake), ro);
+    const auto runner = testing::fake_runner(fake);
+#ifdef CHANFRAC_HAVE_MPI
+    const campaign::RunSummary s = campaign::launch_world_size() > 1
+                                       ? campaign::mpi::run_campaign_mpi(plan, runner, ro)
+                                       : campaign::run_local(plan, runner, ro);
+#else
+    if (campaign::launch_world_size() > 1) throw std::runtime_error("built without MPI");
+    const campaign::RunSummary s = campaign::run_local(plan, runner, ro);
+#endif
     if (s.root) {
       std::printf("summary: total %zu already %zu computed %zu failed %zu ranks %d valid %zu/%zu\n", s.total,
                   s.already_done, s.computed, s.failed, s.ranks, s.assembly.valid_nodes, s.assembly.nodes);

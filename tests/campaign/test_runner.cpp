@@ -27,8 +27,7 @@ RunSummary run(const Plan& plan, unsigned jobs, testing::FakeOptions fake = {}, 
   RunOptions o;
   o.jobs = jobs;
   o.retry_failed = retry_failed;
-  o.use_mpi = false;
-  return run_campaign(plan, testing::fake_runner(std::move(fake)), o);
+  return run_local(plan, testing::fake_runner(std::move(fake)), o);
 }
 
 }  // namespace
