@@ -43,10 +43,20 @@ TEST_CASE("campaign list and status of the CI plan on an empty store") {
   CHECK(list.code == 0);
   CHECK(list.text.find("m20-40_c8_E32_t0.5_s1\n") != std::string::npos);
   CHECK(list.text.find("m20-40_c8_E32_t1_s1\n") != std::string::npos);
+  // A store that does not exist (a typo, or no run yet) is bad input, not "done 0, left 2".
+  const Out typo = cli(dir, {"campaign", "status", ci_plan, "--store", (dir / "store").string()});
+  CHECK(typo.code == 2);
+  CHECK(typo.text.find("--store '" + (dir / "store").string() + "' does not exist") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "store"));  // status only reads
+  const Out none = cli(dir, {"campaign", "assemble", ci_plan, "--store", (dir / "store").string(), "--out",
+                             (dir / "t.h5").string()});
+  CHECK(none.code == 2);
+  CHECK_FALSE(fs::exists(dir / "t.h5"));
+
+  fs::create_directories(dir / "store");  // an empty store
   const Out st = cli(dir, {"campaign", "status", ci_plan, "--store", (dir / "store").string()});
   CHECK(st.code == 0);
   CHECK(st.text.find("points 2: done 0, running 0, failed 0, left 2") != std::string::npos);
-  CHECK_FALSE(fs::exists(dir / "store"));                 // status only reads
   CHECK(st.text.find("time left") == std::string::npos);  // nothing timed: no estimate, not "0s"
 
   const Out as = cli(dir, {"campaign", "assemble", ci_plan, "--store", (dir / "store").string(), "--out",
@@ -68,6 +78,7 @@ TEST_CASE("--out moves a trimmed plan's full grid beside the table, never onto t
               "\ntrim_table = true\noutput_grid = \"" + (dir / "plan-grid.h5").string() + "\"\n");
   const fs::path plan_file = dir / "trimmed.toml";
   std::ofstream(plan_file) << plan;
+  fs::create_directories(dir / "store");  // empty
   const Out as = cli(dir, {"campaign", "assemble", plan_file.string(), "--store", (dir / "store").string(),
                            "--out", (dir / "t.h5").string()});
   CHECK(as.code == 1);  // every node invalid: no trimmed table, but the grid with its mask
