@@ -9,7 +9,7 @@ add_library(wells STATIC wells/wells.cpp)
 target_include_directories(wells PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(wells PRIVATE chanfrac_warnings chanfrac_options)
 
-add_library(design STATIC design/design.cpp)
+add_library(design STATIC design/design.cpp design/production.cpp)
 target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES} GSL::gsl)
 
