@@ -14,7 +14,8 @@ using model::detail::require_positive;
 namespace {
 constexpr double kFitLo = 0.1;  // F_CD range of the Cinco-Ley fit
 constexpr double kFitHi = 1000.0;
-constexpr double kLowSlope = 0.2807;  // r_w' = 0.2807 K/k for F_CD < 0.1
+constexpr double kLowSlope = 0.2807;          // r_w' = 0.2807 K/k for F_CD < 0.1
+constexpr double kStandardGravity = 9.80665;  // m/s²
 }  // namespace
 
 double dimensionless_conductivity(double conductivity, double permeability, double half_length) {
@@ -64,6 +65,22 @@ double half_length_from_proppant(double proppant_bulk_volume, double fracture_he
   if (!(areal_fraction > 0.0 && areal_fraction <= 1.0))
     reject("propped areal fraction", areal_fraction, "(0, 1]");
   return proppant_bulk_volume / (2.0 * fracture_height * layer_thickness * areal_fraction);
+}
+
+double initial_pore_pressure(double depth, double pressure_coefficient) {
+  model::detail::require_non_negative("depth [m]", depth);
+  require_positive("pressure coefficient [kg/m3]", pressure_coefficient);
+  return pressure_coefficient * kStandardGravity * depth;
+}
+
+double effective_closure_stress(double min_horizontal_stress, double flowing_pressure) {
+  require_positive("minimum horizontal stress [Pa]", min_horizontal_stress);
+  model::detail::require_non_negative("bottom-hole flowing pressure [Pa]", flowing_pressure);
+  if (!(flowing_pressure < min_horizontal_stress)) {
+    reject("bottom-hole flowing pressure [Pa]", flowing_pressure,
+           "[0, " + num(min_horizontal_stress) + ") (below the minimum horizontal stress)");
+  }
+  return min_horizontal_stress - flowing_pressure;
 }
 
 }  // namespace chanfrac::design

@@ -55,4 +55,13 @@ double folds_of_increase(double effective_radius, const DrainageAssumptions& a =
 double half_length_from_proppant(double proppant_bulk_volume, double fracture_height, double layer_thickness,
                                  double areal_fraction);
 
+/// Initial reservoir pore pressure from depth and the pressure coefficient (equivalent density):
+/// p = ρ_eq g z [Pa], ρ_eq [kg/m³] (1.48 g/cm³ = 1480 kg/m³), z true vertical depth [m], g = 9.80665 m/s².
+double initial_pore_pressure(double depth, double pressure_coefficient);
+
+/// Effective closure stress on the proppant, σ_eff = σ_hmin − p_wf [Pa] (DESIGN.md §10), p_wf the
+/// bottom-hole flowing pressure. Throws std::invalid_argument unless 0 ≤ p_wf < σ_hmin (the message
+/// names both: a well flowing above its closure stress holds its fracture open hydraulically).
+double effective_closure_stress(double min_horizontal_stress, double flowing_pressure);
+
 }  // namespace chanfrac::design

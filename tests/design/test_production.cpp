@@ -68,3 +68,15 @@ TEST_CASE("half-length from the proppant: x_f = V / (2 h w a)") {
   CHECK_THROWS_AS(half_length_from_proppant(48.0, 30.0, 0.004, 0.0), std::invalid_argument);
   CHECK_THROWS_AS(half_length_from_proppant(48.0, 30.0, 0.004, 1.5), std::invalid_argument);
 }
+
+TEST_CASE("pore pressure from depth and pressure coefficient; effective closure stress") {
+  // 1 g/cm³ (1000 kg/m³) over 1000 m: 9.80665 MPa.
+  CHECK(initial_pore_pressure(1000.0, 1000.0) == doctest::Approx(9.80665e6).epsilon(1e-15));
+  // Shengli A11-X1 (paper Table 3): mid-depth 3624 m at 1.48 g/cm³ gives 52.6 MPa, above its
+  // 50 MPa minimum horizontal stress — the design warns about such a well.
+  CHECK(initial_pore_pressure(3624.0, 1480.0) == doctest::Approx(52.597e6).epsilon(1e-4));
+  CHECK(effective_closure_stress(50e6, 20e6) == 30e6);
+  CHECK_THROWS_AS(effective_closure_stress(50e6, 50e6), std::invalid_argument);
+  CHECK_THROWS_AS(effective_closure_stress(50e6, -1.0), std::invalid_argument);
+  CHECK_THROWS_AS(initial_pore_pressure(-1.0, 1480.0), std::invalid_argument);
+}
