@@ -62,6 +62,20 @@ else
   echo "note: /dev/full not writable here: the stdout checks were skipped"
 fi
 
+# --- an MPI launch: chanfrac hands over to chanfrac-mpi-campaign (exec), which refuses a world of one
+# rank under a launch of several (srun without an MPI plugin), and a chanfrac without it beside says so.
+mpi_exe=$(dirname "$exe")/chanfrac-mpi-campaign
+if [ -x "$mpi_exe" ]; then
+  expect 3 "^chanfrac-mpi-campaign: error: launched as 2 tasks, but MPI sees a world of 1 rank" \
+    env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_COMM_WORLD_SIZE=2 \
+    "$exe" campaign run "$src/data/plans/ci.toml" --store "$tmp/mpi-store" --out "$tmp/mpi.h5"
+  [ -e "$tmp/mpi-store" ] && fail "the refused MPI launch created its store"
+fi
+mkdir "$tmp/lonely" && cp "$exe" "$tmp/lonely/chanfrac"
+expect 3 "chanfrac-mpi-campaign cannot be run \(No such file or directory\)" \
+  env OMPI_COMM_WORLD_SIZE=2 "$tmp/lonely/chanfrac" campaign run "$src/data/plans/ci.toml" \
+  --store "$tmp/lonely-store"
+
 # --- every command's --help: examples and the exit codes; --version
 for path in "" $("$exe" completion commands | tr ' ' '+'); do
   words=${path//+/ }
@@ -71,7 +85,6 @@ for path in "" $("$exe" completion commands | tr ' ' '+'); do
   grep -q "^Examples\?:" <<<"$help" || fail "chanfrac $words --help: no examples"
 done
 "$exe" --version | grep -qE "^chanfrac [0-9]+\.[0-9]+\.[0-9]+ \(" || fail "chanfrac --version"
-mpi_exe=$(dirname "$exe")/chanfrac-mpi-campaign
 if [ -x "$mpi_exe" ]; then
   "$mpi_exe" --version | grep -q "^chanfrac-mpi-campaign " || fail "chanfrac-mpi-campaign --version"
   "$mpi_exe" --help | grep -q "^Exit codes:" || fail "chanfrac-mpi-campaign --help: no exit codes"
