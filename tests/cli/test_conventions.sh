@@ -84,14 +84,14 @@ for path in "" $("$exe" completion commands | tr ' ' '+'); do
   grep -q "^Exit codes: 0 ok; 1 answered, with rejections" <<<"$help" || fail "chanfrac $words --help: no exit codes"
   grep -q "^Examples\?:" <<<"$help" || fail "chanfrac $words --help: no examples"
 done
-"$exe" --version | grep -qE "^chanfrac [0-9]+\.[0-9]+\.[0-9]+ \(" || fail "chanfrac --version"
+v=$("$exe" --version) && grep -qE "^chanfrac [0-9]+\.[0-9]+\.[0-9]+ \(" <<<"$v" || fail "chanfrac --version"
 if [ -x "$mpi_exe" ]; then
-  "$mpi_exe" --version | grep -q "^chanfrac-mpi-campaign " || fail "chanfrac-mpi-campaign --version"
-  "$mpi_exe" --help | grep -q "^Exit codes:" || fail "chanfrac-mpi-campaign --help: no exit codes"
+  v=$("$mpi_exe" --version) && grep -q "^chanfrac-mpi-campaign " <<<"$v" || fail "chanfrac-mpi-campaign --version"
+  v=$("$mpi_exe" --help) && grep -q "^Exit codes:" <<<"$v" || fail "chanfrac-mpi-campaign --help: no exit codes"
 fi
 for tool in "$bench_dem" "$bench_design"; do
   name=$(basename "$tool")
-  timeout 10 "$tool" --version | grep -q "^$name (chanfrac " || fail "$name --version"
+  v=$(timeout 10 "$tool" --version) && grep -q "^$name (chanfrac " <<<"$v" || fail "$name --version"
   out=$(timeout 10 "$tool" --help) || fail "$name --help exited $? (or ran the benchmark)"
   grep -q "^Usage: $name" <<<"$out" || fail "$name --help: no usage"
   grep -q "^chanfrac \|ms per" <<<"$out" && fail "$name --help ran the benchmark"

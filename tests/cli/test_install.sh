@@ -28,8 +28,8 @@ grep -q "^table: $P/share/chanfrac/tables/default.h5 " <<<"$out" ||
 grep -q "7 wells designed, 0 rejected" <<<"$out" || fail "design: $(head -1 <<<"$out")"
 # CHANFRAC_TABLE comes before the install's table, and must exist when set.
 cp "$P/share/chanfrac/tables/default.h5" "$tmp/mine.h5"
-CHANFRAC_TABLE=$tmp/mine.h5 "$P/bin/chanfrac" design W.csv | grep -q "^table: $tmp/mine.h5 " ||
-  fail "CHANFRAC_TABLE was not used"
+out=$(CHANFRAC_TABLE=$tmp/mine.h5 "$P/bin/chanfrac" design W.csv) || fail "CHANFRAC_TABLE design exited $?"
+grep -q "^table: $tmp/mine.h5 " <<<"$out" || fail "CHANFRAC_TABLE was not used"
 rc=0
 CHANFRAC_TABLE=$tmp/none.h5 "$P/bin/chanfrac" design W.csv >/dev/null 2>"$tmp/err" || rc=$?
 [ "$rc" = 2 ] && grep -q "none.h5' (CHANFRAC_TABLE) does not exist" "$tmp/err" ||
