@@ -61,7 +61,11 @@ const char* field_name(Field f);                 ///< "porosity", "channel_apert
 const char* field_units(Field f);                ///< "1", "m", ...
 Field field_from_name(const std::string& name);  ///< throws std::invalid_argument listing valid names
 
-/// Free-form provenance written as root attributes.
+/// h0 recorded for tables that did not store it (written before the attribute existed and with no
+/// resolution.pillar_height_mm in their plan): the DEM channel cell's pillar height then, 6 mm (DESIGN §5).
+inline constexpr double unrecorded_pillar_height_m = 6e-3;
+
+/// Provenance written as root attributes.
 struct Provenance {
   std::string generator_version;
   std::string git_commit;
@@ -69,6 +73,16 @@ struct Provenance {
   std::string plan_text;    ///< the campaign plan, verbatim
   std::string rock_model;   ///< e.g. "BCC bonded, R=0.5 mm, calibrated E_c"
   std::string geometry;     ///< e.g. "periodic square cell, r=5 mm, h0=6 mm"
+  /// How the DEM grains were sized from the paper's Table 2 (model/mesh.hpp): "paper-radius" or
+  /// "sieve-diameter". Root attribute grain_size; a table without it reads as "paper-radius", the reading
+  /// every table was made with before the attribute existed (read_table, table_io.hpp).
+  std::string grain_size = "paper-radius";
+  /// Initial pillar height h0 of the DEM runs [m] (root attribute initial_pillar_height_m), the reference
+  /// of the design's height retention.
+  double initial_pillar_height_m = unrecorded_pillar_height_m;
+  /// Where initial_pillar_height_m came from when reading ("table attribute", "plan text ...", or the
+  /// unrecorded default); empty for a table built in memory.
+  std::string initial_pillar_height_source{};
 };
 
 struct Table {

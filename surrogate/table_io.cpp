@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <exception>
 #include <fstream>
 #include <string>
 #include <system_error>
@@ -110,6 +111,14 @@ void write_field(H5::Group& g, const std::string& name, const H5::PredType& file
   write_units(ds, units);
 }
 
+/// The DEM-size provenance (grain-size reading, initial pillar height): see table_io.hpp.
+void write_dem_provenance(H5::Group& root, const Provenance& p) {
+  write_string_attr(root, "grain_size", p.grain_size);
+  H5::Attribute a =
+      root.createAttribute("initial_pillar_height_m", H5::PredType::IEEE_F64LE, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_DOUBLE, &p.initial_pillar_height_m);
+}
+
 void write_contents(H5::H5File& f, const Table& t) {
   H5::Group root = f.openGroup("/");
   {
@@ -125,6 +134,7 @@ void write_contents(H5::H5File& f, const Table& t) {
   write_string_attr(root, "plan", p.plan_text);
   write_string_attr(root, "rock_model", p.rock_model);
   write_string_attr(root, "geometry", p.geometry);
+  write_dem_provenance(root, p);
 
   const Axes& a = t.axes;
   H5::Group axes = f.createGroup("/axes");
@@ -287,6 +297,54 @@ void check_increasing(Reader& r, const std::string& dataset, const std::vector<d
   }
 }
 
+/// `pillar_height_mm = X` on a line of the plan text (the [resolution] key), in m; NaN if none.
+double plan_pillar_height(const std::string& plan) {
+  std::size_t at = 0;
+  while (at < plan.size()) {
+    const std::size_t end = std::min(plan.find('\n', at), plan.size());
+    const std::string line = plan.substr(at, end - at);
+    at = end + 1;
+    const std::size_t k = line.find_first_not_of(" \t");
+    if (k == std::string::npos || line.compare(k, 16, "pillar_height_mm") != 0) continue;
+    const std::size_t eq = line.find_first_not_of(" \t", k + 16);
+    if (eq == std::string::npos || line[eq] != '=') continue;
+    try {
+      return std::stod(line.substr(eq + 1)) * 1e-3;
+    } catch (const std::exception&) {
+      return std::nan("");
+    }
+  }
+  return std::nan("");
+}
+
+/// Reads grain_size and initial_pillar_height_m, applying the rules for tables without them (header).
+void read_dem_provenance(Reader& r, const H5::Group& root, Provenance& p) {
+  r.at("root");
+  p.grain_size = root.attrExists("grain_size") ? r.string_attr(root, "grain_size") : "paper-radius";
+  if (root.attrExists("initial_pillar_height_m")) {
+    r.at("attribute /initial_pillar_height_m");
+    H5::Attribute a = root.openAttribute("initial_pillar_height_m");
+    if (a.getTypeClass() != H5T_FLOAT || a.getSpace().getSimpleExtentNpoints() != 1)
+      r.fail("not a scalar float");
+    a.read(H5::PredType::NATIVE_DOUBLE, &p.initial_pillar_height_m);
+    if (!(p.initial_pillar_height_m > 0.0 && std::isfinite(p.initial_pillar_height_m)))
+      r.fail("value " + std::to_string(p.initial_pillar_height_m) +
+             " is outside the allowed range (0, inf) m");
+    p.initial_pillar_height_source = "table attribute initial_pillar_height_m";
+    return;
+  }
+  const double from_plan = plan_pillar_height(p.plan_text);
+  if (from_plan > 0.0) {
+    p.initial_pillar_height_m = from_plan;
+    p.initial_pillar_height_source = "not recorded; resolution.pillar_height_mm of the plan text";
+  } else {
+    p.initial_pillar_height_m = unrecorded_pillar_height_m;
+    p.initial_pillar_height_source =
+        "not recorded; 6 mm, the channel cell's pillar height when the table was made (its plan sets no "
+        "pillar_height_mm)";
+  }
+}
+
 Table read_contents(Reader& r, const H5::H5File& f) {
   Table t;
   const H5::Group root = f.openGroup("/");
@@ -314,6 +372,7 @@ Table read_contents(Reader& r, const H5::H5File& f) {
                             .plan_text = prov[3],
                             .rock_model = prov[4],
                             .geometry = prov[5]};
+  read_dem_provenance(r, root, t.provenance);
 
   r.at("/axes");
   if (!f.nameExists("/axes")) r.fail("group is missing");
@@ -461,5 +520,7 @@ Table read_table(const fs::path& file) {
   }
   return t;
 }
+
+double pillar_height_from_plan_text_m(const std::string& plan_text) { return plan_pillar_height(plan_text); }
 
 }  // namespace chanfrac::surrogate

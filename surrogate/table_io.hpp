@@ -10,7 +10,12 @@
 //       field_units() ("1" or "m"); names from field_name(); chunked, shuffle + deflate(6)
 //   /fields/valid (uint8, 1 = finished node) and /fields/seeds (int32), same shape, units "1"
 //   root attributes: schema_version (int32), and the strings generator_version, git_commit,
-//       created_utc (ISO 8601), plan (the campaign plan text), rock_model, geometry
+//       created_utc (ISO 8601), plan (the campaign plan text), rock_model, geometry, grain_size
+//       ("paper-radius" or "sieve-diameter"), and initial_pillar_height_m (float64, the DEM pillar's h0)
+//   Older tables lack the last two, and read_table fills them in by these rules (the one place they
+//   live): grain_size absent ⇒ "paper-radius" (every such table was made so); initial_pillar_height_m
+//   absent ⇒ the plan text's `pillar_height_mm = X` line ([resolution]) if it has one, else 6 mm
+//   (unrecorded_pillar_height_m); Provenance::initial_pillar_height_source says which.
 // Every axis is strictly increasing (mesh by d_ave). Values at invalid nodes are NaN and ignored.
 #include <filesystem>
 #include <stdexcept>
@@ -36,5 +41,9 @@ void write_table(const std::filesystem::path& file, const Table& table);
 /// dataset or attribute, missing or wrong units, a shape that does not match the axes, an axis not
 /// strictly increasing, or a non-finite value (or spread) at a valid node.
 Table read_table(const std::filesystem::path& file);
+
+/// The `pillar_height_mm = X` line of a plan text in m, NaN if it has none (the rule read_table applies to
+/// tables without initial_pillar_height_m).
+double pillar_height_from_plan_text_m(const std::string& plan_text);
 
 }  // namespace chanfrac::surrogate

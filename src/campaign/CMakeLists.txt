@@ -3,7 +3,7 @@
 find_package(Threads REQUIRED)
 add_library(campaign STATIC point.cpp plan.cpp store.cpp runner.cpp cost.cpp assemble.cpp channel_point.cpp)
 target_include_directories(campaign PUBLIC ${CHANFRAC_SRC_INCLUDE})
-target_link_libraries(campaign PUBLIC surrogate dem_engine Threads::Threads
+target_link_libraries(campaign PUBLIC surrogate model dem_engine Threads::Threads
                       PRIVATE chanfrac_warnings chanfrac_options chanfrac_version fmt::fmt tomlplusplus::tomlplusplus)
 if(CHANFRAC_WITH_MPI)
   target_sources(campaign PRIVATE mpi_runner.cpp)

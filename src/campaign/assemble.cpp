@@ -11,7 +11,9 @@
 #include <optional>
 #include <stdexcept>
 
+#include "campaign/channel_point.hpp"
 #include "chanfrac_version.hpp"
+#include "model/mesh.hpp"
 #include "surrogate/table_io.hpp"
 
 namespace chanfrac::campaign {
@@ -233,7 +235,10 @@ Assembly assemble(const Plan& plan, const Store& store) {
                             .created_utc = utc_now(),
                             .plan_text = plan.text,
                             .rock_model = plan.rock_model,
-                            .geometry = plan.geometry};
+                            .geometry = plan.geometry,
+                            .grain_size = std::string(model::grain_size_name(plan.grain_size)),
+                            .initial_pillar_height_m = initial_pillar_height_m(plan.resolution),
+                            .initial_pillar_height_source = "the plan's channel cell"};
   out.table = std::move(t);
   return out;
 }

@@ -99,6 +99,15 @@ void check_resolution(const std::map<std::string, double>& resolution, const std
   }
 }
 
+double initial_pillar_height_m(const std::map<std::string, double>& resolution) {
+  dem::ChannelCellSpec s;
+  for (const auto& [name, v] : resolution) {
+    const Key* k = find_key(name);
+    if (k != nullptr && k->set) k->set(s, v);
+  }
+  return s.pillar_height;
+}
+
 dem::ChannelCellSpec channel_cell_spec(const PointSpec& point, const dem::Material& rock,
                                        const dem::Material& proppant, const std::string& source) {
   check_resolution(point.resolution, source);

@@ -16,6 +16,7 @@
 // plan's material file (Plan::materials, paper Tables 1 and 2).
 // Stage records: σ_k, the pillar void fraction, w_f, aperture at the pillar, pillar height and radius,
 // cumulative proppant-bond tensile and shear failures, unbalanced ratio, steps, converged.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@
 #include "dem_engine/scenario_channel_cell.hpp"
 
 namespace chanfrac::campaign {
+
+/// Initial pillar height h0 [m] of the channel cells a plan's resolution settings build: the channel
+/// cell's default (dem_engine) unless resolution.pillar_height_mm sets it. Written into the table.
+double initial_pillar_height_m(const std::map<std::string, double>& resolution);
 
 /// The resolution keys channel_cell_spec() understands.
 const std::vector<std::string>& channel_resolution_keys();

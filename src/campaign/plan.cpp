@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include "model/mesh.hpp"
 #include "surrogate/table.hpp"
 
 namespace chanfrac::campaign {
@@ -144,6 +145,43 @@ std::vector<MeshClass> parse_catalogue(const Checker& c, const toml::table& cat)
   return out;
 }
 
+/// Each [meshes] entry must be a catalogue mesh (model/mesh.hpp) whose grains are those of the plan's
+/// grain_size reading; without a [meshes] table the catalogue under the reading is the plan's catalogue.
+std::vector<MeshClass> check_catalogue(const Checker& c, const toml::table& root,
+                                       std::vector<MeshClass> given, model::GrainSize reading) {
+  const std::string why =
+      fmt::format("the {} reading of the catalogue (model/mesh.hpp)", model::grain_size_name(reading));
+  if (given.empty()) {
+    for (const model::ProppantMesh& m : model::proppant_meshes()) {
+      const auto d = model::dem_grain_diameters(m, reading);
+      given.push_back(MeshClass{.label = std::string(m.label), .d_min_m = d.d_min_m, .d_max_m = d.d_max_m});
+    }
+    return given;
+  }
+  const toml::table& cat = *root.get("meshes")->as_table();
+  for (const MeshClass& m : given) {
+    const std::string key = "meshes.\"" + m.label + "\"";
+    const toml::table& entry = *cat.get(m.label)->as_table();
+    const char* lo_key = entry.contains("radius_min_mm") ? "radius_min_mm" : "diameter_min_mm";
+    const toml::node& at = *entry.get(lo_key);
+    if (!model::is_proppant_mesh(m.label)) {
+      c.fail(at, key + "." + lo_key,
+             fmt::format("belongs to a mesh that is not in the catalogue (known: {})",
+                         model::proppant_mesh_labels()));
+    }
+    const auto d = model::dem_grain_diameters(model::proppant_mesh(m.label), reading);
+    const auto off = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::abs(b); };
+    if (off(m.d_min_m, d.d_min_m) || off(m.d_max_m, d.d_max_m)) {
+      c.fail(at, key + "." + lo_key,
+             fmt::format(
+                 "gives grain diameters {:.4g}-{:.4g} mm; {} gives {:.4g}-{:.4g} mm (drop [meshes] or set "
+                 "grain_size)",
+                 m.d_min_m * 1e3, m.d_max_m * 1e3, why, d.d_min_m * 1e3, d.d_max_m * 1e3));
+    }
+  }
+  return given;
+}
+
 std::vector<MeshClass> parse_mesh_axis(const Checker& c, const toml::node& n,
                                        const std::vector<MeshClass>& catalogue) {
   const std::string key = "axes.mesh";
@@ -271,7 +309,7 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   const Checker c(source);
   c.only_keys(root, "",
               {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution",
-               "materials", "priority", "trim_table", "output_grid", "output_per_mesh"});
+               "materials", "priority", "trim_table", "output_grid", "output_per_mesh", "grain_size"});
 
   Plan p;
   p.source = source;
@@ -284,7 +322,17 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   p.rock_model = c.string(c.need(root, "", "rock_model"), "rock_model");
   p.geometry = c.string(c.need(root, "", "geometry"), "geometry");
 
-  const auto catalogue = parse_catalogue(c, c.table(c.need(root, "", "meshes"), "meshes"));
+  if (const toml::node* n = root.get("grain_size")) {
+    try {
+      p.grain_size = model::grain_size_from_name(c.string(*n, "grain_size"));
+    } catch (const std::invalid_argument& e) {
+      c.fail(*n, "grain_size", e.what());
+    }
+  }
+  const toml::node* meshes = root.get("meshes");
+  const auto catalogue = check_catalogue(
+      c, root, meshes ? parse_catalogue(c, c.table(*meshes, "meshes")) : std::vector<MeshClass>{},
+      p.grain_size);
   const toml::table& axes = c.table(c.need(root, "", "axes"), "axes");
   c.only_keys(axes, "axes.", {"mesh", "concentration_kg_m2", "modulus_GPa", "tau", "stress_MPa", "seeds"});
   p.meshes = parse_mesh_axis(c, c.need(axes, "axes.", "mesh"), catalogue);

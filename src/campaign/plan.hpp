@@ -7,9 +7,13 @@
 //   store = "data/campaign/default"         # one file per finished point
 //   rock_model = "..."                      # provenance strings copied into the table
 //   geometry = "..."
-//   [meshes."20/40"]                        # mesh catalogue: radius_min_mm/radius_max_mm (paper Table 2,
-//   radius_min_mm = 0.42                    #   "Particle radius (D/2)") or diameter_min_mm/diameter_max_mm
-//   radius_max_mm = 0.84
+//   grain_size = "paper-radius"             # optional: DEM grain size of the catalogue meshes
+//   (model/mesh.hpp):
+//                                           #   "paper-radius" (default; Table 2's numbers as radii, grains
+//                                           #   twice the sieve size) or "sieve-diameter"
+//   [meshes."20/40"]                        # optional: the DEM grain range per mesh, radius_min_mm/
+//   radius_min_mm = 0.42                    #   radius_max_mm or diameter_min_mm/diameter_max_mm; must be a
+//   radius_max_mm = 0.84                    #   catalogue mesh and agree with grain_size (absent: from it)
 //   [axes]
 //   mesh = ["40/70", "30/50", "20/40"]      # labels from the catalogue, d_ave strictly increasing
 //   concentration_kg_m2 = [6, 8, 10]        # (0, 20]
@@ -42,6 +46,7 @@
 #include <vector>
 
 #include "campaign/point.hpp"
+#include "model/mesh.hpp"
 
 namespace chanfrac::campaign {
 
@@ -53,7 +58,7 @@ inline constexpr double max_stage_MPa = 100.0;
 inline constexpr double max_concentration_kg_m2 = 20.0;
 inline constexpr double max_modulus_GPa = 200.0;
 
-/// A proppant size class with its diameter range [m].
+/// A proppant size class with its DEM grain diameter range [m] (catalogue mesh under the plan's reading).
 struct MeshClass {
   std::string label;  ///< e.g. "20/40"
   double d_min_m = 0;
@@ -69,7 +74,8 @@ struct Plan {
   std::filesystem::path store;   ///< store directory
   std::string rock_model;
   std::string geometry;
-  std::vector<MeshClass> meshes;  ///< the mesh axis, d_ave strictly increasing
+  model::GrainSize grain_size = model::GrainSize::paper_radius;  ///< DEM grain-size reading
+  std::vector<MeshClass> meshes;  ///< the mesh axis (DEM grain diameters), d_ave strictly increasing
   std::vector<double> concentration_kg_m2;
   std::vector<double> modulus_Pa;
   std::vector<double> tau;        ///< nominal τ values, strictly increasing

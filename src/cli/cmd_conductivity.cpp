@@ -12,6 +12,7 @@
 #include "cli/json.hpp"
 #include "commands.hpp"
 #include "model/conductivity.hpp"
+#include "model/mesh.hpp"
 #include "model/units.hpp"
 
 namespace chanfrac::cli {
@@ -51,15 +52,10 @@ void run_conductivity(const ConductivityOptions& o) {
   }
   double d_ave_m = 0.0;
   if (o.mesh) {
-    const auto meshes = model::proppant_meshes();
-    const model::ProppantMesh* found = nullptr;
-    std::string known;
-    for (const model::ProppantMesh& m : meshes) {
-      if (m.label == *o.mesh) found = &m;
-      known += fmt::format("{}{}", known.empty() ? "" : ", ", m.label);
+    if (!model::is_proppant_mesh(*o.mesh)) {
+      throw UserError{fmt::format("--mesh {} is not one of: {}", *o.mesh, model::proppant_mesh_labels())};
     }
-    if (found == nullptr) throw UserError{fmt::format("--mesh {} is not one of: {}", *o.mesh, known)};
-    d_ave_m = found->d_ave_m;
+    d_ave_m = model::d_ave_m(*o.mesh);  // the sieve d_ave (DESIGN.md §3)
   } else {
     require_positive("--d-ave-mm", *o.d_ave_mm);
     d_ave_m = units::m_from_mm(*o.d_ave_mm);
@@ -136,7 +132,8 @@ void setup_conductivity(CLI::App& app) {
   sub->add_option("--aperture-mm", opts->aperture_mm, "channel aperture w_f [mm], > 0")->required();
 
   CLI::Option_group* size = sub->add_option_group("proppant size", "d_ave of Eq. 6 (Kozeny-Carman)");
-  size->add_option("--mesh", opts->mesh, "proppant mesh: 40/70, 30/50 or 20/40 (d_ave from the catalogue)");
+  size->add_option("--mesh", opts->mesh,
+                   "proppant mesh: 40/70, 30/50 or 20/40 (sieve d_ave from the catalogue, model/mesh.hpp)");
   size->add_option("--d-ave-mm", opts->d_ave_mm, "average proppant diameter d_ave [mm], > 0");
   size->require_option(1);
 

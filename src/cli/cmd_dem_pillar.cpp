@@ -12,6 +12,7 @@
 #include <initializer_list>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_pillar.hpp"
 #include "dem_engine/vtk.hpp"
+#include "model/mesh.hpp"
 #include "toml_reader.hpp"
 
 namespace chanfrac::cli {
@@ -30,29 +32,13 @@ struct PillarOptions {
   std::string config;
   std::string out;
   std::string mesh;
+  std::string grain_size;  ///< empty: the config's proppant.grain_size, else paper-radius
   double concentration = 0.0;
   int threads = -1;
   double rate_factor = 1.0;
   bool quiet = false;
   bool vtk = false;
 };
-
-/// Radius range [mm] of a mesh label (DESIGN.md §5).
-bool mesh_radii(std::string_view mesh, double& lo, double& hi) {
-  if (mesh == "40/70") {
-    lo = 0.21;
-    hi = 0.42;
-  } else if (mesh == "30/50") {
-    lo = 0.30;
-    hi = 0.60;
-  } else if (mesh == "20/40") {
-    lo = 0.42;
-    hi = 0.84;
-  } else {
-    return false;
-  }
-  return true;
-}
 
 dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   toml::table root;
@@ -78,8 +64,9 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
 
   const toml::table* prop = r.section("proppant");
   if (prop != nullptr) {
-    r.only_keys(*prop, "proppant.",
-                {"mesh", "radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
+    r.only_keys(
+        *prop, "proppant.",
+        {"mesh", "grain_size", "radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
   }
   std::string mesh = o.mesh;
   if (mesh.empty() && prop != nullptr) {
@@ -88,13 +75,17 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
       mesh = *n->value<std::string>();
     }
   }
-  if (!mesh.empty()) {
-    double lo = 0.0, hi = 0.0;
-    if (!mesh_radii(mesh, lo, hi)) {
-      throw UserError{fmt::format("{}: proppant.mesh '{}' is not one of 40/70, 30/50, 20/40", path, mesh)};
+  std::string grain = o.grain_size;
+  if (grain.empty() && prop != nullptr) grain = r.string(prop, "proppant.grain_size").value_or("");
+  if (!mesh.empty()) {  // DEM grain sizes from the catalogue under the reading (model/mesh.hpp)
+    try {
+      const auto g = model::grain_size_from_name(grain.empty() ? "paper-radius" : grain);
+      const auto d = model::dem_grain_diameters(model::proppant_mesh(mesh), g);
+      s.r_min = 0.5 * d.d_min_m;
+      s.r_max = 0.5 * d.d_max_m;
+    } catch (const std::invalid_argument& e) {
+      throw UserError{fmt::format("{}: proppant: {}", path, e.what())};
     }
-    s.r_min = lo * 1e-3;
-    s.r_max = hi * 1e-3;
   }
   if (const auto v = r.number(prop, "proppant.", "radius_min_mm", 1e-4, 100.0)) s.r_min = *v * 1e-3;
   if (const auto v = r.number(prop, "proppant.", "radius_max_mm", 1e-4, 100.0)) s.r_max = *v * 1e-3;
@@ -252,6 +243,9 @@ void setup_dem_pillar(CLI::App& dem) {
       ->check(CLI::ExistingFile);
   sub->add_option("--out", opt->out, "Directory for curve.csv, states.csv, pillar.json");
   sub->add_option("--mesh", opt->mesh, "Override the mesh: 40/70, 30/50 or 20/40");
+  sub->add_option("--grain-size", opt->grain_size,
+                  "DEM grain size of the mesh: paper-radius (default; Table 2's numbers as radii) or "
+                  "sieve-diameter");
   sub->add_option("--concentration", opt->concentration, "Override the areal concentration [kg/m2]")
       ->check(CLI::Range(1e-3, 1e3));
   sub->add_option("--rate-factor", opt->rate_factor, "Multiply the config's strain rate")

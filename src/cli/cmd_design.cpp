@@ -18,6 +18,7 @@
 #include "cli/json.hpp"
 #include "commands.hpp"
 #include "design/design.hpp"
+#include "model/mesh.hpp"
 #include "model/units.hpp"
 #include "surrogate/interpolator.hpp"
 #include "surrogate/table_io.hpp"
@@ -80,7 +81,8 @@ std::string per_mesh_hint(const fs::path& table_file, const surrogate::Table& t,
     const std::string tag = surrogate::mesh_file_tag(mesh);
     std::vector<fs::path> candidates{surrogate::sibling_table(table_file, tag)};
     const std::string stem = table_file.stem().string();
-    for (const std::string& known : wells::known_meshes()) {  // strip a "-<tag>" the file name ends with
+    for (const auto& catalogued : model::proppant_meshes()) {  // strip a "-<tag>" the file name ends with
+      const std::string known(catalogued.label);
       const std::string suffix = "-" + surrogate::mesh_file_tag(known);
       if (stem.size() > suffix.size() && stem.ends_with(suffix)) {
         const fs::path base = table_file.parent_path() /

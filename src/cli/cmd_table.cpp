@@ -14,6 +14,7 @@
 
 #include "cli/json.hpp"
 #include "commands.hpp"
+#include "model/mesh.hpp"
 #include "model/units.hpp"
 #include "surrogate/table.hpp"
 #include "surrogate/table_io.hpp"
@@ -129,6 +130,9 @@ void print_json(const TableInfoOptions& o, const sg::Table& t, const Summary& s)
   field("created_utc", json_str(p.created_utc));
   field("rock_model", json_str(p.rock_model));
   field("geometry", json_str(p.geometry));
+  field("grain_size", json_str(p.grain_size));
+  field("initial_pillar_height_mm", json_num(units::mm_from_m(p.initial_pillar_height_m)));
+  field("initial_pillar_height_source", json_str(p.initial_pillar_height_source));
   field("plan", json_str(p.plan_text));
   const auto shape = a.shape();
   field("shape", fmt::format("[{}, {}, {}, {}, {}]", shape[0], shape[1], shape[2], shape[3], shape[4]));
@@ -173,6 +177,9 @@ void print_text(const TableInfoOptions& o, const sg::Table& t, const Summary& s)
   row("created (UTC)", p.created_utc);
   row("rock model", p.rock_model);
   row("geometry", p.geometry);
+  row("grain size", fmt::format("{} (how the DEM grains were sized from the paper's Table 2)", p.grain_size));
+  row("initial pillar height", fmt::format("{:.4g} mm ({})", units::mm_from_m(p.initial_pillar_height_m),
+                                           p.initial_pillar_height_source));
   const auto shape = a.shape();
   fmt::print("axes, shape [{}, {}, {}, {}, {}] = {} nodes:\n", shape[0], shape[1], shape[2], shape[3],
              shape[4], s.nodes);
@@ -182,7 +189,15 @@ void print_text(const TableInfoOptions& o, const sg::Table& t, const Summary& s)
         fmt::format("{}{} (d {:.4g}-{:.4g} mm, d_ave {:.4g} mm)", mesh.empty() ? "" : ", ", m.label,
                     units::mm_from_m(m.d_min_m), units::mm_from_m(m.d_max_m), units::mm_from_m(m.d_ave_m));
   }
-  row("mesh", mesh);
+  row("mesh", mesh + " (the DEM grains)");
+  std::string sieve;
+  for (const sg::Mesh& m : a.mesh) {
+    sieve += fmt::format("{}{} {}", sieve.empty() ? "" : ", ", m.label,
+                         model::is_proppant_mesh(m.label)
+                             ? fmt::format("{:.4g} mm", units::mm_from_m(model::d_ave_m(m.label)))
+                             : std::string("not in the catalogue"));
+  }
+  row("sieve d_ave", sieve + " (model/mesh.hpp; the analytical model's d_ave)");
   for (const AxisView& v : numeric_axes(a)) {
     row(v.label, fmt::format("{}{}{}", join(v.values), v.unit[0] ? " " : "", v.unit));
   }

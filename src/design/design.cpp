@@ -2,169 +2,30 @@
 // (method in the header).
 #include "design/design.hpp"
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
-#include <nlopt.h>
-
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <functional>
-#include <memory>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "design/nlopt.hpp"
+#include "model/gsl.hpp"
+#include "model/mesh.hpp"
 #include "model/units.hpp"
 
 namespace chanfrac::design {
 
 namespace {
 
-// ---------------------------------------------------------------------------------------------------
-// NLopt, wrapped the RAII way: the handle is owned by a unique_ptr, the objective is a std::function
-// called through a C trampoline that never lets an exception escape into NLopt's frames (it is stored,
-// NLopt is told to stop, and the exception is rethrown once nlopt_optimize has returned).
-
-struct NloptDeleter {
-  void operator()(nlopt_opt o) const { nlopt_destroy(o); }
-};
-using NloptHandle = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, NloptDeleter>;
-
-struct NloptCall {
-  const std::function<double(double)>* f;
-  nlopt_opt opt;
-  std::exception_ptr error;
-};
-
-double nlopt_trampoline(unsigned n, const double* x, double* grad, void* data) {
-  auto* call = static_cast<NloptCall*>(data);
-  (void)n;
-  (void)grad;  // derivative-free algorithms only
-  try {
-    return (*call->f)(x[0]);
-  } catch (...) {
-    call->error = std::current_exception();
-    nlopt_force_stop(call->opt);
-    return 0.0;
-  }
-}
-
-void nlopt_check(nlopt_result r, const char* what) {
-  if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED && r != NLOPT_FORCED_STOP) {
-    throw std::runtime_error(std::string("NLopt ") + what + " failed: " + nlopt_result_to_string(r));
-  }
-}
-
-struct Maximum {
-  double x;
-  double f;
-};
+using nlopt::Maximum;
+using surrogate::Query;
 
 constexpr int global_evaluations = 120;  // DIRECT-L budget over [τ_0, τ_n]
 
-/// Maximise f on [lo, hi] from x0 with NLopt LN_BOBYQA (derivative-free, bounded).
-Maximum maximise_local(const std::function<double(double)>& f, double lo, double hi, double x0) {
-  NloptHandle opt(nlopt_create(NLOPT_LN_BOBYQA, 1));
-  if (!opt) throw std::runtime_error("NLopt: cannot create an LN_BOBYQA optimiser");
-  NloptCall call{&f, opt.get(), nullptr};
-  nlopt_check(nlopt_set_lower_bounds1(opt.get(), lo), "set_lower_bounds");
-  nlopt_check(nlopt_set_upper_bounds1(opt.get(), hi), "set_upper_bounds");
-  nlopt_check(nlopt_set_max_objective(opt.get(), nlopt_trampoline, &call), "set_max_objective");
-  nlopt_check(nlopt_set_xtol_abs1(opt.get(), 1e-9), "set_xtol_abs");
-  nlopt_check(nlopt_set_maxeval(opt.get(), 200), "set_maxeval");
-  const double step = 0.25 * (hi - lo);
-  nlopt_check(nlopt_set_initial_step(opt.get(), &step), "set_initial_step");
-  double x = std::clamp(x0, lo, hi);
-  double fx = 0.0;
-  const nlopt_result r = nlopt_optimize(opt.get(), &x, &fx);
-  if (call.error) std::rethrow_exception(call.error);
-  nlopt_check(r, "optimize");
-  return {x, fx};
-}
-
-/// Global search for the maximum of f on [lo, hi] with NLopt GN_DIRECT_L (deterministic Lipschitzian
-/// division of the interval; `maxeval` evaluations). Its best point seeds a local polish.
-Maximum maximise_global(const std::function<double(double)>& f, double lo, double hi, int maxeval) {
-  NloptHandle opt(nlopt_create(NLOPT_GN_DIRECT_L, 1));
-  if (!opt) throw std::runtime_error("NLopt: cannot create a GN_DIRECT_L optimiser");
-  NloptCall call{&f, opt.get(), nullptr};
-  nlopt_check(nlopt_set_lower_bounds1(opt.get(), lo), "set_lower_bounds");
-  nlopt_check(nlopt_set_upper_bounds1(opt.get(), hi), "set_upper_bounds");
-  nlopt_check(nlopt_set_max_objective(opt.get(), nlopt_trampoline, &call), "set_max_objective");
-  nlopt_check(nlopt_set_maxeval(opt.get(), maxeval), "set_maxeval");
-  nlopt_check(nlopt_set_xtol_abs1(opt.get(), 1e-6 * (hi - lo)), "set_xtol_abs");
-  double x = 0.5 * (lo + hi);
-  double fx = 0.0;
-  const nlopt_result r = nlopt_optimize(opt.get(), &x, &fx);
-  if (call.error) std::rethrow_exception(call.error);
-  nlopt_check(r, "optimize");
-  return {x, fx};
-}
-
-// ---------------------------------------------------------------------------------------------------
-// GSL root finding, wrapped the same way: abort handler off once, solver RAII-owned, statuses become
-// exceptions, callback exceptions are stored (the callback returns NaN so GSL stops) and rethrown.
-
-void gsl_handler_off_once() {
-  static std::once_flag flag;
-  std::call_once(flag, [] { gsl_set_error_handler_off(); });
-}
-
-struct GslSolverDeleter {
-  void operator()(gsl_root_fsolver* s) const { gsl_root_fsolver_free(s); }
-};
-
-struct GslCall {
-  const std::function<double(double)>* f;
-  std::exception_ptr error;
-};
-
-double gsl_trampoline(double x, void* data) {
-  auto* call = static_cast<GslCall*>(data);
-  if (call->error) return std::nan("");
-  try {
-    return (*call->f)(x);
-  } catch (...) {
-    call->error = std::current_exception();
-    return std::nan("");
-  }
-}
-
-void gsl_status_check(int status, const char* what) {
-  if (status != GSL_SUCCESS)
-    throw std::runtime_error(std::string("GSL ") + what + ": " + gsl_strerror(status));
-}
-
-/// Root of f in [a, b] (f(a) and f(b) of opposite sign) by gsl_root_fsolver_brent to |Δx| ≤ xtol.
-double brent_root(const std::function<double(double)>& f, double a, double b, double xtol) {
-  gsl_handler_off_once();
-  std::unique_ptr<gsl_root_fsolver, GslSolverDeleter> solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent));
-  if (!solver) throw std::runtime_error("GSL: cannot allocate a Brent root solver");
-  GslCall call{&f, nullptr};
-  gsl_function fn{&gsl_trampoline, &call};
-  const int set = gsl_root_fsolver_set(solver.get(), &fn, std::min(a, b), std::max(a, b));
-  if (call.error) std::rethrow_exception(call.error);
-  gsl_status_check(set, "root_fsolver_set (band edge not bracketed)");
-  for (int iter = 0; iter < 200; ++iter) {
-    const int it = gsl_root_fsolver_iterate(solver.get());
-    if (call.error) std::rethrow_exception(call.error);
-    gsl_status_check(it, "root_fsolver_iterate");
-    const double lo = gsl_root_fsolver_x_lower(solver.get());
-    const double hi = gsl_root_fsolver_x_upper(solver.get());
-    const int conv = gsl_root_test_interval(lo, hi, xtol, 0.0);
-    if (conv == GSL_SUCCESS) return gsl_root_fsolver_root(solver.get());
-    if (conv != GSL_CONTINUE) gsl_status_check(conv, "root_test_interval");
-  }
-  throw std::runtime_error("GSL Brent: no convergence in 200 iterations");
-}
-
-// ---------------------------------------------------------------------------------------------------
-
-surrogate::Query query_at(const Conditions& c, double tau) {
-  surrogate::Query q;
+Query query_at(const Conditions& c, double tau) {
+  Query q;
   q.mesh = c.mesh;
   q.concentration_kg_m2 = c.concentration_kg_m2;
   q.modulus_Pa = c.modulus_Pa;
@@ -173,16 +34,30 @@ surrogate::Query query_at(const Conditions& c, double tau) {
   return q;
 }
 
-/// Collects extrapolation notes (each once) while evaluating.
+/// K(τ) and the curve points at a fixed (mesh, c, E, σ); collects extrapolation notes (each once).
 struct Evaluator {
   const surrogate::Surrogate& s;
-  const Conditions& c;
-  const Options& o;
+  Query base;  ///< τ replaced per evaluation
+  bool allow_extrapolation;
   double d_ave_m;
+  double initial_height_m;
   std::vector<std::string> notes;
 
-  double field(surrogate::Field f, const surrogate::Query& q, bool& extrapolated) {
-    const surrogate::Value v = s.evaluate(f, q, o.allow_extrapolation);
+  Evaluator(const surrogate::Surrogate& sur, Query q, bool extrapolate)
+      : s(sur),
+        base(std::move(q)),
+        allow_extrapolation(extrapolate),
+        d_ave_m(analytic_d_ave_m(sur, base.mesh)),
+        initial_height_m(sur.table().provenance.initial_pillar_height_m) {}
+
+  Query at(double tau) const {
+    Query q = base;
+    q.tau = tau;
+    return q;
+  }
+
+  double field(surrogate::Field f, const Query& q, bool& extrapolated) {
+    const surrogate::Value v = s.evaluate(f, q, allow_extrapolation);
     if (v.extrapolated) {
       extrapolated = true;
       if (std::find(notes.begin(), notes.end(), v.note) == notes.end()) notes.push_back(v.note);
@@ -192,7 +67,7 @@ struct Evaluator {
 
   /// K(τ) only (two interpolations): what the optimiser and the root finder call.
   double K(double tau) {
-    const auto q = query_at(c, tau);
+    const Query q = at(tau);
     bool ex = false;
     const double phi = field(surrogate::Field::porosity, q, ex);
     const double w = field(surrogate::Field::channel_aperture, q, ex);
@@ -201,7 +76,7 @@ struct Evaluator {
 
   CurvePoint point(double tau) {
     using surrogate::Field;
-    const auto q = query_at(c, tau);
+    const Query q = at(tau);
     CurvePoint p{};
     p.tau = tau;
     p.porosity = field(Field::porosity, q, p.extrapolated);
@@ -211,7 +86,7 @@ struct Evaluator {
     const double shear = field(Field::shear_failures, q, p.extrapolated);
     const double bonds = field(Field::initial_bonds, q, p.extrapolated);
     p.bond_failure_fraction = bonds > 0.0 ? (tensile + shear) / bonds : std::nan("");
-    p.height_retention = field(Field::pillar_height, q, p.extrapolated) / initial_pillar_height_m;
+    p.height_retention = field(Field::pillar_height, q, p.extrapolated) / initial_height_m;
     return p;
   }
 };
@@ -248,18 +123,8 @@ std::string fmt_num(double v, int precision = 4) {
   return s.str();
 }
 
-}  // namespace
-
-CurvePoint evaluate_at(const surrogate::Surrogate& s, const Conditions& c, double tau, const Options& o) {
-  check_conditions(c);
-  const auto q = query_at(c, tau);
-  Evaluator ev{s, c, o, s.d_ave_m(q), {}};
-  return ev.point(tau);
-}
-
-Result design(const surrogate::Surrogate& s, const Conditions& c, const Options& o) {
-  check_options(o);
-  check_conditions(c);
+/// The table's τ axis [τ_0, τ_n], checked to lie inside Eq. 5's domain.
+std::pair<double, double> tau_range(const surrogate::Surrogate& s) {
   const auto& taus = s.table().axes.tau;
   if (taus.empty()) throw std::invalid_argument("design: the table has an empty tau axis");
   const double t0 = taus.front();
@@ -269,87 +134,80 @@ Result design(const surrogate::Surrogate& s, const Conditions& c, const Options&
                                 "] must lie inside (0, " + fmt_num(model::tau_max) +
                                 ") and span an interval");
   }
-  const double f = o.band_fraction;
-  Evaluator ev{s, c, o, s.d_ave_m(query_at(c, t0)), {}};
-  const std::function<double(double)> K = [&ev](double tau) { return ev.K(tau); };
+  return {t0, t1};
+}
 
-  // Global stage: the table's τ nodes plus an even grid.
+/// The global stage's grid: the table's τ nodes plus `samples` even points, sorted, duplicates removed.
+std::vector<double> tau_grid(const surrogate::Surrogate& s, int samples) {
+  const auto [t0, t1] = tau_range(s);
+  const auto& taus = s.table().axes.tau;
   std::vector<double> grid(taus.begin(), taus.end());
-  for (int i = 0; i < o.samples; ++i) grid.push_back(t0 + (t1 - t0) * i / (o.samples - 1));
+  for (int i = 0; i < samples; ++i) grid.push_back(t0 + (t1 - t0) * i / (samples - 1));
   std::sort(grid.begin(), grid.end());
   grid.erase(
       std::unique(grid.begin(), grid.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
       grid.end());
-  Result r{};
-  r.conditions = c;
-  r.band_fraction = f;
-  r.lambda = model::lambda_ratio(c.modulus_Pa, c.stress_Pa);
-  r.curve.reserve(grid.size());
-  for (double tau : grid) r.curve.push_back(ev.point(tau));
-  const std::size_t n = r.curve.size();
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < n; ++i) {
-    if (r.curve[i].k.K > r.curve[best].k.K) best = i;
-  }
+  return grid;
+}
 
-  // Local stage: polish every grid maximum within 2 % of the best one.
-  Maximum top{r.curve[best].tau, r.curve[best].k.K};
+/// τ* from K sampled on the grid: BOBYQA from every grid maximum within 2 % of the best, each bounded by
+/// its grid neighbours; then DIRECT-L over the whole range (catches a narrow peak between grid points),
+/// polished locally inside its grid interval. The best of all.
+Maximum find_optimum(Evaluator& ev, const std::vector<double>& grid, const std::vector<double>& Ks) {
+  const std::function<double(double)> K = [&ev](double tau) { return ev.K(tau); };
+  const std::size_t n = grid.size();
+  const std::size_t best = static_cast<std::size_t>(std::max_element(Ks.begin(), Ks.end()) - Ks.begin());
+  Maximum top{grid[best], Ks[best]};
   for (std::size_t i = 0; i < n; ++i) {
-    const double Ki = r.curve[i].k.K;
-    const bool local_max = (i == 0 || Ki >= r.curve[i - 1].k.K) && (i + 1 == n || Ki >= r.curve[i + 1].k.K);
-    if (!local_max || Ki < 0.98 * r.curve[best].k.K) continue;
-    const double lo = r.curve[i == 0 ? 0 : i - 1].tau;
-    const double hi = r.curve[i + 1 == n ? n - 1 : i + 1].tau;
-    const Maximum m = maximise_local(K, lo, hi, r.curve[i].tau);
+    const bool local_max = (i == 0 || Ks[i] >= Ks[i - 1]) && (i + 1 == n || Ks[i] >= Ks[i + 1]);
+    if (!local_max || Ks[i] < 0.98 * Ks[best]) continue;
+    const Maximum m =
+        nlopt::maximise_local(K, grid[i == 0 ? 0 : i - 1], grid[i + 1 == n ? n - 1 : i + 1], grid[i]);
     if (m.f > top.f) top = m;
   }
-  // NLopt global stage (DIRECT-L over the whole τ range), polished locally inside its grid interval:
-  // catches a narrow peak that falls between grid points.
-  const Maximum g0 = maximise_global(K, t0, t1, global_evaluations);
+  const Maximum g0 = nlopt::maximise_global(K, grid.front(), grid.back(), global_evaluations);
   if (g0.f > 0.98 * top.f) {
-    const auto at = std::upper_bound(grid.begin(), grid.end(), g0.x);
-    const std::size_t k = static_cast<std::size_t>(at - grid.begin());
+    const auto k = static_cast<std::size_t>(std::upper_bound(grid.begin(), grid.end(), g0.x) - grid.begin());
     const double lo = grid[k == 0 ? 0 : k - 1];
     const double hi = grid[k >= n ? n - 1 : k];
-    const Maximum m = maximise_local(K, std::min(lo, g0.x), std::max(hi, g0.x), g0.x);
+    const Maximum m = nlopt::maximise_local(K, std::min(lo, g0.x), std::max(hi, g0.x), g0.x);
     if (m.f > top.f) top = m;
     if (g0.f > top.f) top = g0;
   }
-  r.tau_star = top.x;
-  r.K_star_m3 = top.f;
-  const double target = f * r.K_star_m3;
-  const std::function<double(double)> g = [&ev, target](double tau) { return ev.K(tau) - target; };
+  return top;
+}
 
-  // Band: walk out from τ* to the first grid point below f K*, then Brent in that interval.
+/// Band edges: walk out from τ* along the grid to the first point with K < f K*, then Brent in that
+/// interval; clipped (and flagged) at the table's τ edges.
+void find_band(Evaluator& ev, const std::vector<double>& grid, Result& r) {
+  const double target = r.band_fraction * r.K_star_m3;
+  const std::function<double(double)> g = [&ev, target](double tau) { return ev.K(tau) - target; };
+  const std::size_t n = grid.size();
   const auto above = std::upper_bound(grid.begin(), grid.end(), r.tau_star);
   std::size_t j = static_cast<std::size_t>(above - grid.begin());  // first grid point > τ*
   while (j < n && r.curve[j].k.K >= target) ++j;
   if (j == n) {
-    r.band_hi = t1;
+    r.band_hi = grid.back();
     r.band_hi_at_table_edge = true;
   } else {
     const double a = (j == 0 || grid[j - 1] < r.tau_star) ? r.tau_star : grid[j - 1];
-    r.band_hi = brent_root(g, a, grid[j], 1e-10);
+    r.band_hi = model::gsl::brent_root(g, a, grid[j], 1e-10);
   }
   std::ptrdiff_t i = static_cast<std::ptrdiff_t>(above - grid.begin()) - 1;  // last grid point ≤ τ*
   while (i >= 0 && r.curve[static_cast<std::size_t>(i)].k.K >= target) --i;
   if (i < 0) {
-    r.band_lo = t0;
+    r.band_lo = grid.front();
     r.band_lo_at_table_edge = true;
   } else {
     const auto iu = static_cast<std::size_t>(i);
     const double b = (iu + 1 >= n || grid[iu + 1] > r.tau_star) ? r.tau_star : grid[iu + 1];
-    r.band_lo = brent_root(g, grid[iu], b, 1e-10);
+    r.band_lo = model::gsl::brent_root(g, grid[iu], b, 1e-10);
   }
+}
 
-  r.tau_recommended = 0.5 * (r.tau_star + r.band_hi);
-  r.recommendation_rule = recommendation_rule_text;
-  if (r.band_hi_at_table_edge) r.recommendation_rule += "; the upper edge used is the table's tau limit";
-  r.at_star = ev.point(r.tau_star);
-  r.at_lo = ev.point(r.band_lo);
-  r.at_hi = ev.point(r.band_hi);
-  r.at_recommended = ev.point(r.tau_recommended);
-
+void add_warnings(const Evaluator& ev, const std::vector<double>& grid, Result& r) {
+  const double f = r.band_fraction;
+  const double t0 = grid.front(), t1 = grid.back();
   if (r.lambda < lambda_screen) {
     r.warnings.push_back("lambda = E/sigma = " + fmt_num(r.lambda, 3) + " < " + fmt_num(lambda_screen) +
                          ": the screen quoted in paper 5.2 (Schlumberger 2012) calls such reservoirs "
@@ -372,6 +230,72 @@ Result design(const surrogate::Surrogate& s, const Conditions& c, const Options&
     r.extrapolated = true;
     r.warnings.push_back("extrapolated (clamped to the table's edge): " + note);
   }
+}
+
+}  // namespace
+
+double analytic_d_ave_m(const surrogate::Surrogate& s, const std::variant<std::string, double>& mesh) {
+  if (const auto* label = std::get_if<std::string>(&mesh)) return model::d_ave_m(*label);
+  const double x = std::get<double>(mesh);
+  const auto& nodes = s.table().axes.mesh;
+  if (nodes.empty()) throw std::invalid_argument("design: the table has an empty mesh axis");
+  const auto sieve = [&nodes](std::size_t i) { return model::d_ave_m(nodes[i].label); };
+  if (nodes.size() == 1) return x * sieve(0) / nodes[0].d_ave_m;
+  std::size_t i = 0;  // interval [i, i+1] holding x, the end intervals extended
+  while (i + 2 < nodes.size() && x > nodes[i + 1].d_ave_m) ++i;
+  const double u = (x - nodes[i].d_ave_m) / (nodes[i + 1].d_ave_m - nodes[i].d_ave_m);
+  return sieve(i) + u * (sieve(i + 1) - sieve(i));
+}
+
+double conductivity_m3(const surrogate::Surrogate& s, const Query& q, bool allow_extrapolation) {
+  Evaluator ev(s, q, allow_extrapolation);
+  return ev.K(q.tau);
+}
+
+Optimum optimum(const surrogate::Surrogate& s, const Query& q, const Options& o) {
+  check_options(o);
+  const std::vector<double> grid = tau_grid(s, o.samples);
+  Evaluator ev(s, q, o.allow_extrapolation);
+  std::vector<double> Ks;
+  Ks.reserve(grid.size());
+  for (const double tau : grid) Ks.push_back(ev.K(tau));
+  const Maximum m = find_optimum(ev, grid, Ks);
+  return {m.x, m.f};
+}
+
+CurvePoint evaluate_at(const surrogate::Surrogate& s, const Conditions& c, double tau, const Options& o) {
+  check_conditions(c);
+  Evaluator ev(s, query_at(c, tau), o.allow_extrapolation);
+  return ev.point(tau);
+}
+
+Result design(const surrogate::Surrogate& s, const Conditions& c, const Options& o) {
+  check_options(o);
+  check_conditions(c);
+  const std::vector<double> grid = tau_grid(s, o.samples);
+  Evaluator ev(s, query_at(c, grid.front()), o.allow_extrapolation);
+  Result r{};
+  r.conditions = c;
+  r.band_fraction = o.band_fraction;
+  r.lambda = model::lambda_ratio(c.modulus_Pa, c.stress_Pa);
+  r.curve.reserve(grid.size());
+  std::vector<double> Ks;
+  for (const double tau : grid) {
+    r.curve.push_back(ev.point(tau));
+    Ks.push_back(r.curve.back().k.K);
+  }
+  const Maximum top = find_optimum(ev, grid, Ks);
+  r.tau_star = top.x;
+  r.K_star_m3 = top.f;
+  find_band(ev, grid, r);
+  r.tau_recommended = 0.5 * (r.tau_star + r.band_hi);
+  r.recommendation_rule = recommendation_rule_text;
+  if (r.band_hi_at_table_edge) r.recommendation_rule += "; the upper edge used is the table's tau limit";
+  r.at_star = ev.point(r.tau_star);
+  r.at_lo = ev.point(r.band_lo);
+  r.at_hi = ev.point(r.band_hi);
+  r.at_recommended = ev.point(r.tau_recommended);
+  add_warnings(ev, grid, r);
   return r;
 }
 

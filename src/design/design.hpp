@@ -4,7 +4,8 @@
 // recommended τ, pulse schedule.
 //
 // Method (all over the table's τ range [τ_0, τ_n], at the well's mesh, c, E, σ):
-//   K(τ) = model::evaluate(φ(τ), w_f(τ), d_ave, r/l(τ)).K, φ and w_f interpolated by the surrogate.
+//   K(τ) = model::evaluate(φ(τ), w_f(τ), d_ave, r/l(τ)).K, φ and w_f interpolated by the surrogate,
+//   d_ave the sieve d_ave of the mesh (analytic_d_ave_m).
 //   Global stage: K on a dense grid (the table's τ nodes plus `Options::samples` even points, which
 //   the band walk and the printed curve reuse) and NLopt GN_DIRECT_L over [τ_0, τ_n] (120
 //   evaluations). Local stage: NLopt LN_BOBYQA from every grid maximum within 2 % of the best and from
@@ -19,6 +20,7 @@
 //   stability indicators at τ*, τ_rec and the edges are reported so the gain can be judged.
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "model/conductivity.hpp"
@@ -30,7 +32,6 @@ namespace chanfrac::design {
 
 inline constexpr double default_concentration_kg_m2 = 8.0;  // paper's base case
 inline constexpr double lambda_screen = 275.0;              // Schlumberger (2012), via paper §5.2
-inline constexpr double initial_pillar_height_m = 6e-3;     // h0 = w0 of the DEM channel cell
 inline constexpr double lambda_report_tolerance = 0.02;  // |λ_reported − E/σ| / (E/σ) above ⇒ warning
 
 /// The recommendation rule in words (printed with every result).
@@ -59,7 +60,7 @@ struct CurvePoint {
   double aperture_m;
   model::Conductivity k;
   double bond_failure_fraction;  ///< (tensile + shear) / initial bonds
-  double height_retention;       ///< pillar height / initial height (6 mm)
+  double height_retention;       ///< pillar height / the table's initial pillar height
   bool extrapolated = false;     ///< the surrogate clamped a coordinate (only with allow_extrapolation)
 };
 
@@ -94,6 +95,29 @@ struct Result {
   std::optional<PulseTimes> at_pumped_period;  ///< τ_rec split over the well's pumped t_p + t_f
   std::vector<std::string> notes;              ///< informational (e.g. why no pulse schedule was computed)
 };
+
+/// d_ave [m] the analytical model (Eq. 6) uses at a mesh coordinate of the table: the sieve d_ave of the
+/// catalogue (model/mesh.hpp), whatever grain size the DEM used. For a label, model::d_ave_m(label). For
+/// a number (the table's mesh coordinate, the DEM grains' mean diameter as the table stores it), the
+/// sieve d_ave interpolated linearly between the table's meshes in that coordinate (exact at each mesh,
+/// so a label and its node's number agree): under the paper-radius reading the DEM grains are twice the
+/// sieve size and the result is half the coordinate; under sieve-diameter it is the coordinate itself.
+/// Throws std::invalid_argument if a mesh label of the table (or the query) is not in the catalogue.
+double analytic_d_ave_m(const surrogate::Surrogate& s, const std::variant<std::string, double>& mesh);
+
+/// K(τ) [m³] at q: the surrogate's φ and w_f at q through model::evaluate with analytic_d_ave_m and
+/// r/l from q.tau. Throws surrogate::OutOfTable outside the table unless extrapolating.
+double conductivity_m3(const surrogate::Surrogate& s, const surrogate::Query& q,
+                       bool allow_extrapolation = false);
+
+/// τ* = argmax K over the table's τ range at q (q.tau ignored) and K* = K(τ*), by the method above (grid,
+/// BOBYQA polish, DIRECT-L); the mesh may be a d_ave (the report moves it continuously). design() finds
+/// its τ* the same way.
+struct Optimum {
+  double tau_star;
+  double K_star_m3;
+};
+Optimum optimum(const surrogate::Surrogate& s, const surrogate::Query& q, const Options& o = {});
 
 /// K(τ) at the conditions (throws surrogate::OutOfTable outside the table unless extrapolating).
 CurvePoint evaluate_at(const surrogate::Surrogate& s, const Conditions& c, double tau, const Options& o);

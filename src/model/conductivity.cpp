@@ -94,30 +94,4 @@ Conductivity evaluate(double porosity, double aperture_m, double d_ave_m, double
   return out;
 }
 
-namespace {
-// Radii from DESIGN.md §5 / paper Table 2 (mm), diameters twice that; see ProppantMesh.
-constexpr ProppantMesh mesh_from_radii_mm(std::string_view label, double r_min_mm, double r_max_mm) {
-  const double d_min = 2.0 * r_min_mm * 1e-3;
-  const double d_max = 2.0 * r_max_mm * 1e-3;
-  return {label, d_min, d_max, 0.5 * (d_min + d_max)};
-}
-constexpr std::array<ProppantMesh, 3> meshes{mesh_from_radii_mm("40/70", 0.21, 0.42),
-                                             mesh_from_radii_mm("30/50", 0.30, 0.60),
-                                             mesh_from_radii_mm("20/40", 0.42, 0.84)};
-}  // namespace
-
-std::span<const ProppantMesh> proppant_meshes() { return meshes; }
-
-const ProppantMesh& proppant_mesh(std::string_view label) {
-  for (const ProppantMesh& m : meshes) {
-    if (m.label == label) return m;
-  }
-  std::string known;
-  for (const ProppantMesh& m : meshes) known += (known.empty() ? "" : ", ") + std::string(m.label);
-  throw std::invalid_argument("proppant mesh \"" + std::string(label) +
-                              "\" is not one of the known meshes (" + known + ")");
-}
-
-double d_ave_m(std::string_view label) { return proppant_mesh(label).d_ave_m; }
-
 }  // namespace chanfrac::model

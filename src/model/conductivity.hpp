@@ -2,8 +2,6 @@
 // Analytical conductivity model of channel fracturing (paper §2, Eqs. 5–13; DESIGN.md §4).
 // Pure functions, SI units throughout: lengths in m, permeabilities in m², conductivity in m³.
 // Conversions to the paper's and the field's units live in model/units.hpp.
-#include <span>
-#include <string_view>
 
 namespace chanfrac::model {
 
@@ -48,27 +46,5 @@ struct Conductivity {
 
 /// Eqs. 6, 7, 11, 12 chained: porosity φ and channel aperture w_f from the DEM, d_ave of the mesh.
 Conductivity evaluate(double porosity, double aperture_m, double d_ave_m, double r_over_l);
-
-/// A proppant size class of the DEM model (DESIGN.md §5, paper Table 2). The paper's Table 2 gives the
-/// ranges as "Particle radius (D/2)": 40/70 0.21–0.42 mm, 30/50 0.30–0.60 mm, 20/40 0.42–0.84 mm, and
-/// the DEM draws radii uniformly in them. Diameters are twice that, and d_ave (Eq. 6: "average diameter
-/// of proppants") is the mean diameter of that uniform-in-radius distribution, (d_min + d_max)/2:
-/// 40/70 → 0.63 mm, 30/50 → 0.90 mm, 20/40 → 1.26 mm. (API sieve sizes would make the same numbers
-/// diameters; chanfrac follows the DEM so that k_p uses the particles that produced φ.)
-struct ProppantMesh {
-  std::string_view label;  ///< "40/70", "30/50", "20/40"
-  double d_min_m;          ///< smallest particle diameter [m]
-  double d_max_m;          ///< largest particle diameter [m]
-  double d_ave_m;          ///< (d_min + d_max)/2 [m]
-};
-
-/// The catalogue, finest first.
-std::span<const ProppantMesh> proppant_meshes();
-
-/// The mesh with this label; throws std::invalid_argument naming the known labels otherwise.
-const ProppantMesh& proppant_mesh(std::string_view label);
-
-/// d_ave [m] of a mesh label (proppant_mesh(label).d_ave_m).
-double d_ave_m(std::string_view label);
 
 }  // namespace chanfrac::model

@@ -1,13 +1,16 @@
 #pragma once
-// Internal to the model library: the one place that talks to GSL (STYLE.md, wrapped the way NLopt's C++
-// header wraps NLopt). No GSL header is included here; gsl.cpp owns them. What the wrapper guarantees:
-//   * GSL's abort-on-error handler is switched off once per process (std::call_once) before any call;
-//   * integration workspaces are RAII-owned;
+// The one place that talks to GSL (STYLE.md, wrapped the way NLopt's C++ header wraps NLopt), used by
+// model, design, report and surrogate-free callers alike. No GSL header is included here; gsl.cpp owns
+// them. One error policy, whatever the routine:
+//   * GSL's abort-on-error handler is switched off once per process (std::call_once) before any call,
+//     and never switched back;
+//   * workspaces, solvers and generators are RAII-owned;
 //   * a GSL status other than GSL_SUCCESS becomes a gsl::Error in one function (check);
 //   * an exception thrown by a user integrand never crosses GSL's C frames: it is caught, GSL is
 //     stopped with a NaN and the exception is rethrown once GSL has returned.
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -46,5 +49,27 @@ struct Integral {
 /// integrand returns a non-finite value; rethrows whatever f throws.
 Integral integrate_qags(const std::function<double(double)>& f, double a, double b,
                         const QuadratureTolerance& tol = {});
+
+/// Root of f in [a, b] (f(a), f(b) of opposite sign) by gsl_root_fsolver_brent, to an interval of width
+/// ≤ xtol (at most 200 iterations). Throws Error if the root is not bracketed or the solver fails or does
+/// not converge, Error(GSL_EBADFUNC) if f returns a non-finite value; rethrows whatever f throws.
+double brent_root(const std::function<double(double)>& f, double a, double b, double xtol);
+
+/// A `dims`-dimensional Sobol quasi-random sequence (gsl_qrng_sobol, 1 ≤ dims ≤ 40), RAII-owned.
+class SobolSequence {
+ public:
+  explicit SobolSequence(std::size_t dims);
+  ~SobolSequence();
+  SobolSequence(const SobolSequence&) = delete;
+  SobolSequence& operator=(const SobolSequence&) = delete;
+  std::size_t dims() const { return dims_; }
+  /// The next point, each coordinate in [0, 1); `point` must hold dims() values.
+  void next(double* point);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::size_t dims_;
+};
 
 }  // namespace chanfrac::model::gsl

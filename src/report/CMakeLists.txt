@@ -1,4 +1,4 @@
 # report: the sensitivity report (figures through gnuplot, CSV beside each, one HTML page).
-add_library(report STATIC report.cpp sobol.cpp plot.cpp)
+add_library(report STATIC report.cpp figure.cpp figures_stress.cpp figures_tau.cpp sensitivity.cpp html.cpp sobol.cpp plot.cpp)
 target_include_directories(report PUBLIC ${CHANFRAC_SRC_INCLUDE})
-target_link_libraries(report PUBLIC design PRIVATE chanfrac_warnings chanfrac_options fmt::fmt GSL::gsl Eigen3::Eigen)
+target_link_libraries(report PUBLIC design PRIVATE chanfrac_warnings chanfrac_options fmt::fmt Eigen3::Eigen)

@@ -5,14 +5,18 @@
 //   index.html                      one page referencing every figure, with captions and skip reasons
 //   <figure>.png / .svg              drawn by gnuplot (report/plot.hpp)
 //   <figure>.csv                     the data of the figure, one row per plotted value with its full
-//                                    conditions: panel, series, mesh, d_ave_mm, concentration_kg_m2,
-//                                    modulus_GPa, tau, closure_stress_MPa, lambda, quantity, value
+//                                    conditions: panel, series, mesh, d_ave_mm (the sieve d_ave the
+//                                    model used), table_d_ave_mm (the table's mesh coordinate, its DEM
+//                                    grains' d_ave), concentration_kg_m2, modulus_GPa, tau,
+//                                    closure_stress_MPa, lambda, quantity, value
 //   <figure>.gp                      the gnuplot script (re-runnable in DIR)
 // Every value comes from the surrogate (φ, w_f, bond failures) and the analytical model:
 //   K = k_0 w_f,  k_p = d_ave² φ³ / (180 (1 − φ)²),  k_f = w_f² / 12,  r/l = √(τ / (π (1 + τ)))
-// (model/conductivity.hpp), τ* and the band from design::design. Quantities in the CSV carry their unit
-// in the name: porosity [-], aperture_mm, conductivity_um2_cm, bond_failures [-], tau_star, band_lo,
-// band_hi, K_star_um2_cm, tau_pumped, K_star_change_pct, tau_star_change_pct.
+// (model/conductivity.hpp, d_ave the sieve d_ave of design::analytic_d_ave_m), K(τ) from
+// design::conductivity_m3, τ* and K* from design::optimum (the design's own method), the band from
+// design::design: the report has no conductivity chain or optimiser of its own. Quantities in the CSV carry
+// their unit in the name: porosity [-], aperture_mm, conductivity_um2_cm, bond_failures [-], tau_star,
+// band_lo, band_hi, K_star_um2_cm, tau_pumped, K_star_change_pct, tau_star_change_pct.
 //
 // Conditions that the paper fixes (20/40 mesh, c = 8 kg/m², E = 32 GPa, σ = 41.4 MPa) and the base τ
 // (the paper does not state τ for Figs. 10–13, 17–20; we take the table value nearest its optimum
@@ -41,12 +45,13 @@ struct Options {
 
 /// The base point of the report: requested (paper) values mapped to table values.
 struct BaseCase {
-  std::string mesh;  ///< label of the table mesh nearest 20/40 (d_ave 0.63 mm)
-  double d_ave_m;
-  double concentration_kg_m2;      ///< nearest 8 kg/m²
-  double modulus_Pa;               ///< nearest 32 GPa
-  double tau;                      ///< nearest 0.75
-  double stress_Pa;                ///< nearest 41.4 MPa
+  std::string mesh;            ///< 20/40, or the table mesh whose sieve d_ave is nearest 20/40's
+  double d_ave_m;              ///< its sieve d_ave (the analytical model's, model/mesh.hpp)
+  double mesh_coordinate_m;    ///< its mesh_d_ave in the table (the DEM grains'), the surrogate's coordinate
+  double concentration_kg_m2;  ///< nearest 8 kg/m²
+  double modulus_Pa;           ///< nearest 32 GPa
+  double tau;                  ///< nearest 0.75
+  double stress_Pa;            ///< nearest 41.4 MPa
   std::vector<std::string> notes;  ///< one line per value that is not what the paper used
 };
 
@@ -66,18 +71,12 @@ struct SkippedFigure {
 
 /// One tornado row: a factor moved down and up around the base point.
 struct TornadoRow {
-  std::string factor;            ///< "σ", "E", "d_ave", "c"
-  std::string step;              ///< "±10 %" or "± one table step"
-  double low_value, high_value;  ///< the factor's values (SI) at the low and high end
-  double K_star_low_m3, K_star_high_m3;
+  std::string factor;                    ///< "σ", "E", "d_ave", "c"
+  std::string step;                      ///< "±10 %" or "± one table step"
+  double low_value, high_value;          ///< the factor's values (SI) at the low and high end
+  double K_star_low_m3, K_star_high_m3;  ///< design::optimum at the low and high end
   double tau_star_low, tau_star_high;
   std::string note;  ///< clamping to the table edge, if any
-};
-
-/// K* = max over the table's τ range of K(τ) at (d_ave, c, E, σ), and its τ*.
-struct Optimum {
-  double tau_star;
-  double K_star_m3;
 };
 
 /// Sobol analysis of one output over the table's domain.
@@ -95,16 +94,6 @@ struct Summary {
   std::vector<SobolReport> sobol;
   std::vector<std::string> notes;  ///< e.g. wells outside the table
 };
-
-/// K(τ) chain at one point: surrogate φ and w_f at q, model::evaluate with d_ave of q's mesh and
-/// r/l from q.tau. Throws surrogate::OutOfTable outside the table.
-double conductivity_m3(const surrogate::Surrogate& s, const surrogate::Query& q);
-
-/// τ* and K* at q (q.tau ignored): K at the table's τ nodes and midpoints, then Brent's method (GSL) in
-/// the interval around the best sample; an edge maximum is returned at the edge. The mesh may be given
-/// as a d_ave (the sensitivity analysis moves it continuously); at a table mesh label it agrees with
-/// design::design.
-Optimum optimum(const surrogate::Surrogate& s, const surrogate::Query& q);
 
 /// Write the whole report into `dir` (created if missing; existing files of the same names are
 /// replaced). Throws std::invalid_argument for bad options, PlotError if gnuplot fails.

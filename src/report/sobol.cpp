@@ -2,8 +2,6 @@
 // and Jansen total estimators, evaluated at N and 2N rows.
 #include "report/sobol.hpp"
 
-#include <gsl/gsl_qrng.h>
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -13,22 +11,19 @@
 
 #include <fmt/format.h>
 
+#include "model/gsl.hpp"
+
 namespace chanfrac::report {
 
 namespace {
 
-struct QrngDeleter {
-  void operator()(gsl_qrng* q) const { gsl_qrng_free(q); }
-};
-
 /// The first `rows` points of the `dims`-dimensional Sobol sequence, one point per row.
 Eigen::MatrixXd sobol_points(std::size_t rows, std::size_t dims) {
-  std::unique_ptr<gsl_qrng, QrngDeleter> q(gsl_qrng_alloc(gsl_qrng_sobol, static_cast<unsigned>(dims)));
-  if (!q) throw std::runtime_error(fmt::format("sobol: gsl_qrng_alloc failed for {} dimensions", dims));
+  model::gsl::SobolSequence q(dims);
   Eigen::MatrixXd m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(dims));
   std::vector<double> point(dims);
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    if (gsl_qrng_get(q.get(), point.data()) != 0) throw std::runtime_error("sobol: gsl_qrng_get failed");
+    q.next(point.data());
     for (Eigen::Index c = 0; c < m.cols(); ++c) m(r, c) = point[static_cast<std::size_t>(c)];
   }
   return m;

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "model/conductivity.hpp"
+#include "model/mesh.hpp"
 #include "model/units.hpp"
 
 namespace chanfrac::wells {
@@ -82,7 +83,8 @@ const std::vector<Column>& columns() {
       required("min_horizontal_stress_MPa", "minimum horizontal stress = closure stress sigma [MPa], > 0",
                positive, MPa, &Well::min_horizontal_stress_Pa),
       required("modulus_GPa", "rock Young's modulus E [GPa], > 0", positive, GPa, &Well::modulus_Pa),
-      text("mesh", "proppant mesh: 20/40, 30/50 or 40/70", Kind::mesh),
+      text("mesh", "proppant mesh: a label of the catalogue (40/70, 30/50, 20/40; model/mesh.hpp)",
+           Kind::mesh),
       optional("concentration_kg_m2",
                "proppant areal concentration over the pillar footprint [kg/m^2], > 0; empty => 8", positive,
                1.0, &Well::concentration_kg_m2),
@@ -208,12 +210,6 @@ struct RowParser {
   }
 };
 
-std::string joined_meshes() {
-  std::string s;
-  for (const auto& m : known_meshes()) s += (s.empty() ? "" : ", ") + m;
-  return s;
-}
-
 /// Cross-column checks once every cell of a row is read.
 void check_row(RowParser& p, const Well& w) {
   auto pair_order = [&](const std::optional<double>& lo, const std::optional<double>& hi, const char* lo_col,
@@ -251,11 +247,6 @@ void check_row(RowParser& p, const Well& w) {
 std::optional<double> Well::tau_pumped() const {
   if (t_p_s && t_f_s) return *t_p_s / *t_f_s;
   return std::nullopt;
-}
-
-const std::vector<std::string>& known_meshes() {
-  static const std::vector<std::string> m = {"20/40", "30/50", "40/70"};
-  return m;
 }
 
 const std::vector<ColumnSpec>& well_columns() {
@@ -355,9 +346,8 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
           break;
         }
         case Kind::mesh: {
-          const auto& m = known_meshes();
-          if (std::find(m.begin(), m.end(), cell) == m.end()) {
-            p.error(col, cell, "unknown mesh (allowed: " + joined_meshes() + ")");
+          if (!model::is_proppant_mesh(cell)) {
+            p.error(col, cell, "unknown mesh (allowed: " + model::proppant_mesh_labels() + ")");
           }
           w.mesh = cell;
           break;

@@ -20,7 +20,7 @@ struct Well {
   std::string fracturing_type;                ///< "channel" or "conventional"
   double min_horizontal_stress_Pa;            ///< closure stress σ
   double modulus_Pa;                          ///< rock Young's modulus E
-  std::string mesh;                           ///< proppant mesh label, e.g. "30/50"
+  std::string mesh;                           ///< proppant mesh label of model/mesh.hpp, e.g. "30/50"
   std::optional<double> concentration_kg_m2;  ///< absent ⇒ design uses 8 kg/m² and says so
   std::optional<double> poisson_ratio;
   std::optional<double> depth_top_m, depth_bottom_m, pay_zone_m;
@@ -60,9 +60,6 @@ struct WellFile {
   std::vector<Well> wells;        ///< the good rows
   std::vector<WellError> errors;  ///< the bad rows (a bad row never stops the good ones)
 };
-
-/// Proppant mesh labels a well may name (the paper's three size classes).
-const std::vector<std::string>& known_meshes();
 
 /// One column of the format: name (unit in the name), whether it is required, and its meaning.
 struct ColumnSpec {

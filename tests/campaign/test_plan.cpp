@@ -8,6 +8,7 @@
 #include "campaign/plan.hpp"
 #include "campaign_test_util.hpp"
 #include "model/conductivity.hpp"
+#include "model/mesh.hpp"
 
 using namespace chanfrac;
 using namespace chanfrac::campaign;
@@ -161,11 +162,12 @@ TEST_CASE("the shipped plans are valid and cover what the table needs") {
   CHECK(inside > static_cast<long>(d.tau.size()) - inside);
   CHECK(d.stages_Pa.size() == 24);
   CHECK(d.stages_Pa.back() == doctest::Approx(60e6));
-  // The plan's mesh catalogue is the one the analytical model uses for d_ave.
+  // The plan's DEM grains are the catalogue's under its reading (paper-radius: the committed store's).
+  CHECK(d.grain_size == model::GrainSize::paper_radius);
   for (const auto& m : d.meshes) {
-    const auto& pm = model::proppant_mesh(m.label);
-    CHECK(m.d_min_m == doctest::Approx(pm.d_min_m).epsilon(1e-12));
-    CHECK(m.d_max_m == doctest::Approx(pm.d_max_m).epsilon(1e-12));
+    const auto g = model::dem_grain_diameters(model::proppant_mesh(m.label), d.grain_size);
+    CHECK(m.d_min_m == g.d_min_m);  // bit-exact: the stored points' spec hashes depend on it
+    CHECK(m.d_max_m == g.d_max_m);
   }
   const Plan ci = load_plan(dir + "ci.toml");
   CHECK(ci.meshes.size() == 1);
@@ -206,4 +208,42 @@ TEST_CASE("output_per_mesh: needs trim_table and {mesh}; the file name writes '/
   CHECK(p.per_mesh_file("20/40") == p0.output.parent_path() / "table-20-40.h5");
   CHECK(p.per_mesh_file("40/70") == p0.output.parent_path() / "table-40-70.h5");
   CHECK(parse_plan(base_plan(), "small.toml").output_per_mesh.empty());
+}
+
+TEST_CASE("grain_size: the DEM grains of the catalogue meshes, [meshes] optional and checked against it") {
+  const std::string b = base_plan();
+  // Without [meshes]: the catalogue under the reading (default paper-radius).
+  std::string no_cat = b;
+  for (const char* sec : {"[meshes.\"40/70\"]\nradius_min_mm = 0.21\nradius_max_mm = 0.42\n",
+                          "[meshes.\"20/40\"]\nradius_min_mm = 0.42\nradius_max_mm = 0.84\n"}) {
+    no_cat = replace(no_cat, sec, "");
+  }
+  const Plan a = parse_plan(b, "a.toml");
+  const Plan p = parse_plan(no_cat, "p.toml");
+  REQUIRE(p.meshes.size() == 2);
+  CHECK(p.grain_size == model::GrainSize::paper_radius);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(p.meshes[i].d_min_m == a.meshes[i].d_min_m);
+    CHECK(p.meshes[i].d_max_m == a.meshes[i].d_max_m);
+  }
+  const auto pa = expand(a), pp = expand(p);
+  REQUIRE(pa.size() == pp.size());
+  CHECK(pa[0].d_min_m == pp[0].d_min_m);
+
+  const Plan s = parse_plan("grain_size = \"sieve-diameter\"\n" + no_cat, "s.toml");
+  CHECK(s.grain_size == model::GrainSize::sieve_diameter);
+  CHECK(s.meshes[0].d_min_m == doctest::Approx(0.212e-3).epsilon(1e-12));  // 40/70 sieve diameters
+  CHECK(s.meshes[1].d_max_m == doctest::Approx(0.84e-3).epsilon(1e-12));
+
+  check_error("grain_size = \"radius\"\n" + b, {"grain_size", "paper-radius, sieve-diameter"});
+  // [meshes] radii are paper-radius grains: with sieve-diameter they disagree, and the message says so.
+  check_error("grain_size = \"sieve-diameter\"\n" + b,
+              {"meshes.\"20/40\".radius_min_mm = 0.42", "0.84-1.68 mm", "sieve-diameter reading",
+               "gives 0.42-0.84 mm"});
+  check_error(
+      replace(b, "[meshes.\"20/40\"]\nradius_min_mm = 0.42\nradius_max_mm = 0.84\n",
+              "[meshes.\"20/40\"]\nradius_min_mm = 0.42\nradius_max_mm = 0.85\n"),
+      {"meshes.\"20/40\".radius_min_mm", "0.84-1.7 mm", "paper-radius reading", "gives 0.84-1.68 mm"});
+  check_error(replace(b, "[meshes.\"20/40\"]", "[meshes.\"16/30\"]"),
+              {"meshes.\"16/30\".radius_min_mm", "not in the catalogue", "40/70, 30/50, 20/40"});
 }

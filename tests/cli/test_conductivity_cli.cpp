@@ -10,6 +10,7 @@
 #include <string>
 
 #include "model/conductivity.hpp"
+#include "model/mesh.hpp"
 #include "model/units.hpp"
 
 namespace {
@@ -65,7 +66,7 @@ TEST_CASE("json output matches the library") {
   const m::Conductivity c = m::evaluate(0.35, u::m_from_mm(3.0), m::d_ave_m("20/40"), ratio);
   CHECK(json_number(r.output, "r_over_l") == doctest::Approx(ratio).epsilon(1e-14));
   CHECK(json_number(r.output, "tau") == doctest::Approx(0.75).epsilon(1e-14));
-  CHECK(json_number(r.output, "d_ave_mm") == doctest::Approx(1.26).epsilon(1e-14));
+  CHECK(json_number(r.output, "d_ave_mm") == doctest::Approx(0.63).epsilon(1e-14));  // the sieve d_ave
   CHECK(json_number(r.output, "k_p_um2") == doctest::Approx(u::um2_from_m2(c.k_p)).epsilon(1e-14));
   CHECK(json_number(r.output, "k_f_um2") == doctest::Approx(u::um2_from_m2(c.k_f)).epsilon(1e-14));
   CHECK(json_number(r.output, "k_0_um2") == doctest::Approx(u::um2_from_m2(c.k_0)).epsilon(1e-14));

@@ -228,7 +228,7 @@ TEST_CASE("bad input: zero stress") {
   check_bad_row("zero.csv", "W,channel,0,34,30/50", "min_horizontal_stress_MPa", "0", "> 0");
 }
 TEST_CASE("bad input: unknown mesh") {
-  check_bad_row("mesh.csv", "W,channel,50,34,12/20", "mesh", "12/20", "20/40, 30/50, 40/70");
+  check_bad_row("mesh.csv", "W,channel,50,34,12/20", "mesh", "12/20", "40/70, 30/50, 20/40");
 }
 
 TEST_CASE("bad input: tau outside (0, 3.66)") {

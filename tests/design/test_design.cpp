@@ -374,3 +374,61 @@ TEST_CASE("conventional well with pulse times: still designed, pumped tau not ap
   CHECK_FALSE(contains(r.warnings, "reported lambda"));  // 1.5 % off: within tolerance
   CHECK(r.tau_star > 0.0);
 }
+
+TEST_CASE("height retention is relative to the table's recorded initial pillar height") {
+  auto t = testing::make_synthetic_table(testing::small_axes(), linear_response);
+  t.provenance.initial_pillar_height_m = 5.2e-3;  // a plan that set resolution.pillar_height_mm = 5.2
+  const surrogate::Surrogate s(std::move(t));
+  const design::Conditions c{"30/50", 8.0, 32e9, 50e6};
+  const auto p = design::evaluate_at(s, c, 0.9, {});
+  CHECK(p.height_retention == doctest::Approx(lin_height(0.9, 50e6) / 5.2e-3).epsilon(1e-9));
+}
+
+TEST_CASE("analytic d_ave: the catalogue's sieve d_ave, whatever grain size the table's DEM used") {
+  // A paper-radius table: its mesh coordinate is the DEM grains' d_ave, twice the sieve size (40/70 keeps
+  // Table 2's 0.21 mm, so its coordinate is 0.63 mm, not twice 0.316).
+  auto a = testing::small_axes();
+  a.mesh = {{"40/70", 0.42e-3, 0.84e-3, 0.63e-3},
+            {"30/50", 0.60e-3, 1.20e-3, 0.90e-3},
+            {"20/40", 0.84e-3, 1.68e-3, 1.26e-3}};
+  auto t = testing::make_synthetic_table(a, linear_response);
+  t.provenance.grain_size = "paper-radius";
+  const surrogate::Surrogate s(std::move(t));
+  CHECK(design::analytic_d_ave_m(s, std::string("30/50")) == doctest::Approx(0.45e-3).epsilon(1e-12));
+  CHECK(design::analytic_d_ave_m(s, std::string("40/70")) == doctest::Approx(0.316e-3).epsilon(1e-12));
+  // At a node the coordinate gives the label's value; between nodes linear in the coordinate.
+  CHECK(design::analytic_d_ave_m(s, 0.90e-3) == doctest::Approx(0.45e-3).epsilon(1e-12));
+  CHECK(design::analytic_d_ave_m(s, 1.08e-3) == doctest::Approx(0.45e-3 + 0.5 * 0.18e-3).epsilon(1e-12));
+  // K: Eq. 6 with the sieve d_ave (k_p ∝ d_ave², a quarter of the DEM-size value), the rest unchanged.
+  const design::Conditions c{"30/50", 8.0, 32e9, 50e6};
+  const auto p = design::evaluate_at(s, c, 0.9, {});
+  const model::Conductivity want = model::evaluate(lin_porosity(50e6), lin_aperture(0.9, 50e6, 32e9), 0.45e-3,
+                                                   model::r_over_l_from_tau(0.9));
+  CHECK(p.k.k_p == doctest::Approx(want.k_p).epsilon(1e-9));
+  CHECK(p.k.K == doctest::Approx(want.K).epsilon(1e-9));
+  surrogate::Query q{std::string("30/50"), 8.0, 32e9, std::nullopt, 0.9, 50e6};
+  CHECK(design::conductivity_m3(s, q) == doctest::Approx(want.K).epsilon(1e-9));
+  q.mesh = 0.90e-3;  // the same node by its coordinate
+  CHECK(design::conductivity_m3(s, q) == doctest::Approx(want.K).epsilon(1e-9));
+
+  // A table mesh the catalogue does not know cannot be given a sieve d_ave.
+  auto odd = testing::small_axes();
+  odd.mesh = {{"16/30", 0.6e-3, 1.2e-3, 0.9e-3}};
+  const surrogate::Surrogate so(testing::make_synthetic_table(odd, linear_response));
+  CHECK_THROWS_AS(design::analytic_d_ave_m(so, 0.9e-3), std::invalid_argument);
+}
+
+TEST_CASE("design::optimum is design::design's tau* and K*, also when the mesh is given as a coordinate") {
+  const surrogate::Surrogate s(testing::make_synthetic_table(testing::small_axes(), sat_response));
+  for (const double sigma : {12.5e6, 40e6, 55e6}) {
+    const auto d = design::design(s, design::Conditions{"30/50", 8.0, 32e9, sigma}, {});
+    surrogate::Query q{std::string("30/50"), 8.0, 32e9, std::nullopt, 1.0, sigma};
+    const auto o = design::optimum(s, q);
+    CHECK(o.tau_star == d.tau_star);
+    CHECK(o.K_star_m3 == d.K_star_m3);
+    q.mesh = 0.45e-3;  // 30/50's node in testing::paper_meshes()
+    const auto oc = design::optimum(s, q);
+    CHECK(oc.tau_star == doctest::Approx(d.tau_star).epsilon(1e-9));
+    CHECK(oc.K_star_m3 == doctest::Approx(d.K_star_m3).epsilon(1e-12));
+  }
+}

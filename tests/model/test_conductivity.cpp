@@ -232,19 +232,3 @@ TEST_CASE("Eqs. 6, 7, 11, 12 chained; lambda") {
   check_invalid([] { m::lambda_ratio(32e9, 0.0); }, {"stress", "(0, inf)"});
   check_invalid([] { m::evaluate(0.35, 0.0, 1e-3, 0.3); }, {"aperture"});
 }
-
-TEST_CASE("proppant mesh catalogue: radii of DESIGN.md section 5, d_ave = (d_min + d_max)/2") {
-  CHECK(m::proppant_meshes().size() == 3);
-  const m::ProppantMesh& m2040 = m::proppant_mesh("20/40");
-  CHECK(m2040.d_min_m == doctest::Approx(2 * 0.42e-3));
-  CHECK(m2040.d_max_m == doctest::Approx(2 * 0.84e-3));
-  CHECK(m::d_ave_m("20/40") == doctest::Approx(1.26e-3));
-  CHECK(m::d_ave_m("30/50") == doctest::Approx(0.90e-3));
-  CHECK(m::d_ave_m("40/70") == doctest::Approx(0.63e-3));
-  double prev = 0.0;
-  for (const m::ProppantMesh& mesh : m::proppant_meshes()) {
-    CHECK(mesh.d_ave_m > prev);  // finest first
-    prev = mesh.d_ave_m;
-  }
-  check_invalid([] { m::d_ave_m("16/30"); }, {"16/30", "40/70, 30/50, 20/40"});
-}

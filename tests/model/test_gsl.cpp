@@ -51,3 +51,42 @@ TEST_CASE("integrand exceptions and non-finite values do not cross GSL") {
   CHECK_THROWS_AS(g::integrate_qags([](double) { return std::numeric_limits<double>::infinity(); }, 0.0, 1.0),
                   g::Error);
 }
+
+TEST_CASE("brent_root: closed-form roots, unbracketed and failing functions become exceptions") {
+  CHECK(g::brent_root([](double x) { return x * x - 2.0; }, 0.0, 2.0, 1e-12) ==
+        doctest::Approx(std::sqrt(2.0)).epsilon(1e-11));
+  CHECK(g::brent_root([](double x) { return std::cos(x); }, 2.0, 1.0, 1e-12) ==  // ends in either order
+        doctest::Approx(std::numbers::pi / 2).epsilon(1e-11));
+  try {
+    g::brent_root([](double x) { return x * x + 1.0; }, -1.0, 1.0, 1e-10);
+    FAIL_CHECK("no gsl::Error for an unbracketed root");
+  } catch (const g::Error& e) {
+    CHECK(std::string(e.what()).find("gsl_root_fsolver_set") != std::string::npos);
+  }
+  CHECK_THROWS_AS(g::brent_root(
+                      [](double x) -> double {
+                        if (x > 0.3) throw std::domain_error("outside");
+                        return x - 0.5;
+                      },
+                      0.0, 1.0, 1e-10),
+                  std::domain_error);
+  CHECK_THROWS_AS(g::brent_root([](double x) { return x < 0.7 ? -1.0 : std::nan(""); }, 0.0, 1.0, 1e-10),
+                  g::Error);
+}
+
+TEST_CASE("SobolSequence: GSL's Sobol points in [0, 1), first point the cube's centre") {
+  g::SobolSequence q(3);
+  CHECK(q.dims() == 3);
+  double p[3];
+  q.next(p);
+  for (const double v : p) CHECK(v == 0.5);  // the first Sobol point of GSL's generator
+  for (int i = 0; i < 100; ++i) {
+    q.next(p);
+    for (const double v : p) {
+      CHECK(v >= 0.0);
+      CHECK(v < 1.0);
+    }
+  }
+  CHECK_THROWS_AS(g::SobolSequence(0), g::Error);
+  CHECK_THROWS_AS(g::SobolSequence(41), g::Error);
+}

@@ -13,6 +13,7 @@
 
 #include "design/design.hpp"
 #include "model/conductivity.hpp"
+#include "model/mesh.hpp"
 #include "report/plot.hpp"
 #include "report/report.hpp"
 #include "report_checks.hpp"
@@ -57,13 +58,14 @@ double clamp_to(const std::vector<double>& axis, double v) {
   return std::clamp(v, axis.front(), axis.back());
 }
 
-/// The query a CSV row's condition columns describe (mesh by label when given, else by d_ave).
+/// The query a CSV row's condition columns describe (mesh by label when given, else by the table's
+/// mesh coordinate).
 surrogate::Query row_query(const surrogate::Axes& ax, const std::map<std::string, std::string>& r) {
   surrogate::Query q;
   if (!r.at("mesh").empty())
     q.mesh = r.at("mesh");
   else
-    q.mesh = std::stod(r.at("d_ave_mm")) * 1e-3;
+    q.mesh = std::stod(r.at("table_d_ave_mm")) * 1e-3;
   q.concentration_kg_m2 = clamp_to(ax.concentration_kg_m2, std::stod(r.at("concentration_kg_m2")));
   q.modulus_Pa = clamp_to(ax.modulus_Pa, std::stod(r.at("modulus_GPa")) * 1e9);
   q.tau = clamp_to(ax.tau, std::stod(r.at("tau")));
@@ -71,9 +73,10 @@ surrogate::Query row_query(const surrogate::Axes& ax, const std::map<std::string
   return q;
 }
 
-/// Porosity, aperture, conductivity and bond failures recomputed from the surrogate and the model.
+/// Porosity, aperture, conductivity and bond failures recomputed from the surrogate and the model, K with
+/// the row's own d_ave_mm (checked against the catalogue's sieve d_ave where the row names its mesh).
 std::optional<double> expected(const surrogate::Surrogate& s, const surrogate::Query& q,
-                               const std::string& quantity) {
+                               const std::string& quantity, double d_ave_m) {
   using surrogate::Field;
   if (quantity == "porosity") return s.evaluate(Field::porosity, q).value;
   if (quantity == "aperture_mm") return s.evaluate(Field::channel_aperture, q).value * 1e3;
@@ -82,7 +85,7 @@ std::optional<double> expected(const surrogate::Surrogate& s, const surrogate::Q
   if (quantity == "conductivity_um2_cm") {
     const double phi = s.evaluate(Field::porosity, q).value;
     const double w = s.evaluate(Field::channel_aperture, q).value;
-    return model::evaluate(phi, w, s.d_ave_m(q), model::r_over_l_from_tau(q.tau)).K / 1e-14;
+    return model::evaluate(phi, w, d_ave_m, model::r_over_l_from_tau(q.tau)).K / 1e-14;
   }
   return std::nullopt;
 }
@@ -172,11 +175,15 @@ TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
   std::size_t checked = 0;
   for (const auto& f : sum.figures) {
     for (const auto& r : read_csv(dir / (f.id + ".csv"))) {
-      CHECK(r.at("#columns") == "11");
+      CHECK(r.at("#columns") == "12");
       const std::string& quantity = r.at("quantity");
       if (r.at("tau").empty()) continue;  // Sobol index rows have no single condition
       const auto q = row_query(ax, r);
-      const auto want = expected(s, q, quantity);
+      const double d_ave_m = std::stod(r.at("d_ave_mm")) * 1e-3;
+      if (!r.at("mesh").empty()) {  // the sieve d_ave (DESIGN §3), not the table's DEM grain size
+        CHECK(d_ave_m == doctest::Approx(model::d_ave_m(r.at("mesh"))).epsilon(1e-12));
+      }
+      const auto want = expected(s, q, quantity, d_ave_m);
       if (!want) continue;
       CAPTURE(f.id);
       CAPTURE(quantity);
@@ -202,10 +209,10 @@ TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
   }
   CHECK(designs >= 3 * 5);
 
-  // Tornado: K* and τ* at each perturbed point are report::optimum's there.
+  // Tornado: K* and τ* at each perturbed point are design::optimum's there.
   for (const auto& r : read_csv(dir / "sensitivity_tornado.csv")) {
     if (r.at("quantity") != "K_star_um2_cm" && r.at("quantity") != "tau_star") continue;
-    const auto opt = report::optimum(s, row_query(ax, r));
+    const auto opt = design::optimum(s, row_query(ax, r));
     const double want = r.at("quantity") == "tau_star" ? opt.tau_star : opt.K_star_m3 / 1e-14;
     CHECK(std::stod(r.at("value")) == doctest::Approx(want).epsilon(1e-9));
   }
@@ -226,34 +233,70 @@ TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
   }
 }
 
-TEST_CASE("report::optimum agrees with design::design at the table's meshes") {
+TEST_CASE("report figures hold design's K(τ), τ* and band: Fig. 16 and the wells panel at sample points") {
   const surrogate::Surrogate s(testing::make_synthetic_table(report_axes(), peaked_response));
-  const auto& taus = s.table().axes.tau;
-  std::size_t interior = 0;
-  for (const char* mesh : {"40/70", "20/40"}) {
-    for (const double sigma : {5e6, 25e6, 41.4e6, 55e6}) {
-      surrogate::Query q{std::string(mesh), 8.0, 32e9, std::nullopt, 1.0, sigma};
-      const auto o = report::optimum(s, q);
-      const auto d = design::design(s, design::Conditions{mesh, 8.0, 32e9, sigma}, design::Options{});
-      CAPTURE(mesh);
-      CAPTURE(sigma);
-      CHECK(o.K_star_m3 == doctest::Approx(d.K_star_m3).epsilon(1e-4));
-      CHECK(o.tau_star == doctest::Approx(d.tau_star).epsilon(0.02));
-      // K* is a maximum: no τ node of the table beats it, nor a point just beside an interior τ*.
-      for (const double t : taus) {
-        q.tau = t;
-        CHECK(report::conductivity_m3(s, q) <= o.K_star_m3 * (1.0 + 1e-12));
-      }
-      if (o.tau_star > taus.front() && o.tau_star < taus.back()) {
-        ++interior;
-        for (const double dt : {-1e-3, 1e-3}) {
-          q.tau = o.tau_star + dt;
-          CHECK(report::conductivity_m3(s, q) <= o.K_star_m3 * (1.0 + 1e-12));
-        }
-      }
+  std::vector<wells::Well> wells(1);
+  wells[0].id = "W";
+  wells[0].fracturing_type = "channel";
+  wells[0].min_horizontal_stress_Pa = 45e6;
+  wells[0].modulus_Pa = 34e9;
+  wells[0].mesh = "30/50";
+  wells[0].concentration_kg_m2 = 8.0;
+  report::Options o;
+  o.sobol_samples = 8;
+  const fs::path dir = fresh_dir("design_values");
+  report::write_report(s, wells, dir, o);
+  // Every K(τ) curve point of Fig. 16 is design::conductivity_m3 there; τ* rows are design::optimum's.
+  std::size_t curve = 0, stars = 0;
+  for (const auto& r : read_csv(dir / "fig16_conductivity_vs_tau_by_stress.csv")) {
+    surrogate::Query q{r.at("mesh"),
+                       std::stod(r.at("concentration_kg_m2")),
+                       std::stod(r.at("modulus_GPa")) * 1e9,
+                       std::nullopt,
+                       std::stod(r.at("tau")),
+                       std::stod(r.at("closure_stress_MPa")) * 1e6};
+    const double v = std::stod(r.at("value"));
+    if (r.at("quantity") == "conductivity_um2_cm") {
+      CHECK(v == doctest::Approx(design::conductivity_m3(s, q) / 1e-14).epsilon(1e-12));
+      ++curve;
+    } else if (r.at("quantity") == "tau_star") {
+      CHECK(v == doctest::Approx(design::optimum(s, q).tau_star).epsilon(1e-12));
+      ++stars;
     }
   }
-  CHECK(interior >= 4);  // the Brent refinement, not only the edge case, is exercised
+  CHECK(curve > 50);
+  CHECK(stars >= 5);
+  // The wells panel: the band of design::design_well.
+  const auto d = design::design_well(s, wells[0], design::Options{});
+  std::size_t band = 0;
+  for (const auto& r : read_csv(dir / "wells_conductivity_vs_tau.csv")) {
+    if (r.at("quantity") == "band_lo")
+      CHECK(std::stod(r.at("value")) == doctest::Approx(d.band_lo).epsilon(1e-12));
+    if (r.at("quantity") == "band_hi")
+      CHECK(std::stod(r.at("value")) == doctest::Approx(d.band_hi).epsilon(1e-12));
+    if (r.at("quantity") == "K_star_um2_cm")
+      CHECK(std::stod(r.at("value")) == doctest::Approx(d.K_star_m3 / 1e-14).epsilon(1e-12));
+    band += r.at("quantity") == "band_lo" || r.at("quantity") == "band_hi";
+  }
+  CHECK(band == 2);
+}
+
+TEST_CASE("report base case: without 20/40 the nearest mesh is chosen by sieve d_ave") {
+  // 40/70 and 30/50 only, stored with paper-radius DEM grains (twice the sieve size): 40/70's DEM d_ave is
+  // 0.63 mm, 20/40's sieve d_ave. The nearest mesh to 20/40 by sieve size is 30/50.
+  surrogate::Axes a;
+  a.mesh = {{"40/70", 0.42e-3, 0.84e-3, 0.63e-3}, {"30/50", 0.60e-3, 1.20e-3, 0.90e-3}};
+  a.concentration_kg_m2 = {8.0};
+  a.modulus_Pa = {32e9};
+  a.tau = {0.3, 0.8, 1.5};
+  a.stress_Pa = {10e6, 40e6};
+  const surrogate::Surrogate s(testing::make_synthetic_table(a, testing::plausible_response));
+  report::Options o;
+  o.sobol_samples = 8;
+  const auto sum = report::write_report(s, {}, fresh_dir("nearest_mesh"), o);
+  CHECK(sum.base.mesh == "30/50");
+  CHECK(sum.base.d_ave_m == doctest::Approx(0.45e-3).epsilon(1e-12));
+  CHECK(sum.base.mesh_coordinate_m == 0.90e-3);
 }
 
 TEST_CASE("a table with one mesh and one concentration: figures needing two are skipped with the reason") {

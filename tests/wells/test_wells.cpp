@@ -185,7 +185,7 @@ TEST_CASE("bad input: unknown mesh lists the allowed ones") {
   const auto e = only_error(header + "\nW,channel,50,34,16/30\n");
   CHECK(e.column == "mesh");
   CHECK(e.value == "16/30");
-  CHECK(e.message.find("20/40, 30/50, 40/70") != std::string::npos);
+  CHECK(e.message.find("40/70, 30/50, 20/40") != std::string::npos);
 }
 
 TEST_CASE("bad input: unknown fracturing type, empty required cell, wrong cell count") {

@@ -1,0 +1,133 @@
+#pragma once
+// Internal to the report library: what the figure builders share. A figure is built as its plot and its
+// CSV rows together (add_point), so every plotted value has a row with its full conditions; `build` runs a
+// builder and turns a table hole into a skipped figure. The builders live by role in figures_stress.cpp
+// (Figs. 10–15, 17–20), figures_tau.cpp (Figs. 16, 23, wells), sensitivity.cpp (tornado, Sobol) and
+// html.cpp (the page); every K, τ* and band comes from design (design/design.hpp).
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "design/design.hpp"
+#include "report/plot.hpp"
+#include "report/report.hpp"
+
+namespace chanfrac::report::detail {
+
+// The paper's conditions (§4): 20/40 mesh, 8 kg/m², E = 32 GPa, σ = 41.4 MPa for the λ figures; τ = 0.75
+// is the paper's optimum (§4.3), used as the base τ.
+inline constexpr const char* paper_mesh = "20/40";
+inline constexpr double paper_concentration = 8.0;
+inline constexpr double paper_modulus_Pa = 32e9;
+inline constexpr double paper_tau = 0.75;
+inline constexpr double paper_stress_Pa = 41.4e6;
+
+inline constexpr std::size_t max_series = 6;  // curves per panel
+inline constexpr std::size_t tau_curve_points = 41;
+
+struct Pick {
+  std::size_t index;
+  double value;
+  bool exact;
+};
+
+/// The axis value nearest `want`.
+Pick nearest(const std::vector<double>& axis, double want);
+
+/// Up to m indices of [0, n) spread evenly, first and last included.
+std::vector<std::size_t> spread(std::size_t n, std::size_t m);
+
+std::string g(double v);  ///< "{:.4g}"
+double MPa(double Pa);
+double GPa(double Pa);
+
+/// Full conditions of one value. mesh empty ⇒ the point is given by its mesh coordinate alone.
+struct At {
+  std::string mesh;
+  double d_ave_m;  ///< the table's mesh coordinate (its mesh_d_ave); the CSV prints the sieve d_ave
+  double c;
+  double E;
+  double tau;
+  double sigma;
+};
+
+surrogate::Query query(const At& a);
+
+enum class Quantity { porosity, aperture, conductivity, failures };
+const char* csv_name(Quantity q);
+const char* axis_label(Quantity q);
+const char* short_name(Quantity q);
+
+/// The quantity at a point, in display units (K by design::conductivity_m3).
+double evaluate(const surrogate::Surrogate& s, const At& a, Quantity q);
+
+struct Row {
+  std::string panel;
+  std::string series;
+  std::optional<At> at;
+  std::string quantity;
+  double value;
+};
+
+struct FigureData {
+  std::string id;
+  std::string title;
+  std::string caption;
+  Plot plot;
+  std::vector<Row> rows;
+};
+
+void add_point(FigureData& f, Series& ser, const std::string& panel, const At& at, double x,
+               const std::string& q, double value);
+
+enum class Axis : int { mesh, concentration, modulus, tau, stress };
+
+/// Base-case notes per axis: a figure quotes the notes of the axes it holds at the base value.
+using AxisNotes = std::array<std::string, 5>;
+
+struct Context {
+  const surrogate::Surrogate& s;
+  const surrogate::Axes& ax;
+  const Options& o;
+  std::filesystem::path dir;
+  Summary& summary;
+  design::Options design_options;
+  AxisNotes axis_notes;
+};
+
+/// Runs a figure builder (a reason ⇒ skipped), writes its CSV and images; a table hole (OutOfTable)
+/// skips the figure with the surrogate's message.
+void build(Context& cx, const std::string& id, const std::string& title,
+           const std::function<std::optional<std::string>(FigureData&)>& fill);
+
+std::string needs(const char* axis, std::size_t have);
+
+// Captions.
+std::string mesh_text(const BaseCase& b);
+std::string conc_text(double c);
+std::string mod_text(double E);
+std::string tau_text(double t);
+std::string stress_text(double s);
+/// The table-nearest notes of the axes a figure holds fixed, as a caption sentence (empty if none).
+std::string notes_text(const Context& cx, std::initializer_list<Axis> fixed);
+
+At base_at(const BaseCase& b);
+
+// The builders, one group of figures each.
+void figures_vs_stress(Context& cx);                                 ///< Figs. 10–15
+void figures_lambda(Context& cx);                                    ///< Figs. 17–20
+void figure_16(Context& cx);                                         ///< K(τ) by σ with τ* and band
+void figure_23(Context& cx);                                         ///< K(τ) for several λ
+void figure_wells(Context& cx, std::span<const wells::Well> wells);  ///< per-well K(τ)
+void sensitivity_tornado(Context& cx);
+void sensitivity_sobol(Context& cx);
+void write_html(const std::filesystem::path& file, const surrogate::Surrogate& s, const Summary& sum,
+                const Options& o);
+
+}  // namespace chanfrac::report::detail

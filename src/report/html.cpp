@@ -1,0 +1,200 @@
+// The report's HTML page: table provenance and axes, base case, every figure with its caption and files,
+// tornado and Sobol tables, skipped figures.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/units.hpp"
+#include "report/figure.hpp"
+
+namespace chanfrac::report::detail {
+
+namespace fs = std::filesystem;
+using surrogate::Surrogate;
+
+// ---------------------------------------------------------------------------------------------------
+// HTML.
+
+namespace {
+
+std::string esc(const std::string& s) {
+  std::string out;
+  for (const char ch : s) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
+    }
+  }
+  return out;
+}
+
+std::string axis_values(const std::vector<double>& v, double scale) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + g(v[i] * scale);
+  return out;
+}
+
+std::string table_and_base_html(const Surrogate& s, const Summary& sum) {
+  std::string h;
+  const auto& t = s.table();
+  const auto& ax = t.axes;
+  h += "<h2>Table</h2>\n<ul>\n";
+  const auto& p = t.provenance;
+  h += fmt::format("<li>generator {}, commit {}, created {}</li>\n", esc(p.generator_version),
+                   esc(p.git_commit), esc(p.created_utc));
+  h += fmt::format("<li>rock model: {}; geometry: {}</li>\n", esc(p.rock_model), esc(p.geometry));
+  h += fmt::format("<li>DEM grain size: {}; initial pillar height {} mm ({})</li>\n", esc(p.grain_size),
+                   g(units::mm_from_m(p.initial_pillar_height_m)), esc(p.initial_pillar_height_source));
+  std::string meshes;
+  for (std::size_t i = 0; i < ax.mesh.size(); ++i) {
+    meshes += fmt::format("{}{} (sieve d_ave {} mm, DEM grains d_ave {} mm)", i ? ", " : "", ax.mesh[i].label,
+                          g(units::mm_from_m(design::analytic_d_ave_m(s, ax.mesh[i].label))),
+                          g(units::mm_from_m(ax.mesh[i].d_ave_m)));
+  }
+  h += fmt::format("<li>mesh: {}</li>\n", esc(meshes));
+  h += fmt::format("<li>concentration [kg/m²]: {}</li>\n", axis_values(ax.concentration_kg_m2, 1.0));
+  h += fmt::format("<li>rock modulus E [GPa]: {}</li>\n", axis_values(ax.modulus_Pa, 1e-9));
+  h += fmt::format("<li>time ratio τ [-]: {}</li>\n", axis_values(ax.tau, 1.0));
+  h += fmt::format("<li>closure stress σ [MPa]: {}</li>\n</ul>\n", axis_values(ax.stress_Pa, 1e-6));
+  const auto& b = sum.base;
+  h += "<h2>Base case</h2>\n<p>";
+  h +=
+      esc(fmt::format("{} mesh (d_ave {} mm), {}, {}, {}, {}. The paper fixes 20/40 mesh, 8 kg/m², "
+                      "E = 32 GPa and (for Figs. 17–18) σ = 41.4 MPa; it does not state τ for its stress and "
+                      "λ figures, so the base τ is the table value nearest its optimum τ = 0.75, with the "
+                      "channel cell's 10 mm pillar.",
+                      b.mesh, g(b.d_ave_m * 1e3), conc_text(b.concentration_kg_m2), mod_text(b.modulus_Pa),
+                      tau_text(b.tau), stress_text(b.stress_Pa)));
+  for (const auto& n : b.notes) {
+    h += ' ';
+    h += esc(n);
+  }
+  h += "</p>\n";
+  return h;
+}
+
+std::string figures_html(const Summary& sum) {
+  std::string h;
+  if (!sum.notes.empty()) {
+    h += "<h2>Notes</h2>\n<ul>\n";
+    for (const auto& n : sum.notes) h += "<li>" + esc(n) + "</li>\n";
+    h += "</ul>\n";
+  }
+  h += "<h2>Figures</h2>\n";
+  for (const auto& f : sum.figures) {
+    h += fmt::format(
+        "<figure id=\"{0}\">\n<h3>{1}</h3>\n<a href=\"{0}.svg\"><img src=\"{0}.png\" alt=\"{1}\"></a>\n"
+        "<figcaption>{2}</figcaption>\n<p class=\"files\">Files: <a href=\"{0}.png\">PNG</a> · "
+        "<a href=\"{0}.svg\">SVG</a> · <a href=\"{0}.csv\">data (CSV, {3} rows)</a> · "
+        "<a href=\"{0}.gp\">gnuplot script</a></p>\n</figure>\n",
+        f.id, esc(f.title), esc(f.caption), f.rows);
+  }
+  return h;
+}
+
+std::string tornado_html(const Summary& sum) {
+  std::string h;
+  if (!sum.tornado.empty()) {
+    h += "<h2>Tornado values</h2>\n<table><tr><th>factor</th><th>step</th><th>low</th><th>high</th>"
+         "<th>K* low [µm²·cm]</th><th>K* high [µm²·cm]</th><th>τ* low</th><th>τ* "
+         "high</th><th>note</th></tr>\n";
+    for (const auto& r : sum.tornado) {
+      double scale = 1.0;
+      std::string unit;
+      if (r.factor == "σ")
+        scale = 1e-6, unit = " MPa";
+      else if (r.factor == "E")
+        scale = 1e-9, unit = " GPa";
+      else if (r.factor == "d_ave")
+        scale = 1e3, unit = " mm";
+      else
+        unit = " kg/m²";
+      h += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{}{}</td><td>{}{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+          "<td>{}</td></tr>\n",
+          esc(r.factor), esc(r.step), g(r.low_value * scale), esc(unit), g(r.high_value * scale), esc(unit),
+          g(units::um2_cm_from_m3(r.K_star_low_m3)), g(units::um2_cm_from_m3(r.K_star_high_m3)),
+          g(r.tau_star_low), g(r.tau_star_high), esc(r.note));
+    }
+    h += "</table>\n";
+  }
+  return h;
+}
+
+std::string sobol_html(const Summary& sum) {
+  std::string h;
+  for (const auto& sr : sum.sobol) {
+    const auto& r = sr.result;
+    h += fmt::format("<h2>Sobol indices of {}</h2>\n", esc(sr.output));
+    h += fmt::format(
+        "<p>N = {} and 2N = {} rows of the sample matrices, {} model runs in all; rows dropped for table "
+        "holes: "
+        "{} (N), {} (2N). Largest change of any index from N to 2N: {:.4f}; tolerance {}: {}.</p>\n",
+        r.at_n.samples, r.at_2n.samples, r.evaluations, r.at_n.dropped, r.at_2n.dropped, r.max_change,
+        g(r.tolerance), r.converged ? "converged" : "NOT converged (raise --sobol-samples)");
+    h += "<table><tr><th>input</th><th>S_i (N)</th><th>S_i (2N)</th><th>ST_i (N)</th><th>ST_i "
+         "(2N)</th></tr>\n";
+    for (std::size_t i = 0; i < sr.inputs.size(); ++i) {
+      h += fmt::format("<tr><td>{}</td><td>{:.4f}</td><td>{:.4f}</td><td>{:.4f}</td><td>{:.4f}</td></tr>\n",
+                       esc(sr.inputs[i]), r.at_n.first_order[i], r.at_2n.first_order[i], r.at_n.total[i],
+                       r.at_2n.total[i]);
+    }
+    h += fmt::format(
+        "</table>\n<p>Mean {} = {:.4g} µm²·cm, variance {:.4g} (µm²·cm)² over the 2N sample.</p>\n",
+        esc(sr.output), r.at_2n.mean, r.at_2n.variance);
+  }
+  return h;
+}
+
+}  // namespace
+
+void write_html(const fs::path& file, const Surrogate& s, const Summary& sum, const Options& o) {
+  std::string h = R"(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>chanfrac sensitivity report</title>
+<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.4}img{max-width:100%;border:1px solid #ccc}
+table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 8px;text-align:right}th{background:#eee}
+figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-size:0.9em}</style></head><body>
+<h1>Channel-fracturing sensitivity report</h1>
+)";
+  h += "<p>Generated by <code>chanfrac report</code> from a DEM response table through the surrogate "
+       "(monotone interpolation of pillar porosity φ and channel aperture w_f) and the analytical model: "
+       "k_p = d_ave² φ³ / (180 (1 − φ)²) (Eq. 6), k_f = w_f²/12 (Eq. 7), r/l = √(τ/(π(1+τ))) (Eq. 5), "
+       "k_0 from Eq. 11, K = k_0 w_f (Eq. 12), λ = E/σ (Eq. 13). Conductivity in µm²·cm "
+       "(1 µm²·cm = 33.24 mD·ft).</p>\n";
+  h += table_and_base_html(s, sum);
+  h += figures_html(sum);
+  h += tornado_html(sum);
+  h += sobol_html(sum);
+  h += "<h2>Skipped figures</h2>\n";
+  if (sum.skipped.empty()) {
+    h += "<p>None: the table has every axis each figure needs.</p>\n";
+  } else {
+    h += "<ul>\n";
+    for (const auto& sk : sum.skipped) {
+      h += fmt::format("<li id=\"{}\"><b>{}</b>: skipped, {}</li>\n", sk.id, esc(sk.title), esc(sk.reason));
+    }
+    h += "</ul>\n";
+  }
+  h += fmt::format("<p>Band fraction f = {}. Figures drawn by gnuplot (pngcairo, svg).</p>\n</body></html>\n",
+                   g(o.band_fraction));
+  std::ofstream f(file, std::ios::binary);
+  f << h;
+  if (!f) throw std::runtime_error(fmt::format("report: cannot write {}", file.string()));
+}
+
+}  // namespace chanfrac::report::detail
