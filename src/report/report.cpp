@@ -63,7 +63,6 @@ BaseCase choose_base(const Surrogate& s, AxisNotes& notes) {
   return b;
 }
 
-// Brent maximisation of K(τ) on [a, c] around b (GSL), −K minimised.
 }  // namespace
 
 Summary write_report(const Surrogate& s, std::span<const wells::Well> wells, const fs::path& dir,
