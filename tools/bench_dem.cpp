@@ -7,7 +7,10 @@
 // and the setup time (pack -> World, spatial sort, bonds, first neighbour list; not in the timed loop).
 // Usage: bench_dem [--pack tools/bench/pack.xyzr.gz] [--steps 5000] [--runs 3] [--threads 1,2]
 //                  [--case unbonded|bonded|both] [--blocks B (WorldSettings::parallel_blocks; default the
-//                  engine's)]
+//                  engine's)] [--dump FILE]
+// --dump FILE writes the final state of the last run of each case and thread count (positions, velocities,
+// spins, forces, torques of every particle as hex floats, then the bonds' loads) to FILE.<case>.<threads>,
+// so two builds can be compared bit for bit (`cmp`).
 #include <omp.h>
 
 #include <algorithm>
@@ -93,6 +96,23 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+/// Writes every particle's x, v, ω, F, T and every bond's load as exact hex floats.
+void dump_state(const World& w, const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error("cannot write " + path);
+  const auto& p = w.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::fprintf(f, "%a %a %a %a %a %a %a %a %a %a %a %a %a %a %a\n", p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i],
+                 p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.fx[i], p.fy[i], p.fz[i], p.tx[i], p.ty[i], p.tz[i]);
+  }
+  const auto& b = w.bonds();
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    std::fprintf(f, "bond %u %u %d %a %a %a %a %a %a %a %a\n", b.a[k], b.b[k], static_cast<int>(b.state[k]),
+                 b.fn[k], b.fsx[k], b.fsy[k], b.fsz[k], b.twist[k], b.bendx[k], b.bendy[k], b.bendz[k]);
+  }
+  std::fclose(f);
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -108,6 +128,7 @@ int main(int argc, char** argv) {
     std::vector<int> threads{1, 2};
     std::string which = "both";
     int blocks = 0;  // 0 = the engine's default
+    std::string dump;
     for (int a = 1; a + 1 < argc; a += 2) {
       const std::string k = argv[a], v = argv[a + 1];
       if (k == "--pack") {
@@ -118,6 +139,8 @@ int main(int argc, char** argv) {
         runs = std::stoi(v);
       } else if (k == "--blocks") {
         blocks = std::stoi(v);
+      } else if (k == "--dump") {
+        dump = v;
       } else if (k == "--case") {
         which = v;
       } else if (k == "--threads") {
@@ -162,6 +185,9 @@ int main(int argc, char** argv) {
           cpu_rates.push_back(n * static_cast<double>(steps) / (cpu_seconds() - c0));
           rebuilds = w.neighbour_rebuilds();
           ke = w.kinetic_energy();
+          if (!dump.empty() && r + 1 == runs) {
+            dump_state(w, dump + (bonded ? ".bonded." : ".unbonded.") + std::to_string(t));
+          }
         }
         std::printf(
             "chanfrac %s %d %.4g   (per CPU-second %.4g; setup %.3f s; bonds %zu, list builds %zu, final KE "
