@@ -3,8 +3,12 @@ add_library(dem_engine STATIC
   particles.cpp
   material.cpp
   material_file.cpp
+  contact_law.cpp
+  parallel_bond.cpp
+  servo.cpp
   neighbours.cpp
   step.cpp
+  walls.cpp
   world.cpp
   vtk.cpp)
 # Specimen builders, measurements and scenarios (one line each):

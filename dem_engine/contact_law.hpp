@@ -1,74 +1,173 @@
-// Linear frictional contact (PFC linear model / LAMMPS gran/hooke/history semantics) as small
-// value objects and pure functions. The World's pair loop calls these; tests call them directly.
+// The frictional contact laws, each once, in the form the pair loop inlines (HOOMD EvaluatorPair): pure
+// functions of a pair's geometry (pair_geometry.hpp), its coefficients and its shear history. The World's
+// pair kernel and its wall contacts call exactly these; tests call them directly.
+//   - linear (the paper's; PFC 4 linear model with LAMMPS gran/hooke/history dashpots),
+//   - Hertz–Mindlin (LAMMPS gran/hertz/history with granular hertz/material + mindlin coefficients).
+// Which one a pair uses is data (Material::contact_model; rule at ContactModel).
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
 #include "dem_engine/material.hpp"
-#include "dem_engine/vec3.hpp"
+#include "dem_engine/pair_geometry.hpp"
 
 namespace chanfrac::dem {
 
-/// Parameters of one linear contact. SI.
+/// Viscous dashpots of the contacts, LAMMPS semantics: rates multiplied by the effective mass
+/// m* = m_A m_B/(m_A + m_B) (m* = m against a wall or a fixed particle). Units follow the law:
+/// [1/s] for linear (gran/hooke/history), [1/(m·s)] for Hertz–Mindlin (gran/hertz/history, where the
+/// dashpot is also scaled by √(R* δ)). gamma_t < 0 means "LAMMPS NULL" = gamma_n/2.
+struct ContactDamping {
+  double gamma_n = 0.0;  ///< normal
+  double gamma_t = 0.0;  ///< tangential
+};
+
+/// Coefficients of one contact, computed once per pair at each neighbour-list build (make_contact) and
+/// per wall contact each step. Meaning by model:
+///   linear:        kn, ks [N/m];            damp_n = m* γ_n, damp_t = m* γ_t [kg/s]
+///   Hertz–Mindlin: kn = (4/3) E* √R*, ks = 8 G* √R* [N/m^{3/2}];  damp_n = m* γ_n √R*, damp_t = m* γ_t √R*
+struct ContactCoefficients {
+  double kn = 0.0;
+  double ks = 0.0;
+  double mu = 0.0;  ///< Coulomb coefficient [-]
+  double damp_n = 0.0;
+  double damp_t = 0.0;
+};
+
+/// Coefficients of the linear contact of two particles (PFC 4): k = series(k_A, k_B) of each particle's
+/// own stiffness (material.hpp), μ = min(μ_A, μ_B) (DESIGN.md §5); no dashpots.
 struct ContactParams {
   double kn = 0.0;        ///< normal stiffness [N/m]
   double ks = 0.0;        ///< shear stiffness [N/m]
   double friction = 0.0;  ///< Coulomb coefficient μ [-]
 };
-
-/// Contact of two particles: k = series(k_A, k_B) from each particle's own stiffness (PFC 4),
-/// μ = min(μ_A, μ_B) (DESIGN.md §5).
 ContactParams make_contact_params(const Material& a, double radius_a, const Material& b, double radius_b);
 
-/// Viscous dashpots of the contact, LAMMPS gran/hooke/history semantics: rates [1/s] multiplied by
-/// the effective mass m* = m_A m_B/(m_A + m_B). gamma_t < 0 means "LAMMPS NULL" = gamma_n/2.
-struct ContactDamping {
-  double gamma_n = 0.0;  ///< normal [1/s]
-  double gamma_t = 0.0;  ///< tangential [1/s]
-};
+/// The rule for a pair (DESIGN.md §10 reading d): Hertz–Mindlin if both materials are
+/// ContactModel::kHertzMindlin, otherwise linear (a Hertz–Mindlin material then contributes its own linear
+/// particle stiffness, from its contact_modulus and factors). A particle against a wall: its own model,
+/// the wall rigid for Hertz–Mindlin (Wall::kn, ks apply to linear contacts only).
+ContactModel pair_contact_model(const Material& a, const Material& b);
 
-/// Normal force magnitude on the contact, F_n = max(0, k_n δ − m* γ_n v_n) [N], δ overlap [m]
-/// (positive when overlapping), v_n the separation rate [m/s] (positive when separating).
-/// No tension (DESIGN.md §5).
-inline double contact_normal_force(double kn, double overlap, double damp_n, double vn) {
+/// Effective elastic constants of a Hertz–Mindlin pair (LAMMPS granular hertz/material + mindlin):
+///   E* = 1 / ((1 − ν_A²)/E_A + (1 − ν_B²)/E_B),  G* = 1 / (2(2 − ν_A)(1 + ν_A)/E_A + 2(2 − ν_B)(1 +
+///   ν_B)/E_B), R* = R_A R_B / (R_A + R_B). A rigid body B (wall): E_B = ∞, R* = R_A. [Pa, Pa, m]
+struct HertzConstants {
+  double e_star = 0.0;
+  double g_star = 0.0;
+  double r_star = 0.0;
+};
+HertzConstants hertz_constants(const Material& a, double radius_a, const Material& b, double radius_b);
+HertzConstants hertz_constants_rigid(const Material& a, double radius_a);
+
+/// Coefficients of a contact (model, stiffnesses, friction, dashpots) for effective mass m_eff [kg]
+/// (0 = no dashpot, e.g. two fixed bodies). b_is_wall: b is a rigid wall with stiffnesses wall_kn, wall_ks
+/// and friction wall_mu (used instead of material b).
+struct ContactSetup {
+  ContactModel model = ContactModel::kLinear;
+  ContactCoefficients c{};
+};
+ContactSetup make_contact(const Material& a, double radius_a, const Material& b, double radius_b,
+                          double m_eff, const ContactDamping& damping);
+ContactSetup make_wall_contact(const Material& a, double radius_a, double wall_kn, double wall_ks,
+                               double wall_mu, double m_eff, const ContactDamping& damping);
+
+/// Normal force magnitude of the linear contact, F_n = max(0, k_n δ − m* γ_n v_n) [N], δ the overlap
+/// (positive when overlapping), v_n the separation rate. No tension (DESIGN.md §5).
+[[gnu::always_inline]] inline double contact_normal_force(double kn, double overlap, double damp_n,
+                                                          double vn) {
   const double f = kn * overlap - damp_n * vn;
   return f > 0.0 ? f : 0.0;
 }
 
-/// Rotates a stored in-plane contact vector h (shear force, bond shear force, bond bending moment)
-/// into the current contact plane with unit normal n: the normal component is projected out and the
-/// magnitude restored (rotation of the old plane onto the new one, LAMMPS granular history rotation),
-/// then h is spun about n by the angle θ = (½(ω_A + ω_B)·n) dt (PFC's rigid-body spin term).
-/// `spin_angle` = θ [rad]. Result is in the plane ⟂ n with |h| unchanged to first order in θ.
-inline Vec3 rotate_into_plane(const Vec3& h, const Vec3& n, double spin_angle) {
-  const double h2 = dot(h, h);
-  if (h2 == 0.0) return h;
-  Vec3 p = h - dot(h, n) * n;
-  const double p2 = dot(p, p);
-  if (p2 > 0.0) p *= std::sqrt(h2 / p2);
-  return p + spin_angle * cross(n, p);
+/// Linear frictional contact (PFC linear model; LAMMPS gran/hooke/history dashpots), one step:
+///   F_n = max(0, k_n δ − m* γ_n v_n)                                       (normal, no tension)
+///   h ← rotate_into_plane(h, spin Δt) − k_s v_t Δt                         (shear spring, force on B)
+///   F_s = h − m* γ_t v_t; if |F_s| > μ F_n: F_s ← F_s μ F_n/|F_s|, h ← F_s + m* γ_t v_t   (Coulomb, LAMMPS)
+/// and the force acts at the contact point (contact_point_force). Requires δ > 0.
+[[gnu::always_inline]] inline void linear_contact(const PairGeom& g, const ContactCoefficients& c, Vec3& h,
+                                                  PairForce& out, double dt) {
+  const double fn = contact_normal_force(c.kn, g.overlap, c.damp_n, g.vn);
+  double hx = h.x, hy = h.y, hz = h.z;
+  rotate_into_plane(hx, hy, hz, g, g.spin * dt);
+  const double ksdt = c.ks * dt;
+  hx -= ksdt * g.tx;
+  hy -= ksdt * g.ty;
+  hz -= ksdt * g.tz;
+  double fx = hx - c.damp_t * g.tx, fy = hy - c.damp_t * g.ty, fz = hz - c.damp_t * g.tz;
+  const double t2 = fx * fx + fy * fy + fz * fz;
+  const double mu_fn = c.mu * fn;
+  if (t2 > mu_fn * mu_fn) {
+    const double s = t2 > 0.0 ? mu_fn / std::sqrt(t2) : 0.0;
+    fx *= s;
+    fy *= s;
+    fz *= s;
+    hx = fx + c.damp_t * g.tx;
+    hy = fy + c.damp_t * g.ty;
+    hz = fz + c.damp_t * g.tz;
+  }
+  h = {hx, hy, hz};
+  contact_point_force(g, fn, fx, fy, fz, out);
 }
 
-/// Coulomb cap of a shear force: if |F_s| > μ F_n return F_s scaled to μ F_n, else F_s [N].
-inline Vec3 coulomb_cap(const Vec3& fs, double mu_fn) {
-  const double m2 = dot(fs, fs);
-  if (m2 <= mu_fn * mu_fn) return fs;
-  return fs * (mu_fn / std::sqrt(m2));
+/// Hertz–Mindlin contact (LAMMPS gran/hertz/history, coefficients from E*, G*, R* as in its granular
+/// hertz/material and mindlin sub-models; Johnson, Contact Mechanics §4 and §7), one step, a = √δ:
+///   F_n = max(0, a (k_n δ − d_n v_n)) = (4/3) E* √R* δ^{3/2} − m* γ_n √(R* δ) v_n    (k_n = (4/3) E* √R*)
+///   ξ ← rotate_into_plane(ξ, spin Δt) + v_t Δt                    (tangential displacement of B, history)
+///   F_s = −a (k_s ξ + d_t v_t),  k_s a = 8 G* √(R* δ) (Mindlin no-slip stiffness)
+///   if |F_s| > μ F_n: F_s ← F_s μ F_n/|F_s|,  ξ ← −(F_s/a + d_t v_t)/k_s               (LAMMPS)
+/// Requires δ > 0. The history h holds ξ [m] (the linear law's holds a force).
+[[gnu::always_inline]] inline void hertz_mindlin_contact(const PairGeom& g, const ContactCoefficients& c,
+                                                         Vec3& h, PairForce& out, double dt) {
+  const double a = std::sqrt(g.overlap);
+  const double fn_raw = a * (c.kn * g.overlap - c.damp_n * g.vn);
+  const double fn = fn_raw > 0.0 ? fn_raw : 0.0;
+  double hx = h.x, hy = h.y, hz = h.z;
+  rotate_into_plane(hx, hy, hz, g, g.spin * dt);
+  hx += g.tx * dt;
+  hy += g.ty * dt;
+  hz += g.tz * dt;
+  double fx = -a * (c.ks * hx + c.damp_t * g.tx), fy = -a * (c.ks * hy + c.damp_t * g.ty),
+         fz = -a * (c.ks * hz + c.damp_t * g.tz);
+  const double t2 = fx * fx + fy * fy + fz * fz;
+  const double mu_fn = c.mu * fn;
+  if (t2 > mu_fn * mu_fn) {
+    const double s = t2 > 0.0 ? mu_fn / std::sqrt(t2) : 0.0;
+    fx *= s;
+    fy *= s;
+    fz *= s;
+    if (c.ks > 0.0 && a > 0.0) {
+      hx = -(fx / a + c.damp_t * g.tx) / c.ks;
+      hy = -(fy / a + c.damp_t * g.ty) / c.ks;
+      hz = -(fz / a + c.damp_t * g.tz) / c.ks;
+    }
+  }
+  h = {hx, hy, hz};
+  contact_point_force(g, fn, fx, fy, fz, out);
 }
 
-/// One incremental step of the shear spring: F_s ← rotate(F_s) − k_s v_t dt, with v_t the tangential
-/// relative velocity of B with respect to A at the contact point [m/s]; then the total shear force
-/// F_s − m* γ_t v_t is capped at μ F_n and the spring is reset consistently when sliding (LAMMPS).
-/// Returns the total shear force on B [N]; `spring` is updated in place.
-inline Vec3 contact_shear_update(Vec3& spring, const Vec3& n, double spin_angle, const Vec3& vt, double ks,
-                                 double damp_t, double mu_fn, double dt) {
-  spring = rotate_into_plane(spring, n, spin_angle) - (ks * dt) * vt;
-  const Vec3 total = spring - damp_t * vt;
-  const double t2 = dot(total, total);
-  if (t2 <= mu_fn * mu_fn) return total;
-  const Vec3 capped = total * (t2 > 0.0 ? mu_fn / std::sqrt(t2) : 0.0);
-  spring = capped + damp_t * vt;
-  return capped;
+/// The contact of `model` (the pair's, from pair_contact_model).
+[[gnu::always_inline]] inline void contact_force(ContactModel model, const PairGeom& g,
+                                                 const ContactCoefficients& c, Vec3& h, PairForce& out,
+                                                 double dt) {
+  if (model == ContactModel::kHertzMindlin) {
+    hertz_mindlin_contact(g, c, h, out, dt);
+  } else {
+    linear_contact(g, c, h, out, dt);
+  }
+}
+
+/// Normal tangent stiffness dF_n/dδ of a contact at overlap δ [N/m]: k_n (linear); (3/2) k_n √δ =
+/// 2 E* √(R* δ) (Hertz–Mindlin; 0 when not overlapping). For servo gains and critical time steps.
+inline double contact_normal_stiffness(ContactModel model, const ContactCoefficients& c, double overlap) {
+  if (model != ContactModel::kHertzMindlin) return c.kn;
+  return overlap > 0.0 ? 1.5 * c.kn * std::sqrt(overlap) : 0.0;
+}
+/// Shear tangent stiffness [N/m]: k_s (linear); k_s √δ = 8 G* √(R* δ) (Hertz–Mindlin).
+inline double contact_shear_stiffness(ContactModel model, const ContactCoefficients& c, double overlap) {
+  if (model != ContactModel::kHertzMindlin) return c.ks;
+  return overlap > 0.0 ? c.ks * std::sqrt(overlap) : 0.0;
 }
 
 }  // namespace chanfrac::dem

@@ -2,9 +2,18 @@
 // particle, contact and bond stiffnesses. Values are data (data/materials/*.mat), not code.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace chanfrac::dem {
+
+/// Contact law of a material (material-file key `contact_model`; the pair rule is pair_contact_model in
+/// contact_law.hpp).
+enum class ContactModel : std::uint8_t {
+  kLinear = 0,       ///< "linear": the paper's linear law with the stiffnesses below (default)
+  kHertzMindlin = 1  ///< "hertz-mindlin": Hertz normal, Mindlin no-slip tangential, from E and ν
+};
 
 /// One material of the bonded-particle model. All SI.
 ///
@@ -27,12 +36,22 @@ struct Material {
   double bond_tensile_strength = 0.0;   ///< σ̄_c [Pa]
   double bond_shear_strength = 0.0;     ///< τ̄_c [Pa]
   double bond_radius_multiplier = 1.0;  ///< λ̄ [-]
+  ContactModel contact_model = ContactModel::kLinear;
+  double youngs_modulus = 0.0;  ///< grain E [Pa] (Hertz–Mindlin only)
+  double poisson_ratio = 0.0;   ///< grain ν [-] (Hertz–Mindlin only)
 };
+
+/// "linear" or "hertz-mindlin".
+const char* contact_model_name(ContactModel m);
 
 /// Throws std::invalid_argument naming the field, its value and the allowed range if a field is
 /// out of range (density, moduli, factors > 0 where stiffness is needed, friction ≥ 0, strengths ≥ 0,
-/// 0 < λ̄ ≤ 1).
+/// 0 < λ̄ ≤ 1; Hertz–Mindlin: E > 0, −1 < ν < 0.5; the contact modulus may then be 0, which only a
+/// linear pair with another material would need, see validate_materials).
 void validate(const Material& m);
+/// validate() of each, plus: a Hertz–Mindlin material that meets a linear one in `set` (the pair is then
+/// linear) needs contact_modulus > 0. Throws std::invalid_argument naming both materials.
+void validate_materials(const std::vector<Material>& set);
 
 /// `m` with its contact modulus E_c set to `contact_modulus` and the bond modulus Ē_c scaled by the
 /// same factor (Table 1 ties both to one E_c, so a target E moves them together). Unchanged if
@@ -55,5 +74,9 @@ double series_stiffness(double k_a, double k_b);
 
 /// Contact friction of a pair: min(μ_A, μ_B) [-] (DESIGN.md §5).
 double contact_friction(const Material& a, const Material& b);
+
+/// Effective mass of a pair m* = m_A m_B/(m_A + m_B) [kg]; an infinite mass (fixed or driven body)
+/// gives the other one, two infinite masses give 0 (no dashpot).
+double effective_mass(double m_a, double m_b);
 
 }  // namespace chanfrac::dem

@@ -182,31 +182,15 @@ void World::Impl::find_pairs(double extra, std::vector<PairSlot>& out) const {
 }
 
 void World::Impl::compute_pair_params(PairSlot& s) const {
-  const Material& ma = materials[p.material[s.i]];
-  const Material& mb = materials[p.material[s.j]];
-  const ContactParams c = make_contact_params(ma, p.radius[s.i], mb, p.radius[s.j]);
-  s.kn = c.kn;
-  s.ks = c.ks;
-  s.mu = c.friction;
   const auto inert = [&](std::uint32_t i) {
     return p.has(i, kFlagFixed) || p.has(i, kFlagDriven) ? std::numeric_limits<double>::infinity()
                                                          : p.mass[i] * p.density_scale[i];
   };
-  const double ma_ = inert(s.i), mb_ = inert(s.j);
-  double meff = 0.0;
-  if (std::isinf(ma_) && std::isinf(mb_)) {
-    meff = 0.0;
-  } else if (std::isinf(ma_)) {
-    meff = mb_;
-  } else if (std::isinf(mb_)) {
-    meff = ma_;
-  } else {
-    meff = ma_ * mb_ / (ma_ + mb_);
-  }
-  const double gn = settings.damping.gamma_n;
-  const double gt = settings.damping.gamma_t < 0.0 ? 0.5 * gn : settings.damping.gamma_t;
-  s.damp_n = meff * gn;
-  s.damp_t = meff * gt;
+  const ContactSetup c =
+      make_contact(materials[p.material[s.i]], p.radius[s.i], materials[p.material[s.j]], p.radius[s.j],
+                   effective_mass(inert(s.i), inert(s.j)), settings.damping);
+  s.model = c.model;
+  s.c = c.c;
 }
 
 void World::Impl::rebuild() {
@@ -225,9 +209,7 @@ void World::Impl::rebuild() {
     for (auto& s : fresh) {
       while (o < pairs.size() && (pairs[o].i < s.i || (pairs[o].i == s.i && pairs[o].j < s.j))) ++o;
       if (o < pairs.size() && pairs[o].i == s.i && pairs[o].j == s.j) {
-        s.hx = pairs[o].hx;
-        s.hy = pairs[o].hy;
-        s.hz = pairs[o].hz;
+        s.h = pairs[o].h;
       }
       compute_pair_params(s);
     }
@@ -377,9 +359,7 @@ void World::Impl::rebuild() {
         ++o;
       }
       if (o < wall_slots.size() && wall_slots[o].wall == s.wall && wall_slots[o].particle == s.particle) {
-        s.hx = wall_slots[o].hx;
-        s.hy = wall_slots[o].hy;
-        s.hz = wall_slots[o].hz;
+        s.h = wall_slots[o].h;
       }
     }
   }

@@ -1,9 +1,11 @@
 // Parallel bond of Potyondy & Cundall (2004), "A bonded-particle model for rock", IJRMMS 41:1329.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "dem_engine/material.hpp"
+#include "dem_engine/pair_geometry.hpp"
 #include "dem_engine/vec3.hpp"
 
 namespace chanfrac::dem {
@@ -48,19 +50,49 @@ inline BondStress bond_peak_stress(const BondParams& p, const BondLoad& l) {
 
 enum class BondFailureMode : std::uint8_t { kIntact = 0, kTension = 1, kShear = 2 };
 
-/// Failure test of P&C 2004: tension if σ̄ ≥ σ̄_c, else shear if τ̄ ≥ τ̄_c, else intact.
-inline BondFailureMode bond_failure(const BondParams& p, const BondStress& s) {
-  if (s.sigma >= p.tensile_strength) return BondFailureMode::kTension;
-  if (s.tau >= p.shear_strength) return BondFailureMode::kShear;
+/// Failure test of P&C 2004: tension if σ̄ ≥ σ̄_c, else shear if τ̄ ≥ τ̄_c, else intact, with σ̄, τ̄ of
+/// bond_peak_stress, decided without square roots: σ̄ ≥ σ̄_c ⇔ |M̄_b| R̄/I ≥ σ̄_c + F̄_n/A and
+/// τ̄ ≥ τ̄_c ⇔ |F̄_s| ≥ A (τ̄_c − |M̄_t| R̄/J), each side compared squared when it is positive.
+[[gnu::always_inline]] inline BondFailureMode bond_failure(const BondParams& p, const BondLoad& l) {
+  const double rhs_t = p.tensile_strength + l.fn / p.area;
+  const double rb = p.radius / p.inertia;
+  if (rhs_t <= 0.0 || dot(l.bend, l.bend) * (rb * rb) >= rhs_t * rhs_t) return BondFailureMode::kTension;
+  const double rhs_s = p.area * (p.shear_strength - std::abs(l.twist) * p.radius / p.polar);
+  if (rhs_s <= 0.0 || dot(l.fs, l.fs) >= rhs_s * rhs_s) return BondFailureMode::kShear;
   return BondFailureMode::kIntact;
 }
 
-/// Incremental update of a bond load for one step (P&C 2004 eq. 6), stored vectors first rotated
-/// into the current plane (rotate_into_plane with the same spin angle as the contact):
+/// Incremental update of a bond load for one step (P&C 2004 eq. 6), the stored vectors first rotated
+/// into the current plane of g (rotate_into_plane with the contact's spin angle θ = spin Δt):
 ///   ΔF̄_n = k̄_n A ΔU_n,  ΔF̄_s = −k̄_s A ΔU_s,  ΔM̄_twist = −k̄_s J Δθ_n,  ΔM̄_bend = −k̄_n I Δθ_s
-/// with ΔU_n = −(v_rel·n) dt (approach positive), ΔU_s = v_t dt, Δθ = (ω_B − ω_A) dt split into
-/// Δθ_n = (Δθ·n) and Δθ_s = Δθ − Δθ_n n. v_rel is B's velocity relative to A at the contact point.
-BondLoad bond_load_update(const BondParams& p, const BondLoad& old, const Vec3& n, double spin_angle,
-                          double vn, const Vec3& vt, const Vec3& rel_spin, double dt);
+/// with ΔU_n = −v_n Δt (approach positive), ΔU_s = v_t Δt, Δθ = (ω_B − ω_A) Δt = w Δt split into
+/// Δθ_n = Δθ·n and Δθ_s = Δθ − Δθ_n n. `w` = (wx, wy, wz) = ω_B − ω_A [rad/s]. Updates l in place.
+[[gnu::always_inline]] inline void bond_load_update(const PairGeom& g, const BondParams& p, BondLoad& l,
+                                                    double wx, double wy, double wz, double dt) {
+  const double theta = g.spin * dt;
+  l.fn = l.fn - p.kn * p.area * g.vn * dt;
+  double sx = l.fs.x, sy = l.fs.y, sz = l.fs.z;
+  rotate_into_plane(sx, sy, sz, g, theta);
+  const double ksa = p.ks * p.area * dt;
+  l.fs = {sx - ksa * g.tx, sy - ksa * g.ty, sz - ksa * g.tz};
+  const double wn = wx * g.nx + wy * g.ny + wz * g.nz;
+  l.twist = l.twist - p.ks * p.polar * wn * dt;
+  double mx = l.bend.x, my = l.bend.y, mz = l.bend.z;
+  rotate_into_plane(mx, my, mz, g, theta);
+  const double kni = p.kn * p.inertia * dt;
+  l.bend = {mx - kni * (wx - wn * g.nx), my - kni * (wy - wn * g.ny), mz - kni * (wz - wn * g.nz)};
+}
+
+/// Force of an intact bond with load l on B, acting at the contact point: f = F̄_n n + F̄_s, torques
+/// −d_A (n × F̄_s) − M̄ on A and −d_B (n × F̄_s) + M̄ on B, M̄ = M̄_twist n + M̄_bend.
+[[gnu::always_inline]] inline void bond_force(const PairGeom& g, const BondLoad& l, PairForce& out) {
+  const double cx = g.ny * l.fs.z - g.nz * l.fs.y, cy = g.nz * l.fs.x - g.nx * l.fs.z,
+               cz = g.nx * l.fs.y - g.ny * l.fs.x;
+  const double mox = l.twist * g.nx + l.bend.x, moy = l.twist * g.ny + l.bend.y,
+               moz = l.twist * g.nz + l.bend.z;
+  out.f = {l.fn * g.nx + l.fs.x, l.fn * g.ny + l.fs.y, l.fn * g.nz + l.fs.z};
+  out.ti = {-g.da * cx - mox, -g.da * cy - moy, -g.da * cz - moz};
+  out.tj = {-g.db * cx + mox, -g.db * cy + moy, -g.db * cz + moz};
+}
 
 }  // namespace chanfrac::dem

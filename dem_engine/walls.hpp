@@ -1,29 +1,18 @@
-// Planar rigid walls and their PFC-style stress servo.
+// Planar rigid walls (their stress servo: servo.hpp).
 #pragma once
 
 #include <cstddef>
 #include <limits>
 
+#include "dem_engine/servo.hpp"
 #include "dem_engine/vec3.hpp"
 
 namespace chanfrac::dem {
 
-/// Stress servo of a wall (PFC style). Each step the wall's normal velocity is
-///   v_n = G (σ_target − σ_measured),  G = α A / (Σ k_n Δt)   [m/s]
-/// clamped to ±max_speed, where σ_measured = (force of the particles on the wall)·(−n)/A (compression
-/// positive), Σ k_n the sum of the normal stiffnesses of the wall's current contacts and α ∈ (0, 1]
-/// the relaxation factor. With no contacts the wall moves at max_speed towards the particles.
-struct ServoSettings {
-  bool enabled = false;
-  double target_stress = 0.0;  ///< σ_target, compression positive [Pa]
-  double area = 0.0;           ///< A over which the wall force is averaged [m²]
-  double relaxation = 0.5;     ///< α [-]
-  double max_speed = 1.0;      ///< velocity limit [m/s]
-};
-
 /// An infinite rigid plane through `point` with unit `normal` pointing towards the particles.
 /// Contact with a sphere of radius R at distance d = (x − point)·n: overlap δ = R − d when positive,
-/// linear law with k = series(k_particle, k_wall) and μ = min(μ_particle, friction), shear history per
+/// the particle's contact law (contact_law.hpp, make_wall_contact): linear with k = series(k_particle,
+/// k_wall), or Hertz–Mindlin against a rigid plane; μ = min(μ_particle, friction); shear history per
 /// (wall, particle) pair. The wall translates with `velocity` unless the servo drives it along n
 /// (then the servo sets the normal component each step and the tangential part of `velocity` is kept).
 struct Wall {

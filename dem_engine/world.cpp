@@ -52,9 +52,10 @@ World::World(WorldSettings settings, std::vector<Material> materials) : impl_(st
     throw std::invalid_argument("World: number of materials = " + std::to_string(materials.size()) +
                                 " must be in [1, 65535]");
   }
-  for (const auto& m : materials) validate(m);
+  validate_materials(materials);
   impl_->settings = settings;
   impl_->materials = std::move(materials);
+  for (const auto& m : impl_->materials) impl_->any_hertz |= m.contact_model == ContactModel::kHertzMindlin;
   impl_->update_shifts();
 }
 
@@ -260,9 +261,7 @@ std::vector<std::size_t> World::sort_particles_spatially() {
     std::uint32_t a = inv[s.i], c = inv[s.j];
     if (a > c) {
       std::swap(a, c);
-      s.hx = -s.hx;
-      s.hy = -s.hy;
-      s.hz = -s.hz;
+      s.h = -s.h;
     }
     s.i = a;
     s.j = c;
@@ -407,12 +406,19 @@ World::Impl::StiffSums World::Impl::stiffness_sums() {
   Impl& im = *this;
   if (im.need_rebuild) im.rebuild();
   StiffSums s{std::vector<double>(p.size(), 0.0), std::vector<double>(p.size(), 0.0)};
-  for (const auto& q : im.pairs) {
+  for (std::size_t k = 0; k < im.pairs.size(); ++k) {
+    const PairSlot& q = im.pairs[k];
     const double ra = p.radius[q.i], rb = p.radius[q.j];
-    s.k[q.i] += q.kn;
-    s.k[q.j] += q.kn;
-    s.krot[q.i] += q.ks * ra * ra;
-    s.krot[q.j] += q.ks * rb * rb;
+    double kn = q.c.kn, ks = q.c.ks;
+    if (q.model != ContactModel::kLinear) {  // tangent stiffnesses at the current overlap
+      const double overlap = im.pair_overlap(k);
+      kn = contact_normal_stiffness(q.model, q.c, overlap);
+      ks = contact_shear_stiffness(q.model, q.c, overlap);
+    }
+    s.k[q.i] += kn;
+    s.k[q.j] += kn;
+    s.krot[q.i] += ks * ra * ra;
+    s.krot[q.j] += ks * rb * rb;
   }
   for (std::size_t m = 0; m < im.bonds.size(); ++m) {
     if (im.bonds.state[m] != BondFailureMode::kIntact) continue;
@@ -425,10 +431,13 @@ World::Impl::StiffSums World::Impl::stiffness_sums() {
     s.krot[c] += b.ks * b.area * rc * rc + b.kn * b.inertia + b.ks * b.polar;
   }
   for (const auto& w : im.wall_slots) {
-    const Material& mat = im.materials[p.material[w.particle]];
+    const Wall& wl = im.walls[w.wall];
     const double r = p.radius[w.particle];
-    s.k[w.particle] += series_stiffness(particle_normal_stiffness(mat, r), im.walls[w.wall].kn);
-    s.krot[w.particle] += series_stiffness(particle_shear_stiffness(mat, r), im.walls[w.wall].ks) * r * r;
+    const ContactSetup c =
+        make_wall_contact(im.materials[p.material[w.particle]], r, wl.kn, wl.ks, wl.friction, 0.0, {});
+    const double overlap = r - dot(p.position(w.particle) - wl.point, wl.normal);
+    s.k[w.particle] += contact_normal_stiffness(c.model, c.c, overlap);
+    s.krot[w.particle] += contact_shear_stiffness(c.model, c.c, overlap) * r * r;
   }
   return s;
 }
@@ -553,6 +562,7 @@ void World::for_each_contact(const std::function<void(const ContactInfo&)>& visi
     const auto& s = im.pairs[k];
     ContactInfo c = info(s.i, s.j);
     c.force = im.pair_force(k);
+    if (c.touching) c.normal_stiffness = im.slot_normal_stiffness(k);
     const std::uint64_t key = (static_cast<std::uint64_t>(s.i) << 32U) | s.j;
     const auto it = std::lower_bound(bond_of.begin(), bond_of.end(), std::make_pair(key, std::uint32_t{0}));
     if (it != bond_of.end() && it->first == key) {

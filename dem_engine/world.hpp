@@ -81,6 +81,9 @@ struct ContactInfo {
   Vec3 force{};          ///< total force on B from A (contact + intact bond) [N]; −force acts on A
   bool touching = false;
   bool bonded = false;  ///< an intact bond joins the pair
+  /// Normal tangent stiffness of the contact dF_n/dδ (contact_normal_stiffness; k_n for a linear
+  /// contact) if touching, else 0 [N/m].
+  double normal_stiffness = 0.0;
 };
 
 /// One wall–particle contact (after the last step).
@@ -101,7 +104,7 @@ struct Progress {
 /// Return false to stop the run early.
 using ProgressCallback = std::function<bool(const Progress&)>;
 
-/// A DEM simulation (spheres, linear contacts, parallel bonds, planar walls, periodic box).
+/// A DEM simulation (spheres, linear or Hertz–Mindlin contacts, parallel bonds, planar walls, periodic box).
 ///
 /// Time integration (per step, leapfrog as in PFC): forces at x(t) with velocities v(t − Δt/2);
 /// v(t + Δt/2) = v(t − Δt/2) + (F + F_damp)/m̃ Δt, x(t + Δt) = x(t) + v(t + Δt/2) Δt, same for spin

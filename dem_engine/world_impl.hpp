@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem_engine/contact_law.hpp"
+#include "dem_engine/pair_geometry.hpp"
 #include "dem_engine/world.hpp"
 
 namespace chanfrac::dem {
@@ -14,14 +16,13 @@ inline constexpr std::uint32_t kNoBond = 0xFFFFFFFFU;
 /// Bits of World::Impl::touch: the pair's contact carried a force / its fused bond did.
 inline constexpr std::uint8_t kTouchContact = 1, kTouchBond = 2;
 
-/// Per-pair hot data of the half neighbour list (one cache line with the history).
+/// Per-pair hot data of the half neighbour list (80 bytes with the history).
 struct PairSlot {
   std::uint32_t i = 0, j = 0;  ///< i < j
   std::uint32_t code = 13;     ///< periodic image code of j seen from i: (ox+1) + 3(oy+1) + 9(oz+1)
-  std::uint32_t pad = 0;
-  double kn = 0.0, ks = 0.0, mu = 0.0;
-  double damp_n = 0.0, damp_t = 0.0;    ///< m* γ_n, m* γ_t [kg/s]
-  double hx = 0.0, hy = 0.0, hz = 0.0;  ///< shear spring force on j [N]
+  ContactModel model = ContactModel::kLinear;
+  ContactCoefficients c{};  ///< make_contact at the last build
+  Vec3 h{};                 ///< shear history on j (linear: spring force [N]; Hertz–Mindlin: ξ [m])
 };
 
 /// Per-pair (or per-bond) output of the force kernel: force on j, torque on i and on j.
@@ -34,15 +35,13 @@ struct PairOut {
 /// One wall–particle entry of the wall contact list.
 struct WallSlot {
   std::uint32_t wall = 0, particle = 0;
-  double hx = 0.0, hy = 0.0, hz = 0.0;  ///< shear spring force on the particle [N]
+  Vec3 h{};                             ///< shear history on the particle (as PairSlot::h)
   double fx = 0.0, fy = 0.0, fz = 0.0;  ///< total force on the particle, last step [N]
   double overlap = 0.0;
 };
 
 /// Packed kinematics (AoS copy of the SoA state made at the start of each step, for the pair loops).
-struct KinRec {
-  double x, y, z, r, vx, vy, vz, pad0, wx, wy, wz, pad1;
-};
+using KinRec = SphereKin;
 
 /// Per-particle force/torque accumulator of the current step (AoS).
 struct Acc {
@@ -102,6 +101,7 @@ struct World::Impl {
   std::vector<double> rx, ry, rz;                         ///< positions at the last build
   std::array<Vec3, 27> shift{};                           ///< image code → shift vector
   std::vector<std::vector<std::uint32_t>> thread_failed;  ///< per-thread broken bond indices
+  bool any_hertz = false;  ///< a pair may be Hertz–Mindlin (the pair loop then checks each slot's model)
 
   int threads() const;
   void rebuild();
@@ -120,6 +120,14 @@ struct World::Impl {
   StiffSums stiffness_sums();
   void wall_forces();
   void update_walls();
+  /// Overlap of pair k now (from the current positions) [m].
+  [[nodiscard]] double pair_overlap(std::size_t k) const;
+  /// Normal tangent stiffness of pair k's contact (contact_normal_stiffness at its current overlap) [N/m].
+  [[nodiscard]] double slot_normal_stiffness(std::size_t k) const {
+    const PairSlot& s = pairs[k];
+    return s.model == ContactModel::kLinear ? s.c.kn
+                                            : contact_normal_stiffness(s.model, s.c, pair_overlap(k));
+  }
 };
 
 }  // namespace chanfrac::dem

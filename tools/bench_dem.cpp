@@ -102,8 +102,9 @@ void dump_state(const World& w, const std::string& path) {
   if (f == nullptr) throw std::runtime_error("cannot write " + path);
   const auto& p = w.particles();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    std::fprintf(f, "%a %a %a %a %a %a %a %a %a %a %a %a %a %a %a\n", p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i],
-                 p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.fx[i], p.fy[i], p.fz[i], p.tx[i], p.ty[i], p.tz[i]);
+    std::fprintf(f, "%a %a %a %a %a %a %a %a %a %a %a %a %a %a %a\n", p.x[i], p.y[i], p.z[i], p.vx[i],
+                 p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.fx[i], p.fy[i], p.fz[i], p.tx[i], p.ty[i],
+                 p.tz[i]);
   }
   const auto& b = w.bonds();
   for (std::size_t k = 0; k < b.size(); ++k) {

@@ -112,14 +112,19 @@ TEST_CASE("tangential loading: shear force grows at k_s per unit slip and satura
 }
 
 TEST_CASE("shear spring rotates with the contact plane: rigid rotation of a loaded pair keeps |F_s|") {
-  const Vec3 h{0.0, 2.0, 0.0};
   const double a = 0.01;
-  const Vec3 n{std::cos(a), std::sin(a), 0.0};
-  const Vec3 r = rotate_into_plane(h, n, 0.0);
-  CHECK(dot(r, n) == doctest::Approx(0.0).scale(1.0));
-  CHECK(norm(r) == doctest::Approx(2.0));
-  const Vec3 spun = rotate_into_plane(Vec3{0.0, 1.0, 0.0}, Vec3{1.0, 0.0, 0.0}, 1e-3);
-  CHECK(spun.z == doctest::Approx(1e-3));
+  PairGeom g{};
+  g.nx = std::cos(a);
+  g.ny = std::sin(a);
+  double hx = 0.0, hy = 2.0, hz = 0.0;
+  rotate_into_plane(hx, hy, hz, g, 0.0);
+  CHECK(hx * g.nx + hy * g.ny + hz * g.nz == doctest::Approx(0.0).scale(1.0));
+  CHECK(std::sqrt(hx * hx + hy * hy + hz * hz) == doctest::Approx(2.0));
+  PairGeom gx{};
+  gx.nx = 1.0;
+  double sx = 0.0, sy = 1.0, sz = 0.0;
+  rotate_into_plane(sx, sy, sz, gx, 1e-3);
+  CHECK(sz == doctest::Approx(1e-3));
 }
 
 namespace {

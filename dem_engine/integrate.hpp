@@ -1,0 +1,78 @@
+// Internal to dem_engine (step.cpp): the leapfrog update of one particle with Cundall's local damping
+// (World's class comment states the scheme; α = WorldSettings::local_damping).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "dem_engine/world_impl.hpp"
+
+namespace chanfrac::dem::kernel {
+
+inline double sgn(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+
+/// Raw pointers to the particle arrays (ParticleState's vectors) for the per-particle loops.
+struct ParticlePtrs {
+  double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *fx, *fy, *fz, *tx, *ty, *tz;
+  const double *ext_fx, *ext_fy, *ext_fz, *ext_tx, *ext_ty, *ext_tz, *radius, *mass, *inertia, *density_scale;
+  const double *rx, *ry, *rz;
+  const std::uint8_t* flags;
+  const std::int32_t* driver;
+};
+
+/// Leapfrog update of particle i from its summed force/torque; returns its squared drift since the last
+/// neighbour build. P is taken by value so that the compiler keeps the array bases in registers.
+[[gnu::always_inline]] inline double integrate_one(const ParticlePtrs P, const Acc* ac, const Wall* walls,
+                                                   double dt, double alpha, bool damped, std::size_t i) {
+  const Acc& a = ac[i];
+  const double f0 = a.f[0], f1 = a.f[1], f2 = a.f[2], t0 = a.t[0], t1 = a.t[1], t2 = a.t[2];
+  P.fx[i] = f0;
+  P.fy[i] = f1;
+  P.fz[i] = f2;
+  P.tx[i] = t0;
+  P.ty[i] = t1;
+  P.tz[i] = t2;
+  const std::uint8_t fl = P.flags[i];
+  if (fl & kFlagFixed) return 0.0;
+  double vx = P.vx[i], vy = P.vy[i], vz = P.vz[i];
+  if (fl & kFlagDriven) {
+    const Vec3 v = walls[P.driver[i]].velocity;
+    vx = v.x;
+    vy = v.y;
+    vz = v.z;
+    P.wx[i] = P.wy[i] = P.wz[i] = 0.0;
+  } else {
+    const double im = dt / (P.mass[i] * P.density_scale[i]);
+    const double ii = dt / (P.inertia[i] * P.density_scale[i]);
+    double wx = P.wx[i], wy = P.wy[i], wz = P.wz[i];
+    if (damped) {
+      vx += (f0 - alpha * std::abs(f0) * sgn(vx)) * im;
+      vy += (f1 - alpha * std::abs(f1) * sgn(vy)) * im;
+      vz += (f2 - alpha * std::abs(f2) * sgn(vz)) * im;
+      wx += (t0 - alpha * std::abs(t0) * sgn(wx)) * ii;
+      wy += (t1 - alpha * std::abs(t1) * sgn(wy)) * ii;
+      wz += (t2 - alpha * std::abs(t2) * sgn(wz)) * ii;
+    } else {  // α = 0: the damping term is exactly zero
+      vx += f0 * im;
+      vy += f1 * im;
+      vz += f2 * im;
+      wx += t0 * ii;
+      wy += t1 * ii;
+      wz += t2 * ii;
+    }
+    P.wx[i] = wx;
+    P.wy[i] = wy;
+    P.wz[i] = wz;
+  }
+  P.vx[i] = vx;
+  P.vy[i] = vy;
+  P.vz[i] = vz;
+  const double x = P.x[i] + vx * dt, y = P.y[i] + vy * dt, z = P.z[i] + vz * dt;
+  P.x[i] = x;
+  P.y[i] = y;
+  P.z[i] = z;
+  const double ddx = x - P.rx[i], ddy = y - P.ry[i], ddz = z - P.rz[i];
+  return ddx * ddx + ddy * ddy + ddz * ddz;
+}
+
+}  // namespace chanfrac::dem::kernel
