@@ -14,7 +14,7 @@ add_library(dem_engine STATIC
 # Specimen builders, measurements and scenarios (one line each):
 target_sources(dem_engine PRIVATE specimen.cpp)
 target_sources(dem_engine PRIVATE measure.cpp)
-target_sources(dem_engine PRIVATE scenario_channel_cell.cpp)
+target_sources(dem_engine PRIVATE scenario_channel_cell.cpp channel_cell_build.cpp channel_cell_measure.cpp)
 target_sources(dem_engine PRIVATE scenario_triaxial.cpp)
 target_sources(dem_engine PRIVATE scenario_pillar.cpp)
 target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})

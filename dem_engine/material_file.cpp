@@ -23,9 +23,10 @@ struct KeySpec {
   double hi;
   bool hi_open;
   const char* unit;
+  bool required = true;  ///< false: optional (the Material default stands)
 };
 
-constexpr std::array<KeySpec, 11> kKeys{{
+constexpr std::array<KeySpec, 13> kKeys{{
     {"density", &Material::density, 0.0, true, kInf, true, "kg/m^3"},
     {"contact_modulus", &Material::contact_modulus, 0.0, true, kInf, true, "Pa"},
     {"kn_factor", &Material::kn_factor, 0.0, true, kInf, true, "-"},
@@ -37,7 +38,12 @@ constexpr std::array<KeySpec, 11> kKeys{{
     {"bond_tensile_strength", &Material::bond_tensile_strength, 0.0, false, kInf, true, "Pa"},
     {"bond_shear_strength", &Material::bond_shear_strength, 0.0, false, kInf, true, "Pa"},
     {"bond_radius_multiplier", &Material::bond_radius_multiplier, 0.0, true, 1.0, false, "-"},
+    {"youngs_modulus", &Material::youngs_modulus, 0.0, true, kInf, true, "Pa", false},
+    {"poisson_ratio", &Material::poisson_ratio, -1.0, true, 0.5, true, "-", false},
 }};
+
+/// The one key with a word value: contact_model = linear | hertz-mindlin (quotes optional).
+constexpr const char* kModelKey = "contact_model";
 
 std::string range_text(const KeySpec& k) {
   std::ostringstream s;
@@ -62,16 +68,42 @@ struct Section {
   Material m;
   std::size_t line = 0;
   std::array<bool, kKeys.size()> seen{};
+  bool model_seen = false;
 };
 
 void finish(const Section& s, const std::string& src) {
+  const bool hertz = s.m.contact_model == ContactModel::kHertzMindlin;
   for (std::size_t k = 0; k < kKeys.size(); ++k) {
-    if (!s.seen[k]) {
+    const bool hertz_key =
+        kKeys[k].field == &Material::youngs_modulus || kKeys[k].field == &Material::poisson_ratio;
+    if (!s.seen[k] && (kKeys[k].required || (hertz && hertz_key))) {
       fail(src, s.line,
            "material '" + s.m.name + "': key '" + kKeys[k].key + "' is missing (allowed range " +
-               range_text(kKeys[k]) + ")");
+               range_text(kKeys[k]) +
+               (kKeys[k].required ? "" : "; required with contact_model = hertz-mindlin") + ")");
     }
   }
+  try {
+    validate(s.m);
+  } catch (const std::invalid_argument& e) {
+    fail(src, s.line, e.what());
+  }
+}
+
+/// contact_model value → model; throws with the allowed words.
+void parse_model(std::string_view value, Section& cur, const std::string& src, std::size_t line) {
+  if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+    value = value.substr(1, value.size() - 2);
+  if (value == "linear") {
+    cur.m.contact_model = ContactModel::kLinear;
+  } else if (value == "hertz-mindlin") {
+    cur.m.contact_model = ContactModel::kHertzMindlin;
+  } else {
+    fail(src, line,
+         "key 'contact_model': value '" + std::string(value) + "' is not one of linear, hertz-mindlin");
+  }
+  if (cur.model_seen) fail(src, line, "key 'contact_model' given twice in material '" + cur.m.name + "'");
+  cur.model_seen = true;
 }
 
 }  // namespace
@@ -110,6 +142,10 @@ std::vector<Material> parse_materials(std::string_view text, const std::string& 
     const std::string key(trim(line.substr(0, eq)));
     const std::string_view value = trim(line.substr(eq + 1));
     if (!open) fail(source_name, line_no, "key '" + key + "' before any [material] section");
+    if (key == kModelKey) {
+      parse_model(value, cur, source_name, line_no);
+      continue;
+    }
     std::size_t idx = kKeys.size();
     for (std::size_t k = 0; k < kKeys.size(); ++k) {
       if (key == kKeys[k].key) idx = k;
@@ -117,6 +153,7 @@ std::vector<Material> parse_materials(std::string_view text, const std::string& 
     if (idx == kKeys.size()) {
       std::string names;
       for (const auto& k : kKeys) names += std::string(names.empty() ? "" : ", ") + k.key;
+      names += std::string(", ") + kModelKey;
       fail(source_name, line_no, "unknown key '" + key + "' (known keys: " + names + ")");
     }
     const KeySpec& spec = kKeys[idx];
@@ -152,6 +189,33 @@ std::vector<Material> load_materials(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return parse_materials(ss.str(), path);
+}
+
+std::string format_materials(const std::vector<Material>& set, const std::string& header) {
+  std::string out = header;
+  const auto num = [](double v) {
+    std::array<char, 32> buf{};
+    const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+    return std::string(buf.data(), r.ptr);
+  };
+  for (const Material& m : set) {
+    out += "\n[" + m.name + "]\n";
+    for (const KeySpec& k : kKeys) {
+      if (!k.required && m.contact_model != ContactModel::kHertzMindlin) continue;
+      out += std::string(k.key) + " = " + num(m.*(k.field)) + "\n";
+    }
+    if (m.contact_model != ContactModel::kLinear)
+      out += std::string(kModelKey) + " = " + contact_model_name(m.contact_model) + "\n";
+  }
+  return out;
+}
+
+void save_materials(const std::string& path, const std::vector<Material>& set, const std::string& header) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw std::invalid_argument("material file '" + path + "' cannot be written");
+  f << format_materials(set, header);
+  f.close();
+  if (!f) throw std::invalid_argument("material file '" + path + "' could not be written completely");
 }
 
 const Material& find_material(const std::vector<Material>& set, std::string_view name) {

@@ -1,9 +1,11 @@
-// A std-only reader for material files (data/materials/*.mat).
+// A std-only reader and writer for material files (data/materials/*.mat).
 //
 // Format: '#' starts a comment; `[name]` opens a material; inside, lines `key = value` with a number
 // value. Keys are the Material fields: density, contact_modulus, kn_factor, ks_factor, friction,
 // bond_modulus, bond_kn_factor, bond_ks_factor, bond_tensile_strength, bond_shear_strength,
-// bond_radius_multiplier (SI units; every key required once per material).
+// bond_radius_multiplier (SI units; every one required once per material), and optionally
+// contact_model = linear | hertz-mindlin (default linear; quotes allowed) with, for hertz-mindlin,
+// youngs_modulus [Pa] and poisson_ratio [-] (then required). Each material is validated (validate()).
 #pragma once
 
 #include <string>
@@ -21,6 +23,13 @@ std::vector<Material> parse_materials(std::string_view text, const std::string& 
 
 /// Reads and parses a material file (throws std::invalid_argument if it cannot be read).
 std::vector<Material> load_materials(const std::string& path);
+
+/// The text of a material file holding `set` (each value in the shortest form that reads back exactly),
+/// after `header` (comment lines, written as given). parse_materials(format_materials(s, h)) == s.
+std::string format_materials(const std::vector<Material>& set, const std::string& header = {});
+/// Writes format_materials to `path` (throws std::invalid_argument if it cannot be written).
+void save_materials(const std::string& path, const std::vector<Material>& set,
+                    const std::string& header = {});
 
 /// The material called `name` in `set`; throws std::invalid_argument listing the available names.
 const Material& find_material(const std::vector<Material>& set, std::string_view name);

@@ -123,48 +123,91 @@ PorosityMeasurement measure_porosity(const World& world, const std::vector<Measu
   return measure_porosity(world.particles(), world.settings().box, spheres, filter);
 }
 
-PorosityMeasurement measure_union_porosity(const World& world, const std::vector<MeasurementSphere>& spheres,
-                                           const ParticleFilter& filter, int points_per_diameter) {
-  const Box& box = world.settings().box;
-  if (box.periodic[0] || box.periodic[1] || box.periodic[2]) {
-    throw std::invalid_argument("measure_union_porosity: periodic boxes are not supported");
-  }
-  if (points_per_diameter < 2) bad("points_per_diameter", points_per_diameter, "[2, inf)");
-  const ParticleState& p = world.particles();
-  PorosityMeasurement out;
-  double void_sum = 0.0, point_sum = 0.0;
-  std::vector<std::size_t> near;
-  for (const MeasurementSphere& ms : spheres) {
-    if (!(ms.radius > 0.0)) bad("MeasurementSphere.radius", ms.radius, "(0, inf) m");
-    near.clear();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (filter && !filter(i)) continue;
-      const double dx = p.x[i] - ms.centre.x, dy = p.y[i] - ms.centre.y, dz = p.z[i] - ms.centre.z;
-      const double reach = ms.radius + p.radius[i];
-      if (dx * dx + dy * dy + dz * dz < reach * reach) near.push_back(i);
+namespace {
+
+/// A particle image that reaches a measurement sphere: centre and radius.
+struct NearImage {
+  double x, y, z, r;
+};
+
+/// Every image of the selected particles (nearest image to the sphere centre along each periodic axis,
+/// and its neighbours −1, +1 periods) whose sphere reaches the measurement sphere.
+void images_near(const ParticleState& p, const Box& box, const MeasurementSphere& ms,
+                 const ParticleFilter& filter, std::vector<NearImage>& out) {
+  out.clear();
+  const double c[3] = {ms.centre.x, ms.centre.y, ms.centre.z};
+  const double len[3] = {box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (filter && !filter(i)) continue;
+    double x0[3] = {p.x[i], p.y[i], p.z[i]};
+    int kmin[3] = {0, 0, 0}, kmax[3] = {0, 0, 0};
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (!box.periodic[a]) continue;
+      x0[a] -= len[a] * std::round((x0[a] - c[a]) / len[a]);
+      kmin[a] = -1;
+      kmax[a] = 1;
     }
-    const double step = 2.0 * ms.radius / points_per_diameter;
-    std::size_t inside = 0, covered = 0;
-    for (int ix = 0; ix < points_per_diameter; ++ix) {
-      const double dx = (ix + 0.5) * step - ms.radius;
-      for (int iy = 0; iy < points_per_diameter; ++iy) {
-        const double dy = (iy + 0.5) * step - ms.radius;
-        for (int iz = 0; iz < points_per_diameter; ++iz) {
-          const double dz = (iz + 0.5) * step - ms.radius;
-          if (dx * dx + dy * dy + dz * dz > ms.radius * ms.radius) continue;
-          ++inside;
-          const double x = ms.centre.x + dx, y = ms.centre.y + dy, z = ms.centre.z + dz;
-          for (std::size_t i : near) {
-            const double ex = p.x[i] - x, ey = p.y[i] - y, ez = p.z[i] - z;
-            if (ex * ex + ey * ey + ez * ez < p.radius[i] * p.radius[i]) {
-              ++covered;
-              break;
-            }
+    const double reach = ms.radius + p.radius[i];
+    for (int kx = kmin[0]; kx <= kmax[0]; ++kx) {
+      for (int ky = kmin[1]; ky <= kmax[1]; ++ky) {
+        for (int kz = kmin[2]; kz <= kmax[2]; ++kz) {
+          const double x = kx == 0 ? x0[0] : x0[0] + kx * len[0];
+          const double y = ky == 0 ? x0[1] : x0[1] + ky * len[1];
+          const double z = kz == 0 ? x0[2] : x0[2] + kz * len[2];
+          const double dx = x - c[0], dy = y - c[1], dz = z - c[2];
+          if (dx * dx + dy * dy + dz * dz < reach * reach) out.push_back({x, y, z, p.radius[i]});
+        }
+      }
+    }
+  }
+}
+
+/// Share of the grid points inside the sphere that no image covers.
+double sphere_void_fraction(const MeasurementSphere& ms, const std::vector<NearImage>& near, int points) {
+  const double step = 2.0 * ms.radius / points;
+  std::size_t inside = 0, covered = 0;
+  for (int ix = 0; ix < points; ++ix) {
+    const double dx = (ix + 0.5) * step - ms.radius;
+    for (int iy = 0; iy < points; ++iy) {
+      const double dy = (iy + 0.5) * step - ms.radius;
+      for (int iz = 0; iz < points; ++iz) {
+        const double dz = (iz + 0.5) * step - ms.radius;
+        if (dx * dx + dy * dy + dz * dz > ms.radius * ms.radius) continue;
+        ++inside;
+        const double x = ms.centre.x + dx, y = ms.centre.y + dy, z = ms.centre.z + dz;
+        for (const NearImage& q : near) {
+          const double ex = q.x - x, ey = q.y - y, ez = q.z - z;
+          if (ex * ex + ey * ey + ez * ez < q.r * q.r) {
+            ++covered;
+            break;
           }
         }
       }
     }
-    const double phi = inside > 0 ? 1.0 - static_cast<double>(covered) / static_cast<double>(inside) : 0.0;
+  }
+  return inside > 0 ? 1.0 - static_cast<double>(covered) / static_cast<double>(inside) : 0.0;
+}
+
+}  // namespace
+
+PorosityMeasurement measure_union_porosity(const World& world, const std::vector<MeasurementSphere>& spheres,
+                                           const ParticleFilter& filter, int points_per_diameter) {
+  const Box& box = world.settings().box;
+  if (points_per_diameter < 2) bad("points_per_diameter", points_per_diameter, "[2, inf)");
+  const double len[3] = {box.hi.x - box.lo.x, box.hi.y - box.lo.y, box.hi.z - box.lo.z};
+  PorosityMeasurement out;
+  double void_sum = 0.0, point_sum = 0.0;
+  std::vector<NearImage> near;
+  for (const MeasurementSphere& ms : spheres) {
+    if (!(ms.radius > 0.0)) bad("MeasurementSphere.radius", ms.radius, "(0, inf) m");
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (box.periodic[a] && !(ms.radius < 0.5 * len[a])) {
+        bad("MeasurementSphere.radius", ms.radius,
+            "(0, half the periodic period = " + num(0.5 * len[a]) + ") m");
+      }
+    }
+    images_near(world.particles(), box, ms, filter, near);
+    const double phi = sphere_void_fraction(ms, near, points_per_diameter);
     out.per_sphere.push_back(phi);
     const double vol = sphere_volume(ms.radius);
     void_sum += phi * vol;

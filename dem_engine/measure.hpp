@@ -60,8 +60,10 @@ PorosityMeasurement measure_porosity(const World& world, const std::vector<Measu
 /// regular grid of `points_per_diameter` points along each axis of the sphere's bounding cube (the
 /// points inside the sphere count; 16 gives ≈ 2145 points, ~1 % resolution). Unlike the lens-volume
 /// sum it does not count particle–particle overlaps twice, so it stays in [0, 1] when soft particles
-/// overlap heavily (the paper's proppant under 50 MPa). Non-periodic boxes only (std::invalid_argument
-/// otherwise, and for points_per_diameter < 2). mean/pooled/stddev as in PorosityMeasurement.
+/// overlap heavily (the paper's proppant under 50 MPa). Periodic axes of the World's box count every
+/// image of a particle that reaches the sphere (the sphere must be smaller than half of every periodic
+/// period). std::invalid_argument for points_per_diameter < 2 or a bad sphere radius.
+/// mean/pooled/stddev as in PorosityMeasurement.
 PorosityMeasurement measure_union_porosity(const World& world, const std::vector<MeasurementSphere>& spheres,
                                            const ParticleFilter& filter = {}, int points_per_diameter = 16);
 

@@ -7,7 +7,11 @@
 // and the setup time (pack -> World, spatial sort, bonds, first neighbour list; not in the timed loop).
 // Usage: bench_dem [--pack tools/bench/pack.xyzr.gz] [--steps 5000] [--runs 3] [--threads 1,2]
 //                  [--case unbonded|bonded|both] [--blocks B (WorldSettings::parallel_blocks; default the
-//                  engine's)] [--dump FILE]
+//                  engine's)] [--dump FILE] [--contact linear|hertz]
+// --contact hertz: Hertz–Mindlin contacts (LAMMPS gran/hertz/history form) instead of the linear law, grains
+// with E = 2 GPa, ν = 0.25 (E* = 1.07 GPa, G* = 0.23 GPa for two grains; tangent k_n = 2 E* √(R* δ) = 1.07e5
+// N/m at δ = 1 % of d), dashpots γ_n = 3.2e9, γ_t = γ_n/2 1/(m s) (the linear γ_n / √(R* · 1e-5 m));
+// everything else as for the linear law.
 // --dump FILE writes the final state of the last run of each case and thread count (positions, velocities,
 // spins, forces, torques of every particle as hex floats, then the bonds' loads) to FILE.<case>.<threads>,
 // so two builds can be compared bit for bit (`cmp`).
@@ -57,7 +61,7 @@ Pack read_pack(const std::string& path) {
   return p;
 }
 
-World make_world(const Pack& pack, int threads, bool bonded, int blocks) {
+World make_world(const Pack& pack, int threads, bool bonded, int blocks, bool hertz) {
   // k_particle = kn_factor * D * E_c = 2e5 N/m so that the series contact is k_n = 1e5 N/m.
   Material m;
   m.name = "bench";
@@ -71,10 +75,16 @@ World make_world(const Pack& pack, int threads, bool bonded, int blocks) {
   m.bond_ks_factor = 1.0;
   m.bond_tensile_strength = 1e30;  // no bond breaks
   m.bond_shear_strength = 1e30;
+  if (hertz) {
+    m.contact_model = chanfrac::dem::ContactModel::kHertzMindlin;
+    m.youngs_modulus = 2e9;
+    m.poisson_ratio = 0.25;
+  }
   WorldSettings s;
   s.timestep = 7.5e-7;
   s.local_damping = 0.0;
-  s.damping = {1.6e5, 0.8e5};
+  s.damping =
+      hertz ? chanfrac::dem::ContactDamping{3.2e9, 1.6e9} : chanfrac::dem::ContactDamping{1.6e5, 0.8e5};
   s.box = Box{{0.0, 0.0, 0.0}, {pack.side, pack.side, pack.side}, {true, true, true}};
   s.neighbour.skin = 0.15e-3;
   s.threads = threads;
@@ -130,6 +140,7 @@ int main(int argc, char** argv) {
     std::string which = "both";
     int blocks = 0;  // 0 = the engine's default
     std::string dump;
+    bool hertz = false;
     for (int a = 1; a + 1 < argc; a += 2) {
       const std::string k = argv[a], v = argv[a + 1];
       if (k == "--pack") {
@@ -140,6 +151,10 @@ int main(int argc, char** argv) {
         runs = std::stoi(v);
       } else if (k == "--blocks") {
         blocks = std::stoi(v);
+      } else if (k == "--contact") {
+        if (v != "linear" && v != "hertz")
+          throw std::invalid_argument("--contact " + v + ": use linear or hertz");
+        hertz = v == "hertz";
       } else if (k == "--dump") {
         dump = v;
       } else if (k == "--case") {
@@ -157,15 +172,15 @@ int main(int argc, char** argv) {
     const double n = static_cast<double>(pack.v.size() / 7);
     {
       const auto t0 = std::chrono::steady_clock::now();
-      World w = make_world(pack, 1, false, blocks);
+      World w = make_world(pack, 1, false, blocks, hertz);
       const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::size_t pairs = 0;
       w.for_each_contact([&](const chanfrac::dem::ContactInfo&) { ++pairs; });
       std::printf(
           "chanfrac particles %.0f contacts_per_particle %.4f neighbour_pairs_per_particle %.4f setup_s %.3f "
-          "parallel_blocks %d\n",
+          "parallel_blocks %d contact %s\n",
           n, 2.0 * static_cast<double>(w.contact_count()) / n, static_cast<double>(pairs) / n, setup,
-          w.settings().parallel_blocks);
+          w.settings().parallel_blocks, hertz ? "hertz-mindlin" : "linear");
     }
     for (const bool bonded : {false, true}) {
       if ((bonded && which == "unbonded") || (!bonded && which == "bonded")) continue;
@@ -175,7 +190,7 @@ int main(int argc, char** argv) {
         double ke = 0.0;
         for (int r = 0; r < runs; ++r) {
           const auto s0 = std::chrono::steady_clock::now();
-          World w = make_world(pack, t, bonded, blocks);
+          World w = make_world(pack, t, bonded, blocks, hertz);
           setups.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
           bonds = w.bonds().size();
           const double c0 = cpu_seconds();

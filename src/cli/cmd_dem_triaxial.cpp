@@ -235,21 +235,6 @@ std::string utc_now() {
   return buf;
 }
 
-void write_material_file(const std::string& path, const std::vector<dem::Material>& set,
-                         const std::string& header) {
-  auto f = fmt::output_file(path);
-  f.print("{}", header);
-  for (const dem::Material& m : set) {
-    f.print("\n[{}]\n", m.name);
-    f.print("density = {}\ncontact_modulus = {}\nkn_factor = {}\nks_factor = {}\nfriction = {}\n", m.density,
-            m.contact_modulus, m.kn_factor, m.ks_factor, m.friction);
-    f.print("bond_modulus = {}\nbond_kn_factor = {}\nbond_ks_factor = {}\n", m.bond_modulus, m.bond_kn_factor,
-            m.bond_ks_factor);
-    f.print("bond_tensile_strength = {}\nbond_shear_strength = {}\nbond_radius_multiplier = {}\n",
-            m.bond_tensile_strength, m.bond_shear_strength, m.bond_radius_multiplier);
-  }
-}
-
 void run_dem_calibrate(const CalibrateOptions& o) {
   LoadedTriaxial cfg = read_triaxial_config(o.config);
   if (o.threads >= 0) cfg.spec.threads = o.threads;
@@ -309,7 +294,7 @@ void run_dem_calibrate(const CalibrateOptions& o) {
       res.converged ? "converged" : "NOT converged", gpa(res.young_modulus), res.poisson_ratio, o.config);
   const std::string mat_out =
       o.material_out.empty() ? fmt::format("calibrated-E{}.mat", o.target_gpa) : o.material_out;
-  write_material_file(mat_out, set, header);
+  dem::save_materials(mat_out, set, header);
   fmt::print("wrote {}\n", mat_out);
   if (!o.out.empty()) {
     const std::filesystem::path dir = o.out;

@@ -1,0 +1,56 @@
+// Internal to dem_engine: the channel cell's shared parts (scenario_channel_cell.cpp runs the stages,
+// channel_cell_build.cpp builds the plates, channel_cell_measure.cpp measures). Geometry and
+// measurements are documented in scenario_channel_cell.hpp.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem_engine/scenario_channel_cell.hpp"
+#include "dem_engine/world.hpp"
+
+namespace chanfrac::dem::channel_cell {
+
+inline constexpr std::uint16_t kRock = 0;
+inline constexpr std::uint16_t kProppant = 1;
+
+/// Everything the stages need to measure the cell.
+struct Cell {
+  double l = 0.0;  ///< cell side
+  double a = 0.0;  ///< lattice constant
+  double r = 0.0;  ///< pillar radius (mould)
+  std::size_t top_wall = 0, bottom_wall = 0;
+  std::size_t proppant_first = 0, proppant_count = 0;
+  std::vector<std::size_t> top_surface, bottom_surface;  ///< tracked plate faces
+  std::size_t top_plate_first = 0, top_plate_count = 0;
+  double requested_sphere_radius = 0.0;
+
+  [[nodiscard]] double wrap(double v) const { return v - l * std::round(v / l); }
+  [[nodiscard]] bool is_proppant(std::size_t i) const {
+    return i >= proppant_first && i < proppant_first + proppant_count;
+  }
+};
+
+/// The faces of the two plates meet over the pillar footprint (measure()).
+class PlatesTouch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws std::invalid_argument "channel cell: <field> = <value> must be <range>".
+[[noreturn]] void bad(const std::string& field, double value, const std::string& range);
+
+/// Adds one plate (a bonded BCC slab of L layers) with its back layer glued to `wall` and its face
+/// (the layer towards the pillar) tracked. `face_up`: the face is the top layer (bottom plate).
+void add_plate(World& world, const ChannelCellSpec& spec, Cell& c, double z_lo, double z_hi, bool face_up,
+               std::size_t wall);
+
+/// All per-stage measurements except the loading bookkeeping (stress, steps, convergence). Throws
+/// PlatesTouch when the faces meet over the pillar.
+void measure(const World& world, const Cell& c, ChannelCellStage& s);
+
+}  // namespace chanfrac::dem::channel_cell
