@@ -10,9 +10,10 @@ add_library(dem_engine STATIC
   step.cpp
   walls.cpp
   world.cpp
+  world_measure.cpp
   vtk.cpp)
 # Specimen builders, measurements and scenarios (one line each):
-target_sources(dem_engine PRIVATE specimen.cpp)
+target_sources(dem_engine PRIVATE specimen.cpp specimen_pack.cpp)
 target_sources(dem_engine PRIVATE measure.cpp)
 target_sources(dem_engine PRIVATE scenario_channel_cell.cpp channel_cell_build.cpp channel_cell_measure.cpp)
 target_sources(dem_engine PRIVATE scenario_triaxial.cpp)

@@ -81,6 +81,18 @@ ContactSetup make_wall_contact(const Material& a, double radius_a, double wall_k
   return f > 0.0 ? f : 0.0;
 }
 
+/// Coulomb limit of a shear force F_s = (fx, fy, fz): if |F_s| > μ F_n = mu_fn, F_s ← F_s μ F_n/|F_s| and
+/// true (sliding), else F_s unchanged and false.
+[[gnu::always_inline]] inline bool coulomb_cap(double& fx, double& fy, double& fz, double mu_fn) {
+  const double t2 = fx * fx + fy * fy + fz * fz;
+  if (!(t2 > mu_fn * mu_fn)) return false;
+  const double s = t2 > 0.0 ? mu_fn / std::sqrt(t2) : 0.0;
+  fx *= s;
+  fy *= s;
+  fz *= s;
+  return true;
+}
+
 /// Linear frictional contact (PFC linear model; LAMMPS gran/hooke/history dashpots), one step:
 ///   F_n = max(0, k_n δ − m* γ_n v_n)                                       (normal, no tension)
 ///   h ← rotate_into_plane(h, spin Δt) − k_s v_t Δt                         (shear spring, force on B)
@@ -96,13 +108,7 @@ ContactSetup make_wall_contact(const Material& a, double radius_a, double wall_k
   hy -= ksdt * g.ty;
   hz -= ksdt * g.tz;
   double fx = hx - c.damp_t * g.tx, fy = hy - c.damp_t * g.ty, fz = hz - c.damp_t * g.tz;
-  const double t2 = fx * fx + fy * fy + fz * fz;
-  const double mu_fn = c.mu * fn;
-  if (t2 > mu_fn * mu_fn) {
-    const double s = t2 > 0.0 ? mu_fn / std::sqrt(t2) : 0.0;
-    fx *= s;
-    fy *= s;
-    fz *= s;
+  if (coulomb_cap(fx, fy, fz, c.mu * fn)) {
     hx = fx + c.damp_t * g.tx;
     hy = fy + c.damp_t * g.ty;
     hz = fz + c.damp_t * g.tz;
@@ -130,18 +136,10 @@ ContactSetup make_wall_contact(const Material& a, double radius_a, double wall_k
   hz += g.tz * dt;
   double fx = -a * (c.ks * hx + c.damp_t * g.tx), fy = -a * (c.ks * hy + c.damp_t * g.ty),
          fz = -a * (c.ks * hz + c.damp_t * g.tz);
-  const double t2 = fx * fx + fy * fy + fz * fz;
-  const double mu_fn = c.mu * fn;
-  if (t2 > mu_fn * mu_fn) {
-    const double s = t2 > 0.0 ? mu_fn / std::sqrt(t2) : 0.0;
-    fx *= s;
-    fy *= s;
-    fz *= s;
-    if (c.ks > 0.0 && a > 0.0) {
-      hx = -(fx / a + c.damp_t * g.tx) / c.ks;
-      hy = -(fy / a + c.damp_t * g.ty) / c.ks;
-      hz = -(fz / a + c.damp_t * g.tz) / c.ks;
-    }
+  if (coulomb_cap(fx, fy, fz, c.mu * fn) && c.ks > 0.0 && a > 0.0) {
+    hx = -(fx / a + c.damp_t * g.tx) / c.ks;
+    hy = -(fy / a + c.damp_t * g.ty) / c.ks;
+    hz = -(fz / a + c.damp_t * g.tz) / c.ks;
   }
   h = {hx, hy, hz};
   contact_point_force(g, fn, fx, fy, fz, out);

@@ -49,12 +49,7 @@ inline void accumulate(Acc* acc, std::uint32_t i, std::uint32_t j, const PairFor
   a.t[0] += r.ti.x;
   a.t[1] += r.ti.y;
   a.t[2] += r.ti.z;
-  b.f[0] += r.f.x;
-  b.f[1] += r.f.y;
-  b.f[2] += r.f.z;
-  b.t[0] += r.tj.x;
-  b.t[1] += r.tj.y;
-  b.t[2] += r.tj.z;
+  b.add(r.f, r.tj);
 }
 
 inline void add_out(Acc& a, const PairOut& o, bool as_j) {

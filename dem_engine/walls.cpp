@@ -44,13 +44,7 @@ void World::Impl::wall_forces() {
     s.fx = out.f.x;
     s.fy = out.f.y;
     s.fz = out.f.z;
-    Acc& a = acc[i];
-    a.f[0] += out.f.x;
-    a.f[1] += out.f.y;
-    a.f[2] += out.f.z;
-    a.t[0] += out.tj.x;
-    a.t[1] += out.tj.y;
-    a.t[2] += out.tj.z;
+    acc[i].add(out.f, out.tj);
     st.force -= out.f;
     st.stiffness_sum += contact_normal_stiffness(c.model, c.c, overlap);
     ++st.contacts;

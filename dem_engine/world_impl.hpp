@@ -46,6 +46,14 @@ using KinRec = SphereKin;
 /// Per-particle force/torque accumulator of the current step (AoS).
 struct Acc {
   double f[3], t[3];
+  void add(const Vec3& force, const Vec3& torque) {
+    f[0] += force.x;
+    f[1] += force.y;
+    f[2] += force.z;
+    t[0] += torque.x;
+    t[1] += torque.y;
+    t[2] += torque.z;
+  }
 };
 
 struct World::Impl {

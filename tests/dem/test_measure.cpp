@@ -228,3 +228,34 @@ TEST_CASE("union porosity: overlapping simple cubic lattice counts each overlap 
   CHECK(uni.mean > lens.mean);
   CHECK_THROWS_AS(measure_union_porosity(w, spheres, {}, 1), std::invalid_argument);
 }
+
+TEST_CASE("union porosity in a periodic box: a sphere across the x and y boundaries sees every image") {
+  // Simple cubic lattice (r = 0.575 a) filling a box periodic in x and y; the union porosity of a sphere
+  // straddling the periodic boundaries equals that of the same sphere moved by whole periods inside.
+  const double a = 2e-3, r = 0.575 * a;
+  const int n = 8;
+  Material m;
+  m.name = "m";
+  m.contact_modulus = 1e8;
+  m.bond_modulus = 1e8;
+  WorldSettings s;
+  s.box.lo = {0.0, 0.0, -10.0 * a};
+  s.box.hi = {n * a, n * a, 10.0 * a};
+  s.box.periodic = {true, true, false};
+  World w(s, {m});
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = -n; k <= n; ++k) w.add_particle({(i + 0.5) * a, (j + 0.5) * a, k * a}, r, 0);
+    }
+  }
+  const double rm = 2.5 * a;
+  const Vec3 inner{4.3 * a, 3.6 * a, 0.2 * a};
+  const auto at = [&](const Vec3& c) { return measure_union_porosity(w, {{c, rm}}, {}, 24).mean; };
+  const double ref = at(inner);
+  CHECK(at(inner - Vec3{4.0 * a, 4.0 * a, 0.0}) == doctest::Approx(ref).epsilon(1e-12));  // across lo
+  CHECK(at(inner + Vec3{4.0 * a, 5.0 * a, 0.0}) == doctest::Approx(ref).epsilon(1e-12));  // across hi
+  const double sphere = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  CHECK(ref == doctest::Approx(1.0 - (sphere - 3.0 * sphere_intersection_volume(r, r, a)) / (a * a * a))
+                   .epsilon(0.03));
+  CHECK_THROWS_AS(measure_union_porosity(w, {{inner, 0.6 * n * a}}, {}, 16), std::invalid_argument);
+}
