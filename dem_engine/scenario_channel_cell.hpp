@@ -22,14 +22,15 @@
 //     h0 on z ∈ [0, h0]) of radii uniform in [r_min, r_max] at the solid fraction φ0 = c / (ρ_s h0)
 //     (c the areal proppant mass over the pillar footprint, DESIGN.md §5), bonded where the gap is
 //     below `bond_gap_ratio` × mean radius (install_bonds, proppant–proppant only); the mould is gone
-//     when the spheres enter the cell. Rock–proppant contacts are unbonded linear contacts.
+//     when the spheres enter the cell. Rock–proppant contacts are unbonded (linear unless both materials
+//     are Hertz–Mindlin, pair_contact_model).
 //
 // Loading: for each stage target σ_k the top platen's normal velocity follows a PFC-style stress servo
-// v = α (σ_k l² − F̄) / (Σ k_n Δt), clamped to ±platen_max_speed, where F̄ is the force of the proppant
-// on the top plate (sampled every 5 steps, averaged exponentially over 20 steps) and Σ k_n the sum of
-// the normal stiffnesses of those touching contacts (with none the platen closes at the speed limit);
-// the velocity changes by at most max_speed/100 per step. The servo acts on the pillar's force, not
-// on the platen's, and is smoothed, because the glued rock plate vibrates with a period of a few steps
+// (SmoothedForceServo of servo.hpp) v = α (σ_k l² − F̄) / (Σ k_n Δt), clamped to ±platen_max_speed, where F̄ is
+// the force of the proppant on the top plate (sampled every 5 steps, averaged exponentially over 20 steps)
+// and Σ k_n the sum of the normal stiffnesses of those touching contacts (with none the platen closes at the
+// speed limit); the velocity changes by at most max_speed/100 per step. The servo acts on the pillar's force,
+// not on the platen's, and is smoothed, because the glued rock plate vibrates with a period of a few steps
 // and a servo fed by the platen force excites that vibration and locks into it (observed: ±20 MPa
 // limit cycles). (The World's built-in servo divides by Σ k of the platen's own contacts, i.e. the rock
 // lattice, ~10⁴ × the pillar's stiffness: far too slow here.) Every `check_interval` steps the stage is
@@ -53,12 +54,12 @@
 //     requested radius 7 × mean proppant radius) in the slab between the highest upper extreme of the
 //     bottom surface particles and the lowest lower extreme of the top surface particles within the
 //     pillar footprint (ρ ≤ r), so no sphere reaches into a plate at the current aperture; solid =
-//     proppant particles only. `porosity` is the void fraction of the particle union: the share of a
-//     regular grid of 16 points per sphere diameter (≈ 2145 points per sphere) that lies inside no
-//     proppant particle, mean over the spheres. The paper's proppant (E_c = 85 MPa) overlaps by tens
-//     of percent of a diameter at pillar stresses of 50–130 MPa, where the lens-volume sum
-//     (measure_porosity, exact sphere–sphere intersections, overlaps counted twice) goes negative;
-//     it is kept as `porosity_lens`. Both agree for small overlaps (to the grid's ~1 % resolution);
+//     proppant particles only. `porosity` is the void fraction of the particle union
+//     (measure_union_porosity): the share of a regular grid of 16 points per sphere diameter (≈ 2145 points
+//     per sphere) that lies inside no proppant particle, mean over the spheres. The paper's proppant (E_c =
+//     85 MPa) overlaps by tens of percent of a diameter at pillar stresses of 50–130 MPa, where the
+//     lens-volume sum (measure_porosity, exact sphere–sphere intersections, overlaps counted twice) goes
+//     negative; it is kept as `porosity_lens`. Both agree for small overlaps (to the grid's ~1 % resolution);
 //   - channel aperture w_f: mean over the tracked surface particles of the top plate's lower surface
 //     within 0.51 a of the cell boundary lines (distance to x = ±l/2 or y = ±l/2) of (z − R), minus the
 //     same mean of (z + R) over the bottom plate's upper surface ("far ends of the plate", paper §3.2);
