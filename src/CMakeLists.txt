@@ -3,6 +3,8 @@ set(CHANFRAC_SRC_INCLUDE ${PROJECT_SOURCE_DIR}/src)
 
 add_library(model STATIC model/conductivity.cpp model/mesh.cpp model/pulse.cpp model/gsl.cpp)
 target_include_directories(model PUBLIC ${CHANFRAC_SRC_INCLUDE})
+# Eq. 5's one home is the std-only inline header dem_engine/cell_geometry.hpp: its include path, no link.
+target_include_directories(model PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(model PRIVATE chanfrac_warnings chanfrac_options GSL::gsl)
 
 # text: "did you mean" suggestions (edit distance) for the CLI and for library messages.

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem_engine/cell_geometry.hpp"
 #include "model/gsl.hpp"
 #include "model/require.hpp"
 
@@ -17,15 +18,16 @@ namespace {
 constexpr double pi = std::numbers::pi;
 }  // namespace
 
+// Eq. 5 has one home, dem_engine/cell_geometry.hpp (std-only, inline), shared with the DEM scenario.
+// The analytical model admits the open interval only: at r/l = 1/2 the channels vanish.
 double tau_from_r_over_l(double r_over_l) {
   detail::require_open("r/l", r_over_l, 0.0, 0.5);
-  const double area_fraction = pi * r_over_l * r_over_l;  // pillar footprint / cell area = t_p/t_tot
-  return area_fraction / (1.0 - area_fraction);
+  return dem::tau_from_r_over_l(r_over_l);
 }
 
 double r_over_l_from_tau(double tau) {
   detail::require_open("tau", tau, 0.0, tau_max);
-  return std::sqrt(tau / (pi * (1.0 + tau)));
+  return dem::r_over_l_from_tau(tau);
 }
 
 double pillar_permeability(double d_ave_m, double porosity) {
