@@ -11,6 +11,7 @@ add_library(dem_engine STATIC
 target_sources(dem_engine PRIVATE specimen.cpp)
 target_sources(dem_engine PRIVATE measure.cpp)
 target_sources(dem_engine PRIVATE scenario_channel_cell.cpp)
+target_sources(dem_engine PRIVATE channel_cell_config.cpp)
 target_sources(dem_engine PRIVATE scenario_triaxial.cpp)
 target_sources(dem_engine PRIVATE scenario_pillar.cpp)
 target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})

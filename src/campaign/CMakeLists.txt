@@ -1,7 +1,8 @@
 # campaign: plan expansion, per-point store, local pool and MPI runners, table assembly.
 # MPI is included in exactly one file (mpi_runner.cpp).
 find_package(Threads REQUIRED)
-add_library(campaign STATIC point.cpp plan.cpp store.cpp runner.cpp cost.cpp assemble.cpp channel_point.cpp)
+add_library(campaign STATIC point.cpp plan.cpp store.cpp runner.cpp cost.cpp assemble.cpp channel_point.cpp
+            cell_config.cpp)
 target_include_directories(campaign PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(campaign PUBLIC surrogate dem_engine Threads::Threads
                       PRIVATE chanfrac_warnings chanfrac_options chanfrac_version fmt::fmt tomlplusplus::tomlplusplus)

@@ -5,96 +5,25 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <limits>
 #include <stdexcept>
 
 #include "dem_engine/material_file.hpp"
 
 namespace chanfrac::campaign {
-namespace {
 
-/// One resolution key: allowed range (lo, hi] and how it sets the spec.
-struct Key {
-  const char* name;
-  double lo, hi;
-  bool integer;
-  std::function<void(dem::ChannelCellSpec&, double)> set;
-};
-
-const std::vector<Key>& keys() {
-  static const std::vector<Key> k = {
-      {"E_per_Ec", 0.0, 1e3, false, nullptr},  // handled with the point's E
-      {"pillar_radius_mm", 0.0, 1e3, false, [](auto& s, double v) { s.pillar_radius = v * 1e-3; }},
-      {"pillar_height_mm", 0.0, 1e3, false, [](auto& s, double v) { s.pillar_height = v * 1e-3; }},
-      {"rock_radius_mm", 0.0, 100.0, false, [](auto& s, double v) { s.rock_radius = v * 1e-3; }},
-      {"plate_layers", 1.0, 100.0, true, [](auto& s, double v) { s.plate_layers = static_cast<int>(v); }},
-      {"fit_rock_to_cell", -1.0, 1.0, true, [](auto& s, double v) { s.fit_rock_to_cell = v != 0.0; }},
-      {"bond_gap_ratio", -1e-300, 1.0, false, [](auto& s, double v) { s.bond_gap_ratio = v; }},
-      {"damping", -1e-300, 0.99, false, [](auto& s, double v) { s.damping = v; }},
-      {"servo_tolerance", 0.0, 0.5, false, [](auto& s, double v) { s.servo_tolerance = v; }},
-      {"unbalanced_threshold", 0.0, 1.0, false, [](auto& s, double v) { s.unbalanced_threshold = v; }},
-      {"max_steps_per_stage", 0.0, 1e12, true,
-       [](auto& s, double v) { s.max_steps_per_stage = static_cast<std::size_t>(v); }},
-      {"check_interval", 0.0, 1e9, true,
-       [](auto& s, double v) { s.check_interval = static_cast<std::size_t>(v); }},
-      {"servo_relaxation", 0.0, 1.0, false, [](auto& s, double v) { s.servo_relaxation = v; }},
-      {"platen_max_speed_m_s", 0.0, 1e3, false, [](auto& s, double v) { s.platen_max_speed = v; }},
-      {"density_scaling", -1.0, 1.0, true, [](auto& s, double v) { s.density_scaling = v != 0.0; }},
-      {"timestep_safety", 0.0, 1.0, false, [](auto& s, double v) { s.timestep_safety = v; }},
-      {"threads", -1.0, 256.0, true, [](auto& s, double v) { s.threads = static_cast<int>(v); }},
-      {"pack_growth_stages", 0.0, 1e4, true,
-       [](auto& s, double v) { s.pack_growth_stages = static_cast<int>(v); }},
-      {"pack_relax_ratio", 0.0, 1.0, false, [](auto& s, double v) { s.pack_relax_ratio = v; }},
-      {"pack_max_steps_per_stage", 0.0, 1e12, true,
-       [](auto& s, double v) { s.pack_max_steps_per_stage = static_cast<std::size_t>(v); }},
-      {"pack_max_final_steps", 0.0, 1e12, true,
-       [](auto& s, double v) { s.pack_max_final_steps = static_cast<std::size_t>(v); }},
-  };
-  return k;
-}
-
-const Key* find_key(const std::string& name) {
-  for (const Key& k : keys()) {
-    if (name == k.name) return &k;
-  }
-  return nullptr;
-}
-
-std::string key_list() {
-  std::string out;
-  for (const Key& k : keys()) out += (out.empty() ? "" : ", ") + std::string(k.name);
-  return out;
-}
-
-}  // namespace
-
-const std::vector<std::string>& channel_resolution_keys() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const Key& k : keys()) n.emplace_back(k.name);
-    return n;
-  }();
-  return names;
-}
-
-void check_resolution(const std::map<std::string, double>& resolution, const std::string& source) {
+void check_resolution(const std::map<std::string, dem::CellValue>& resolution, const std::string& source) {
+  dem::ChannelCellConfig scratch;
   for (const auto& [name, v] : resolution) {
-    const Key* k = find_key(name);
-    if (k == nullptr) {
-      throw std::invalid_argument(
-          fmt::format("{}: resolution.{} is not a known key (known: {})", source, name, key_list()));
-    }
-    if (!(v > k->lo && v <= k->hi) || (k->integer && v != std::round(v))) {
-      throw std::invalid_argument(
-          fmt::format("{}: resolution.{} = {} is outside the allowed range ({}, {}]{}", source, name, v,
-                      k->lo, k->hi, k->integer ? " (a whole number)" : ""));
+    try {
+      dem::apply_channel_cell_key(scratch, name, v, dem::CellReader::campaign);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{}: resolution.{}", source, e.what()));
     }
   }
-  if (resolution.find("E_per_Ec") == resolution.end()) {
+  if (resolution.find("rock.E_per_Ec") == resolution.end()) {
     throw std::invalid_argument(fmt::format(
-        "{}: required key resolution.E_per_Ec is missing (the rock's macroscopic E over its contact modulus "
-        "E_c, from the triaxial calibration; E_c = E / E_per_Ec)",
+        "{}: required key resolution.rock.E_per_Ec is missing (the rock's macroscopic E over its contact "
+        "modulus E_c, from the triaxial calibration; E_c = E / E_per_Ec)",
         source));
   }
 }
@@ -102,21 +31,20 @@ void check_resolution(const std::map<std::string, double>& resolution, const std
 dem::ChannelCellSpec channel_cell_spec(const PointSpec& point, const dem::Material& rock,
                                        const dem::Material& proppant, const std::string& source) {
   check_resolution(point.resolution, source);
-  dem::ChannelCellSpec s;
-  s.rock = rock;
-  s.proppant = proppant;
-  for (const auto& [name, v] : point.resolution) {
-    const Key* k = find_key(name);
-    if (k->set) k->set(s, v);
-  }
-  s.tau = point.tau;
-  s.proppant_r_min = 0.5 * point.d_min_m;
-  s.proppant_r_max = 0.5 * point.d_max_m;
-  s.concentration = point.concentration_kg_m2;
-  s.rock_contact_modulus = point.modulus_Pa / point.resolution.at("E_per_Ec");
-  s.stages = point.stages_Pa;
-  s.seed = point.seed;
-  return s;
+  dem::ChannelCellConfig c;
+  for (const auto& [name, v] : point.resolution)
+    dem::apply_channel_cell_key(c, name, v, dem::CellReader::campaign);
+  // The point's coordinates, set in SI as the plan gives them (the keys' edge units would round).
+  c.spec.rock = rock;
+  c.spec.proppant = proppant;
+  c.spec.tau = point.tau;
+  c.spec.proppant_r_min = 0.5 * point.d_min_m;
+  c.spec.proppant_r_max = 0.5 * point.d_max_m;
+  c.spec.concentration = point.concentration_kg_m2;
+  c.rock_modulus = point.modulus_Pa;
+  c.spec.stages = point.stages_Pa;
+  c.spec.seed = point.seed;
+  return dem::finish_channel_cell(c);
 }
 
 PointResult point_result(const dem::ChannelCellResult& r) {

@@ -3,17 +3,13 @@
 // It maps a PointSpec (mesh diameters, concentration, E, τ, seed, stages, resolution map) onto
 // dem::ChannelCellSpec and the scenario's per-stage measurements onto StageRecords.
 //
-// The plan's [resolution] keys, each mapped by name (units in the names; every key optional except
-// E_per_Ec; defaults are dem::ChannelCellSpec's):
-//   E_per_Ec                 measured ratio of the rock's macroscopic E to its contact modulus E_c
-//                            (triaxial calibration, DESIGN.md §5): E_c = E / E_per_Ec, and the rock
-//                            bond modulus is scaled by the same factor. Required.
-//   pillar_radius_mm, pillar_height_mm, rock_radius_mm, plate_layers, fit_rock_to_cell (0/1),
-//   bond_gap_ratio, damping, servo_tolerance, unbalanced_threshold, max_steps_per_stage,
-//   check_interval, servo_relaxation, platen_max_speed_m_s, density_scaling (0/1), timestep_safety,
-//   threads, pack_growth_stages, pack_relax_ratio, pack_max_steps_per_stage, pack_max_final_steps.
-// An unknown key is an error naming the plan file and the key. Materials (rock, proppant) come from the
-// plan's material file (Plan::materials, paper Tables 1 and 2).
+// The plan's [resolution] keys are the channel-cell config keys (dem_engine/channel_cell_config.hpp,
+// the same names as in `chanfrac dem cell` configs, e.g. [resolution.rock] radius_mm = 0.5), except
+// those a campaign sets from its plan (the axes, seeds and material file: CellKeyScope::cell_only).
+// rock.E_per_Ec is required: the rock's contact modulus is E_c = E / E_per_Ec for the point's E (the
+// triaxial calibration, DESIGN.md §5), and the rock bond modulus is scaled by the same factor. An
+// unknown, renamed or misplaced key is an error naming the plan file and the key. Materials (rock,
+// proppant) come from the plan's material file (Plan::materials, paper Tables 1 and 2).
 // Stage records: σ_k, the pillar void fraction, w_f, aperture at the pillar, pillar height and radius,
 // cumulative proppant-bond tensile and shear failures, unbalanced ratio, steps, converged.
 #include <string>
@@ -21,17 +17,16 @@
 
 #include "campaign/plan.hpp"
 #include "campaign/point.hpp"
+#include "dem_engine/channel_cell_config.hpp"
 #include "dem_engine/material.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 
 namespace chanfrac::campaign {
 
-/// The resolution keys channel_cell_spec() understands.
-const std::vector<std::string>& channel_resolution_keys();
-
-/// Throws std::invalid_argument "<source>: resolution.<key> ..." for an unknown key, a missing
-/// E_per_Ec or a value outside its range (checked again by dem::validate when the point runs).
-void check_resolution(const std::map<std::string, double>& resolution, const std::string& source);
+/// Throws std::invalid_argument "<source>: resolution.<key> ..." for an unknown, renamed or axis key,
+/// a missing rock.E_per_Ec or a value outside its range (checked again by dem::validate when the
+/// point runs).
+void check_resolution(const std::map<std::string, dem::CellValue>& resolution, const std::string& source);
 
 /// The channel-cell spec of one point (rock E_c from the target E via E_per_Ec).
 dem::ChannelCellSpec channel_cell_spec(const PointSpec& point, const dem::Material& rock,

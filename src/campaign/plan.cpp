@@ -11,6 +11,8 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "campaign/cell_toml.hpp"
 #include "surrogate/table.hpp"
 
 namespace chanfrac::campaign {
@@ -376,8 +378,19 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   }
 
   if (const toml::node* res = root.get("resolution")) {
-    for (auto&& [k, v] : c.table(*res, "resolution")) {
-      p.resolution[std::string(k.str())] = c.number(v, "resolution." + std::string(k.str()));
+    // Channel-cell keys (old names included) are checked here, with their line; the channel-cell
+    // runner rejects any other key (channel_point.hpp), test runners take keys of their own.
+    dem::ChannelCellConfig scratch;
+    for (CellEntry& e : flatten_cell_toml(c.table(*res, "resolution"), source, "")) {
+      if (dem::find_channel_cell_key(e.name) != nullptr ||
+          dem::find_renamed_channel_cell_key(e.name) != nullptr) {
+        try {
+          dem::apply_channel_cell_key(scratch, e.name, e.value, dem::CellReader::campaign);
+        } catch (const std::invalid_argument& err) {
+          throw std::invalid_argument(fmt::format("{}:{}: resolution.{}", source, e.line, err.what()));
+        }
+      }
+      p.resolution[e.name] = std::move(e.value);
     }
   }
   return p;

@@ -28,8 +28,9 @@
 //   mesh = ["30/50"]                        #   run first, in the order of the [[priority]] tables
 //   modulus_GPa = [32, 40]                  #   (keys: mesh, concentration_kg_m2, modulus_GPa, tau;
 //                                           #   values must be on the axes); the table does not change
-//   [resolution]                            # named numbers handed to the point runner verbatim
-//   rock_radius_mm = 0.5
+//   [resolution.rock]                       # DEM settings handed to the point runner by name: the keys
+//   radius_mm = 0.5                         #   of `chanfrac dem cell` configs (dem_engine/
+//                                           #   channel_cell_config.hpp), flattened ("rock.radius_mm")
 //
 // Every validation error is a std::invalid_argument whose message names the file, the key, the value and
 // the allowed range, e.g. "ci.toml:12: axes.tau[1] = 4 is outside the allowed range (0, 3.6598)".
@@ -75,9 +76,9 @@ struct Plan {
   std::vector<double> tau;        ///< nominal τ values, strictly increasing
   std::vector<double> stages_Pa;  ///< closure-stress stages, strictly increasing
   std::vector<std::uint64_t> seeds;
-  std::map<std::string, double> resolution;
-  bool trim_table = false;            ///< write output trimmed to the valid axis values
-  std::filesystem::path output_grid;  ///< with trim_table: also the full plan grid (mask) here
+  std::map<std::string, dem::CellValue> resolution;  ///< flattened names ("rock.radius_mm")
+  bool trim_table = false;                           ///< write output trimmed to the valid axis values
+  std::filesystem::path output_grid;                 ///< with trim_table: also the full plan grid (mask) here
   /// With trim_table: a pattern holding "{mesh}"; per mesh a fully valid sub-grid that holds it
   /// (per_mesh_file).
   std::string output_per_mesh;

@@ -1,7 +1,11 @@
-// PointSpec::key(): a stable, file-name-safe identity built from the point's coordinates.
+// PointSpec::key(): a stable, file-name-safe identity built from the point's coordinates; the
+// resolution's canonical text for the spec hash.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <map>
 #include <string>
+#include <variant>
 
 #include "campaign/point.hpp"
 
@@ -28,6 +32,23 @@ std::string num(double v) { return safe(fmt::format("{:.9g}", v)); }
 std::string PointSpec::key() const {
   return fmt::format("m{}_c{}_E{}_t{}_s{}", safe(mesh), num(concentration_kg_m2), num(modulus_Pa / 1e9),
                      num(tau), seed);
+}
+
+std::string resolution_hash_text(const std::map<std::string, dem::CellValue>& resolution) {
+  std::map<std::string, std::string> canon;
+  for (const auto& [name, value] : resolution) {
+    const dem::CellKey* k = dem::find_channel_cell_key(name);
+    std::string v;
+    if (const auto* x = std::get_if<double>(&value)) v = fmt::format("{:a}", *x);
+    if (const auto* b = std::get_if<bool>(&value)) v = fmt::format("{:a}", *b ? 1.0 : 0.0);
+    if (const auto* s = std::get_if<std::string>(&value)) v = fmt::format("\"{}\"", *s);
+    if (const auto* xs = std::get_if<std::vector<double>>(&value))
+      v = fmt::format("{:a}", fmt::join(*xs, ";"));
+    canon[std::string(k != nullptr && !k->old_name.empty() ? k->old_name : std::string_view(name))] = v;
+  }
+  std::string out;
+  for (const auto& [name, v] : canon) out += fmt::format("{}:{},", name, v);
+  return out;
 }
 
 }  // namespace chanfrac::campaign

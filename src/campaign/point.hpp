@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "dem_engine/channel_cell_config.hpp"
+
 namespace chanfrac::campaign {
 
 /// Revision of the DEM model behind a point, part of its spec hash, so a stored point computed by code
@@ -24,10 +26,18 @@ struct PointSpec {
   double modulus_Pa = 0;  ///< target rock E
   double tau = 0;         ///< nominal τ from the plan
   std::uint64_t seed = 0;
-  std::vector<double> stages_Pa;             ///< closure stresses at which to record, increasing
-  std::map<std::string, double> resolution;  ///< DEM resolution settings from the plan, by name
+  std::vector<double> stages_Pa;  ///< closure stresses at which to record, increasing
+  /// DEM resolution settings from the plan's [resolution], by flattened key name ("rock.radius_mm";
+  /// dem_engine/channel_cell_config.hpp), values as read.
+  std::map<std::string, dem::CellValue> resolution;
   std::string key() const;  ///< stable file-name-safe identity, e.g. "m20-40_c8_E32_t0.75_s1"
 };
+
+/// The resolution as the spec hash sees it (store.hpp spec_hash): "name:value," per key in name order,
+/// each key under its old plan name where it has one (dem::CellKey::old_name, so points stored before
+/// the one naming keep their hash), numbers and flags (1/0) as exact hex floats, texts quoted, lists
+/// as hex floats joined by ';'.
+std::string resolution_hash_text(const std::map<std::string, dem::CellValue>& resolution);
 
 /// What the DEM records at one stress stage (SI).
 struct StageRecord {

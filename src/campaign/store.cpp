@@ -165,8 +165,7 @@ std::uint64_t spec_hash(const PointSpec& s) {
                                   s.d_min_m, s.d_max_m, s.concentration_kg_m2, s.modulus_Pa, s.tau, s.seed);
   for (double st : s.stages_Pa) canon += fmt::format("{:a},", st);
   canon += fmt::format("\nmodel_revision={}", point_model_revision);
-  canon += "\nresolution=";
-  for (const auto& [k, v] : s.resolution) canon += fmt::format("{}:{:a},", k, v);
+  canon += "\nresolution=" + resolution_hash_text(s.resolution);
   return fnv1a(canon);
 }
 

@@ -1,10 +1,10 @@
 // `chanfrac dem cell CONFIG [--out DIR] [--vtk] [--threads N]`: one channel-cell DEM run (paper Fig. 3,
-// dem_engine/scenario_channel_cell.hpp) from a TOML config (data/dem/cell-*.toml documents the keys).
-// Prints the cell, its cost and one line per stress stage; --out writes stages.csv, profile.csv and
-// cell.json; --vtk also writes particle and bond snapshots per stage (ParaView) into DIR.
+// dem_engine/scenario_channel_cell.hpp) from a TOML config (campaign/cell_config.hpp reads it;
+// data/dem/cell-ci.toml documents the keys). Prints the cell, its cost and one line per stress stage; --out
+// writes stages.csv, profile.csv and cell.json; --vtk also writes particle and bond snapshots per stage
+// (ParaView) into DIR.
 #include <fmt/core.h>
 #include <fmt/os.h>
-#include <toml++/toml.h>
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -18,12 +18,11 @@
 #include <string_view>
 #include <vector>
 
+#include "campaign/cell_config.hpp"
 #include "cli/json.hpp"
 #include "commands.hpp"
-#include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/vtk.hpp"
-#include "toml_reader.hpp"
 
 namespace chanfrac::cli {
 namespace {
@@ -35,139 +34,12 @@ struct DemCellOptions {
   int threads = -1;  ///< -1 = from the config
 };
 
-/// The shared checked reader (ranges (lo, hi]) plus the stress-stage list of the cell config.
-class Config : public TomlReader {
- public:
-  Config(const toml::table& root, std::string source)
-      : TomlReader(root, std::move(source), TomlReader::Bounds::open_low) {}
-
-  /// Stress stages: an array of MPa values or a table {start, step, max} [MPa]; returned in Pa.
-  [[nodiscard]] std::vector<double> stages(const toml::table* t) const {
-    const std::string key = "loading.stress_MPa";
-    const toml::node* n = t == nullptr ? nullptr : t->get("stress_MPa");
-    if (n == nullptr) throw UserError{fmt::format("{}: required key {} is missing", source(), key)};
-    std::vector<double> out;
-    if (n->is_array()) {
-      for (const toml::node& e : *n->as_array()) {
-        if (!e.is_number()) fail(e, key, "entries must be numbers");
-        out.push_back(*e.value<double>() * 1e6);
-      }
-    } else if (n->is_table()) {
-      const toml::table& r = *n->as_table();
-      only_keys(r, key + ".", {"start", "step", "max"});
-      const auto start = number(&r, key + ".", "start", 0.0, 1e4);
-      const auto step = number(&r, key + ".", "step", 0.0, 1e4);
-      const auto max = number(&r, key + ".", "max", 0.0, 1e4);
-      if (!start || !step || !max) fail(*n, key, "needs start, step and max");
-      for (int k = 0;; ++k) {
-        const double v = *start + k * *step;
-        if (v > *max * (1.0 + 1e-12)) break;
-        out.push_back(v * 1e6);
-      }
-    } else {
-      fail(*n, key, "must be an array of MPa values or a table {start, step, max}");
-    }
-    return out;
-  }
-};
-
 dem::ChannelCellSpec read_config(const std::string& path) {
-  toml::table root;
   try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
+    return campaign::load_cell_config(path);
+  } catch (const std::invalid_argument& e) {
+    throw UserError{e.what()};
   }
-  const Config c(root, path);
-  c.only_keys(root, "",
-              {"seed", "threads", "materials", "rock_material", "proppant_material", "cell", "proppant",
-               "rock", "loading", "pack"});
-  dem::ChannelCellSpec s;
-  const toml::table* top = &root;
-  if (const auto v = c.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
-  if (const auto v = c.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
-
-  // Materials: a material file (paper Tables 1 and 2), path relative to the config file.
-  const auto set = dem::load_materials(c.material_file());
-  s.rock = dem::find_material(set, c.string(top, "rock_material").value_or("rock"));
-  s.proppant = dem::find_material(set, c.string(top, "proppant_material").value_or("proppant"));
-
-  const toml::table* cell = c.section("cell");
-  if (cell != nullptr) c.only_keys(*cell, "cell.", {"tau", "pillar_radius_mm", "pillar_height_mm"});
-  if (const auto v = c.number(cell, "cell.", "tau", 0.0, 3.67)) s.tau = *v;
-  if (const auto v = c.number(cell, "cell.", "pillar_radius_mm", 0.0, 1000.0)) s.pillar_radius = *v * 1e-3;
-  if (const auto v = c.number(cell, "cell.", "pillar_height_mm", 0.0, 1000.0)) s.pillar_height = *v * 1e-3;
-
-  const toml::table* prop = c.section("proppant");
-  if (prop != nullptr) {
-    c.only_keys(*prop, "proppant.",
-                {"radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
-  }
-  if (const auto v = c.number(prop, "proppant.", "radius_min_mm", 0.0, 100.0)) s.proppant_r_min = *v * 1e-3;
-  if (const auto v = c.number(prop, "proppant.", "radius_max_mm", 0.0, 100.0)) s.proppant_r_max = *v * 1e-3;
-  if (const auto v = c.number(prop, "proppant.", "concentration_kg_m2", 0.0, 1e3)) s.concentration = *v;
-  if (const auto v = c.number(prop, "proppant.", "bond_gap_ratio", -1e-300, 1.0)) s.bond_gap_ratio = *v;
-
-  const toml::table* rock = c.section("rock");
-  if (rock != nullptr) {
-    c.only_keys(
-        *rock, "rock.",
-        {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "modulus_GPa", "E_per_Ec"});
-  }
-  if (const auto v = c.number(rock, "rock.", "radius_mm", 0.0, 100.0)) s.rock_radius = *v * 1e-3;
-  if (const auto v = c.number(rock, "rock.", "plate_layers", 1.0, 100.0))
-    s.plate_layers = static_cast<int>(*v);
-  if (const auto v = c.boolean(rock, "rock.", "fit_to_cell")) s.fit_rock_to_cell = *v;
-  const auto ec = c.number(rock, "rock.", "contact_modulus_GPa", 0.0, 1e4);
-  const auto e = c.number(rock, "rock.", "modulus_GPa", 0.0, 1e4);
-  const auto ratio = c.number(rock, "rock.", "E_per_Ec", 0.0, 1e3);
-  if (ec && (e || ratio)) {
-    throw UserError{
-        fmt::format("{}: give either rock.contact_modulus_GPa or rock.modulus_GPa with rock.E_per_Ec", path)};
-  }
-  if (e.has_value() != ratio.has_value()) {
-    throw UserError{
-        fmt::format("{}: rock.modulus_GPa and rock.E_per_Ec go together (E_c = E / E_per_Ec)", path)};
-  }
-  if (ec) s.rock_contact_modulus = *ec * 1e9;
-  if (e) s.rock_contact_modulus = *e * 1e9 / *ratio;
-
-  const toml::table* load = c.section("loading");
-  if (load != nullptr) {
-    c.only_keys(
-        *load, "loading.",
-        {"stress_MPa", "servo_tolerance", "unbalanced_threshold", "max_steps_per_stage", "check_interval",
-         "servo_relaxation", "platen_max_speed_m_s", "damping", "density_scaling", "timestep_safety"});
-  }
-  s.stages = c.stages(load);
-  if (const auto v = c.number(load, "loading.", "servo_tolerance", 0.0, 0.5)) s.servo_tolerance = *v;
-  if (const auto v = c.number(load, "loading.", "unbalanced_threshold", 0.0, 1.0))
-    s.unbalanced_threshold = *v;
-  if (const auto v = c.number(load, "loading.", "max_steps_per_stage", 0.0, 1e12)) {
-    s.max_steps_per_stage = static_cast<std::size_t>(*v);
-  }
-  if (const auto v = c.number(load, "loading.", "check_interval", 0.0, 1e9))
-    s.check_interval = static_cast<std::size_t>(*v);
-  if (const auto v = c.number(load, "loading.", "servo_relaxation", 0.0, 1.0)) s.servo_relaxation = *v;
-  if (const auto v = c.number(load, "loading.", "platen_max_speed_m_s", 0.0, 1e3)) s.platen_max_speed = *v;
-  if (const auto v = c.number(load, "loading.", "damping", -1e-300, 0.99)) s.damping = *v;
-  if (const auto v = c.boolean(load, "loading.", "density_scaling")) s.density_scaling = *v;
-  if (const auto v = c.number(load, "loading.", "timestep_safety", 0.0, 1.0)) s.timestep_safety = *v;
-
-  const toml::table* pack = c.section("pack");
-  if (pack != nullptr) {
-    c.only_keys(*pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
-  }
-  if (const auto v = c.number(pack, "pack.", "growth_stages", 0.0, 1e4))
-    s.pack_growth_stages = static_cast<int>(*v);
-  if (const auto v = c.number(pack, "pack.", "relax_ratio", 0.0, 1.0)) s.pack_relax_ratio = *v;
-  if (const auto v = c.number(pack, "pack.", "max_steps_per_stage", 0.0, 1e12)) {
-    s.pack_max_steps_per_stage = static_cast<std::size_t>(*v);
-  }
-  if (const auto v = c.number(pack, "pack.", "max_final_steps", 0.0, 1e12)) {
-    s.pack_max_final_steps = static_cast<std::size_t>(*v);
-  }
-  return s;
 }
 
 double mm(double m) { return m * 1e3; }

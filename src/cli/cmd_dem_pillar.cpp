@@ -61,7 +61,7 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   } catch (const toml::parse_error& e) {
     throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
   }
-  const TomlReader r(root, path, TomlReader::Bounds::closed);
+  const TomlReader r(root, path);
   r.only_keys(root, "",
               {"seed", "threads", "materials", "proppant_material", "pillar", "proppant", "loading", "pack"});
   dem::PillarSpec s;

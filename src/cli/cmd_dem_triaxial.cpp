@@ -44,7 +44,7 @@ LoadedTriaxial read_triaxial_config(const std::string& path) {
   } catch (const toml::parse_error& e) {
     throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
   }
-  const TomlReader c(root, path, TomlReader::Bounds::closed);
+  const TomlReader c(root, path);
   c.only_keys(root, "",
               {"seed", "threads", "materials", "rock_material", "sample", "rock", "loading", "fit"});
   LoadedTriaxial out;

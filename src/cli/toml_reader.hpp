@@ -1,6 +1,7 @@
 #pragma once
-// Checked reading of the `chanfrac dem ...` TOML configs, shared by the scenario commands: every
-// error is a UserError naming the file, the line, the key and the allowed values or range.
+// Checked reading of the `chanfrac dem triaxial` and `dem pillar` TOML configs: every error is a
+// UserError naming the file, the line, the key and the allowed values or range (closed ranges [lo, hi]).
+// The channel-cell config has its own key table (campaign/cell_config.hpp), shared with campaign plans.
 #include <fmt/core.h>
 #include <toml++/toml.h>
 
@@ -17,12 +18,7 @@ namespace chanfrac::cli {
 
 class TomlReader {
  public:
-  /// How number() bounds its range: (lo, hi] or [lo, hi]; each command keeps the one its config
-  /// documentation states.
-  enum class Bounds { open_low, closed };
-
-  TomlReader(const toml::table& root, std::string source, Bounds bounds)
-      : root_(root), source_(std::move(source)), bounds_(bounds) {}
+  TomlReader(const toml::table& root, std::string source) : root_(root), source_(std::move(source)) {}
 
   [[nodiscard]] const std::string& source() const { return source_; }
 
@@ -50,7 +46,7 @@ class TomlReader {
     return n->as_table();
   }
 
-  /// Number at `key` of `t` if present, checked against the reader's range convention.
+  /// Number at `key` of `t` if present, checked against [lo, hi].
   [[nodiscard]] std::optional<double> number(const toml::table* t, const std::string& prefix,
                                              std::string_view key, double lo, double hi) const {
     if (t == nullptr) return std::nullopt;
@@ -59,13 +55,8 @@ class TomlReader {
     const std::string name = prefix + std::string(key);
     if (!n->is_number()) fail(*n, name, "must be a number");
     const double v = *n->value<double>();
-    if (bounds_ == Bounds::open_low) {
-      if (!(v > lo && v <= hi))
-        fail(*n, name, fmt::format("= {} is outside the allowed range ({}, {}]", v, lo, hi));
-    } else {
-      if (!(v >= lo && v <= hi))
-        fail(*n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
-    }
+    if (!(v >= lo && v <= hi))
+      fail(*n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
     return v;
   }
 
@@ -97,7 +88,6 @@ class TomlReader {
  private:
   const toml::table& root_;
   std::string source_;
-  Bounds bounds_;
 };
 
 }  // namespace chanfrac::cli

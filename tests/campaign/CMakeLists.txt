@@ -7,6 +7,7 @@ add_executable(campaign_driver campaign_driver.cpp)
 target_link_libraries(campaign_driver PRIVATE campaign_fake campaign chanfrac_warnings chanfrac_options)
 
 chanfrac_add_test(test_campaign SOURCES test_plan.cpp test_store.cpp test_runner.cpp test_resume.cpp test_channel_point.cpp test_cost.cpp
+                  test_cell_config.cpp
                   LIBS campaign campaign_fake model surrogate)
 target_compile_definitions(test_campaign PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>"
                            CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")

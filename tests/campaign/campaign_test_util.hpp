@@ -63,7 +63,7 @@ inline std::string small_plan(const fs::path& dir, const std::string& extra_reso
          "tau = [0.3, 0.75, 1.2]\n"
          "stress_MPa = { start = 10, step = 10, max = 50 }\n"
          "seeds = 2\n"
-         "[resolution]\nrock_radius_mm = 0.5\n" +
+         "[resolution]\nrock.radius_mm = 0.5\n" +
          extra_resolution;
 }
 

@@ -23,22 +23,22 @@ campaign::PointResult fake_result(const campaign::PointSpec& spec) {
   r.initial_bonds = std::round(1000.0 * spec.concentration_kg_m2 * (1.0 + jitter));
   double unconverged_above = std::numeric_limits<double>::infinity();
   if (auto it = spec.resolution.find("fake_unconverged_above_MPa"); it != spec.resolution.end()) {
-    unconverged_above = it->second * 1e6;
+    unconverged_above = std::get<double>(it->second) * 1e6;
   }
   double rock_failures_above = std::numeric_limits<double>::infinity();  // seed 2 only
   if (auto it = spec.resolution.find("fake_rock_failures_above_MPa");
       it != spec.resolution.end() && spec.seed == 2) {
-    rock_failures_above = it->second * 1e6;
+    rock_failures_above = std::get<double>(it->second) * 1e6;
   }
   double closed_above = std::numeric_limits<double>::infinity();  // τ below 0.5 only, like a crushed pillar
   if (auto it = spec.resolution.find("fake_closed_above_MPa");
       it != spec.resolution.end() && spec.tau < 0.5) {
-    closed_above = it->second * 1e6;
+    closed_above = std::get<double>(it->second) * 1e6;
   }
   double solid_above = std::numeric_limits<double>::infinity();  // seed 1 at τ below 0.5 only
   if (auto it = spec.resolution.find("fake_solid_above_MPa");
       it != spec.resolution.end() && spec.tau < 0.5 && spec.seed == 1) {
-    solid_above = it->second * 1e6;
+    solid_above = std::get<double>(it->second) * 1e6;
   }
   const double lambda_scale = spec.modulus_Pa / 1e3;  // σ at which the "aperture" would halve
   for (double s : spec.stages_Pa) {

@@ -32,7 +32,7 @@ surrogate::Table all_valid_table(const surrogate::Axes& ax) {
 
 const std::string ci_plan = std::string(CHANFRAC_SOURCE_DIR) + "/data/plans/ci.toml";
 
-std::string error_of(const std::map<std::string, double>& res) {
+std::string error_of(const std::map<std::string, dem::CellValue>& res) {
   try {
     check_resolution(res, "p.toml");
   } catch (const std::invalid_argument& e) {
@@ -49,28 +49,30 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   const dem::Material rock = dem::find_material(set, "rock");
   const dem::Material prop = dem::find_material(set, "proppant");
   PointSpec p = expand(plan).front();
-  p.resolution = {{"E_per_Ec", 4.0},
-                  {"pillar_radius_mm", 4.5},
-                  {"pillar_height_mm", 5.5},
-                  {"rock_radius_mm", 0.75},
-                  {"plate_layers", 4},
-                  {"fit_rock_to_cell", 1},
-                  {"bond_gap_ratio", 0.05},
-                  {"damping", 0.2},
-                  {"servo_tolerance", 0.01},
-                  {"unbalanced_threshold", 2e-3},
-                  {"max_steps_per_stage", 1234},
-                  {"check_interval", 50},
-                  {"servo_relaxation", 0.3},
-                  {"platen_max_speed_m_s", 0.25},
-                  {"density_scaling", 0},
-                  {"timestep_safety", 0.5},
-                  {"threads", 2},
-                  {"pack_growth_stages", 7},
-                  {"pack_relax_ratio", 5e-3},
-                  {"pack_max_steps_per_stage", 999},
-                  {"pack_max_final_steps", 777}};
-  CHECK(p.resolution.size() == channel_resolution_keys().size());  // the test covers every key
+  p.resolution = {{"rock.E_per_Ec", 4.0},
+                  {"cell.pillar_radius_mm", 4.5},
+                  {"cell.pillar_height_mm", 5.5},
+                  {"rock.radius_mm", 0.75},
+                  {"rock.plate_layers", 4.0},
+                  {"rock.fit_to_cell", true},
+                  {"proppant.bond_gap_ratio", 0.05},
+                  {"loading.damping", 0.2},
+                  {"loading.servo_tolerance", 0.01},
+                  {"loading.unbalanced_threshold", 2e-3},
+                  {"loading.max_steps_per_stage", 1234.0},
+                  {"loading.check_interval", 50.0},
+                  {"loading.servo_relaxation", 0.3},
+                  {"loading.platen_max_speed_m_s", 0.25},
+                  {"loading.density_scaling", false},
+                  {"loading.timestep_safety", 0.5},
+                  {"threads", 2.0},
+                  {"pack.growth_stages", 7.0},
+                  {"pack.relax_ratio", 5e-3},
+                  {"pack.max_steps_per_stage", 999.0},
+                  {"pack.max_final_steps", 777.0}};
+  std::size_t campaign_keys = 0;  // the test covers every key a campaign may set
+  for (const dem::CellKey& k : dem::channel_cell_keys()) campaign_keys += k.scope == dem::CellKeyScope::any;
+  CHECK(p.resolution.size() == campaign_keys);
   const dem::ChannelCellSpec s = channel_cell_spec(p, rock, prop, "p.toml");
   CHECK(s.pillar_radius == doctest::Approx(4.5e-3));
   CHECK(s.pillar_height == doctest::Approx(5.5e-3));
@@ -106,17 +108,27 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
 }
 
 TEST_CASE("resolution errors name the plan file and the key") {
-  CHECK(error_of({{"E_per_Ec", 3.9}}).empty());
-  const std::string unknown = error_of({{"E_per_Ec", 3.9}, {"rock_radius_m", 1e-3}});
-  CHECK(unknown.find("p.toml: resolution.rock_radius_m is not a known key") == 0);
-  CHECK(unknown.find("rock_radius_mm") != std::string::npos);  // lists the known keys
-  CHECK(error_of({{"damping", 0.7}}).find("p.toml: required key resolution.E_per_Ec is missing") == 0);
-  CHECK(error_of({{"E_per_Ec", 3.9}, {"plate_layers", 2.5}}).find("resolution.plate_layers = 2.5") !=
+  CHECK(error_of({{"rock.E_per_Ec", 3.9}}).empty());
+  const std::string unknown = error_of({{"rock.E_per_Ec", 3.9}, {"rock.radius_m", 1e-3}});
+  CHECK(unknown.find("p.toml: resolution.rock.radius_m is not a known key") == 0);
+  CHECK(unknown.find("rock.radius_mm") != std::string::npos);  // lists the known keys
+  CHECK(
+      error_of({{"loading.damping", 0.7}}).find("p.toml: required key resolution.rock.E_per_Ec is missing") ==
+      0);
+  CHECK(error_of({{"rock.E_per_Ec", 3.9}, {"rock.plate_layers", 2.5}})
+            .find("resolution.rock.plate_layers = 2.5") != std::string::npos);
+  CHECK(error_of({{"rock.E_per_Ec", -1.0}}).find("outside the allowed range (0, 1000]") != std::string::npos);
+  CHECK(error_of({{"rock.E_per_Ec", 3.9}, {"rock.fit_to_cell", 1.0}}).find("must be true or false") !=
         std::string::npos);
-  CHECK(error_of({{"E_per_Ec", -1}}).find("outside the allowed range") != std::string::npos);
+  // Old plan names are refused with the new name; axis keys are the plan's, not the resolution's.
+  CHECK(error_of({{"rock.E_per_Ec", 3.9}, {"rock_radius_mm", 0.5}}) ==
+        "p.toml: resolution.rock_radius_mm was renamed: use rock.radius_mm");
+  CHECK(error_of({{"E_per_Ec", 3.9}}) == "p.toml: resolution.E_per_Ec was renamed: use rock.E_per_Ec");
+  CHECK(error_of({{"rock.E_per_Ec", 3.9}, {"cell.tau", 0.5}}).find("is set by axes.tau") !=
+        std::string::npos);
   // The runner factory checks the plan before any point runs.
   Plan plan = load_plan(ci_plan);
-  plan.resolution["mystery"] = 1;
+  plan.resolution["mystery"] = 1.0;
   CHECK_THROWS_WITH_AS((void)channel_cell_runner(plan), doctest::Contains("resolution.mystery"),
                        std::invalid_argument);
 }

@@ -52,7 +52,7 @@ TEST_CASE("a valid plan is read in SI units and expanded in table order") {
   CHECK(p.modulus_Pa == std::vector<double>{24e9, 32e9});
   CHECK(p.stages_Pa == std::vector<double>{10e6, 20e6, 30e6, 40e6, 50e6});
   CHECK(p.seeds == std::vector<std::uint64_t>{1, 2});
-  CHECK(p.resolution.at("rock_radius_mm") == 0.5);
+  CHECK(std::get<double>(p.resolution.at("rock.radius_mm")) == 0.5);
   CHECK(p.text == base_plan());
   CHECK(p.point_count() == 24);
 
@@ -134,8 +134,13 @@ TEST_CASE("every class of plan error names the file, the key, the value and the 
   check_error(replace(b, "radius_max_mm = 0.42", "radius_max_mm = 0.1"),
               {"meshes.\"40/70\".radius_max_mm", "= 0.1", "greater than radius_min_mm"});
   check_error(replace(b, "tau =", "taus ="), {"axes.taus", "not a known key", "allowed: mesh"});
-  check_error(replace(b, "rock_radius_mm = 0.5", "rock_radius_mm = \"big\""),
-              {"resolution.rock_radius_mm", "\"big\"", "must be a number"});
+  check_error(replace(b, "rock.radius_mm = 0.5", "rock.radius_mm = \"big\""),
+              {"bad.toml:", "resolution.rock.radius_mm", "\"big\"", "must be a number"});
+  // The one naming: a key's old plan name is rejected with the new name, an axis key is refused.
+  check_error(replace(b, "rock.radius_mm = 0.5", "rock_radius_mm = 0.5"),
+              {"resolution.rock_radius_mm was renamed: use rock.radius_mm"});
+  check_error(replace(b, "rock.radius_mm = 0.5", "cell.tau = 0.5"),
+              {"resolution.cell.tau is set by axes.tau"});
   check_error(replace(b, "name = \"small\"", "name = \"a b\""), {"name", "\"a b\"", "letters, digits"});
   check_error(replace(b, "geometry = \"fake cell\"\n", ""), {"required key geometry"});
   // TOML syntax: file, line and column.
@@ -181,8 +186,8 @@ TEST_CASE("the shipped plans are valid and cover what the table needs") {
     for (const char* v : {"1.0", "0.5", "0.2"}) {
       const Plan st = load_plan(dir + "study/platen-" + g + "-v" + v + ".toml");
       auto res = st.resolution;
-      CHECK(res.at("platen_max_speed_m_s") == std::stod(v));
-      res["platen_max_speed_m_s"] = d.resolution.at("platen_max_speed_m_s");
+      CHECK(std::get<double>(res.at("loading.platen_max_speed_m_s")) == std::stod(v));
+      res["loading.platen_max_speed_m_s"] = d.resolution.at("loading.platen_max_speed_m_s");
       CHECK_MESSAGE(res == d.resolution, st.source);
       CHECK(st.stages_Pa == d.stages_Pa);
     }

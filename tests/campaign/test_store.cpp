@@ -140,7 +140,7 @@ TEST_CASE("lookup tells missing, finished, failed, torn and foreign files apart"
 
   // The same key with a different resolution is another computation: foreign.
   PointSpec changed = spec;
-  changed.resolution["rock_radius_mm"] = 0.6;
+  changed.resolution["rock.radius_mm"] = 0.6;
   REQUIRE(changed.key() == spec.key());
   const Lookup foreign = store.lookup(changed);
   CHECK(foreign.state == Lookup::State::foreign);

@@ -1,0 +1,223 @@
+// The channel-cell key table and its checks (channel_cell_config.hpp).
+#include "dem_engine/channel_cell_config.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <type_traits>
+
+namespace chanfrac::dem {
+namespace {
+
+using Spec = ChannelCellSpec;
+using Config = ChannelCellConfig;
+using Setter = std::function<void(Config&, const CellValue&)>;
+
+constexpr bool open = true;
+constexpr bool closed = false;
+constexpr CellKeyKind number = CellKeyKind::number;
+constexpr CellKeyKind whole = CellKeyKind::whole;
+constexpr CellKeyKind flag = CellKeyKind::flag;
+constexpr CellKeyKind text = CellKeyKind::text;
+constexpr CellKeyKind numbers = CellKeyKind::numbers;
+constexpr CellKeyScope any = CellKeyScope::any;
+constexpr CellKeyScope cell_only = CellKeyScope::cell_only;
+
+/// A spec field set from a number times `scale` (edge unit → SI), or from a whole number or a flag.
+template <class T>
+Setter to(T Spec::*field, double scale = 1.0) {
+  return [field, scale](Config& c, const CellValue& v) {
+    if constexpr (std::is_same_v<T, bool>) {
+      c.spec.*field = std::get<bool>(v);
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      std::vector<double> out;
+      for (double x : std::get<std::vector<double>>(v)) out.push_back(x * scale);
+      c.spec.*field = std::move(out);
+    } else {
+      c.spec.*field = static_cast<T>(std::get<double>(v) * scale);
+    }
+  };
+}
+
+/// A field of the config outside the spec (resolved by finish_channel_cell or by the reader).
+Setter to_config(std::optional<double> Config::*field, double scale) {
+  return [field, scale](Config& c, const CellValue& v) { c.*field = std::get<double>(v) * scale; };
+}
+Setter to_config(std::string Config::*field) {
+  return [field](Config& c, const CellValue& v) { c.*field = std::get<std::string>(v); };
+}
+
+// clang-format off
+const std::vector<CellKey>& table() {
+  static const std::vector<CellKey> keys = {
+    // name, kind, range, unit, doc, setter, scope, campaign source, old plan name
+    {"seed", whole, {0, 1.8e19, closed}, "", "random seed of the pack", to(&Spec::seed), cell_only, "axes.seeds", ""},
+    {"threads", whole, {0, 256, closed}, "", "OpenMP threads (results do not depend on it)", to(&Spec::threads), any, "", "threads"},
+    {"materials", text, {}, "", "material file (paper Tables 1, 2), relative to the config file", to_config(&Config::materials), cell_only, "the plan's materials", ""},
+    {"rock_material", text, {}, "", "rock section of the material file", to_config(&Config::rock_material), cell_only, "the section [rock]", ""},
+    {"proppant_material", text, {}, "", "proppant section of the material file", to_config(&Config::proppant_material), cell_only, "the section [proppant]", ""},
+    {"cell.tau", number, {0, 3.67, open}, "", "nominal time ratio t_p/t_f", to(&Spec::tau), cell_only, "axes.tau", ""},
+    {"cell.pillar_radius_mm", number, {0, 1000, open}, "mm", "pillar radius r", to(&Spec::pillar_radius, 1e-3), any, "", "pillar_radius_mm"},
+    {"cell.pillar_height_mm", number, {0, 1000, open}, "mm", "pillar height h0 = initial aperture w0", to(&Spec::pillar_height, 1e-3), any, "", "pillar_height_mm"},
+    {"proppant.radius_min_mm", number, {0, 100, open}, "mm", "smallest proppant radius", to(&Spec::proppant_r_min, 1e-3), cell_only, "axes.mesh", ""},
+    {"proppant.radius_max_mm", number, {0, 100, open}, "mm", "largest proppant radius", to(&Spec::proppant_r_max, 1e-3), cell_only, "axes.mesh", ""},
+    {"proppant.concentration_kg_m2", number, {0, 1000, open}, "kg/m2", "areal proppant mass over the pillar footprint", to(&Spec::concentration), cell_only, "axes.concentration_kg_m2", ""},
+    {"proppant.bond_gap_ratio", number, {0, 1, closed}, "", "bond where gap <= ratio x mean radius", to(&Spec::bond_gap_ratio), any, "", "bond_gap_ratio"},
+    {"rock.radius_mm", number, {0, 100, open}, "mm", "rock grain radius R_rock", to(&Spec::rock_radius, 1e-3), any, "", "rock_radius_mm"},
+    {"rock.plate_layers", whole, {2, 100, closed}, "", "BCC layers per rock plate", to(&Spec::plate_layers), any, "", "plate_layers"},
+    {"rock.fit_to_cell", flag, {}, "", "fit the rock radius to the exact cell side of tau", to(&Spec::fit_rock_to_cell), any, "", "fit_rock_to_cell"},
+    {"rock.contact_modulus_GPa", number, {0, 1e4, open}, "GPa", "rock contact modulus E_c (instead of modulus_GPa + E_per_Ec)", to_config(&Config::rock_contact_modulus, 1e9), cell_only, "axes.modulus_GPa with rock.E_per_Ec", ""},
+    {"rock.modulus_GPa", number, {0, 1e4, open}, "GPa", "macroscopic rock E (with E_per_Ec: E_c = E / E_per_Ec)", to_config(&Config::rock_modulus, 1e9), cell_only, "axes.modulus_GPa", ""},
+    {"rock.E_per_Ec", number, {0, 1e3, open}, "", "E over E_c from the triaxial calibration", to_config(&Config::rock_E_per_Ec, 1.0), any, "", "E_per_Ec"},
+    {"loading.stress_MPa", numbers, {0, 1e4, open}, "MPa", "closure-stress stages, increasing", to(&Spec::stages, 1e6), cell_only, "axes.stress_MPa", ""},
+    {"loading.servo_tolerance", number, {0, 0.5, open}, "", "platen stress within this fraction of the target", to(&Spec::servo_tolerance), any, "", "servo_tolerance"},
+    {"loading.unbalanced_threshold", number, {0, 1, open}, "", "equilibrium: unbalanced-force ratio below this", to(&Spec::unbalanced_threshold), any, "", "unbalanced_threshold"},
+    {"loading.max_steps_per_stage", whole, {1, 1e12, closed}, "", "steps before a stage is recorded unconverged", to(&Spec::max_steps_per_stage), any, "", "max_steps_per_stage"},
+    {"loading.check_interval", whole, {1, 1e9, closed}, "", "steps between equilibrium checks", to(&Spec::check_interval), any, "", "check_interval"},
+    {"loading.servo_relaxation", number, {0, 1, open}, "", "servo gain alpha", to(&Spec::servo_relaxation), any, "", "servo_relaxation"},
+    {"loading.platen_max_speed_m_s", number, {0, 1e3, open}, "m/s", "servo platen speed limit", to(&Spec::platen_max_speed), any, "", "platen_max_speed_m_s"},
+    {"loading.damping", number, {0, 0.99, closed}, "", "local non-viscous damping coefficient", to(&Spec::damping), any, "", "damping"},
+    {"loading.density_scaling", flag, {}, "", "quasi-static inertia scaling", to(&Spec::density_scaling), any, "", "density_scaling"},
+    {"loading.timestep_safety", number, {0, 1, open}, "", "time step over the critical step", to(&Spec::timestep_safety), any, "", "timestep_safety"},
+    {"pack.growth_stages", whole, {1, 1e4, closed}, "", "radius-expansion stages", to(&Spec::pack_growth_stages), any, "", "pack_growth_stages"},
+    {"pack.relax_ratio", number, {0, 1, open}, "", "pack relaxation criterion", to(&Spec::pack_relax_ratio), any, "", "pack_relax_ratio"},
+    {"pack.max_steps_per_stage", whole, {1, 1e12, closed}, "", "pack steps per growth stage", to(&Spec::pack_max_steps_per_stage), any, "", "pack_max_steps_per_stage"},
+    {"pack.max_final_steps", whole, {1, 1e12, closed}, "", "pack relaxation steps at the end", to(&Spec::pack_max_final_steps), any, "", "pack_max_final_steps"},
+  };
+  return keys;
+}
+// clang-format on
+
+std::string number_text(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::string("?");
+}
+
+std::string_view kind_text(CellKeyKind k) {
+  switch (k) {
+    case CellKeyKind::number:
+      return "a number";
+    case CellKeyKind::whole:
+      return "a whole number";
+    case CellKeyKind::flag:
+      return "true or false";
+    case CellKeyKind::text:
+      return "a string";
+    case CellKeyKind::numbers:
+      return "a list of numbers";
+  }
+  return "?";
+}
+
+bool kind_matches(CellKeyKind k, const CellValue& v) {
+  switch (k) {
+    case CellKeyKind::number:
+    case CellKeyKind::whole:
+      return std::holds_alternative<double>(v);
+    case CellKeyKind::flag:
+      return std::holds_alternative<bool>(v);
+    case CellKeyKind::text:
+      return std::holds_alternative<std::string>(v);
+    case CellKeyKind::numbers:
+      return std::holds_alternative<std::vector<double>>(v);
+  }
+  return false;
+}
+
+[[noreturn]] void fail(std::string_view name, const CellValue& v, const std::string& problem) {
+  throw std::invalid_argument(std::string(name) + " = " + cell_value_text(v) + " " + problem);
+}
+
+void check_range(const CellKey& k, const CellValue& v) {
+  std::vector<double> values;
+  if (const auto* x = std::get_if<double>(&v)) values.push_back(*x);
+  if (const auto* xs = std::get_if<std::vector<double>>(&v)) values = *xs;
+  if (k.kind == CellKeyKind::numbers && values.empty()) fail(k.name, v, "must not be empty");
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double x = values[i];
+    std::string where = values.size() > 1 || k.kind == CellKeyKind::numbers
+                            ? " (entry " + std::to_string(i + 1) + ")"
+                            : std::string();
+    if (!std::isfinite(x) || !k.range.contains(x)) {
+      fail(k.name, v,
+           "is outside the allowed range " + k.range.text() + (k.unit.empty() ? "" : " ") +
+               std::string(k.unit) + where);
+    }
+    if (k.kind == CellKeyKind::whole && x != std::round(x)) fail(k.name, v, "must be a whole number");
+    if (k.kind == CellKeyKind::numbers && i > 0 && !(x > values[i - 1])) {
+      fail(k.name, v, "must be strictly increasing" + where);
+    }
+  }
+}
+
+}  // namespace
+
+std::string CellKeyRange::text() const {
+  std::string out(lo_open ? "(" : "[");
+  out.append(number_text(lo)).append(", ").append(number_text(hi)).append("]");
+  return out;
+}
+
+const std::vector<CellKey>& channel_cell_keys() { return table(); }
+
+const CellKey* find_channel_cell_key(std::string_view name) {
+  for (const CellKey& k : table()) {
+    if (k.name == name) return &k;
+  }
+  return nullptr;
+}
+
+const CellKey* find_renamed_channel_cell_key(std::string_view old_name) {
+  for (const CellKey& k : table()) {
+    if (!k.old_name.empty() && k.old_name == old_name && k.old_name != k.name) return &k;
+  }
+  return nullptr;
+}
+
+void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, const CellValue& value,
+                            CellReader reader) {
+  const CellKey* k = find_channel_cell_key(name);
+  if (k == nullptr) {
+    if (const CellKey* renamed = find_renamed_channel_cell_key(name)) {
+      throw std::invalid_argument(std::string(name) + " was renamed: use " + std::string(renamed->name));
+    }
+    std::string list;
+    for (const CellKey& c : table()) list += (list.empty() ? "" : ", ") + std::string(c.name);
+    throw std::invalid_argument(std::string(name) + " is not a known key (known: " + list + ")");
+  }
+  if (reader == CellReader::campaign && k->scope == CellKeyScope::cell_only) {
+    throw std::invalid_argument(std::string(name) + " is set by " + std::string(k->campaign_source) +
+                                " in a campaign, not by a resolution key");
+  }
+  if (!kind_matches(k->kind, value)) fail(name, value, "must be " + std::string(kind_text(k->kind)));
+  check_range(*k, value);
+  k->set(config, value);
+}
+
+ChannelCellSpec finish_channel_cell(const ChannelCellConfig& config) {
+  ChannelCellSpec s = config.spec;
+  const bool e = config.rock_modulus.has_value();
+  const bool ratio = config.rock_E_per_Ec.has_value();
+  if (config.rock_contact_modulus && (e || ratio)) {
+    throw std::invalid_argument(
+        "give either rock.contact_modulus_GPa or rock.modulus_GPa with rock.E_per_Ec");
+  }
+  if (e != ratio) {
+    throw std::invalid_argument("rock.modulus_GPa and rock.E_per_Ec go together (E_c = E / E_per_Ec)");
+  }
+  if (config.rock_contact_modulus) s.rock_contact_modulus = *config.rock_contact_modulus;
+  if (e) s.rock_contact_modulus = *config.rock_modulus / *config.rock_E_per_Ec;
+  return s;
+}
+
+std::string cell_value_text(const CellValue& value) {
+  if (const auto* x = std::get_if<double>(&value)) return number_text(*x);
+  if (const auto* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
+  if (const auto* s = std::get_if<std::string>(&value)) return "\"" + *s + "\"";
+  std::string out = "[";
+  for (double x : std::get<std::vector<double>>(value)) out += (out.size() > 1 ? ", " : "") + number_text(x);
+  return out + "]";
+}
+
+}  // namespace chanfrac::dem

@@ -1,0 +1,120 @@
+// The channel-cell config file and the TOML flattening shared with the plan reader (cell_config.hpp,
+// cell_toml.hpp).
+#include "campaign/cell_config.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "campaign/cell_toml.hpp"
+#include "dem_engine/channel_cell_config.hpp"
+#include "dem_engine/material_file.hpp"
+
+namespace chanfrac::campaign {
+namespace {
+
+[[noreturn]] void fail_at(const std::string& source, const toml::node& n, const std::string& what) {
+  throw std::invalid_argument(fmt::format("{}:{}: {}", source, n.source().begin.line, what));
+}
+
+/// {start, step, max} → start, start + step, ... ≤ max (1e-12 relative slack so max itself is kept).
+std::vector<double> range_list(const toml::table& r, const std::string& source, const std::string& name) {
+  std::vector<double> v;
+  for (const char* part : {"start", "step", "max"}) {
+    const toml::node* n = r.get(part);
+    if (n == nullptr || !n->is_number()) fail_at(source, r, name + " needs numbers start, step and max");
+    v.push_back(*n->value<double>());
+  }
+  for (auto&& [k, node] : r) {
+    if (k.str() != "start" && k.str() != "step" && k.str() != "max")
+      fail_at(source, node,
+              fmt::format("{}.{} is not a known key (allowed: start, step, max)", name, k.str()));
+  }
+  if (!(v[1] > 0.0) || !std::isfinite(v[0]) || !std::isfinite(v[2]) || (v[2] - v[0]) / v[1] > 1e4)
+    fail_at(source, r, fmt::format("{}.step = {} must be > 0 and give at most 10000 stages", name, v[1]));
+  std::vector<double> out;
+  for (int k = 0;; ++k) {
+    const double x = v[0] + k * v[1];
+    if (x > v[2] * (1.0 + 1e-12)) break;
+    out.push_back(x);
+  }
+  return out;
+}
+
+dem::CellValue value_of(const toml::node& n, const std::string& source, const std::string& name) {
+  if (n.is_number()) return *n.value<double>();
+  if (n.is_boolean()) return *n.value<bool>();
+  if (n.is_string()) return *n.value<std::string>();
+  if (n.is_array()) {
+    std::vector<double> out;
+    for (const toml::node& e : *n.as_array()) {
+      if (!e.is_number()) fail_at(source, e, name + " entries must be numbers");
+      out.push_back(*e.value<double>());
+    }
+    return out;
+  }
+  fail_at(source, n, name + " must be a number, true/false, a string or a list of numbers");
+}
+
+}  // namespace
+
+std::vector<CellEntry> flatten_cell_toml(const toml::table& t, const std::string& source,
+                                         const std::string& prefix) {
+  std::vector<CellEntry> out;
+  for (auto&& [k, v] : t) {
+    const std::string name = prefix + std::string(k.str());
+    const dem::CellKey* key = dem::find_channel_cell_key(name);
+    const std::int64_t line = v.source().begin.line;
+    if (v.is_table() && key != nullptr && key->kind == dem::CellKeyKind::numbers) {
+      out.push_back({name, range_list(*v.as_table(), source, name), line});
+    } else if (v.is_table()) {
+      for (CellEntry& e : flatten_cell_toml(*v.as_table(), source, name + ".")) out.push_back(std::move(e));
+    } else {
+      out.push_back({name, value_of(v, source, name), line});
+    }
+  }
+  return out;
+}
+
+dem::ChannelCellSpec parse_cell_config(std::string_view text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(fmt::format("{}:{}: {}", source, e.source().begin.line, e.description()));
+  }
+  dem::ChannelCellConfig config;
+  for (const CellEntry& e : flatten_cell_toml(root, source)) {
+    try {
+      dem::apply_channel_cell_key(config, e.name, e.value, dem::CellReader::dem_cell);
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(fmt::format("{}:{}: {}", source, e.line, err.what()));
+    }
+  }
+  if (config.spec.stages.empty()) {
+    throw std::invalid_argument(fmt::format("{}: required key loading.stress_MPa is missing", source));
+  }
+  std::filesystem::path mat = config.materials;
+  if (mat.is_relative()) mat = std::filesystem::path(source).parent_path() / mat;
+  try {
+    const auto set = dem::load_materials(mat.string());
+    config.spec.rock = dem::find_material(set, config.rock_material);
+    config.spec.proppant = dem::find_material(set, config.proppant_material);
+    return dem::finish_channel_cell(config);
+  } catch (const std::invalid_argument& err) {
+    throw std::invalid_argument(fmt::format("{}: {}", source, err.what()));
+  }
+}
+
+dem::ChannelCellSpec load_cell_config(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::invalid_argument(fmt::format("cannot read config file {}", file.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_cell_config(text.str(), file.string());
+}
+
+}  // namespace chanfrac::campaign
