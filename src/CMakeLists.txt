@@ -5,13 +5,19 @@ add_library(model STATIC model/conductivity.cpp model/pulse.cpp model/gsl.cpp)
 target_include_directories(model PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(model PRIVATE chanfrac_warnings chanfrac_options GSL::gsl)
 
+# The JSON document convention of every output (json/document.hpp); nlohmann-json.
+add_library(chanfrac_json STATIC json/document.cpp)
+target_include_directories(chanfrac_json PUBLIC ${CHANFRAC_SRC_INCLUDE})
+target_link_libraries(chanfrac_json PUBLIC nlohmann_json::nlohmann_json PRIVATE chanfrac_warnings chanfrac_options chanfrac_version)
+
 add_library(wells STATIC wells/wells.cpp)
 target_include_directories(wells PUBLIC ${CHANFRAC_SRC_INCLUDE})
-target_link_libraries(wells PRIVATE chanfrac_warnings chanfrac_options)
+target_link_libraries(wells PRIVATE chanfrac_warnings chanfrac_options chanfrac_json)
 
-add_library(design STATIC design/design.cpp)
+add_library(design STATIC design/design.cpp design/design_output.cpp design/companion_table.cpp)
 target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
-target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES} GSL::gsl)
+target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES} GSL::gsl
+                      chanfrac_json fmt::fmt)
 
 add_subdirectory(campaign)
 add_subdirectory(report)

@@ -2,16 +2,20 @@
 add_library(doctest_main OBJECT doctest_main.cpp)
 target_link_libraries(doctest_main PUBLIC doctest::doctest)
 
-# chanfrac_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l])
+# chanfrac_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l] [CLI])
+# CLI: the test runs the chanfrac executable (CHANFRAC_EXE) and is built after it; only tests in
+# tests/cli/ do. Every other test links the libraries it tests and never waits for the binary.
 function(chanfrac_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "CLI" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:doctest_main>)
   target_link_libraries(${name} PRIVATE ${T_LIBS} doctest::doctest chanfrac_warnings chanfrac_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
-    CHANFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHANFRAC_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    CHANFRAC_EXE="$<TARGET_FILE:chanfrac>")
-  add_dependencies(${name} chanfrac)  # CLI tests run the binary: keep it up to date
+    CHANFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHANFRAC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(T_CLI)
+    target_compile_definitions(${name} PRIVATE CHANFRAC_EXE="$<TARGET_FILE:chanfrac>")
+    add_dependencies(${name} chanfrac)  # keep the binary it runs up to date
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
@@ -21,6 +25,7 @@ endfunction()
 add_subdirectory(model)
 add_subdirectory(surrogate)
 add_subdirectory(wells)
+add_subdirectory(json)
 add_subdirectory(design)
 add_subdirectory(dem)
 add_subdirectory(campaign)

@@ -3,14 +3,15 @@
 // k_p, k_f, k_0 and K = k_0 w_f in the paper's and the field's units.
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "cli/json.hpp"
 #include "commands.hpp"
+#include "json/document.hpp"
 #include "model/conductivity.hpp"
 #include "model/units.hpp"
 
@@ -82,25 +83,24 @@ void run_conductivity(const ConductivityOptions& o) {
   const model::Conductivity c = model::evaluate(o.porosity, aperture_m, d_ave_m, r_over_l);
 
   if (o.format == "json") {
-    std::string out = "{";
-    const auto field = [&out](const char* key, const std::string& value) {
-      out += fmt::format("{}{}: {}", out.size() > 1 ? ", " : "", json_str(key), value);
-    };
-    field("porosity", json_num(o.porosity));
-    field("aperture_mm", json_num(o.aperture_mm));
-    field("mesh", o.mesh ? json_str(*o.mesh) : "null");
-    field("d_ave_mm", json_num(units::mm_from_m(d_ave_m)));
-    field("r_over_l", json_num(r_over_l));
-    field("tau", json_num(tau));
-    field("k_p_um2", json_num(units::um2_from_m2(c.k_p)));
-    field("k_p_D", json_num(units::darcy_from_m2(c.k_p)));
-    field("k_f_um2", json_num(units::um2_from_m2(c.k_f)));
-    field("k_f_D", json_num(units::darcy_from_m2(c.k_f)));
-    field("k_0_um2", json_num(units::um2_from_m2(c.k_0)));
-    field("k_0_D", json_num(units::darcy_from_m2(c.k_0)));
-    field("K_um2_cm", json_num(units::um2_cm_from_m3(c.K)));
-    field("K_mD_ft", json_num(units::mD_ft_from_m3(c.K)));
-    fmt::print("{}}}\n", out);
+    // Schema of this document (json/document.hpp): 1 = 2026-12-17, the first versioned form.
+    nlohmann::ordered_json doc = json::document(1);
+    const auto field = [&doc](const char* key, nlohmann::ordered_json value) { doc[key] = std::move(value); };
+    field("porosity", json::number(o.porosity));
+    field("aperture_mm", json::number(o.aperture_mm));
+    field("mesh", o.mesh ? nlohmann::ordered_json(*o.mesh) : nlohmann::ordered_json(nullptr));
+    field("d_ave_mm", json::number(units::mm_from_m(d_ave_m)));
+    field("r_over_l", json::number(r_over_l));
+    field("tau", json::number(tau));
+    field("k_p_um2", json::number(units::um2_from_m2(c.k_p)));
+    field("k_p_D", json::number(units::darcy_from_m2(c.k_p)));
+    field("k_f_um2", json::number(units::um2_from_m2(c.k_f)));
+    field("k_f_D", json::number(units::darcy_from_m2(c.k_f)));
+    field("k_0_um2", json::number(units::um2_from_m2(c.k_0)));
+    field("k_0_D", json::number(units::darcy_from_m2(c.k_0)));
+    field("K_um2_cm", json::number(units::um2_cm_from_m3(c.K)));
+    field("K_mD_ft", json::number(units::mD_ft_from_m3(c.K)));
+    fmt::print("{}", json::dump(doc));
     return;
   }
 

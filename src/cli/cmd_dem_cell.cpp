@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 #include <fmt/os.h>
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -19,10 +20,10 @@
 #include <vector>
 
 #include "campaign/cell_config.hpp"
-#include "cli/json.hpp"
 #include "commands.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/vtk.hpp"
+#include "json/document.hpp"
 
 namespace chanfrac::cli {
 namespace {
@@ -89,29 +90,36 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
     rows(0, r.initial);
     for (std::size_t k = 0; k < r.stages.size(); ++k) rows(k + 1, r.stages[k]);
   }
+  // cell.json (json/document.hpp); schema 1 = 2026-12-17, the first versioned form.
+  nlohmann::ordered_json doc = json::document(1);
+  using json::number;
+  doc["tau_nominal"] = number(s.tau);
+  doc["tau_actual"] = number(r.tau_actual);
+  doc["cell_side_mm"] = number(mm(r.cell_side));
+  doc["pillar_radius_mm"] = number(mm(s.pillar_radius));
+  doc["pillar_height_mm"] = number(mm(s.pillar_height));
+  doc["rock_radius_mm"] = number(mm(r.rock_radius));
+  doc["plate_layers"] = s.plate_layers;
+  doc["plate_thickness_mm"] = number(mm(r.plate_thickness));
+  doc["rock_contact_modulus_GPa"] = number(r.rock_contact_modulus * 1e-9);
+  doc["rock_bond_modulus_GPa"] = number(r.rock_bond_modulus * 1e-9);
+  doc["target_solid_fraction"] = number(r.target_solid_fraction);
+  doc["pack_solid_fraction"] = number(r.pack_solid_fraction);
+  doc["pack_converged"] = r.pack_converged;
+  doc["rock_particles"] = r.rock_particles;
+  doc["proppant_particles"] = r.proppant_particles;
+  doc["initial_bonds"] = r.initial_bonds;
+  doc["rock_bonds"] = r.rock_bonds;
+  doc["timestep_s"] = number(r.timestep);
+  doc["max_density_scale"] = number(r.max_density_scale);
+  doc["density_scaling"] = s.density_scaling;
+  doc["damping"] = number(s.damping);
+  doc["seed"] = s.seed;
+  doc["total_steps"] = r.total_steps;
+  doc["setup_seconds"] = number(r.setup_seconds);
+  doc["wall_seconds"] = number(r.wall_seconds);
   auto f = fmt::output_file((dir / "cell.json").string());
-  f.print("{{\n");
-  f.print("  \"tau_nominal\": {},\n  \"tau_actual\": {},\n  \"cell_side_mm\": {},\n", json_num(s.tau),
-          json_num(r.tau_actual), json_num(mm(r.cell_side)));
-  f.print("  \"pillar_radius_mm\": {},\n  \"pillar_height_mm\": {},\n", json_num(mm(s.pillar_radius)),
-          json_num(mm(s.pillar_height)));
-  f.print("  \"rock_radius_mm\": {},\n  \"plate_layers\": {},\n  \"plate_thickness_mm\": {},\n",
-          json_num(mm(r.rock_radius)), s.plate_layers, json_num(mm(r.plate_thickness)));
-  f.print("  \"rock_contact_modulus_GPa\": {},\n  \"rock_bond_modulus_GPa\": {},\n",
-          json_num(r.rock_contact_modulus * 1e-9), json_num(r.rock_bond_modulus * 1e-9));
-  f.print("  \"target_solid_fraction\": {},\n  \"pack_solid_fraction\": {},\n  \"pack_converged\": {},\n",
-          json_num(r.target_solid_fraction), json_num(r.pack_solid_fraction),
-          r.pack_converged ? "true" : "false");
-  f.print(
-      "  \"rock_particles\": {},\n  \"proppant_particles\": {},\n  \"initial_bonds\": {},\n  \"rock_bonds\": "
-      "{},\n",
-      r.rock_particles, r.proppant_particles, r.initial_bonds, r.rock_bonds);
-  f.print(
-      "  \"timestep_s\": {},\n  \"max_density_scale\": {},\n  \"density_scaling\": {},\n  \"damping\": {},\n",
-      json_num(r.timestep), json_num(r.max_density_scale), s.density_scaling ? "true" : "false",
-      json_num(s.damping));
-  f.print("  \"seed\": {},\n  \"total_steps\": {},\n  \"setup_seconds\": {},\n  \"wall_seconds\": {}\n}}\n",
-          s.seed, r.total_steps, json_num(r.setup_seconds), json_num(r.wall_seconds));
+  f.print("{}", json::dump(doc));
 }
 
 void run_dem_cell(const DemCellOptions& o) {

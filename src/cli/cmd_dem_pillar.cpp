@@ -6,6 +6,7 @@
 #include <fmt/os.h>
 #include <toml++/toml.h>
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -16,11 +17,11 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/json.hpp"
 #include "commands.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_pillar.hpp"
 #include "dem_engine/vtk.hpp"
+#include "json/document.hpp"
 #include "toml_reader.hpp"
 
 namespace chanfrac::cli {
@@ -217,27 +218,36 @@ void run_dem_pillar(const PillarOptions& o) {
               mpa(st.max_bond_tau));
     }
   }
+  // pillar.json (json/document.hpp); schema 1 = 2026-12-17, the first versioned form.
+  using json::number;
+  nlohmann::ordered_json doc = json::document(1);
+  doc["radius_min_mm"] = number(mm(s.r_min));
+  doc["radius_max_mm"] = number(mm(s.r_max));
+  doc["concentration_kg_m2"] = number(s.concentration);
+  doc["target_solid_fraction"] = number(r.target_solid_fraction);
+  doc["pack_solid_fraction"] = number(r.pack_solid_fraction);
+  doc["pack_converged"] = r.pack_converged;
+  doc["particles"] = r.particles;
+  doc["bonds"] = r.bonds;
+  doc["bond_coordination"] = number(r.bond_coordination);
+  doc["strain_rate_per_s"] = number(s.strain_rate);
+  doc["timestep_s"] = number(r.timestep);
+  doc["max_density_scale"] = number(r.max_density_scale);
+  doc["final_stress_MPa"] = number(mpa(last.stress));
+  doc["final_strain"] = number(last.strain);
+  doc["tensile_failures"] = last.tensile_failures;
+  doc["shear_failures"] = last.shear_failures;
+  doc["first_failure_stress_MPa"] = r.first_failure_index < r.curve.size()
+                                        ? number(mpa(r.curve[r.first_failure_index].stress))
+                                        : nlohmann::ordered_json(nullptr);
+  doc["final_porosity"] = number(r.states.back().porosity);
+  doc["initial_porosity"] = number(r.states.front().porosity);
+  doc["final_max_bond_sigma_MPa"] = number(mpa(r.states.back().max_bond_sigma));
+  doc["final_max_bond_tau_MPa"] = number(mpa(r.states.back().max_bond_tau));
+  doc["steps"] = r.steps;
+  doc["wall_seconds"] = number(r.wall_seconds);
   auto f = fmt::output_file((dir / "pillar.json").string());
-  f.print("{{\n  \"radius_min_mm\": {},\n  \"radius_max_mm\": {},\n  \"concentration_kg_m2\": {},\n",
-          json_num(mm(s.r_min)), json_num(mm(s.r_max)), json_num(s.concentration));
-  f.print("  \"target_solid_fraction\": {},\n  \"pack_solid_fraction\": {},\n  \"pack_converged\": {},\n",
-          json_num(r.target_solid_fraction), json_num(r.pack_solid_fraction),
-          r.pack_converged ? "true" : "false");
-  f.print("  \"particles\": {},\n  \"bonds\": {},\n  \"bond_coordination\": {},\n", r.particles, r.bonds,
-          json_num(r.bond_coordination));
-  f.print("  \"strain_rate_per_s\": {},\n  \"timestep_s\": {},\n  \"max_density_scale\": {},\n",
-          json_num(s.strain_rate), json_num(r.timestep), json_num(r.max_density_scale));
-  f.print(
-      "  \"final_stress_MPa\": {},\n  \"final_strain\": {},\n  \"tensile_failures\": {},\n  "
-      "\"shear_failures\": {},\n",
-      json_num(mpa(last.stress)), json_num(last.strain), last.tensile_failures, last.shear_failures);
-  f.print(
-      "  \"first_failure_stress_MPa\": {},\n  \"final_porosity\": {},\n  \"initial_porosity\": {},\n",
-      r.first_failure_index < r.curve.size() ? json_num(mpa(r.curve[r.first_failure_index].stress)) : "null",
-      json_num(r.states.back().porosity), json_num(r.states.front().porosity));
-  f.print("  \"final_max_bond_sigma_MPa\": {},\n  \"final_max_bond_tau_MPa\": {},\n",
-          json_num(mpa(r.states.back().max_bond_sigma)), json_num(mpa(r.states.back().max_bond_tau)));
-  f.print("  \"steps\": {},\n  \"wall_seconds\": {}\n}}\n", r.steps, json_num(r.wall_seconds));
+  f.print("{}", json::dump(doc));
   fmt::print("wrote {}/curve.csv, states.csv, pillar.json\n", dir.string());
 }
 

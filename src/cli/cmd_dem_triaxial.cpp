@@ -6,6 +6,7 @@
 #include <fmt/os.h>
 #include <toml++/toml.h>
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -19,10 +20,10 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/json.hpp"
 #include "commands.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_triaxial.hpp"
+#include "json/document.hpp"
 #include "toml_reader.hpp"
 
 namespace chanfrac::cli {
@@ -120,35 +121,34 @@ void write_curve(const std::filesystem::path& file, const dem::TriaxialResult& r
   }
 }
 
-std::string result_json(const dem::TriaxialSpec& s, const dem::TriaxialResult& r, const std::string& indent) {
-  std::string o;
-  const auto kv = [&](std::string_view k, const std::string& v, bool last = false) {
-    o += fmt::format("{}\"{}\": {}{}\n", indent, k, v, last ? "" : ",");
-  };
-  kv("particle_radius_mm", json_num(s.particle_radius * 1e3));
-  kv("diameter_mm", json_num(s.diameter * 1e3));
-  kv("height_mm", json_num(s.height * 1e3));
-  kv("confining_MPa", json_num(mpa(s.confining_stress)));
-  kv("strain_rate_per_s", json_num(s.strain_rate));
-  kv("strain_per_step", json_num(r.strain_per_step));
-  kv("particles", std::to_string(r.particles));
-  kv("bonds", std::to_string(r.bonds));
-  kv("bond_coordination", json_num(r.coordination));
-  kv("contact_modulus_GPa", json_num(gpa(r.contact_modulus)));
-  kv("bond_modulus_GPa", json_num(gpa(r.bond_modulus)));
-  kv("timestep_s", json_num(r.timestep));
-  kv("consolidated", r.consolidated ? "true" : "false");
-  kv("young_modulus_GPa", json_num(gpa(r.young_modulus)));
-  kv("young_modulus_platen_GPa", json_num(gpa(r.young_modulus_platen)));
-  kv("E_per_Ec", json_num(r.young_modulus / r.contact_modulus));
-  kv("poisson_ratio", json_num(r.poisson_ratio));
-  kv("fit_points", std::to_string(r.fit_points));
-  kv("peak_deviator_MPa", json_num(mpa(r.peak_deviator)));
-  kv("peak_axial_stress_MPa", json_num(mpa(r.peak_axial_stress)));
-  kv("peak_strain", json_num(r.peak_strain));
-  kv("peak_reached", r.peak_reached ? "true" : "false");
-  kv("steps", std::to_string(r.steps));
-  kv("wall_seconds", json_num(r.wall_seconds), true);
+/// The fields of one triaxial run (triaxial.json, and each iterate of calibration.json).
+nlohmann::ordered_json result_json(const dem::TriaxialSpec& s, const dem::TriaxialResult& r) {
+  using json::number;
+  nlohmann::ordered_json o = nlohmann::ordered_json::object();
+  o["particle_radius_mm"] = number(s.particle_radius * 1e3);
+  o["diameter_mm"] = number(s.diameter * 1e3);
+  o["height_mm"] = number(s.height * 1e3);
+  o["confining_MPa"] = number(mpa(s.confining_stress));
+  o["strain_rate_per_s"] = number(s.strain_rate);
+  o["strain_per_step"] = number(r.strain_per_step);
+  o["particles"] = r.particles;
+  o["bonds"] = r.bonds;
+  o["bond_coordination"] = number(r.coordination);
+  o["contact_modulus_GPa"] = number(gpa(r.contact_modulus));
+  o["bond_modulus_GPa"] = number(gpa(r.bond_modulus));
+  o["timestep_s"] = number(r.timestep);
+  o["consolidated"] = r.consolidated;
+  o["young_modulus_GPa"] = number(gpa(r.young_modulus));
+  o["young_modulus_platen_GPa"] = number(gpa(r.young_modulus_platen));
+  o["E_per_Ec"] = number(r.young_modulus / r.contact_modulus);
+  o["poisson_ratio"] = number(r.poisson_ratio);
+  o["fit_points"] = r.fit_points;
+  o["peak_deviator_MPa"] = number(mpa(r.peak_deviator));
+  o["peak_axial_stress_MPa"] = number(mpa(r.peak_axial_stress));
+  o["peak_strain"] = number(r.peak_strain);
+  o["peak_reached"] = r.peak_reached;
+  o["steps"] = r.steps;
+  o["wall_seconds"] = number(r.wall_seconds);
   return o;
 }
 
@@ -209,8 +209,11 @@ void run_dem_triaxial(const TriaxialOptions& o) {
     const std::filesystem::path dir = o.out;
     std::filesystem::create_directories(dir);
     write_curve(dir / "curve.csv", r);
+    // triaxial.json (json/document.hpp); schema 1 = 2026-12-17, the first versioned form.
+    nlohmann::ordered_json doc = json::document(1);
+    doc.update(result_json(s, r));
     auto f = fmt::output_file((dir / "triaxial.json").string());
-    f.print("{{\n{}}}\n", result_json(s, r, "  "));
+    f.print("{}", json::dump(doc));
     fmt::print("wrote {}/curve.csv, triaxial.json\n", dir.string());
   }
 }
@@ -314,15 +317,18 @@ void run_dem_calibrate(const CalibrateOptions& o) {
   if (!o.out.empty()) {
     const std::filesystem::path dir = o.out;
     std::filesystem::create_directories(dir);
-    auto f = fmt::output_file((dir / "calibration.json").string());
-    f.print("{{\n  \"target_E_GPa\": {},\n  \"tolerance\": {},\n  \"converged\": {},\n  \"iterates\": [\n",
-            json_num(o.target_gpa), json_num(o.tolerance), res.converged ? "true" : "false");
+    // calibration.json (json/document.hpp); schema 1 = 2026-12-17, the first versioned form.
+    nlohmann::ordered_json doc = json::document(1);
+    doc["target_E_GPa"] = json::number(o.target_gpa);
+    doc["tolerance"] = json::number(o.tolerance);
+    doc["converged"] = res.converged;
+    doc["iterates"] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < res.iterates.size(); ++i) {
-      f.print("    {{\n{}    }}{}\n", result_json(t, res.iterates[i].result, "      "),
-              i + 1 < res.iterates.size() ? "," : "");
+      doc["iterates"].push_back(result_json(t, res.iterates[i].result));
       write_curve(dir / fmt::format("curve_{}.csv", i), res.iterates[i].result);
     }
-    f.print("  ]\n}}\n");
+    auto f = fmt::output_file((dir / "calibration.json").string());
+    f.print("{}", json::dump(doc));
     fmt::print("wrote {}/calibration.json, curve_*.csv\n", dir.string());
   }
   if (!res.converged)

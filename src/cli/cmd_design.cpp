@@ -15,9 +15,10 @@
 #include <system_error>
 #include <vector>
 
-#include "cli/json.hpp"
 #include "commands.hpp"
+#include "design/companion_table.hpp"
 #include "design/design.hpp"
+#include "design/design_output.hpp"
 #include "model/units.hpp"
 #include "surrogate/interpolator.hpp"
 #include "surrogate/table_io.hpp"
@@ -42,19 +43,8 @@ struct DesignOptions {
   std::string format = "text";
 };
 
-/// A well that got no design: from the well file (bad row) or from the design itself.
-struct Rejected {
-  int line;
-  std::string id;
-  std::string message;
-  std::string column;
-  std::string value;
-};
-
-struct Designed {
-  const wells::Well* well;
-  design::Result result;
-};
+using Rejected = design::RejectedWell;
+using Designed = design::DesignedWell;
 
 /// Default table search: ./data/tables/default.h5, then data/tables/default.h5 under each of the first
 /// four folders above the executable (build/src/cli/chanfrac or build/<name>/src/cli/chanfrac → source tree).
@@ -72,33 +62,10 @@ std::vector<fs::path> default_table_candidates() {
   return c;
 }
 
-/// For a well whose mesh the table lacks: a companion table that holds it (plan key output_per_mesh):
-/// T-<mesh>.h5 beside T.h5, or, when T is itself a per-mesh table B-<tag>.h5, B.h5 and B-<mesh>.h5. Each
-/// candidate that exists is read and used only if it holds the mesh; else the --extrapolate hint.
+/// For a well whose mesh the table lacks: the companion table that holds it, else the --extrapolate hint.
 std::string per_mesh_hint(const fs::path& table_file, const surrogate::Table& t, const std::string& mesh) {
-  if (!t.axes.has_mesh(mesh) && !mesh.empty()) {
-    const std::string tag = surrogate::mesh_file_tag(mesh);
-    std::vector<fs::path> candidates{surrogate::sibling_table(table_file, tag)};
-    const std::string stem = table_file.stem().string();
-    for (const std::string& known : wells::known_meshes()) {  // strip a "-<tag>" the file name ends with
-      const std::string suffix = "-" + surrogate::mesh_file_tag(known);
-      if (stem.size() > suffix.size() && stem.ends_with(suffix)) {
-        const fs::path base = table_file.parent_path() /
-                              (stem.substr(0, stem.size() - suffix.size()) + table_file.extension().string());
-        candidates.push_back(base);
-        candidates.push_back(surrogate::sibling_table(base, tag));
-      }
-    }
-    for (const fs::path& c : candidates) {
-      std::error_code ec;
-      if (c == table_file || !fs::exists(c, ec)) continue;
-      try {
-        if (!surrogate::read_table(c).axes.has_mesh(mesh)) continue;
-      } catch (const std::exception&) {
-        continue;  // not a readable table: no hint from it
-      }
-      return fmt::format("the table for {} is {}: run again with --table {}", mesh, c.string(), c.string());
-    }
+  if (const auto c = design::companion_table(table_file, t, mesh)) {
+    return fmt::format("the table for {} is {}: run again with --table {}", mesh, c->string(), c->string());
   }
   return "--extrapolate clamps to the table's edge and flags the result";
 }
@@ -199,141 +166,6 @@ void print_text(const fs::path& table_file, const surrogate::Table& table, const
 }
 
 // ---------------------------------------------------------------------------------------------------
-std::string json_point(const design::CurvePoint& p, double K_star) {
-  return fmt::format(
-      "{{\"tau\": {}, \"porosity\": {}, \"channel_aperture_mm\": {}, \"K_um2_cm\": {}, \"K_mD_ft\": {}, "
-      "\"K_over_K_star\": {}, \"bond_failure_fraction\": {}, \"height_retention\": {}, \"extrapolated\": "
-      "{}}}",
-      json_num(p.tau), json_num(p.porosity), json_num(units::mm_from_m(p.aperture_m)), json_num(um2cm(p.k.K)),
-      json_num(mdft(p.k.K)), json_num(p.k.K / K_star), json_num(p.bond_failure_fraction),
-      json_num(p.height_retention), p.extrapolated ? "true" : "false");
-}
-
-std::string json_list(const std::vector<std::string>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i) s += ", ";
-    s += json_str(v[i]);
-  }
-  return s + "]";
-}
-
-void print_json(const fs::path& table_file, const DesignOptions& o, const std::vector<Designed>& done,
-                const std::vector<Rejected>& rejected) {
-  std::string out = "{\n";
-  out += fmt::format("  \"table\": {},\n  \"band_fraction\": {},\n  \"recommendation_rule\": {},\n",
-                     json_str(table_file.string()), json_num(o.band_fraction),
-                     json_str(design::recommendation_rule_text));
-  out += "  \"wells\": [";
-  for (std::size_t i = 0; i < done.size(); ++i) {
-    const auto& r = done[i].result;
-    const auto& w = *done[i].well;
-    out += i ? ",\n    {" : "\n    {";
-    out += fmt::format(
-        "\"id\": {}, \"line\": {}, \"type\": {}, \"mesh\": {}, \"concentration_kg_m2\": {}, "
-        "\"concentration_default\": {}, \"sigma_MPa\": {}, \"E_GPa\": {}, \"lambda\": {}, \"tau_star\": {}, "
-        "\"K_star_um2_cm\": {}, \"K_star_mD_ft\": {}, \"band_lo\": {}, \"band_hi\": {}, "
-        "\"band_lo_clipped\": {}, \"band_hi_clipped\": {}, \"tau_recommended\": {}, \"recommendation_rule\": "
-        "{}, "
-        "\"extrapolated\": {}, ",
-        json_str(w.id), w.line, json_str(w.fracturing_type), json_str(r.conditions.mesh),
-        json_num(r.conditions.concentration_kg_m2), r.default_concentration ? "true" : "false",
-        json_num(units::MPa_from_Pa(r.conditions.stress_Pa)),
-        json_num(units::GPa_from_Pa(r.conditions.modulus_Pa)), json_num(r.lambda), json_num(r.tau_star),
-        json_num(um2cm(r.K_star_m3)), json_num(mdft(r.K_star_m3)), json_num(r.band_lo), json_num(r.band_hi),
-        r.band_lo_at_table_edge ? "true" : "false", r.band_hi_at_table_edge ? "true" : "false",
-        json_num(r.tau_recommended), json_str(r.recommendation_rule), r.extrapolated ? "true" : "false");
-    out +=
-        fmt::format("\"at\": {{\"band_lo\": {}, \"tau_star\": {}, \"recommended\": {}, \"band_hi\": {}{}}}, ",
-                    json_point(r.at_lo, r.K_star_m3), json_point(r.at_star, r.K_star_m3),
-                    json_point(r.at_recommended, r.K_star_m3), json_point(r.at_hi, r.K_star_m3),
-                    r.at_pumped ? ", \"pumped\": " + json_point(*r.at_pumped, r.K_star_m3) : "");
-    out += fmt::format("\"tau_pumped\": {}, \"pumped_in_band\": {}, ",
-                       r.tau_pumped ? json_num(*r.tau_pumped) : "null",
-                       r.pumped_in_band ? (*r.pumped_in_band ? "true" : "false") : "null");
-    if (r.at_pumped_period) {
-      out += fmt::format(
-          "\"recommended_at_pumped_period\": {{\"t_p_min\": {}, \"t_f_min\": {}, \"period_min\": {}}}, ",
-          json_num(minutes(r.at_pumped_period->t_p_s)), json_num(minutes(r.at_pumped_period->t_f_s)),
-          json_num(minutes(r.at_pumped_period->t_tot_s)));
-    } else {
-      out += "\"recommended_at_pumped_period\": null, ";
-    }
-    if (r.schedule) {
-      const auto& s = *r.schedule;
-      out += fmt::format(
-          "\"schedule\": {{\"tau\": {}, \"r_over_l\": {}, \"pillar_radius_mm\": {}, \"spacing_mm\": {}, "
-          "\"t_p_s\": {}, \"t_f_s\": {}, \"period_s\": {}}}, ",
-          json_num(s.tau), json_num(s.r_over_l), json_num(units::mm_from_m(s.pillar_radius_m)),
-          json_num(units::mm_from_m(s.spacing_m)), json_num(s.t_p_s), json_num(s.t_f_s), json_num(s.t_tot_s));
-    } else {
-      out += "\"schedule\": null, ";
-    }
-    out += "\"curve\": [";
-    for (std::size_t k = 0; k < r.curve.size(); ++k) {
-      const auto& p = r.curve[k];
-      out += fmt::format("{}[{}, {}, {}, {}]", k ? ", " : "", json_num(p.tau), json_num(um2cm(p.k.K)),
-                         json_num(p.bond_failure_fraction), json_num(p.height_retention));
-    }
-    out += "], \"curve_columns\": [\"tau\", \"K_um2_cm\", \"bond_failure_fraction\", \"height_retention\"], ";
-    out += fmt::format("\"warnings\": {}, \"notes\": {}}}", json_list(r.warnings), json_list(r.notes));
-  }
-  out += done.empty() ? "],\n" : "\n  ],\n";
-  out += "  \"rejected\": [";
-  for (std::size_t i = 0; i < rejected.size(); ++i) {
-    const auto& x = rejected[i];
-    out += fmt::format("{}\n    {{\"line\": {}, \"id\": {}, \"column\": {}, \"value\": {}, \"message\": {}}}",
-                       i ? "," : "", x.line, json_str(x.id), json_str(x.column), json_str(x.value),
-                       json_str(x.message));
-  }
-  out += rejected.empty() ? "]\n}\n" : "\n  ]\n}\n";
-  fmt::print("{}", out);
-}
-
-// ---------------------------------------------------------------------------------------------------
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) {
-    if (ch == '"') q += '"';
-    q += ch;
-  }
-  return q + "\"";
-}
-
-std::string opt_num(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
-
-void print_csv(const std::vector<Designed>& done, const std::vector<Rejected>& rejected) {
-  fmt::print(
-      "id,type,line,mesh,concentration_kg_m2,concentration_default,sigma_MPa,E_GPa,lambda,tau_star,"
-      "K_star_um2_cm,K_star_mD_ft,band_lo,band_hi,band_lo_clipped,band_hi_clipped,tau_recommended,"
-      "bond_failure_fraction_at_star,bond_failure_fraction_at_recommended,height_retention_at_star,"
-      "height_retention_at_recommended,tau_pumped,pumped_in_band,recommended_t_p_min,recommended_t_f_min,"
-      "extrapolated,warnings\n");
-  for (const auto& d : done) {
-    const auto& r = d.result;
-    std::string warnings;
-    for (const auto& m : r.warnings) {
-      if (!warnings.empty()) warnings += " | ";
-      warnings += m;
-    }
-    const auto& pp = r.at_pumped_period;
-    fmt::print("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-               csv_cell(d.well->id), d.well->fracturing_type, d.well->line, r.conditions.mesh,
-               r.conditions.concentration_kg_m2, r.default_concentration ? 1 : 0,
-               units::MPa_from_Pa(r.conditions.stress_Pa), units::GPa_from_Pa(r.conditions.modulus_Pa),
-               r.lambda, r.tau_star, um2cm(r.K_star_m3), mdft(r.K_star_m3), r.band_lo, r.band_hi,
-               r.band_lo_at_table_edge ? 1 : 0, r.band_hi_at_table_edge ? 1 : 0, r.tau_recommended,
-               r.at_star.bond_failure_fraction, r.at_recommended.bond_failure_fraction,
-               r.at_star.height_retention, r.at_recommended.height_retention, opt_num(r.tau_pumped),
-               r.pumped_in_band ? (*r.pumped_in_band ? "1" : "0") : "",
-               pp ? fmt::format("{}", minutes(pp->t_p_s)) : "",
-               pp ? fmt::format("{}", minutes(pp->t_f_s)) : "", r.extrapolated ? 1 : 0, csv_cell(warnings));
-  }
-  for (const auto& x : rejected) fmt::print(stderr, "rejected: {}\n", x.message);
-}
-
-// ---------------------------------------------------------------------------------------------------
 void run_design(const DesignOptions& o) {
   if (!(o.band_fraction > 0.0 && o.band_fraction < 1.0)) {
     throw UserError{fmt::format("--band-fraction {} is outside the allowed range (0, 1)", o.band_fraction)};
@@ -379,9 +211,10 @@ void run_design(const DesignOptions& o) {
             [](const Rejected& a, const Rejected& b) { return a.line < b.line; });
 
   if (o.format == "json") {
-    print_json(table_file, o, done, rejected);
+    fmt::print("{}", design::design_json({table_file.string(), o.band_fraction, done, rejected}));
   } else if (o.format == "csv") {
-    print_csv(done, rejected);
+    fmt::print("{}", design::design_csv({table_file.string(), o.band_fraction, done, rejected}));
+    for (const auto& x : rejected) fmt::print(stderr, "rejected: {}\n", x.message);
   } else {
     print_text(table_file, s->table(), o, done, rejected);
   }

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/json.hpp"
 #include "commands.hpp"
 #include "model/units.hpp"
 #include "surrogate/table.hpp"
+#include "surrogate/table_info.hpp"
 #include "surrogate/table_io.hpp"
 
 namespace chanfrac::cli {
@@ -23,142 +23,22 @@ namespace chanfrac::cli {
 namespace {
 
 namespace sg = chanfrac::surrogate;
+using sg::AxisView;
+using sg::field_display;
+using sg::FieldStats;
+using sg::numeric_axes;
+using sg::summarise;
+using sg::Summary;
 
 struct TableInfoOptions {
   std::string file;
   std::string format = "text";
 };
 
-/// How a field is shown: SI lengths in mm, the rest as stored.
-struct FieldDisplay {
-  std::string units;
-  double per_si;
-};
-FieldDisplay field_display(sg::Field f) {
-  const std::string u = sg::field_units(f);
-  if (u == "m") return {"mm", 1.0 / units::mm};
-  return {u, 1.0};
-}
-
-struct FieldStats {
-  sg::Field field;
-  double min, max, spread_max;  ///< over valid nodes, display units
-};
-
-struct Summary {
-  std::size_t nodes = 0, valid = 0;
-  int seeds_min = 0, seeds_max = 0;
-  long long seeds_total = 0;  ///< DEM runs behind the valid nodes
-  std::vector<FieldStats> fields;
-};
-
-Summary summarise(const sg::Table& t) {
-  Summary s;
-  s.nodes = t.axes.size();
-  s.seeds_min = std::numeric_limits<int>::max();
-  s.seeds_max = std::numeric_limits<int>::min();
-  for (std::size_t k = 0; k < s.nodes; ++k) {
-    if (!t.valid[k]) continue;
-    ++s.valid;
-    s.seeds_min = std::min(s.seeds_min, t.seeds[k]);
-    s.seeds_max = std::max(s.seeds_max, t.seeds[k]);
-    s.seeds_total += t.seeds[k];
-  }
-  if (s.valid == 0) s.seeds_min = s.seeds_max = 0;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t i = 0; i < sg::field_count; ++i) {
-    const auto f = static_cast<sg::Field>(i);
-    const double scale = field_display(f).per_si;
-    FieldStats st{f, nan, nan, nan};
-    for (std::size_t k = 0; k < s.nodes; ++k) {
-      if (!t.valid[k]) continue;
-      const double v = t.values[i][k] * scale;
-      const double sp = t.spread[i][k] * scale;
-      st.min = std::isnan(st.min) ? v : std::min(st.min, v);
-      st.max = std::isnan(st.max) ? v : std::max(st.max, v);
-      st.spread_max = std::isnan(st.spread_max) ? sp : std::max(st.spread_max, sp);
-    }
-    s.fields.push_back(st);
-  }
-  return s;
-}
-
-/// One numeric axis in display units.
-struct AxisView {
-  const char* key;  ///< JSON key, unit in the name
-  const char* label;
-  const char* unit;
-  std::vector<double> values;
-};
-
-std::vector<AxisView> numeric_axes(const sg::Axes& a) {
-  const auto scaled = [](const std::vector<double>& v, double per_si) {
-    std::vector<double> out;
-    for (double x : v) out.push_back(x * per_si);
-    return out;
-  };
-  return {{"concentration_kg_m2", "concentration", "kg/m^2", a.concentration_kg_m2},
-          {"modulus_GPa", "modulus E", "GPa", scaled(a.modulus_Pa, 1.0 / units::GPa)},
-          {"tau", "tau", "", a.tau},
-          {"stress_MPa", "stress sigma", "MPa", scaled(a.stress_Pa, 1.0 / units::MPa)}};
-}
-
 std::string join(const std::vector<double>& v) {
   std::string out;
   for (double x : v) out += fmt::format("{}{:.6g}", out.empty() ? "" : ", ", x);
   return out;
-}
-
-std::string json_array(const std::vector<double>& v) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += fmt::format("{}{}", i ? ", " : "", json_num(v[i]));
-  return out + "]";
-}
-
-void print_json(const TableInfoOptions& o, const sg::Table& t, const Summary& s) {
-  const sg::Axes& a = t.axes;
-  const sg::Provenance& p = t.provenance;
-  std::string out = "{";
-  const auto field = [&out](const char* key, const std::string& value) {
-    out += fmt::format("{}{}: {}", out.size() > 1 ? ", " : "", json_str(key), value);
-  };
-  field("file", json_str(o.file));
-  field("schema_version", fmt::format("{}", sg::schema_version));
-  field("generator_version", json_str(p.generator_version));
-  field("git_commit", json_str(p.git_commit));
-  field("created_utc", json_str(p.created_utc));
-  field("rock_model", json_str(p.rock_model));
-  field("geometry", json_str(p.geometry));
-  field("plan", json_str(p.plan_text));
-  const auto shape = a.shape();
-  field("shape", fmt::format("[{}, {}, {}, {}, {}]", shape[0], shape[1], shape[2], shape[3], shape[4]));
-  std::string mesh = "[";
-  for (std::size_t i = 0; i < a.mesh.size(); ++i) {
-    const sg::Mesh& m = a.mesh[i];
-    mesh += fmt::format("{}{{\"label\": {}, \"d_min_mm\": {}, \"d_max_mm\": {}, \"d_ave_mm\": {}}}",
-                        i ? ", " : "", json_str(m.label), json_num(units::mm_from_m(m.d_min_m)),
-                        json_num(units::mm_from_m(m.d_max_m)), json_num(units::mm_from_m(m.d_ave_m)));
-  }
-  std::string axes = "{\"mesh\": " + mesh + "]";
-  for (const AxisView& v : numeric_axes(a))
-    axes += fmt::format(", {}: {}", json_str(v.key), json_array(v.values));
-  field("axes", axes + "}");
-  field("nodes", fmt::format("{}", s.nodes));
-  field("valid_nodes", fmt::format("{}", s.valid));
-  field("valid_fraction",
-        json_num(s.nodes ? static_cast<double>(s.valid) / static_cast<double>(s.nodes) : 0.0));
-  field("seeds",
-        fmt::format("{{\"min\": {}, \"max\": {}, \"total\": {}}}", s.seeds_min, s.seeds_max, s.seeds_total));
-  std::string fields = "[";
-  for (std::size_t i = 0; i < s.fields.size(); ++i) {
-    const FieldStats& f = s.fields[i];
-    fields +=
-        fmt::format("{}{{\"name\": {}, \"units\": {}, \"min\": {}, \"max\": {}, \"spread_max\": {}}}",
-                    i ? ", " : "", json_str(sg::field_name(f.field)), json_str(field_display(f.field).units),
-                    json_num(f.min), json_num(f.max), json_num(f.spread_max));
-  }
-  field("fields", fields + "]");
-  fmt::print("{}}}\n", out);
 }
 
 void print_text(const TableInfoOptions& o, const sg::Table& t, const Summary& s) {
@@ -222,7 +102,7 @@ void run_table_info(const TableInfoOptions& o) {
   }
   const Summary s = summarise(t);
   if (o.format == "json") {
-    print_json(o, t, s);
+    fmt::print("{}", sg::table_info_json(o.file, t, s));
   } else {
     print_text(o, t, s);
   }

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "json/document.hpp"
 #include "model/conductivity.hpp"
 #include "model/units.hpp"
 
@@ -281,6 +282,15 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
     ++line_no;
     if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
     if (line_no == 1 && raw.size() >= 3 && raw.substr(0, 3) == "\xEF\xBB\xBF") raw.remove_prefix(3);
+    if (const std::size_t bad = json::invalid_utf8_at(raw); bad != std::string_view::npos) {
+      // Text goes into JSON and messages verbatim: refuse it where it comes in (byte is 1-based).
+      const std::string what = "invalid UTF-8 at byte " + std::to_string(bad + 1) + " of the line";
+      if (!have_header) throw std::runtime_error(name + ":" + std::to_string(line_no) + ": " + what);
+      RowParser bad_row{name, line_no, {}, {}};
+      bad_row.error("", "", what + " (the well file must be UTF-8 text)");
+      out.errors.insert(out.errors.end(), bad_row.errors.begin(), bad_row.errors.end());
+      continue;
+    }
     const std::string trimmed = trim(raw);
     if (trimmed.empty() || trimmed[0] == '#') continue;
 

@@ -13,18 +13,5 @@ target_compile_definitions(test_campaign PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:
                            CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_campaign campaign_driver)
 
-# The CLI end to end (needs the chanfrac executable; points come from campaign_driver).
-chanfrac_add_test(test_campaign_cli SOURCES test_cli_campaign.cpp LIBS surrogate)
-target_compile_definitions(test_campaign_cli PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>")
-add_dependencies(test_campaign_cli campaign_driver chanfrac)
-
-# data/plans/ci.toml end to end on the real DEM: chanfrac campaign run (threads, mpirun -np 2, SIGKILL +
-# resume) and chanfrac design on the table (needs the chanfrac executable; ~30-40 s of CPU).
-chanfrac_add_test(test_campaign_ci SOURCES test_ci_campaign.cpp LIBS surrogate LABELS "campaign;dem")
-target_compile_definitions(test_campaign_ci PRIVATE CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")
-if(CHANFRAC_WITH_MPI)
-  target_compile_definitions(test_campaign_ci PRIVATE CHANFRAC_HAVE_MPI=1)
-endif()
-
 # The paper's qualitative findings on the shipped table data/tables/default-grid.h5 (reads it; < 1 s).
 chanfrac_add_test(test_shipped_table SOURCES test_shipped_table.cpp LIBS campaign surrogate model fmt::fmt LABELS "campaign;table")

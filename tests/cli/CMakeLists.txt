@@ -1,4 +1,21 @@
-# tests for cli (chanfrac_add_test(...) per file)
-chanfrac_add_test(test_conductivity_cli SOURCES test_conductivity_cli.cpp LIBS model)
-chanfrac_add_test(test_table_cli SOURCES test_table_cli.cpp LIBS surrogate)
-chanfrac_add_test(test_design_cli SOURCES test_design_cli.cpp LIBS surrogate chanfrac_hdf5)
+# Tests of the chanfrac executable (chanfrac_add_test(... CLI) per file): each runs the built binary.
+chanfrac_add_test(test_conductivity_cli SOURCES test_conductivity_cli.cpp LIBS model CLI)
+chanfrac_add_test(test_table_cli SOURCES test_table_cli.cpp LIBS surrogate nlohmann_json::nlohmann_json CLI)
+chanfrac_add_test(test_design_cli SOURCES test_design_cli.cpp LIBS surrogate chanfrac_hdf5 nlohmann_json::nlohmann_json
+                  CLI)
+chanfrac_add_test(test_report_cli SOURCES test_report_cli.cpp LIBS surrogate CLI)
+# Every `dem` subcommand on tiny configs (seconds each): exit 0, output files, sane numbers; bad config exit 2.
+chanfrac_add_test(test_dem_cli SOURCES test_dem_cli.cpp LIBS nlohmann_json::nlohmann_json CLI LABELS dem)
+
+# The campaign CLI end to end (points come from campaign_driver, tests/campaign).
+chanfrac_add_test(test_campaign_cli SOURCES test_campaign_cli.cpp LIBS surrogate CLI)
+target_compile_definitions(test_campaign_cli PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>")
+add_dependencies(test_campaign_cli campaign_driver)
+
+# data/plans/ci.toml end to end on the real DEM: chanfrac campaign run (threads, mpirun -np 2, SIGKILL +
+# resume) and chanfrac design on the table (~30-40 s of CPU).
+chanfrac_add_test(test_campaign_ci SOURCES test_campaign_ci.cpp LIBS surrogate CLI LABELS "campaign;dem")
+target_compile_definitions(test_campaign_ci PRIVATE CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")
+if(CHANFRAC_WITH_MPI)
+  target_compile_definitions(test_campaign_ci PRIVATE CHANFRAC_HAVE_MPI=1)
+endif()

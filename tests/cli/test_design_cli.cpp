@@ -15,6 +15,7 @@
 #include <string>
 
 #include <H5Cpp.h>
+#include <nlohmann/json.hpp>
 
 #include "support/synthetic_table.hpp"
 #include "surrogate/table_io.hpp"
@@ -153,6 +154,27 @@ TEST_CASE("json and csv formats carry the same design") {
   std::size_t col = row;
   for (int k = 0; k < 9; ++k) col = c.out.find(',', col) + 1;  // tau_star is the 10th column
   CHECK(std::strtod(c.out.c_str() + col, nullptr) == doctest::Approx(tau_json).epsilon(1e-12));
+}
+
+TEST_CASE("json stays valid JSON for a well file with bytes that are not UTF-8") {
+  // Fuzzed well files put bytes >= 0x80 into ids and cells; the JSON used to copy them raw.
+  const fs::path f =
+      write_file("latin1.csv", header + "A1,channel,40,30,20/40\nB\xE9\xFF,channel,40,30,20/40\n" +
+                                   "C\xC3\xA9,channel,40,30,2\xB0/40\n");
+  const Run r = run(quoted(f) + with_table() + " --format json");
+  INFO(r.all());
+  CHECK(r.code == 1);  // the good well is designed, the bad rows are listed
+  nlohmann::json doc;
+  REQUIRE_NOTHROW(doc = nlohmann::json::parse(r.out));
+  CHECK(doc.at("schema_version") == 1);
+  CHECK(doc.at("chanfrac_version").is_string());
+  REQUIRE(doc.at("wells").size() == 1);
+  CHECK(doc.at("wells")[0].at("id") == "A1");
+  REQUIRE(doc.at("rejected").size() == 2);
+  CHECK(doc.at("rejected")[0].at("line") == 3);
+  CHECK(doc.at("rejected")[0].at("message").get<std::string>().find("invalid UTF-8 at byte 2") !=
+        std::string::npos);
+  CHECK(doc.at("rejected")[1].at("line") == 4);
 }
 
 TEST_CASE("band fraction changes the band and is checked") {

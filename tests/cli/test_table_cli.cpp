@@ -1,8 +1,10 @@
 // `chanfrac table info` end to end: write tables with the library, run the built binary (CHANFRAC_EXE)
 // and compare what it prints with what the table holds; bad files give a message and exit code 2.
 #include <doctest/doctest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "support/synthetic_table.hpp"
+#include "surrogate/table_info.hpp"
 #include "surrogate/table_io.hpp"
 
 namespace fs = std::filesystem;
@@ -103,7 +106,9 @@ TEST_CASE("table info --format json: numbers agree with the table") {
     lo = std::min(lo, t.at(Field::channel_aperture, k));
     hi = std::max(hi, t.at(Field::channel_aperture, k));
   }
-  CHECK(json_number(r.output, "schema_version") == schema_version);
+  CHECK(json_number(r.output, "table_schema_version") == schema_version);
+  CHECK(json_number(r.output, "schema_version") == chanfrac::surrogate::table_info_schema_version);
+  CHECK(nlohmann::json::accept(r.output));
   CHECK(json_number(r.output, "nodes") == static_cast<double>(t.axes.size()));
   CHECK(json_number(r.output, "valid_nodes") == static_cast<double>(valid));
   CHECK(json_number(r.output, "valid_fraction") ==
@@ -116,7 +121,12 @@ TEST_CASE("table info --format json: numbers agree with the table") {
   const std::size_t seeds = r.output.find("\"seeds\": ");
   CHECK(json_number(r.output, "min", seeds) == 1);
   CHECK(json_number(r.output, "max", seeds) == 3);
-  CHECK(contains(r.output, "\"stress_MPa\": [2.5, 5, 7.5"));
+  const nlohmann::json doc = nlohmann::json::parse(r.output);
+  const auto& stress = doc.at("axes").at("stress_MPa");
+  REQUIRE(stress.size() >= 3);
+  CHECK(stress[0] == 2.5);
+  CHECK(stress[1] == 5.0);
+  CHECK(stress[2] == 7.5);
   CHECK(contains(r.output, "\"d_ave_mm\": 0.63"));
   CHECK(contains(r.output, "\"plan\": \"[axes]\\nstress_MPa = [2.5, 62.5]\\n\""));
 }

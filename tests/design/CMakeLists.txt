@@ -1,2 +1,4 @@
 # tests for design (chanfrac_add_test(...) per file)
 chanfrac_add_test(test_design SOURCES test_design.cpp LIBS design model surrogate wells)
+chanfrac_add_test(test_design_output SOURCES test_design_output.cpp LIBS design model surrogate wells
+                  nlohmann_json::nlohmann_json)

@@ -2,5 +2,3 @@
 chanfrac_add_test(test_report_sobol SOURCES test_sobol.cpp LIBS report)
 chanfrac_add_test(test_report SOURCES test_report.cpp LIBS report design surrogate model)
 chanfrac_add_test(test_report_timing SOURCES test_report_timing.cpp LIBS report surrogate)
-chanfrac_add_test(test_report_cli SOURCES test_report_cli.cpp LIBS surrogate)
-add_dependencies(test_report_cli chanfrac)

@@ -229,3 +229,16 @@ TEST_CASE("every documented column is accepted in a header") {
   CHECK(f.wells.empty());
   CHECK(f.errors.empty());
 }
+
+TEST_CASE("a row that is not UTF-8 is rejected at its line; a header that is not, stops the file") {
+  const auto f = parse_wells(header + "\nA1,channel,40,30,20/40\nB\xFF\xFE,channel,40,30,20/40\n", "w.csv");
+  REQUIRE(f.wells.size() == 1);
+  REQUIRE(f.errors.size() == 1);
+  CHECK(f.errors[0].line == 3);
+  CHECK(f.errors[0].message ==
+        "w.csv:3: invalid UTF-8 at byte 2 of the line (the well file must be UTF-8 text)");
+  CHECK_THROWS_WITH_AS(parse_wells("id\xC3,type\n", "w.csv"), "w.csv:1: invalid UTF-8 at byte 3 of the line",
+                       std::runtime_error);
+  // Valid multi-byte text passes.
+  CHECK(parse_wells(header + "\n\xE8\x83\x9C\xE5\x88\xA9,channel,40,30,20/40\n", "w.csv").wells.size() == 1);
+}

@@ -9,7 +9,7 @@
 
 #include <sys/wait.h>
 
-#include "report_checks.hpp"
+#include "report/report_checks.hpp"
 #include "support/synthetic_table.hpp"
 #include "surrogate/table_io.hpp"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "campaign_test_util.hpp"
+#include "campaign/campaign_test_util.hpp"
 
 namespace fs = std::filesystem;
 using chanfrac::testing::read_file;

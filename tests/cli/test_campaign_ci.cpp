@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-#include "campaign_test_util.hpp"
+#include "campaign/campaign_test_util.hpp"
 #include "surrogate/table_io.hpp"
 
 namespace fs = std::filesystem;

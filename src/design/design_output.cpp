@@ -1,0 +1,149 @@
+// JSON and CSV of a design run (design_output.hpp).
+#include "design/design_output.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "json/document.hpp"
+#include "model/units.hpp"
+
+namespace chanfrac::design {
+namespace {
+
+using json = nlohmann::ordered_json;
+using chanfrac::json::number;
+
+double um2cm(double K) { return units::um2_cm_from_m3(K); }
+double mdft(double K) { return units::mD_ft_from_m3(K); }
+double minutes(double s) { return s / units::minute; }
+
+json point_json(const CurvePoint& p, double K_star) {
+  return {{"tau", number(p.tau)},
+          {"porosity", number(p.porosity)},
+          {"channel_aperture_mm", number(units::mm_from_m(p.aperture_m))},
+          {"K_um2_cm", number(um2cm(p.k.K))},
+          {"K_mD_ft", number(mdft(p.k.K))},
+          {"K_over_K_star", number(p.k.K / K_star)},
+          {"bond_failure_fraction", number(p.bond_failure_fraction)},
+          {"height_retention", number(p.height_retention)},
+          {"extrapolated", p.extrapolated}};
+}
+
+json well_json(const wells::Well& w, const Result& r) {
+  json j = {{"id", w.id},
+            {"line", w.line},
+            {"type", w.fracturing_type},
+            {"mesh", r.conditions.mesh},
+            {"concentration_kg_m2", number(r.conditions.concentration_kg_m2)},
+            {"concentration_default", r.default_concentration},
+            {"sigma_MPa", number(units::MPa_from_Pa(r.conditions.stress_Pa))},
+            {"E_GPa", number(units::GPa_from_Pa(r.conditions.modulus_Pa))},
+            {"lambda", number(r.lambda)},
+            {"tau_star", number(r.tau_star)},
+            {"K_star_um2_cm", number(um2cm(r.K_star_m3))},
+            {"K_star_mD_ft", number(mdft(r.K_star_m3))},
+            {"band_lo", number(r.band_lo)},
+            {"band_hi", number(r.band_hi)},
+            {"band_lo_clipped", r.band_lo_at_table_edge},
+            {"band_hi_clipped", r.band_hi_at_table_edge},
+            {"tau_recommended", number(r.tau_recommended)},
+            {"recommendation_rule", r.recommendation_rule},
+            {"extrapolated", r.extrapolated}};
+  json at = {{"band_lo", point_json(r.at_lo, r.K_star_m3)},
+             {"tau_star", point_json(r.at_star, r.K_star_m3)},
+             {"recommended", point_json(r.at_recommended, r.K_star_m3)},
+             {"band_hi", point_json(r.at_hi, r.K_star_m3)}};
+  if (r.at_pumped) at["pumped"] = point_json(*r.at_pumped, r.K_star_m3);
+  j["at"] = std::move(at);
+  j["tau_pumped"] = r.tau_pumped ? number(*r.tau_pumped) : json(nullptr);
+  j["pumped_in_band"] = r.pumped_in_band ? json(*r.pumped_in_band) : json(nullptr);
+  j["recommended_at_pumped_period"] = nullptr;
+  if (const auto& pp = r.at_pumped_period) {
+    j["recommended_at_pumped_period"] = {{"t_p_min", number(minutes(pp->t_p_s))},
+                                         {"t_f_min", number(minutes(pp->t_f_s))},
+                                         {"period_min", number(minutes(pp->t_tot_s))}};
+  }
+  j["schedule"] = nullptr;
+  if (const auto& s = r.schedule) {
+    j["schedule"] = {{"tau", number(s->tau)},
+                     {"r_over_l", number(s->r_over_l)},
+                     {"pillar_radius_mm", number(units::mm_from_m(s->pillar_radius_m))},
+                     {"spacing_mm", number(units::mm_from_m(s->spacing_m))},
+                     {"t_p_s", number(s->t_p_s)},
+                     {"t_f_s", number(s->t_f_s)},
+                     {"period_s", number(s->t_tot_s)}};
+  }
+  json curve = json::array();
+  for (const CurvePoint& p : r.curve) {
+    curve.push_back(
+        {number(p.tau), number(um2cm(p.k.K)), number(p.bond_failure_fraction), number(p.height_retention)});
+  }
+  j["curve"] = std::move(curve);
+  j["curve_columns"] = {"tau", "K_um2_cm", "bond_failure_fraction", "height_retention"};
+  j["warnings"] = r.warnings;
+  j["notes"] = r.notes;
+  return j;
+}
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) {
+    if (ch == '"') q += '"';
+    q += ch;
+  }
+  return q + "\"";
+}
+
+std::string opt_num(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
+
+}  // namespace
+
+std::string design_json(const DesignRun& run) {
+  json doc = chanfrac::json::document(design_json_schema_version);
+  doc["table"] = run.table_file;
+  doc["band_fraction"] = number(run.band_fraction);
+  doc["recommendation_rule"] = recommendation_rule_text;
+  json wells = json::array();
+  for (const DesignedWell& d : run.designed) wells.push_back(well_json(*d.well, d.result));
+  doc["wells"] = std::move(wells);
+  json rejected = json::array();
+  for (const RejectedWell& x : run.rejected) {
+    rejected.push_back(
+        {{"line", x.line}, {"id", x.id}, {"column", x.column}, {"value", x.value}, {"message", x.message}});
+  }
+  doc["rejected"] = std::move(rejected);
+  return chanfrac::json::dump(doc);
+}
+
+std::string design_csv(const DesignRun& run) {
+  std::string out =
+      "id,type,line,mesh,concentration_kg_m2,concentration_default,sigma_MPa,E_GPa,lambda,tau_star,"
+      "K_star_um2_cm,K_star_mD_ft,band_lo,band_hi,band_lo_clipped,band_hi_clipped,tau_recommended,"
+      "bond_failure_fraction_at_star,bond_failure_fraction_at_recommended,height_retention_at_star,"
+      "height_retention_at_recommended,tau_pumped,pumped_in_band,recommended_t_p_min,recommended_t_f_min,"
+      "extrapolated,warnings\n";
+  for (const DesignedWell& d : run.designed) {
+    const Result& r = d.result;
+    std::string warnings;
+    for (const auto& m : r.warnings) warnings += (warnings.empty() ? "" : " | ") + m;
+    const auto& pp = r.at_pumped_period;
+    out += fmt::format(
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+        csv_cell(d.well->id), d.well->fracturing_type, d.well->line, r.conditions.mesh,
+        r.conditions.concentration_kg_m2, r.default_concentration ? 1 : 0,
+        units::MPa_from_Pa(r.conditions.stress_Pa), units::GPa_from_Pa(r.conditions.modulus_Pa), r.lambda,
+        r.tau_star, um2cm(r.K_star_m3), mdft(r.K_star_m3), r.band_lo, r.band_hi,
+        r.band_lo_at_table_edge ? 1 : 0, r.band_hi_at_table_edge ? 1 : 0, r.tau_recommended,
+        r.at_star.bond_failure_fraction, r.at_recommended.bond_failure_fraction, r.at_star.height_retention,
+        r.at_recommended.height_retention, opt_num(r.tau_pumped),
+        r.pumped_in_band ? (*r.pumped_in_band ? "1" : "0") : "",
+        pp ? fmt::format("{}", minutes(pp->t_p_s)) : "", pp ? fmt::format("{}", minutes(pp->t_f_s)) : "",
+        r.extrapolated ? 1 : 0, csv_cell(warnings));
+  }
+  return out;
+}
+
+}  // namespace chanfrac::design

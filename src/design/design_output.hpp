@@ -1,0 +1,47 @@
+#pragma once
+// The machine-readable forms of a design run (`chanfrac design --format json|csv`): one document for
+// all wells of a well file, the designed ones and the rejected rows. JSON follows json/document.hpp
+// (schema_version design_json_schema_version, chanfrac version, shortest round-trip numbers, valid
+// UTF-8); CSV has one row per designed well, header first. Field names carry their units.
+#include <string>
+#include <vector>
+
+#include "design/design.hpp"
+#include "wells/wells.hpp"
+
+namespace chanfrac::design {
+
+/// Version of the design JSON document; raise it when a field changes meaning or goes away.
+///   1  2026-12-17: first versioned form (fields as before, plus the document header)
+inline constexpr int design_json_schema_version = 1;
+
+/// A well that got a design.
+struct DesignedWell {
+  const wells::Well* well;
+  Result result;
+};
+
+/// A well that got no design: a bad row of the well file, or a design error.
+struct RejectedWell {
+  int line;
+  std::string id;
+  std::string message;
+  std::string column;
+  std::string value;
+};
+
+/// Everything one design run reports.
+struct DesignRun {
+  std::string table_file;
+  double band_fraction = 0.9;
+  std::vector<DesignedWell> designed;
+  std::vector<RejectedWell> rejected;
+};
+
+/// The JSON document of a run (ends with a newline).
+std::string design_json(const DesignRun& run);
+
+/// The CSV table of the designed wells (header line first; rejected rows are not in it).
+std::string design_csv(const DesignRun& run);
+
+}  // namespace chanfrac::design
