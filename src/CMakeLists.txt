@@ -14,7 +14,8 @@ add_library(wells STATIC wells/wells.cpp)
 target_include_directories(wells PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(wells PRIVATE chanfrac_warnings chanfrac_options chanfrac_json)
 
-add_library(design STATIC design/design.cpp design/design_output.cpp design/companion_table.cpp)
+add_library(design STATIC design/design.cpp design/production.cpp design/design_output.cpp
+            design/companion_table.cpp)
 target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES} GSL::gsl
                       chanfrac_json fmt::fmt)
