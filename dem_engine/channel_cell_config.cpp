@@ -23,13 +23,11 @@ constexpr CellKeyKind numbers = CellKeyKind::numbers;
 constexpr CellKeyScope any = CellKeyScope::any;
 constexpr CellKeyScope cell_only = CellKeyScope::cell_only;
 
-/// A spec field set from a number times `scale` (edge unit → SI), or from a whole number or a flag.
+/// A spec field set from a number times `scale` (edge unit → SI), a whole number, or a list.
 template <class T>
 Setter to(T Spec::*field, double scale = 1.0) {
   return [field, scale](Config& c, const CellValue& v) {
-    if constexpr (std::is_same_v<T, bool>) {
-      c.spec.*field = std::get<bool>(v);
-    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    if constexpr (std::is_same_v<T, std::vector<double>>) {
       std::vector<double> out;
       for (double x : std::get<std::vector<double>>(v)) out.push_back(x * scale);
       c.spec.*field = std::move(out);
@@ -37,6 +35,11 @@ Setter to(T Spec::*field, double scale = 1.0) {
       c.spec.*field = static_cast<T>(std::get<double>(v) * scale);
     }
   };
+}
+
+/// A spec flag.
+Setter to(bool Spec::*field) {
+  return [field](Config& c, const CellValue& v) { c.spec.*field = std::get<bool>(v); };
 }
 
 /// A field of the config outside the spec (resolved by finish_channel_cell or by the reader).

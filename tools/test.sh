@@ -4,5 +4,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here"/tools/setup.sh ci
 cd "$here"
+tools/check_format.sh            # clang-format --dry-run -Werror over the tracked C++ files
+tools/check_tidy.sh --changed    # clang-tidy (.clang-tidy) on the sources the last commit changed
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 ctest --preset ci -j 2
