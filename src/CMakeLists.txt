@@ -1,7 +1,7 @@
 # The application libraries (one target per folder) and the chanfrac executable.
 set(CHANFRAC_SRC_INCLUDE ${PROJECT_SOURCE_DIR}/src)
 
-add_library(model STATIC model/conductivity.cpp model/pulse.cpp model/gsl.cpp)
+add_library(model STATIC model/conductivity.cpp model/mesh.cpp model/pulse.cpp model/gsl.cpp)
 target_include_directories(model PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(model PRIVATE chanfrac_warnings chanfrac_options GSL::gsl)
 
@@ -12,12 +12,12 @@ target_link_libraries(chanfrac_json PUBLIC nlohmann_json::nlohmann_json PRIVATE 
 
 add_library(wells STATIC wells/wells.cpp)
 target_include_directories(wells PUBLIC ${CHANFRAC_SRC_INCLUDE})
-target_link_libraries(wells PRIVATE chanfrac_warnings chanfrac_options chanfrac_json)
+target_link_libraries(wells PUBLIC model PRIVATE chanfrac_warnings chanfrac_options chanfrac_json)
 
-add_library(design STATIC design/design.cpp design/production.cpp design/design_output.cpp
+add_library(design STATIC design/design.cpp design/nlopt.cpp design/production.cpp design/design_output.cpp
             design/companion_table.cpp)
 target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
-target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES} GSL::gsl
+target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES}
                       chanfrac_json fmt::fmt)
 
 add_subdirectory(campaign)

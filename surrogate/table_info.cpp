@@ -73,6 +73,9 @@ std::string table_info_json(const std::string& file, const Table& t, const Summa
   doc["created_utc"] = p.created_utc;
   doc["rock_model"] = p.rock_model;
   doc["geometry"] = p.geometry;
+  doc["grain_size"] = p.grain_size;
+  doc["initial_pillar_height_mm"] = number(units::mm_from_m(p.initial_pillar_height_m));
+  doc["initial_pillar_height_source"] = p.initial_pillar_height_source;
   doc["plan"] = p.plan_text;
   const auto shape = a.shape();
   doc["shape"] = json(std::vector<std::size_t>(shape.begin(), shape.end()));

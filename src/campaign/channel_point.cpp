@@ -28,6 +28,15 @@ void check_resolution(const std::map<std::string, dem::CellValue>& resolution, c
   }
 }
 
+double initial_pillar_height_m(const std::map<std::string, dem::CellValue>& resolution) {
+  dem::ChannelCellConfig c;
+  for (const auto& [name, v] : resolution) {
+    if (dem::find_channel_cell_key(name) != nullptr)
+      dem::apply_channel_cell_key(c, name, v, dem::CellReader::campaign);
+  }
+  return c.spec.pillar_height;
+}
+
 dem::ChannelCellSpec channel_cell_spec(const PointSpec& point, const dem::Material& rock,
                                        const dem::Material& proppant, const std::string& source) {
   check_resolution(point.resolution, source);

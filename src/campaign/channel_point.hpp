@@ -12,6 +12,7 @@
 // proppant) come from the plan's material file (Plan::materials, paper Tables 1 and 2).
 // Stage records: σ_k, the pillar void fraction, w_f, aperture at the pillar, pillar height and radius,
 // cumulative proppant-bond tensile and shear failures, unbalanced ratio, steps, converged.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@
 #include "dem_engine/scenario_channel_cell.hpp"
 
 namespace chanfrac::campaign {
+
+/// Initial pillar height h0 [m] of the channel cells a plan's resolution settings build: the channel
+/// cell's default (dem_engine) unless resolution cell.pillar_height_mm sets it. Written into the table.
+double initial_pillar_height_m(const std::map<std::string, dem::CellValue>& resolution);
 
 /// Throws std::invalid_argument "<source>: resolution.<key> ..." for an unknown, renamed or axis key,
 /// a missing rock.E_per_Ec or a value outside its range (checked again by dem::validate when the

@@ -19,6 +19,7 @@
 #include "design/companion_table.hpp"
 #include "design/design.hpp"
 #include "design/design_output.hpp"
+#include "model/mesh.hpp"
 #include "model/units.hpp"
 #include "surrogate/interpolator.hpp"
 #include "surrogate/table_io.hpp"

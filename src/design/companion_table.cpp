@@ -4,8 +4,8 @@
 #include <exception>
 #include <system_error>
 
+#include "model/mesh.hpp"
 #include "surrogate/table_io.hpp"
-#include "wells/wells.hpp"
 
 namespace chanfrac::design {
 
@@ -18,7 +18,8 @@ std::vector<fs::path> companion_table_candidates(const fs::path& table_file, con
   const std::string tag = surrogate::mesh_file_tag(mesh);
   out.push_back(surrogate::sibling_table(table_file, tag));
   const std::string stem = table_file.stem().string();
-  for (const std::string& known : wells::known_meshes()) {  // strip a "-<tag>" the file name ends with
+  for (const auto& catalogued : model::proppant_meshes()) {  // strip a "-<tag>" the file name ends with
+    const std::string known(catalogued.label);
     std::string suffix(1, '-');  // appended: GCC 12's -Wrestrict misfires on "lit" + std::string&&
     suffix += surrogate::mesh_file_tag(known);
     if (stem.size() > suffix.size() && stem.ends_with(suffix)) {

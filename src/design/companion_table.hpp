@@ -1,7 +1,7 @@
 #pragma once
 // Where the table for a mesh the given table lacks may be (the plan key output_per_mesh writes it,
 // docs/campaign.md): T-<mesh>.h5 beside T.h5, or, when T is itself a per-mesh table B-<tag>.h5, B.h5
-// and B-<mesh>.h5 (tags: surrogate::mesh_file_tag of the known meshes, wells::known_meshes).
+// and B-<mesh>.h5 (tags: surrogate::mesh_file_tag of the catalogued meshes, model::proppant_meshes).
 #include <filesystem>
 #include <optional>
 #include <string>
