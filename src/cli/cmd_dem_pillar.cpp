@@ -79,14 +79,20 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   std::string grain = o.grain_size;
   if (grain.empty() && prop != nullptr) grain = r.string(prop, "proppant.grain_size").value_or("");
   if (!mesh.empty()) {  // DEM grain sizes from the catalogue under the reading (model/mesh.hpp)
-    try {
-      const auto g = model::grain_size_from_name(grain.empty() ? "paper-radius" : grain);
-      const auto d = model::dem_grain_diameters(model::proppant_mesh(mesh), g);
-      s.r_min = 0.5 * d.d_min_m;
-      s.r_max = 0.5 * d.d_max_m;
-    } catch (const std::invalid_argument& e) {
-      throw UserError{fmt::format("{}: proppant: {}", path, e.what())};
-    }
+    // Each message names the key (or option) that carried the bad value.
+    const auto named = [&path](const std::string& key, const auto& f) {
+      try {
+        return f();
+      } catch (const std::invalid_argument& e) {
+        throw UserError{fmt::format("{}: {}: {}", path, key, e.what())};
+      }
+    };
+    const auto g = named(o.grain_size.empty() ? "proppant.grain_size" : "--grain-size",
+                         [&] { return model::grain_size_from_name(grain.empty() ? "paper-radius" : grain); });
+    const auto d = named(o.mesh.empty() ? "proppant.mesh" : "--mesh",
+                         [&] { return model::dem_grain_diameters(model::proppant_mesh(mesh), g); });
+    s.r_min = 0.5 * d.d_min_m;
+    s.r_max = 0.5 * d.d_max_m;
   }
   if (const auto v = r.number(prop, "proppant.", "radius_min_mm", 1e-4, 100.0)) s.r_min = *v * 1e-3;
   if (const auto v = r.number(prop, "proppant.", "radius_max_mm", 1e-4, 100.0)) s.r_max = *v * 1e-3;
