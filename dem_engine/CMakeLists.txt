@@ -1,4 +1,5 @@
-# dem_engine: the bonded-particle DEM library. Standard library only (OpenMP allowed).
+# dem_engine: the bonded-particle DEM library. Standard library only (OpenMP allowed), except FFTW3
+# behind the half-space operator (half_space.cpp, the only file that includes fftw3.h; linked PRIVATE).
 add_library(dem_engine STATIC
   particles.cpp
   material.cpp
@@ -13,7 +14,9 @@ target_sources(dem_engine PRIVATE measure.cpp)
 target_sources(dem_engine PRIVATE scenario_channel_cell.cpp)
 target_sources(dem_engine PRIVATE scenario_triaxial.cpp)
 target_sources(dem_engine PRIVATE scenario_pillar.cpp)
+# Rock as an elastic half-space (DESIGN.md §10, docs/rock-face.md):
+target_sources(dem_engine PRIVATE half_space.cpp)
 target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE chanfrac_warnings chanfrac_options)
+target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE chanfrac_warnings chanfrac_options PkgConfig::FFTW3)
 # sqrt without the errno branch (results unchanged; nothing here reads errno).
 target_compile_options(dem_engine PRIVATE -fno-math-errno)
