@@ -15,7 +15,7 @@ target_sources(dem_engine PRIVATE scenario_channel_cell.cpp)
 target_sources(dem_engine PRIVATE scenario_triaxial.cpp)
 target_sources(dem_engine PRIVATE scenario_pillar.cpp)
 # Rock as an elastic half-space (DESIGN.md §10, docs/rock-face.md):
-target_sources(dem_engine PRIVATE half_space.cpp)
+target_sources(dem_engine PRIVATE half_space.cpp rock_face.cpp)
 target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE chanfrac_warnings chanfrac_options PkgConfig::FFTW3)
 # sqrt without the errno branch (results unchanged; nothing here reads errno).
