@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -53,6 +54,15 @@ struct Cell {
   std::vector<std::size_t> top_surface, bottom_surface;  ///< tracked plate faces
   std::size_t top_plate_first = 0, top_plate_count = 0;
   double requested_sphere_radius = 0.0;
+  const FractureFaces* faces = nullptr;  ///< half-space rock (then no plates, walls or surfaces)
+
+  /// Top / bottom platen stress over l² (half-space: the faces' normal force), compression positive.
+  [[nodiscard]] double top_stress(const World& w) const {
+    return faces != nullptr ? faces->top().totals().force / (l * l) : w.wall_state(top_wall).stress;
+  }
+  [[nodiscard]] double bottom_stress(const World& w) const {
+    return faces != nullptr ? faces->bottom().totals().force / (l * l) : w.wall_state(bottom_wall).stress;
+  }
 
   [[nodiscard]] double wrap(double v) const { return v - l * std::round(v / l); }
   [[nodiscard]] bool is_proppant(std::size_t i) const {
@@ -207,15 +217,43 @@ VoidFraction void_fraction(const World& world, const Cell& c, const std::vector<
 }
 
 /// All per-stage measurements except the loading bookkeeping (stress, steps, convergence).
+/// Half-space rock: apertures and the porosity slab from the face heights (measure_face_apertures).
+void measure_faces(const Cell& c, ChannelCellStage& s, double& slab_lo, double& slab_hi) {
+  const FaceApertures fa = measure_face_apertures(*c.faces, c.r);
+  s.channel_aperture = fa.channel;
+  s.pillar_aperture = fa.pillar;
+  s.profile.clear();
+  for (const FaceGapSample& g : fa.profile) s.profile.push_back({g.distance, g.gap, g.samples});
+  slab_lo = fa.slab_bottom;
+  slab_hi = fa.slab_top;
+  s.face_residual = std::max(c.faces->bottom().residual(), c.faces->top().residual());
+}
+
 void measure(const World& world, const Cell& c, ChannelCellStage& s) {
   const ParticleState& p = world.particles();
-  const double half = 0.5 * c.l;
-  s.channel_aperture = face_gap(world, c, [&](double x, double y) {
-    return std::min(half - std::abs(x), half - std::abs(y)) <= 0.51 * c.a;
-  });
-  const double rc2 = (0.75 * c.a) * (0.75 * c.a);
-  s.pillar_aperture = face_gap(world, c, [&](double x, double y) { return x * x + y * y <= rc2; });
-  s.profile = aperture_profile(world, c);
+  double slab_lo = -std::numeric_limits<double>::infinity();
+  double slab_hi = std::numeric_limits<double>::infinity();
+  if (c.faces != nullptr) {
+    measure_faces(c, s, slab_lo, slab_hi);
+  } else {
+    const double half = 0.5 * c.l;
+    s.channel_aperture = face_gap(world, c, [&](double x, double y) {
+      return std::min(half - std::abs(x), half - std::abs(y)) <= 0.51 * c.a;
+    });
+    const double rc2 = (0.75 * c.a) * (0.75 * c.a);
+    s.pillar_aperture = face_gap(world, c, [&](double x, double y) { return x * x + y * y <= rc2; });
+    s.profile = aperture_profile(world, c);
+    // Porosity slab: between the plate faces over the pillar footprint.
+    const double r2 = c.r * c.r;
+    for (std::size_t i : c.bottom_surface) {
+      const double x = c.wrap(p.x[i]), y = c.wrap(p.y[i]);
+      if (x * x + y * y <= r2) slab_lo = std::max(slab_lo, p.z[i] + p.radius[i]);
+    }
+    for (std::size_t i : c.top_surface) {
+      const double x = c.wrap(p.x[i]), y = c.wrap(p.y[i]);
+      if (x * x + y * y <= r2) slab_hi = std::min(slab_hi, p.z[i] - p.radius[i]);
+    }
+  }
 
   // Pillar height (percentiles) and spreading radius.
   std::vector<double> tops, bots;
@@ -229,18 +267,7 @@ void measure(const World& world, const Cell& c, ChannelCellStage& s) {
   const ParticleFilter prop = [&c](std::size_t i) { return c.is_proppant(i); };
   s.pillar_radius = measure_pillar_geometry(p, 0.0, 0.0, prop).mean_radius;
 
-  // Porosity: measurement spheres in the slab between the plate faces over the pillar footprint.
-  double slab_lo = -std::numeric_limits<double>::infinity();
-  double slab_hi = std::numeric_limits<double>::infinity();
-  const double r2 = c.r * c.r;
-  for (std::size_t i : c.bottom_surface) {
-    const double x = c.wrap(p.x[i]), y = c.wrap(p.y[i]);
-    if (x * x + y * y <= r2) slab_lo = std::max(slab_lo, p.z[i] + p.radius[i]);
-  }
-  for (std::size_t i : c.top_surface) {
-    const double x = c.wrap(p.x[i]), y = c.wrap(p.y[i]);
-    if (x * x + y * y <= r2) slab_hi = std::min(slab_hi, p.z[i] - p.radius[i]);
-  }
+  // Porosity: measurement spheres in the slab between the faces over the pillar footprint.
   PillarSphereLayout layout;
   layout.pillar_radius = c.r;
   layout.z_bottom = slab_lo;
@@ -269,8 +296,8 @@ void measure(const World& world, const Cell& c, ChannelCellStage& s) {
       ++(tension ? s.tensile_failures : s.shear_failures);
     }
   }
-  s.platen_stress = world.wall_state(c.top_wall).stress;
-  s.bottom_platen_stress = world.wall_state(c.bottom_wall).stress;
+  s.platen_stress = c.top_stress(world);
+  s.bottom_platen_stress = c.bottom_stress(world);
 }
 
 /// Servo signal conditioning: the face force is averaged exponentially over this many steps and the
@@ -405,6 +432,7 @@ void validate(const ChannelCellSpec& s) {
     bad("rock.contact_modulus", 0.0, "set (material not given)");
   validate(s.proppant);
   validate(s.rock);
+  if (s.rock_model == RockModel::kHalfSpace) validate(s.half_space);
   const double phi = s.concentration / (s.proppant.density * s.pillar_height);
   if (phi < 0.05 || phi > 0.66) {
     bad("concentration / (proppant density x pillar height)", phi, "in [0.05, 0.66] (pack solid fraction)");
@@ -422,7 +450,8 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   const auto t_start = Clock::now();
   validate(spec_in);
   ChannelCellSpec spec = spec_in;
-  if (spec.fit_rock_to_cell) {
+  const bool half_space = spec.rock_model == RockModel::kHalfSpace;
+  if (spec.fit_rock_to_cell && !half_space) {
     spec.rock_radius = channel_cell_fitted_rock_radius(spec.tau, spec.pillar_radius, spec.rock_radius);
   }
   ChannelCellResult res;
@@ -431,7 +460,12 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   Cell c;
   c.r = spec.pillar_radius;
   c.a = bcc_lattice_constant(spec.rock_radius);
-  if (spec.fit_rock_to_cell) {
+  if (half_space) {  // no lattice: the nominal side, the face grid spacing in place of a
+    c.l = channel_cell_side_nominal(spec.tau, spec.pillar_radius);
+    c.a = c.l / static_cast<double>(spec.half_space.grid);
+    spec.rock_radius = 0.0;
+    spec.plate_layers = 1;
+  } else if (spec.fit_rock_to_cell) {
     c.l = channel_cell_side_nominal(spec.tau, spec.pillar_radius);
     c.a = c.l / std::round(c.l / c.a);  // the same number, free of round-off in l / a
   } else {
@@ -440,10 +474,10 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   res.rock_radius = spec.rock_radius;
   const double h0 = spec.pillar_height;
   const double R = spec.rock_radius;
-  const double T = 2.0 * R + 0.5 * c.a * static_cast<double>(spec.plate_layers - 1);
+  const double T = half_space ? 0.0 : 2.0 * R + 0.5 * c.a * static_cast<double>(spec.plate_layers - 1);
   res.cell_side = c.l;
   res.tau_actual = channel_cell_tau(c.l, c.r);
-  res.lattice_constant = c.a;
+  res.lattice_constant = half_space ? 0.0 : c.a;
   res.plate_thickness = T;
   res.target_solid_fraction = spec.concentration / (spec.proppant.density * h0);
 
@@ -462,22 +496,24 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   World world(ws, {rock, spec.proppant});
 
   // ---- rock plates and platens (bottom fixed, top servo-driven by hand below) ----------------------
-  Wall bottom;
-  bottom.point = {0.0, 0.0, -T};
-  bottom.normal = {0.0, 0.0, 1.0};
-  bottom.servo.area = c.l * c.l;
-  Wall top = bottom;
-  top.point = {0.0, 0.0, h0 + T};
-  top.normal = {0.0, 0.0, -1.0};
-  c.bottom_wall = world.add_wall(bottom);
-  c.top_wall = world.add_wall(top);
-  const double eps = 1e-6 * c.a;  // keeps the last layer inside the box against round-off
-  add_plate(world, spec, c, -T, eps, true, c.bottom_wall);
-  c.top_plate_first = world.particles().size();
-  add_plate(world, spec, c, h0, h0 + T + eps, false, c.top_wall);
-  c.top_plate_count = world.particles().size() - c.top_plate_first;
-  res.rock_particles = world.particles().size();
-  res.rock_bonds = install_bonds(world, 0, res.rock_particles, 1e-3 * R).bonds;
+  if (!half_space) {
+    Wall bottom;
+    bottom.point = {0.0, 0.0, -T};
+    bottom.normal = {0.0, 0.0, 1.0};
+    bottom.servo.area = c.l * c.l;
+    Wall top = bottom;
+    top.point = {0.0, 0.0, h0 + T};
+    top.normal = {0.0, 0.0, -1.0};
+    c.bottom_wall = world.add_wall(bottom);
+    c.top_wall = world.add_wall(top);
+    const double eps = 1e-6 * c.a;  // keeps the last layer inside the box against round-off
+    add_plate(world, spec, c, -T, eps, true, c.bottom_wall);
+    c.top_plate_first = world.particles().size();
+    add_plate(world, spec, c, h0, h0 + T + eps, false, c.top_wall);
+    c.top_plate_count = world.particles().size() - c.top_plate_first;
+    res.rock_particles = world.particles().size();
+    res.rock_bonds = install_bonds(world, 0, res.rock_particles, 1e-3 * R).bonds;
+  }
 
   // ---- pillar: radius expansion in the mould, then bonds --------------------------------------------
   const PackResult pack = pack_by_radius_expansion(pillar_pack_spec(
@@ -502,6 +538,32 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   res.initial_bonds = br.bonds;
   res.bond_coordination = br.coordination;
 
+  // ---- half-space rock: the two faces (bottom mean at 0, top mean at h0), coupled to the proppant ----
+  std::optional<FractureFaces> faces;
+  if (half_space) {
+    RockFaceSpec fs{.side = c.l,
+                    .origin_x = -0.5 * c.l,
+                    .origin_y = -0.5 * c.l,
+                    .mean_height = 0.0,
+                    .facing_up = true,
+                    .rock = spec.half_space,
+                    .material = spec.rock};
+    RockFaceSpec ts = fs;
+    ts.mean_height = h0;
+    ts.facing_up = false;
+    std::vector<std::size_t> grains(c.proppant_count);
+    for (std::size_t k = 0; k < c.proppant_count; ++k) grains[k] = c.proppant_first + k;
+    faces.emplace(fs, ts, std::move(grains));
+    c.faces = &*faces;
+  }
+  const auto scale_inertia = [&](double target_dt, bool keep_larger) {
+    return faces ? faces->apply_density_scaling(world, target_dt, keep_larger)
+                 : world.apply_density_scaling(target_dt, keep_larger);
+  };
+  const auto critical_step = [&] {
+    return faces ? faces->critical_timestep(world) : world.critical_timestep();
+  };
+
   // ---- time step and density scaling ---------------------------------------------------------------
   ParticleState& p = world.particles();
   if (spec.density_scaling) {
@@ -510,9 +572,9 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
     for (std::size_t i = 0; i < c.proppant_first; ++i) p.density_scale[i] = 1.0;
     res.timestep = spec.timestep_safety * dt_p;
     world.set_timestep(res.timestep);
-    res.max_density_scale = world.apply_density_scaling(dt_p);
+    res.max_density_scale = scale_inertia(dt_p, false);
   } else {
-    res.timestep = spec.timestep_safety * world.critical_timestep();
+    res.timestep = spec.timestep_safety * critical_step();
     world.set_timestep(res.timestep);
   }
   if (!(res.timestep > 0.0) || !std::isfinite(res.timestep)) {
@@ -529,13 +591,14 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
     pr.stage = k;
     pr.stage_count = spec.stages.size();
     pr.target_stress = target;
-    pr.platen_stress = world.wall_state(c.top_wall).stress;
+    pr.platen_stress = c.top_stress(world);
     pr.unbalanced_ratio = ratio;
     pr.stage_steps = steps;
     pr.particles = world.particles().size();
     pr.stage_done = done != nullptr;
     pr.done_stage = done;
     pr.world = &world;
+    pr.faces = c.faces;
     progress(pr);
   };
   report(0, 0.0, 0.0, 0, &res.initial);
@@ -548,10 +611,10 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
     const auto t_stage = Clock::now();
     const double target = spec.stages[k];
     if (spec.density_scaling && k > 0) {
-      res.max_density_scale = std::max(
-          res.max_density_scale, world.apply_density_scaling(res.timestep / spec.timestep_safety, true));
+      res.max_density_scale =
+          std::max(res.max_density_scale, scale_inertia(res.timestep / spec.timestep_safety, true));
     } else if (!spec.density_scaling && k > 0) {
-      const double dt = std::min(res.timestep, spec.timestep_safety * world.critical_timestep());
+      const double dt = std::min(res.timestep, spec.timestep_safety * critical_step());
       res.timestep = dt;
       world.set_timestep(dt);
     }
@@ -559,12 +622,16 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
     st.target_stress = target;
     double ratio = std::numeric_limits<double>::infinity();
     std::size_t steps = 0;
-    FaceLoad fl = face_load(world, top_plate, rock, spec.proppant);
+    const auto load_now = [&] {
+      if (faces) return FaceLoad{faces->top().totals().force, faces->top().totals().stiffness};
+      return face_load(world, top_plate, rock, spec.proppant);
+    };
+    FaceLoad fl = load_now();
     double force_avg = fl.force;
     double vn = 0.0;  // the platen is at rest between stages
     while (steps < spec.max_steps_per_stage) {
       if (steps % kServoSampleSteps == 0) {
-        fl = face_load(world, top_plate, rock, spec.proppant);
+        fl = load_now();
         force_avg += (fl.force - force_avg) * (static_cast<double>(kServoSampleSteps) / kServoSmoothingSteps);
       }
       const double dt = world.settings().timestep;
@@ -574,11 +641,18 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
       v_want = std::clamp(v_want, -spec.platen_max_speed, spec.platen_max_speed);
       const double dv_max = spec.platen_max_speed / kServoRampSteps;
       vn += std::clamp(v_want - vn, -dv_max, dv_max);
-      world.wall(c.top_wall).velocity = {0.0, 0.0, -vn};  // normal is −z: positive vn closes
-      world.step();
+      if (faces) {
+        faces->top().set_velocity(-vn);  // positive vn closes
+        faces->apply(world);
+        world.step();
+        faces->advance(dt);
+      } else {
+        world.wall(c.top_wall).velocity = {0.0, 0.0, -vn};  // normal is −z: positive vn closes
+        world.step();
+      }
       ++steps;
       if (steps % spec.check_interval != 0) continue;
-      const double sigma = world.wall_state(c.top_wall).stress;
+      const double sigma = c.top_stress(world);
       ratio = world.unbalanced_force_ratio();
       const bool stress_ok = std::abs(sigma - target) < spec.servo_tolerance * target;
       report(k, target, ratio, steps, nullptr);
@@ -587,7 +661,11 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
         break;
       }
     }
-    world.wall(c.top_wall).velocity = {};
+    if (faces) {
+      faces->top().set_velocity(0.0);
+    } else {
+      world.wall(c.top_wall).velocity = {};
+    }
     st.steps = steps;
     st.unbalanced_ratio = world.unbalanced_force_ratio();
     try {

@@ -71,6 +71,16 @@
 //   - cumulative tensile and shear bond failures (proppant and rock bonds counted apart), platen
 //     stresses, unbalanced-force ratio, steps.
 // Everything is seeded by `seed`; results do not depend on `threads` (World guarantee).
+//
+// Rock as an elastic half-space (rock_model = kHalfSpace; DESIGN.md §10, docs/rock-face.md): no rock
+// particles, no platens and no E_c calibration. The cell side is the nominal l of τ (no lattice), the
+// two fracture faces are FractureFaces (dem_engine/rock_face.hpp) with E and ν of `half_space`, the
+// bottom face's mean fixed at z = 0 and the top face's mean, starting at z = h0, moved by the same servo
+// as the platen (on the force of the grains on the top face). Apertures are read from the face heights
+// (measure_face_apertures: w_f the mean gap over the grid nodes on the channel lines, the pillar
+// aperture at the axis node, the profile along the centre lines in bins of one node spacing, the
+// porosity slab between the highest bottom and lowest top node over the pillar footprint); the platen
+// stresses are the face forces over l². Rock bond failures do not exist (always 0).
 #pragma once
 
 #include <cstddef>
@@ -79,6 +89,7 @@
 #include <vector>
 
 #include "dem_engine/material.hpp"
+#include "dem_engine/rock_face.hpp"
 
 namespace chanfrac::dem {
 
@@ -115,6 +126,10 @@ struct ChannelCellSpec {
   /// side is rounded to whole lattice constants, which at R_rock = 1 mm maps every τ in [1, 2] onto
   /// the same cell. The fitted radius differs from rock_radius by at most a/(2l) relative.
   bool fit_rock_to_cell = false;
+
+  // ---- rock model (the settings above are the bonded plates'; these the half-space's) -------------
+  RockModel rock_model = RockModel::kBondedParticles;
+  HalfSpaceRock half_space{};  ///< E, ν, face grid, update interval, relaxation (kHalfSpace only)
 
   // ---- loading and equilibrium ----------------------------------------------------------------------
   std::vector<double> stages;          ///< closure-stress targets [Pa], > 0, strictly increasing
@@ -160,6 +175,7 @@ struct ChannelCellStage {
   std::size_t rock_tensile_failures = 0;  ///< cumulative, rock bonds
   std::size_t rock_shear_failures = 0;    ///< cumulative, rock bonds
   double unbalanced_ratio = 0.0;          ///< at the end of the stage [-]
+  double face_residual = 0.0;             ///< half-space: max |u* − u| of the faces at the end [m]
   std::size_t steps = 0;                  ///< steps of this stage
   bool converged = false;                 ///< both equilibrium criteria met within max_steps_per_stage
   double wall_seconds = 0.0;              ///< elapsed time of the stage [s]
@@ -207,7 +223,8 @@ struct ChannelCellProgress {
   std::size_t particles = 0;
   bool stage_done = false;  ///< this report closes the stage; `done_stage` is filled
   const ChannelCellStage* done_stage = nullptr;
-  const World* world = nullptr;  ///< the simulation, for snapshots (valid during the call only)
+  const World* world = nullptr;          ///< the simulation, for snapshots (valid during the call only)
+  const FractureFaces* faces = nullptr;  ///< half-space rock: the faces (valid during the call only)
 };
 using ChannelCellCallback = std::function<void(const ChannelCellProgress&)>;
 

@@ -71,6 +71,39 @@ class Config : public TomlReader {
   }
 };
 
+/// [rock] keys of the rock model (DESIGN.md §10, docs/rock-face.md): `model = "bonded-particles"`
+/// (default; the plate keys) or `"half-space"` with modulus_GPa (E itself, no E_c calibration),
+/// poisson_ratio, face_grid, face_update_interval, face_relaxation. Returns true for half-space.
+bool read_rock_model(const Config& c, const toml::table* rock, dem::ChannelCellSpec& s) {
+  const auto model = c.string(rock, "model").value_or("bonded-particles");
+  if (model == "bonded-particles") {
+    for (const char* k : {"poisson_ratio", "face_grid", "face_update_interval", "face_relaxation"}) {
+      if (rock->get(k) != nullptr) c.fail(*rock->get(k), std::string("rock.") + k, "is a half-space key");
+    }
+    return false;
+  }
+  if (model != "half-space") {
+    c.fail(*rock->get("model"), "rock.model",
+           fmt::format("= \"{}\" is not a rock model (allowed: half-space, bonded-particles)", model));
+  }
+  for (const char* k : {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "E_per_Ec"}) {
+    if (rock->get(k) != nullptr) c.fail(*rock->get(k), std::string("rock.") + k, "is a bonded-particles key");
+  }
+  s.rock_model = dem::RockModel::kHalfSpace;
+  dem::HalfSpaceRock& h = s.half_space;
+  if (const auto v = c.number(rock, "rock.", "modulus_GPa", 0.0, 1e4)) h.modulus = *v * 1e9;
+  if (const auto v = c.number(rock, "rock.", "poisson_ratio", -1e-300, 0.4999)) h.poisson = *v;
+  if (const auto v = c.number(rock, "rock.", "face_grid", 3.0, 4096.0)) {
+    if (std::fmod(*v, 2.0) != 0.0)
+      c.fail(*rock->get("face_grid"), "rock.face_grid", "must be an even integer");
+    h.grid = static_cast<std::size_t>(*v);
+  }
+  if (const auto v = c.number(rock, "rock.", "face_update_interval", 0.0, 1e6))
+    h.update_interval = static_cast<std::size_t>(*v);
+  if (const auto v = c.number(rock, "rock.", "face_relaxation", 0.0, 1.0)) h.relaxation = *v;
+  return true;
+}
+
 dem::ChannelCellSpec read_config(const std::string& path) {
   toml::table root;
   try {
@@ -110,10 +143,11 @@ dem::ChannelCellSpec read_config(const std::string& path) {
 
   const toml::table* rock = c.section("rock");
   if (rock != nullptr) {
-    c.only_keys(
-        *rock, "rock.",
-        {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "modulus_GPa", "E_per_Ec"});
+    c.only_keys(*rock, "rock.",
+                {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "modulus_GPa", "E_per_Ec",
+                 "model", "poisson_ratio", "face_grid", "face_update_interval", "face_relaxation"});
   }
+  const bool half_space = rock != nullptr && read_rock_model(c, rock, s);
   if (const auto v = c.number(rock, "rock.", "radius_mm", 0.0, 100.0)) s.rock_radius = *v * 1e-3;
   if (const auto v = c.number(rock, "rock.", "plate_layers", 1.0, 100.0))
     s.plate_layers = static_cast<int>(*v);
@@ -121,16 +155,16 @@ dem::ChannelCellSpec read_config(const std::string& path) {
   const auto ec = c.number(rock, "rock.", "contact_modulus_GPa", 0.0, 1e4);
   const auto e = c.number(rock, "rock.", "modulus_GPa", 0.0, 1e4);
   const auto ratio = c.number(rock, "rock.", "E_per_Ec", 0.0, 1e3);
-  if (ec && (e || ratio)) {
+  if (!half_space && ec && (e || ratio)) {
     throw UserError{
         fmt::format("{}: give either rock.contact_modulus_GPa or rock.modulus_GPa with rock.E_per_Ec", path)};
   }
-  if (e.has_value() != ratio.has_value()) {
+  if (!half_space && e.has_value() != ratio.has_value()) {
     throw UserError{
         fmt::format("{}: rock.modulus_GPa and rock.E_per_Ec go together (E_c = E / E_per_Ec)", path)};
   }
-  if (ec) s.rock_contact_modulus = *ec * 1e9;
-  if (e) s.rock_contact_modulus = *e * 1e9 / *ratio;
+  if (!half_space && ec) s.rock_contact_modulus = *ec * 1e9;
+  if (!half_space && e) s.rock_contact_modulus = *e * 1e9 / *ratio;
 
   const toml::table* load = c.section("loading");
   if (load != nullptr) {
@@ -225,6 +259,14 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
           json_num(mm(s.pillar_height)));
   f.print("  \"rock_radius_mm\": {},\n  \"plate_layers\": {},\n  \"plate_thickness_mm\": {},\n",
           json_num(mm(r.rock_radius)), s.plate_layers, json_num(mm(r.plate_thickness)));
+  const bool hs = s.rock_model == dem::RockModel::kHalfSpace;
+  f.print("  \"rock_model\": \"{}\",\n", hs ? "half-space" : "bonded-particles");
+  if (hs) {
+    f.print("  \"rock_modulus_GPa\": {},\n  \"rock_poisson_ratio\": {},\n  \"face_grid\": {},\n",
+            json_num(s.half_space.modulus * 1e-9), json_num(s.half_space.poisson), s.half_space.grid);
+    f.print("  \"face_update_interval\": {},\n  \"face_relaxation\": {},\n", s.half_space.update_interval,
+            json_num(s.half_space.relaxation));
+  }
   f.print("  \"rock_contact_modulus_GPa\": {},\n  \"rock_bond_modulus_GPa\": {},\n",
           json_num(r.rock_contact_modulus * 1e-9), json_num(r.rock_bond_modulus * 1e-9));
   f.print("  \"target_solid_fraction\": {},\n  \"pack_solid_fraction\": {},\n  \"pack_converged\": {},\n",
@@ -274,11 +316,18 @@ void run_dem_cell(const DemCellOptions& o) {
   fmt::print("cell side l = {:.4f} mm (lattice a = {:.4f} mm, rock R = {:.4f} mm{}), tau actual = {:.4f}\n",
              mm(r.cell_side), mm(r.lattice_constant), mm(r.rock_radius),
              spec.fit_rock_to_cell ? ", fitted to l" : "", r.tau_actual);
+  if (spec.rock_model == dem::RockModel::kHalfSpace) {
+    fmt::print(
+        "rock: elastic half-space, E = {} GPa, nu = {}, faces {} x {} (h = {:.4f} mm), update every {} "
+        "steps\n",
+        spec.half_space.modulus * 1e-9, spec.half_space.poisson, spec.half_space.grid, spec.half_space.grid,
+        mm(r.cell_side) / static_cast<double>(spec.half_space.grid), spec.half_space.update_interval);
+  }
   fmt::print(
       "particles: {} rock ({} layers, plate {:.3f} mm), {} proppant; bonds: {} rock, {} proppant "
       "(coordination {:.2f})\n",
-      r.rock_particles, spec.plate_layers, mm(r.plate_thickness), r.proppant_particles, r.rock_bonds,
-      r.initial_bonds, r.bond_coordination);
+      r.rock_particles, spec.rock_model == dem::RockModel::kHalfSpace ? 0 : spec.plate_layers,
+      mm(r.plate_thickness), r.proppant_particles, r.rock_bonds, r.initial_bonds, r.bond_coordination);
   fmt::print("pack: solid fraction {:.4f} (target {:.4f}), {} steps, converged {}\n", r.pack_solid_fraction,
              r.target_solid_fraction, r.pack_steps, r.pack_converged ? "yes" : "no");
   fmt::print("time step {:.3e} s, density scaling {} (max factor {:.3g}), damping {}\n", r.timestep,

@@ -8,3 +8,4 @@ chanfrac_add_test(test_dem_channel_cell SOURCES test_channel_cell.cpp LIBS dem_e
 chanfrac_add_test(test_dem_triaxial SOURCES test_triaxial.cpp LIBS dem_engine LABELS dem)
 chanfrac_add_test(test_dem_pillar SOURCES test_pillar.cpp LIBS dem_engine LABELS dem)
 chanfrac_add_test(test_dem_half_space SOURCES test_half_space.cpp test_rock_face.cpp LIBS dem_engine LABELS dem)
+chanfrac_add_test(test_dem_channel_cell_half_space SOURCES test_channel_cell_half_space.cpp LIBS dem_engine LABELS dem)
