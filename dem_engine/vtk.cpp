@@ -66,4 +66,43 @@ void write_vtk_bonds(const World& world, const std::string& path) {
   if (!out) throw std::invalid_argument("VTK: write to '" + path + "' failed");
 }
 
+void write_vtk_faces(const FractureFaces& faces, const std::string& path) {
+  const RockFace* both[2] = {&faces.bottom(), &faces.top()};
+  const std::size_t n = faces.bottom().grid(), m = n + 1, per = m * m;
+  std::ofstream out = open_vtk(path, "chanfrac dem fracture faces");
+  out << "POINTS " << 2 * per << " double\n";
+  for (const RockFace* f : both) {
+    for (std::size_t iy = 0; iy < m; ++iy) {
+      for (std::size_t ix = 0; ix < m; ++ix) {
+        const Vec3 q = f->node_position(ix % n, iy % n);
+        out << q.x + static_cast<double>(ix / n) * f->spec().side << ' '
+            << q.y + static_cast<double>(iy / n) * f->spec().side << ' ' << q.z << '\n';
+      }
+    }
+  }
+  const std::size_t quads = 2 * n * n;
+  out << "POLYGONS " << quads << ' ' << 5 * quads << '\n';
+  for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t iy = 0; iy < n; ++iy) {
+      for (std::size_t ix = 0; ix < n; ++ix) {
+        const std::size_t a = k * per + iy * m + ix;
+        out << "4 " << a << ' ' << a + 1 << ' ' << a + m + 1 << ' ' << a + m << '\n';
+      }
+    }
+  }
+  const auto field = [&](const char* name, auto&& value) {
+    out << "SCALARS " << name << " double 1\nLOOKUP_TABLE default\n";
+    for (std::size_t k = 0; k < 2; ++k) {
+      for (std::size_t iy = 0; iy < m; ++iy) {
+        for (std::size_t ix = 0; ix < m; ++ix) out << value(*both[k], k, (iy % n) * n + ix % n) << '\n';
+      }
+    }
+  };
+  out << "POINT_DATA " << 2 * per << '\n';
+  field("displacement", [](const RockFace& f, std::size_t, std::size_t j) { return f.displacement()[j]; });
+  field("pressure", [](const RockFace& f, std::size_t, std::size_t j) { return f.pressure()[j]; });
+  field("face", [](const RockFace&, std::size_t k, std::size_t) { return static_cast<double>(k); });
+  if (!out) throw std::invalid_argument("VTK: write to '" + path + "' failed");
+}
+
 }  // namespace chanfrac::dem

@@ -50,6 +50,18 @@ const std::vector<Key>& keys() {
        [](auto& s, double v) { s.pack_max_steps_per_stage = static_cast<std::size_t>(v); }},
       {"pack_max_final_steps", 0.0, 1e12, true,
        [](auto& s, double v) { s.pack_max_final_steps = static_cast<std::size_t>(v); }},
+      // Rock as an elastic half-space (DESIGN.md §10, docs/rock-face.md): rock_half_space = 1 selects it;
+      // the point's E is then the half-space modulus itself (no E_per_Ec).
+      {"rock_half_space", -1.0, 1.0, true,
+       [](auto& s, double v) {
+         s.rock_model = v != 0.0 ? dem::RockModel::kHalfSpace : dem::RockModel::kBondedParticles;
+       }},
+      {"rock_poisson_ratio", -1e-300, 0.4999, false, [](auto& s, double v) { s.half_space.poisson = v; }},
+      {"face_grid", 3.0, 4096.0, true,
+       [](auto& s, double v) { s.half_space.grid = static_cast<std::size_t>(v); }},
+      {"face_update_interval", 0.0, 1e6, true,
+       [](auto& s, double v) { s.half_space.update_interval = static_cast<std::size_t>(v); }},
+      {"face_relaxation", 0.0, 1.0, false, [](auto& s, double v) { s.half_space.relaxation = v; }},
   };
   return k;
 }
@@ -91,7 +103,9 @@ void check_resolution(const std::map<std::string, double>& resolution, const std
                       k->lo, k->hi, k->integer ? " (a whole number)" : ""));
     }
   }
-  if (resolution.find("E_per_Ec") == resolution.end()) {
+  const auto hs = resolution.find("rock_half_space");
+  const bool half_space = hs != resolution.end() && hs->second != 0.0;
+  if (!half_space && resolution.find("E_per_Ec") == resolution.end()) {
     throw std::invalid_argument(fmt::format(
         "{}: required key resolution.E_per_Ec is missing (the rock's macroscopic E over its contact modulus "
         "E_c, from the triaxial calibration; E_c = E / E_per_Ec)",
@@ -113,7 +127,11 @@ dem::ChannelCellSpec channel_cell_spec(const PointSpec& point, const dem::Materi
   s.proppant_r_min = 0.5 * point.d_min_m;
   s.proppant_r_max = 0.5 * point.d_max_m;
   s.concentration = point.concentration_kg_m2;
-  s.rock_contact_modulus = point.modulus_Pa / point.resolution.at("E_per_Ec");
+  if (s.rock_model == dem::RockModel::kHalfSpace) {
+    s.half_space.modulus = point.modulus_Pa;
+  } else {
+    s.rock_contact_modulus = point.modulus_Pa / point.resolution.at("E_per_Ec");
+  }
   s.stages = point.stages_Pa;
   s.seed = point.seed;
   return s;

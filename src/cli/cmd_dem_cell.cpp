@@ -1,7 +1,8 @@
 // `chanfrac dem cell CONFIG [--out DIR] [--vtk] [--threads N]`: one channel-cell DEM run (paper Fig. 3,
 // dem_engine/scenario_channel_cell.hpp) from a TOML config (data/dem/cell-*.toml documents the keys).
 // Prints the cell, its cost and one line per stress stage; --out writes stages.csv, profile.csv and
-// cell.json; --vtk also writes particle and bond snapshots per stage (ParaView) into DIR.
+// cell.json; --vtk also writes particle and bond snapshots per stage (ParaView) into DIR, and with the
+// half-space rock the deformed faces (faces_NNN.vtk: u and pressure on a surface mesh).
 #include <fmt/core.h>
 #include <fmt/os.h>
 #include <toml++/toml.h>
@@ -309,6 +310,9 @@ void run_dem_cell(const DemCellOptions& o) {
     if (o.vtk) {
       dem::write_vtk_particles(*p.world, (dir / fmt::format("particles_{:03d}.vtk", snapshot)).string());
       dem::write_vtk_bonds(*p.world, (dir / fmt::format("bonds_{:03d}.vtk", snapshot)).string());
+      if (p.faces != nullptr) {
+        dem::write_vtk_faces(*p.faces, (dir / fmt::format("faces_{:03d}.vtk", snapshot)).string());
+      }
     }
     ++snapshot;
   };

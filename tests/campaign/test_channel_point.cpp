@@ -69,7 +69,12 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
                   {"pack_growth_stages", 7},
                   {"pack_relax_ratio", 5e-3},
                   {"pack_max_steps_per_stage", 999},
-                  {"pack_max_final_steps", 777}};
+                  {"pack_max_final_steps", 777},
+                  {"rock_half_space", 0},
+                  {"rock_poisson_ratio", 0.3},
+                  {"face_grid", 48},
+                  {"face_update_interval", 5},
+                  {"face_relaxation", 0.7}};
   CHECK(p.resolution.size() == channel_resolution_keys().size());  // the test covers every key
   const dem::ChannelCellSpec s = channel_cell_spec(p, rock, prop, "p.toml");
   CHECK(s.pillar_radius == doctest::Approx(4.5e-3));
@@ -92,6 +97,11 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   CHECK(s.pack_relax_ratio == 5e-3);
   CHECK(s.pack_max_steps_per_stage == 999);
   CHECK(s.pack_max_final_steps == 777);
+  CHECK(s.rock_model == dem::RockModel::kBondedParticles);
+  CHECK(s.half_space.poisson == 0.3);
+  CHECK(s.half_space.grid == 48);
+  CHECK(s.half_space.update_interval == 5);
+  CHECK(s.half_space.relaxation == 0.7);
   // The point's own coordinates: mesh radii are half the diameters, E_c = E / (E/E_c).
   CHECK(s.proppant_r_min == doctest::Approx(0.5 * p.d_min_m));
   CHECK(s.proppant_r_max == doctest::Approx(0.5 * p.d_max_m));
@@ -102,6 +112,21 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   CHECK(s.rock_contact_modulus == doctest::Approx(32e9 / 4.0));
   CHECK(s.rock.name == "rock");
   CHECK(s.proppant.name == "proppant");
+  dem::validate(s);
+}
+
+TEST_CASE("rock_half_space = 1: the point's E is the half-space modulus, E_per_Ec not needed") {
+  const Plan plan = load_plan(ci_plan);
+  const auto set = dem::load_materials(plan.materials.string());
+  PointSpec p = expand(plan).front();
+  p.resolution = {{"rock_half_space", 1}, {"face_grid", 32}};
+  const dem::ChannelCellSpec s =
+      channel_cell_spec(p, dem::find_material(set, "rock"), dem::find_material(set, "proppant"), "p.toml");
+  CHECK(s.rock_model == dem::RockModel::kHalfSpace);
+  CHECK(s.half_space.modulus == p.modulus_Pa);
+  CHECK(s.half_space.grid == 32);
+  CHECK(s.rock_contact_modulus == 0.0);
+  CHECK(error_of({{"rock_half_space", 0}}).find("E_per_Ec") != std::string::npos);
   dem::validate(s);
 }
 

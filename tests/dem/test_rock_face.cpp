@@ -3,12 +3,15 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "dem_engine/half_space.hpp"
 #include "dem_engine/material.hpp"
 #include "dem_engine/rock_face.hpp"
+#include "dem_engine/vtk.hpp"
 #include "dem_engine/world.hpp"
 
 using namespace chanfrac::dem;
@@ -146,4 +149,20 @@ TEST_CASE("face friction: a grain dragged along the face slides at mu = min(grai
   const double fn = p.ext_fz[i];
   CHECK(fn > 0.0);
   CHECK(-p.ext_fx[i] == doctest::Approx(0.5 * fn).epsilon(1e-9));  // rock friction 0.5 < grain 0.9
+}
+
+TEST_CASE("VTK: the faces as two closed quad meshes with u, pressure and face id") {
+  FractureFaces faces(face_spec(true, 0.0), face_spec(false, 4e-3), {});
+  const std::string path = std::string(CHANFRAC_BINARY_DIR) + "/test_faces.vtk";
+  write_vtk_faces(faces, path);
+  std::ifstream in(path);
+  std::string text, line;
+  while (std::getline(in, line)) text += line + '\n';
+  const std::size_t m = kGrid + 1;
+  CHECK(text.find("POINTS " + std::to_string(2 * m * m) + " double") != std::string::npos);
+  CHECK(text.find("POLYGONS " + std::to_string(2 * kGrid * kGrid)) != std::string::npos);
+  for (const char* f : {"displacement", "pressure", "face"})
+    CHECK(text.find(std::string("SCALARS ") + f) != std::string::npos);
+  // The last point of the bottom face closes the cell at (+l/2, +l/2, 0).
+  CHECK(text.find("\n0.004 0.004 0\n") != std::string::npos);
 }
