@@ -82,19 +82,9 @@ Vec3 RockFace::node_position(std::size_t ix, std::size_t iy) const {
           node_height(ix, iy)};
 }
 
-double RockFace::max_height() const {
-  const double s = normal_sign();
-  double m = -std::numeric_limits<double>::infinity();
-  for (double u : u_) m = std::max(m, mean_ - s * u);
-  return m;
-}
+double RockFace::max_height() const { return spec_.facing_up ? mean_ - u_min_ : mean_ + u_max_; }
 
-double RockFace::min_height() const {
-  const double s = normal_sign();
-  double m = std::numeric_limits<double>::infinity();
-  for (double u : u_) m = std::min(m, mean_ - s * u);
-  return m;
-}
+double RockFace::min_height() const { return spec_.facing_up ? mean_ - u_max_ : mean_ + u_min_; }
 
 void RockFace::begin(std::size_t grains) {
   if (shear_.size() != grains) shear_.assign(grains, Vec3{});
@@ -151,6 +141,9 @@ void RockFace::update() {
     residual_ = std::max(residual_, std::abs(d));
     u_[k] += w * d;
   }
+  const auto [lo, hi] = std::minmax_element(u_.begin(), u_.end());
+  u_min_ = *lo;
+  u_max_ = *hi;
   std::fill(force_sum_.begin(), force_sum_.end(), 0.0);
   accumulated_steps_ = 0;
 }

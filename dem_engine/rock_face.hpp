@@ -118,6 +118,7 @@ class RockFace {
   std::vector<double> u_, p_, force_sum_, target_;
   std::size_t accumulated_steps_ = 0;
   double residual_ = 0.0;
+  double u_min_ = 0.0, u_max_ = 0.0;  ///< extremes of u_, kept by update()
   std::vector<Vec3> shear_;
   FaceLoadTotals totals_{};
   /// Bilinear cell of (x, y): lower-left node and weights.
