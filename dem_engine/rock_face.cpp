@@ -102,25 +102,21 @@ void RockFace::contact(const World& world, std::size_t i, std::size_t slot, Vec3
     return;
   }
   const Vec3 n{0.0, 0.0, s};
-  const Vec3 omega = p.spin(i);
-  const Vec3 vrel = p.velocity(i) - dist * cross(omega, n) - Vec3{0.0, 0.0, velocity_};
-  const double vn = dot(vrel, n);
-  const Vec3 vt = vrel - vn * n;
-  const Material& mat = world.materials()[p.material[i]];
-  const double kn = particle_normal_stiffness(mat, p.radius[i]);
-  const double ks = particle_shear_stiffness(mat, p.radius[i]);
-  const double mu = contact_friction(mat, spec_.material);
-  const ContactDamping& damp = world.settings().damping;
-  const double gt = damp.gamma_t < 0.0 ? 0.5 * damp.gamma_n : damp.gamma_t;
-  const double m = p.mass[i] * p.density_scale[i];
-  const double dt = world.settings().timestep;
-  const double fn = contact_normal_force(kn, overlap, m * damp.gamma_n, vn);
-  const Vec3 fs =
-      contact_shear_update(shear_[slot], n, 0.5 * dot(omega, n) * dt, vt, ks, m * gt, mu * fn, dt);
-  f += fn * n + fs;
-  t += -dist * cross(n, fs);
+  // The grain against a rigid face (the rock's compliance is the half-space's): the wall law of
+  // contact_law.hpp with an infinitely stiff wall of the face material's friction.
+  const double inf = std::numeric_limits<double>::infinity();
+  const ContactSetup c =
+      make_wall_contact(world.materials()[p.material[i]], p.radius[i], inf, inf, spec_.material.friction,
+                        p.mass[i] * p.density_scale[i], world.settings().damping);
+  const PairGeom g =
+      wall_pair_geom(n, dist, p.radius[i], p.velocity(i), p.spin(i), Vec3{0.0, 0.0, velocity_});
+  PairForce out;
+  contact_force(c.model, g, c.c, shear_[slot], out, world.settings().timestep);
+  const double fn = s * out.f.z;  // the shear force lies in the face plane (n = ±z)
+  f += out.f;
+  t += out.tj;
   totals_.force += fn;
-  totals_.stiffness += kn;
+  totals_.stiffness += contact_normal_stiffness(c.model, c.c, overlap);
   ++totals_.contacts;
   const Stencil st = stencil(p.x[i], p.y[i]);
   force_sum_[st.j0 * n_ + st.i0] += fn * (1.0 - st.fx) * (1.0 - st.fy);
