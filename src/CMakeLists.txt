@@ -3,15 +3,29 @@ set(CHANFRAC_SRC_INCLUDE ${PROJECT_SOURCE_DIR}/src)
 
 add_library(model STATIC model/conductivity.cpp model/mesh.cpp model/pulse.cpp model/gsl.cpp)
 target_include_directories(model PUBLIC ${CHANFRAC_SRC_INCLUDE})
+# Eq. 5's one home is the std-only inline header dem_engine/cell_geometry.hpp: its include path, no link.
+target_include_directories(model PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(model PRIVATE chanfrac_warnings chanfrac_options GSL::gsl)
+
+# text: "did you mean" suggestions (edit distance) for the CLI and for library messages.
+add_library(text STATIC text/suggest.cpp)
+target_include_directories(text PUBLIC ${CHANFRAC_SRC_INCLUDE})
+target_link_libraries(text PRIVATE chanfrac_warnings chanfrac_options)
+
+# The JSON document convention of every output (json/document.hpp); nlohmann-json.
+add_library(chanfrac_json STATIC json/document.cpp)
+target_include_directories(chanfrac_json PUBLIC ${CHANFRAC_SRC_INCLUDE})
+target_link_libraries(chanfrac_json PUBLIC nlohmann_json::nlohmann_json PRIVATE chanfrac_warnings chanfrac_options chanfrac_version)
 
 add_library(wells STATIC wells/wells.cpp)
 target_include_directories(wells PUBLIC ${CHANFRAC_SRC_INCLUDE})
-target_link_libraries(wells PUBLIC model PRIVATE chanfrac_warnings chanfrac_options)
+target_link_libraries(wells PUBLIC model PRIVATE text chanfrac_warnings chanfrac_options chanfrac_json)
 
-add_library(design STATIC design/design.cpp design/nlopt.cpp design/production.cpp)
+add_library(design STATIC design/design.cpp design/nlopt.cpp design/production.cpp design/design_output.cpp
+            design/companion_table.cpp)
 target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
-target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES})
+target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES}
+                      chanfrac_json fmt::fmt)
 
 add_subdirectory(campaign)
 add_subdirectory(report)

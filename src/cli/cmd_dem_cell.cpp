@@ -1,12 +1,13 @@
 // `chanfrac dem cell CONFIG [--out DIR] [--vtk] [--threads N]`: one channel-cell DEM run (paper Fig. 3,
-// dem_engine/scenario_channel_cell.hpp) from a TOML config (data/dem/cell-*.toml documents the keys).
-// Prints the cell, its cost and one line per stress stage; --out writes stages.csv, profile.csv and
-// cell.json; --vtk also writes particle and bond snapshots per stage (ParaView) into DIR, and with the
-// half-space rock the deformed faces (faces_NNN.vtk: u and pressure on a surface mesh).
+// dem_engine/scenario_channel_cell.hpp) from a TOML config (campaign/cell_config.hpp reads it;
+// data/dem/cell-ci.toml documents the keys). Prints the cell, its cost and one line per stress stage; --out
+// writes stages.csv, profile.csv and cell.json; --vtk also writes particle and bond snapshots per stage
+// (ParaView) into DIR, and with the half-space rock the deformed faces (faces_NNN.vtk: u and pressure on
+// a surface mesh).
 #include <fmt/core.h>
 #include <fmt/os.h>
-#include <toml++/toml.h>
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -19,12 +20,11 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/json.hpp"
+#include "campaign/cell_config.hpp"
 #include "commands.hpp"
-#include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/vtk.hpp"
-#include "toml_reader.hpp"
+#include "json/document.hpp"
 
 namespace chanfrac::cli {
 namespace {
@@ -36,173 +36,12 @@ struct DemCellOptions {
   int threads = -1;  ///< -1 = from the config
 };
 
-/// The shared checked reader (ranges (lo, hi]) plus the stress-stage list of the cell config.
-class Config : public TomlReader {
- public:
-  Config(const toml::table& root, std::string source)
-      : TomlReader(root, std::move(source), TomlReader::Bounds::open_low) {}
-
-  /// Stress stages: an array of MPa values or a table {start, step, max} [MPa]; returned in Pa.
-  [[nodiscard]] std::vector<double> stages(const toml::table* t) const {
-    const std::string key = "loading.stress_MPa";
-    const toml::node* n = t == nullptr ? nullptr : t->get("stress_MPa");
-    if (n == nullptr) throw UserError{fmt::format("{}: required key {} is missing", source(), key)};
-    std::vector<double> out;
-    if (n->is_array()) {
-      for (const toml::node& e : *n->as_array()) {
-        if (!e.is_number()) fail(e, key, "entries must be numbers");
-        out.push_back(*e.value<double>() * 1e6);
-      }
-    } else if (n->is_table()) {
-      const toml::table& r = *n->as_table();
-      only_keys(r, key + ".", {"start", "step", "max"});
-      const auto start = number(&r, key + ".", "start", 0.0, 1e4);
-      const auto step = number(&r, key + ".", "step", 0.0, 1e4);
-      const auto max = number(&r, key + ".", "max", 0.0, 1e4);
-      if (!start || !step || !max) fail(*n, key, "needs start, step and max");
-      for (int k = 0;; ++k) {
-        const double v = *start + k * *step;
-        if (v > *max * (1.0 + 1e-12)) break;
-        out.push_back(v * 1e6);
-      }
-    } else {
-      fail(*n, key, "must be an array of MPa values or a table {start, step, max}");
-    }
-    return out;
-  }
-};
-
-/// [rock] keys of the rock model (DESIGN.md §10, docs/rock-face.md): `model = "bonded-particles"`
-/// (default; the plate keys) or `"half-space"` with modulus_GPa (E itself, no E_c calibration),
-/// poisson_ratio, face_grid, face_update_interval, face_relaxation. Returns true for half-space.
-bool read_rock_model(const Config& c, const toml::table* rock, dem::ChannelCellSpec& s) {
-  const auto model = c.string(rock, "model").value_or("bonded-particles");
-  if (model == "bonded-particles") {
-    for (const char* k : {"poisson_ratio", "face_grid", "face_update_interval", "face_relaxation"}) {
-      if (rock->get(k) != nullptr) c.fail(*rock->get(k), std::string("rock.") + k, "is a half-space key");
-    }
-    return false;
-  }
-  if (model != "half-space") {
-    c.fail(*rock->get("model"), "rock.model",
-           fmt::format("= \"{}\" is not a rock model (allowed: half-space, bonded-particles)", model));
-  }
-  for (const char* k : {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "E_per_Ec"}) {
-    if (rock->get(k) != nullptr) c.fail(*rock->get(k), std::string("rock.") + k, "is a bonded-particles key");
-  }
-  s.rock_model = dem::RockModel::kHalfSpace;
-  dem::HalfSpaceRock& h = s.half_space;
-  if (const auto v = c.number(rock, "rock.", "modulus_GPa", 0.0, 1e4)) h.modulus = *v * 1e9;
-  if (const auto v = c.number(rock, "rock.", "poisson_ratio", -1e-300, 0.4999)) h.poisson = *v;
-  if (const auto v = c.number(rock, "rock.", "face_grid", 3.0, 4096.0)) {
-    if (std::fmod(*v, 2.0) != 0.0)
-      c.fail(*rock->get("face_grid"), "rock.face_grid", "must be an even integer");
-    h.grid = static_cast<std::size_t>(*v);
-  }
-  if (const auto v = c.number(rock, "rock.", "face_update_interval", 0.0, 1e6))
-    h.update_interval = static_cast<std::size_t>(*v);
-  if (const auto v = c.number(rock, "rock.", "face_relaxation", 0.0, 1.0)) h.relaxation = *v;
-  return true;
-}
-
 dem::ChannelCellSpec read_config(const std::string& path) {
-  toml::table root;
   try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
+    return campaign::load_cell_config(path);
+  } catch (const std::invalid_argument& e) {
+    throw UserError{e.what()};
   }
-  const Config c(root, path);
-  c.only_keys(root, "",
-              {"seed", "threads", "materials", "rock_material", "proppant_material", "cell", "proppant",
-               "rock", "loading", "pack"});
-  dem::ChannelCellSpec s;
-  const toml::table* top = &root;
-  if (const auto v = c.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
-  if (const auto v = c.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
-
-  // Materials: a material file (paper Tables 1 and 2), path relative to the config file.
-  const auto set = dem::load_materials(c.material_file());
-  s.rock = dem::find_material(set, c.string(top, "rock_material").value_or("rock"));
-  s.proppant = dem::find_material(set, c.string(top, "proppant_material").value_or("proppant"));
-
-  const toml::table* cell = c.section("cell");
-  if (cell != nullptr) c.only_keys(*cell, "cell.", {"tau", "pillar_radius_mm", "pillar_height_mm"});
-  if (const auto v = c.number(cell, "cell.", "tau", 0.0, 3.67)) s.tau = *v;
-  if (const auto v = c.number(cell, "cell.", "pillar_radius_mm", 0.0, 1000.0)) s.pillar_radius = *v * 1e-3;
-  if (const auto v = c.number(cell, "cell.", "pillar_height_mm", 0.0, 1000.0)) s.pillar_height = *v * 1e-3;
-
-  const toml::table* prop = c.section("proppant");
-  if (prop != nullptr) {
-    c.only_keys(*prop, "proppant.",
-                {"radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
-  }
-  if (const auto v = c.number(prop, "proppant.", "radius_min_mm", 0.0, 100.0)) s.proppant_r_min = *v * 1e-3;
-  if (const auto v = c.number(prop, "proppant.", "radius_max_mm", 0.0, 100.0)) s.proppant_r_max = *v * 1e-3;
-  if (const auto v = c.number(prop, "proppant.", "concentration_kg_m2", 0.0, 1e3)) s.concentration = *v;
-  if (const auto v = c.number(prop, "proppant.", "bond_gap_ratio", -1e-300, 1.0)) s.bond_gap_ratio = *v;
-
-  const toml::table* rock = c.section("rock");
-  if (rock != nullptr) {
-    c.only_keys(*rock, "rock.",
-                {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "modulus_GPa", "E_per_Ec",
-                 "model", "poisson_ratio", "face_grid", "face_update_interval", "face_relaxation"});
-  }
-  const bool half_space = rock != nullptr && read_rock_model(c, rock, s);
-  if (const auto v = c.number(rock, "rock.", "radius_mm", 0.0, 100.0)) s.rock_radius = *v * 1e-3;
-  if (const auto v = c.number(rock, "rock.", "plate_layers", 1.0, 100.0))
-    s.plate_layers = static_cast<int>(*v);
-  if (const auto v = c.boolean(rock, "rock.", "fit_to_cell")) s.fit_rock_to_cell = *v;
-  const auto ec = c.number(rock, "rock.", "contact_modulus_GPa", 0.0, 1e4);
-  const auto e = c.number(rock, "rock.", "modulus_GPa", 0.0, 1e4);
-  const auto ratio = c.number(rock, "rock.", "E_per_Ec", 0.0, 1e3);
-  if (!half_space && ec && (e || ratio)) {
-    throw UserError{
-        fmt::format("{}: give either rock.contact_modulus_GPa or rock.modulus_GPa with rock.E_per_Ec", path)};
-  }
-  if (!half_space && e.has_value() != ratio.has_value()) {
-    throw UserError{
-        fmt::format("{}: rock.modulus_GPa and rock.E_per_Ec go together (E_c = E / E_per_Ec)", path)};
-  }
-  if (!half_space && ec) s.rock_contact_modulus = *ec * 1e9;
-  if (!half_space && e) s.rock_contact_modulus = *e * 1e9 / *ratio;
-
-  const toml::table* load = c.section("loading");
-  if (load != nullptr) {
-    c.only_keys(
-        *load, "loading.",
-        {"stress_MPa", "servo_tolerance", "unbalanced_threshold", "max_steps_per_stage", "check_interval",
-         "servo_relaxation", "platen_max_speed_m_s", "damping", "density_scaling", "timestep_safety"});
-  }
-  s.stages = c.stages(load);
-  if (const auto v = c.number(load, "loading.", "servo_tolerance", 0.0, 0.5)) s.servo_tolerance = *v;
-  if (const auto v = c.number(load, "loading.", "unbalanced_threshold", 0.0, 1.0))
-    s.unbalanced_threshold = *v;
-  if (const auto v = c.number(load, "loading.", "max_steps_per_stage", 0.0, 1e12)) {
-    s.max_steps_per_stage = static_cast<std::size_t>(*v);
-  }
-  if (const auto v = c.number(load, "loading.", "check_interval", 0.0, 1e9))
-    s.check_interval = static_cast<std::size_t>(*v);
-  if (const auto v = c.number(load, "loading.", "servo_relaxation", 0.0, 1.0)) s.servo_relaxation = *v;
-  if (const auto v = c.number(load, "loading.", "platen_max_speed_m_s", 0.0, 1e3)) s.platen_max_speed = *v;
-  if (const auto v = c.number(load, "loading.", "damping", -1e-300, 0.99)) s.damping = *v;
-  if (const auto v = c.boolean(load, "loading.", "density_scaling")) s.density_scaling = *v;
-  if (const auto v = c.number(load, "loading.", "timestep_safety", 0.0, 1.0)) s.timestep_safety = *v;
-
-  const toml::table* pack = c.section("pack");
-  if (pack != nullptr) {
-    c.only_keys(*pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
-  }
-  if (const auto v = c.number(pack, "pack.", "growth_stages", 0.0, 1e4))
-    s.pack_growth_stages = static_cast<int>(*v);
-  if (const auto v = c.number(pack, "pack.", "relax_ratio", 0.0, 1.0)) s.pack_relax_ratio = *v;
-  if (const auto v = c.number(pack, "pack.", "max_steps_per_stage", 0.0, 1e12)) {
-    s.pack_max_steps_per_stage = static_cast<std::size_t>(*v);
-  }
-  if (const auto v = c.number(pack, "pack.", "max_final_steps", 0.0, 1e12)) {
-    s.pack_max_final_steps = static_cast<std::size_t>(*v);
-  }
-  return s;
 }
 
 double mm(double m) { return m * 1e3; }
@@ -252,37 +91,45 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
     rows(0, r.initial);
     for (std::size_t k = 0; k < r.stages.size(); ++k) rows(k + 1, r.stages[k]);
   }
-  auto f = fmt::output_file((dir / "cell.json").string());
-  f.print("{{\n");
-  f.print("  \"tau_nominal\": {},\n  \"tau_actual\": {},\n  \"cell_side_mm\": {},\n", json_num(s.tau),
-          json_num(r.tau_actual), json_num(mm(r.cell_side)));
-  f.print("  \"pillar_radius_mm\": {},\n  \"pillar_height_mm\": {},\n", json_num(mm(s.pillar_radius)),
-          json_num(mm(s.pillar_height)));
-  f.print("  \"rock_radius_mm\": {},\n  \"plate_layers\": {},\n  \"plate_thickness_mm\": {},\n",
-          json_num(mm(r.rock_radius)), s.plate_layers, json_num(mm(r.plate_thickness)));
+  // cell.json (json/document.hpp); schema 1 = 2026-12-17, the first versioned form.
+  nlohmann::ordered_json doc = json::document(1);
+  using json::number;
+  doc["tau_nominal"] = number(s.tau);
+  doc["tau_actual"] = number(r.tau_actual);
+  doc["cell_side_mm"] = number(mm(r.cell_side));
+  doc["pillar_radius_mm"] = number(mm(s.pillar_radius));
+  doc["pillar_height_mm"] = number(mm(s.pillar_height));
+  doc["rock_radius_mm"] = number(mm(r.rock_radius));
+  doc["plate_layers"] = s.plate_layers;
   const bool hs = s.rock_model == dem::RockModel::kHalfSpace;
-  f.print("  \"rock_model\": \"{}\",\n", hs ? "half-space" : "bonded-particles");
+  doc["rock_model"] = hs ? "half-space" : "bonded-particles";
   if (hs) {
-    f.print("  \"rock_modulus_GPa\": {},\n  \"rock_poisson_ratio\": {},\n  \"face_grid\": {},\n",
-            json_num(s.half_space.modulus * 1e-9), json_num(s.half_space.poisson), s.half_space.grid);
-    f.print("  \"face_update_interval\": {},\n  \"face_relaxation\": {},\n", s.half_space.update_interval,
-            json_num(s.half_space.relaxation));
+    doc["rock_modulus_GPa"] = number(s.half_space.modulus * 1e-9);
+    doc["rock_poisson_ratio"] = number(s.half_space.poisson);
+    doc["face_grid"] = s.half_space.grid;
+    doc["face_update_interval"] = s.half_space.update_interval;
+    doc["face_relaxation"] = number(s.half_space.relaxation);
   }
-  f.print("  \"rock_contact_modulus_GPa\": {},\n  \"rock_bond_modulus_GPa\": {},\n",
-          json_num(r.rock_contact_modulus * 1e-9), json_num(r.rock_bond_modulus * 1e-9));
-  f.print("  \"target_solid_fraction\": {},\n  \"pack_solid_fraction\": {},\n  \"pack_converged\": {},\n",
-          json_num(r.target_solid_fraction), json_num(r.pack_solid_fraction),
-          r.pack_converged ? "true" : "false");
-  f.print(
-      "  \"rock_particles\": {},\n  \"proppant_particles\": {},\n  \"initial_bonds\": {},\n  \"rock_bonds\": "
-      "{},\n",
-      r.rock_particles, r.proppant_particles, r.initial_bonds, r.rock_bonds);
-  f.print(
-      "  \"timestep_s\": {},\n  \"max_density_scale\": {},\n  \"density_scaling\": {},\n  \"damping\": {},\n",
-      json_num(r.timestep), json_num(r.max_density_scale), s.density_scaling ? "true" : "false",
-      json_num(s.damping));
-  f.print("  \"seed\": {},\n  \"total_steps\": {},\n  \"setup_seconds\": {},\n  \"wall_seconds\": {}\n}}\n",
-          s.seed, r.total_steps, json_num(r.setup_seconds), json_num(r.wall_seconds));
+  doc["plate_thickness_mm"] = number(mm(r.plate_thickness));
+  doc["rock_contact_modulus_GPa"] = number(r.rock_contact_modulus * 1e-9);
+  doc["rock_bond_modulus_GPa"] = number(r.rock_bond_modulus * 1e-9);
+  doc["target_solid_fraction"] = number(r.target_solid_fraction);
+  doc["pack_solid_fraction"] = number(r.pack_solid_fraction);
+  doc["pack_converged"] = r.pack_converged;
+  doc["rock_particles"] = r.rock_particles;
+  doc["proppant_particles"] = r.proppant_particles;
+  doc["initial_bonds"] = r.initial_bonds;
+  doc["rock_bonds"] = r.rock_bonds;
+  doc["timestep_s"] = number(r.timestep);
+  doc["max_density_scale"] = number(r.max_density_scale);
+  doc["density_scaling"] = s.density_scaling;
+  doc["damping"] = number(s.damping);
+  doc["seed"] = s.seed;
+  doc["total_steps"] = r.total_steps;
+  doc["setup_seconds"] = number(r.setup_seconds);
+  doc["wall_seconds"] = number(r.wall_seconds);
+  auto f = fmt::output_file((dir / "cell.json").string());
+  f.print("{}", json::dump(doc));
 }
 
 void run_dem_cell(const DemCellOptions& o) {
@@ -358,6 +205,7 @@ void setup_dem_cell(CLI::App& dem) {
   sub->add_option("--threads", opt->threads,
                   "OpenMP threads (overrides the config; results do not depend on it)")
       ->check(CLI::Range(0, 256));
+  sub->footer("Example:\n  chanfrac dem cell data/dem/cell-ci.toml --out /tmp/cell --threads 2");
   sub->callback([opt]() { run_dem_cell(*opt); });
 }
 
