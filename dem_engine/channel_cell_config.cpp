@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace chanfrac::dem {
@@ -50,6 +51,40 @@ Setter to_config(std::string Config::*field) {
   return [field](Config& c, const CellValue& v) { c.*field = std::get<std::string>(v); };
 }
 
+[[noreturn]] void fail(std::string_view name, const CellValue& v, const std::string& problem);
+
+/// A field of the half-space rock (spec.half_space), a number or a whole number.
+template <class T>
+Setter to_half_space(T HalfSpaceRock::*field) {
+  return [field](Config& c, const CellValue& v) {
+    c.spec.half_space.*field = static_cast<T>(std::get<double>(v));
+  };
+}
+
+/// rock.model: "bonded-particles" or "half-space".
+Setter rock_model() {
+  return [](Config& c, const CellValue& v) {
+    const std::string& m = std::get<std::string>(v);
+    if (m == "bonded-particles") {
+      c.spec.rock_model = RockModel::kBondedParticles;
+    } else if (m == "half-space") {
+      c.spec.rock_model = RockModel::kHalfSpace;
+    } else {
+      throw std::invalid_argument("rock.model = \"" + m +
+                                  "\" is not a rock model (allowed: bonded-particles, half-space)");
+    }
+  };
+}
+
+/// rock.face_grid: an even number of nodes per side.
+Setter face_grid() {
+  return [](Config& c, const CellValue& v) {
+    const double n = std::get<double>(v);
+    if (std::fmod(n, 2.0) != 0.0) fail("rock.face_grid", v, "must be an even whole number");
+    c.spec.half_space.grid = static_cast<std::size_t>(n);
+  };
+}
+
 // clang-format off
 const std::vector<CellKey>& table() {
   static const std::vector<CellKey> keys = {
@@ -72,6 +107,11 @@ const std::vector<CellKey>& table() {
     {"rock.contact_modulus_GPa", number, {0, 1e4, open}, "GPa", "rock contact modulus E_c (instead of modulus_GPa + E_per_Ec)", to_config(&Config::rock_contact_modulus, 1e9), cell_only, "axes.modulus_GPa with rock.E_per_Ec", ""},
     {"rock.modulus_GPa", number, {0, 1e4, open}, "GPa", "macroscopic rock E (with E_per_Ec: E_c = E / E_per_Ec)", to_config(&Config::rock_modulus, 1e9), cell_only, "axes.modulus_GPa", ""},
     {"rock.E_per_Ec", number, {0, 1e3, open}, "", "E over E_c from the triaxial calibration", to_config(&Config::rock_E_per_Ec, 1.0), any, "", "E_per_Ec"},
+    {"rock.model", text, {}, "", "rock model: \"bonded-particles\" (the plate keys) or \"half-space\" (docs/rock-face.md; modulus_GPa is E itself)", rock_model(), any, "", ""},
+    {"rock.poisson_ratio", number, {0, 0.4999, closed}, "", "half-space: Poisson ratio nu of the rock", to_half_space(&HalfSpaceRock::poisson), any, "", ""},
+    {"rock.face_grid", whole, {4, 4096, closed}, "", "half-space: face grid nodes per side (even)", face_grid(), any, "", ""},
+    {"rock.face_update_interval", whole, {0, 1e6, closed}, "", "half-space: steps between face updates", to_half_space(&HalfSpaceRock::update_interval), any, "", ""},
+    {"rock.face_relaxation", number, {0, 1, closed}, "", "half-space: relaxation of each face update", to_half_space(&HalfSpaceRock::relaxation), any, "", ""},
     {"loading.stress_MPa", numbers, {0, 1e4, open}, "MPa", "closure-stress stages, increasing", to(&Spec::stages, 1e6), cell_only, "axes.stress_MPa", ""},
     {"loading.servo_tolerance", number, {0, 0.5, open}, "", "platen stress within this fraction of the target", to(&Spec::servo_tolerance), any, "", "servo_tolerance"},
     {"loading.unbalanced_threshold", number, {0, 1, open}, "", "equilibrium: unbalanced-force ratio below this", to(&Spec::unbalanced_threshold), any, "", "unbalanced_threshold"},
@@ -200,6 +240,15 @@ void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, co
 
 ChannelCellSpec finish_channel_cell(const ChannelCellConfig& config) {
   ChannelCellSpec s = config.spec;
+  if (s.rock_model == RockModel::kHalfSpace) {  // E itself, no E_c calibration (docs/rock-face.md)
+    if (config.rock_contact_modulus || config.rock_E_per_Ec) {
+      throw std::invalid_argument(
+          "rock.contact_modulus_GPa and rock.E_per_Ec are bonded-particles keys (rock.model = \"half-space\" "
+          "takes rock.modulus_GPa as E itself)");
+    }
+    if (config.rock_modulus) s.half_space.modulus = *config.rock_modulus;
+    return s;
+  }
   const bool e = config.rock_modulus.has_value();
   const bool ratio = config.rock_E_per_Ec.has_value();
   if (config.rock_contact_modulus && (e || ratio)) {

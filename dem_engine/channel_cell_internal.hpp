@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dem_engine/rock_face.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/world.hpp"
 
@@ -28,6 +29,15 @@ struct Cell {
   std::vector<std::size_t> top_surface, bottom_surface;  ///< tracked plate faces
   std::size_t top_plate_first = 0, top_plate_count = 0;
   double requested_sphere_radius = 0.0;
+  const FractureFaces* faces = nullptr;  ///< half-space rock (then no plates, walls or surfaces)
+
+  /// Top / bottom platen stress over l² (half-space: the faces' normal force), compression positive.
+  [[nodiscard]] double top_stress(const World& w) const {
+    return faces != nullptr ? faces->top().totals().force / (l * l) : w.wall_state(top_wall).stress;
+  }
+  [[nodiscard]] double bottom_stress(const World& w) const {
+    return faces != nullptr ? faces->bottom().totals().force / (l * l) : w.wall_state(bottom_wall).stress;
+  }
 
   [[nodiscard]] double wrap(double v) const { return v - l * std::round(v / l); }
   [[nodiscard]] bool is_proppant(std::size_t i) const {

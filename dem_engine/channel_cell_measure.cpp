@@ -84,9 +84,22 @@ std::vector<ApertureSample> aperture_profile(const World& world, const Cell& c) 
   return out;
 }
 
-}  // namespace
+/// Half-space rock: apertures and the porosity slab from the face heights (measure_face_apertures).
+void measure_faces(const Cell& c, ChannelCellStage& s, double& slab_lo, double& slab_hi) {
+  const FaceApertures fa = measure_face_apertures(*c.faces, c.r);
+  s.channel_aperture = fa.channel;
+  s.pillar_aperture = fa.pillar;
+  s.profile.clear();
+  for (const FaceGapSample& g : fa.profile) s.profile.push_back({g.distance, g.gap, g.samples});
+  slab_lo = fa.slab_bottom;
+  slab_hi = fa.slab_top;
+  s.face_residual = std::max(c.faces->bottom().residual(), c.faces->top().residual());
+}
 
-void measure(const World& world, const Cell& c, ChannelCellStage& s) {
+/// Bonded plates: apertures from the tracked plate faces, the porosity slab between the plate faces
+/// over the pillar footprint.
+void measure_plates(const World& world, const Cell& c, ChannelCellStage& s, double& slab_lo,
+                    double& slab_hi) {
   const ParticleState& p = world.particles();
   const double half = 0.5 * c.l;
   s.channel_aperture = face_gap(world, c, [&](double x, double y) {
@@ -95,6 +108,28 @@ void measure(const World& world, const Cell& c, ChannelCellStage& s) {
   const double rc2 = (0.75 * c.a) * (0.75 * c.a);
   s.pillar_aperture = face_gap(world, c, [&](double x, double y) { return x * x + y * y <= rc2; });
   s.profile = aperture_profile(world, c);
+  const double r2 = c.r * c.r;
+  for (std::size_t i : c.bottom_surface) {
+    const double x = c.wrap(p.x[i]), y = c.wrap(p.y[i]);
+    if (x * x + y * y <= r2) slab_lo = std::max(slab_lo, p.z[i] + p.radius[i]);
+  }
+  for (std::size_t i : c.top_surface) {
+    const double x = c.wrap(p.x[i]), y = c.wrap(p.y[i]);
+    if (x * x + y * y <= r2) slab_hi = std::min(slab_hi, p.z[i] - p.radius[i]);
+  }
+}
+
+}  // namespace
+
+void measure(const World& world, const Cell& c, ChannelCellStage& s) {
+  const ParticleState& p = world.particles();
+  double slab_lo = -std::numeric_limits<double>::infinity();
+  double slab_hi = std::numeric_limits<double>::infinity();
+  if (c.faces != nullptr) {
+    measure_faces(c, s, slab_lo, slab_hi);
+  } else {
+    measure_plates(world, c, s, slab_lo, slab_hi);
+  }
 
   // Pillar height (percentiles) and spreading radius.
   std::vector<double> tops, bots;
@@ -108,18 +143,7 @@ void measure(const World& world, const Cell& c, ChannelCellStage& s) {
   const ParticleFilter prop = [&c](std::size_t i) { return c.is_proppant(i); };
   s.pillar_radius = measure_pillar_geometry(p, 0.0, 0.0, prop).mean_radius;
 
-  // Porosity: measurement spheres in the slab between the plate faces over the pillar footprint.
-  double slab_lo = -std::numeric_limits<double>::infinity();
-  double slab_hi = std::numeric_limits<double>::infinity();
-  const double r2 = c.r * c.r;
-  for (std::size_t i : c.bottom_surface) {
-    const double x = c.wrap(p.x[i]), y = c.wrap(p.y[i]);
-    if (x * x + y * y <= r2) slab_lo = std::max(slab_lo, p.z[i] + p.radius[i]);
-  }
-  for (std::size_t i : c.top_surface) {
-    const double x = c.wrap(p.x[i]), y = c.wrap(p.y[i]);
-    if (x * x + y * y <= r2) slab_hi = std::min(slab_hi, p.z[i] - p.radius[i]);
-  }
+  // Porosity: measurement spheres in the slab between the faces over the pillar footprint.
   PillarSphereLayout layout;
   layout.pillar_radius = c.r;
   layout.z_bottom = slab_lo;
@@ -148,8 +172,8 @@ void measure(const World& world, const Cell& c, ChannelCellStage& s) {
       ++(tension ? s.tensile_failures : s.shear_failures);
     }
   }
-  s.platen_stress = world.wall_state(c.top_wall).stress;
-  s.bottom_platen_stress = world.wall_state(c.bottom_wall).stress;
+  s.platen_stress = c.top_stress(world);
+  s.bottom_platen_stress = c.bottom_stress(world);
 }
 
 }  // namespace chanfrac::dem::channel_cell

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -41,7 +42,8 @@ struct FaceLoad {
   double stiffness = 0.0;  ///< [N/m]
 };
 
-FaceLoad face_load(const World& world, const std::vector<char>& top_plate) {
+FaceLoad face_load(const World& world, const Cell& c, const std::vector<char>& top_plate) {
+  if (c.faces != nullptr) return {c.faces->top().totals().force, c.faces->top().totals().stiffness};
   const ParticleState& p = world.particles();
   FaceLoad f;
   world.for_each_contact([&](const ContactInfo& ci) {
@@ -68,41 +70,50 @@ struct Reporter {
     pr.stage = k;
     pr.stage_count = spec.stages.size();
     pr.target_stress = target;
-    pr.platen_stress = world.wall_state(c.top_wall).stress;
+    pr.platen_stress = c.top_stress(world);
     pr.unbalanced_ratio = ratio;
     pr.stage_steps = steps;
     pr.particles = world.particles().size();
     pr.stage_done = done != nullptr;
     pr.done_stage = done;
     pr.world = &world;
+    pr.faces = c.faces;
     progress(pr);
   }
 };
 
 /// Loads stage k: the servo drives the top platen towards σ_k l² until both equilibrium criteria hold
 /// at a check or max_steps_per_stage is reached. Fills st.converged, st.steps, st.unbalanced_ratio.
-void load_stage(World& world, const Cell& c, const ChannelCellSpec& spec, const std::vector<char>& top_plate,
-                std::size_t k, const Reporter& report, ChannelCellStage& st) {
+void load_stage(World& world, const Cell& c, FractureFaces* faces, const ChannelCellSpec& spec,
+                const std::vector<char>& top_plate, std::size_t k, const Reporter& report,
+                ChannelCellStage& st) {
   const double target = spec.stages[k];
   const double area = c.l * c.l;
   double ratio = std::numeric_limits<double>::infinity();
   std::size_t steps = 0;
   SmoothedForceServo servo(platen_servo(spec));
   {
-    const FaceLoad fl = face_load(world, top_plate);
+    const FaceLoad fl = face_load(world, c, top_plate);
     servo.start(fl.force, fl.stiffness);  // the platen is at rest between stages
   }
   while (steps < spec.max_steps_per_stage) {
     if (servo.wants_sample(steps)) {
-      const FaceLoad fl = face_load(world, top_plate);
+      const FaceLoad fl = face_load(world, c, top_plate);
       servo.sample(fl.force, fl.stiffness);
     }
     const double vn = servo.velocity(target * area, world.settings().timestep);
-    world.wall(c.top_wall).velocity = {0.0, 0.0, -vn};  // normal is −z: positive vn closes
-    world.step();
+    if (faces != nullptr) {
+      faces->top().set_velocity(-vn);  // positive vn closes
+      faces->apply(world);
+      world.step();
+      faces->advance(world.settings().timestep);
+    } else {
+      world.wall(c.top_wall).velocity = {0.0, 0.0, -vn};  // normal is −z: positive vn closes
+      world.step();
+    }
     ++steps;
     if (steps % spec.check_interval != 0) continue;
-    const double sigma = world.wall_state(c.top_wall).stress;
+    const double sigma = c.top_stress(world);
     ratio = world.unbalanced_force_ratio();
     const bool stress_ok = std::abs(sigma - target) < spec.servo_tolerance * target;
     report(k, target, ratio, steps, nullptr);
@@ -111,7 +122,11 @@ void load_stage(World& world, const Cell& c, const ChannelCellSpec& spec, const 
       break;
     }
   }
-  world.wall(c.top_wall).velocity = {};
+  if (faces != nullptr) {
+    faces->top().set_velocity(0.0);
+  } else {
+    world.wall(c.top_wall).velocity = {};
+  }
   st.steps = steps;
   st.unbalanced_ratio = world.unbalanced_force_ratio();
 }
@@ -120,8 +135,12 @@ void load_stage(World& world, const Cell& c, const ChannelCellSpec& spec, const 
 Cell cell_geometry(const ChannelCellSpec& spec, ChannelCellResult& res) {
   Cell c;
   c.r = spec.pillar_radius;
-  c.a = bcc_lattice_constant(spec.rock_radius);
-  if (spec.fit_rock_to_cell) {
+  const bool half_space = spec.rock_model == RockModel::kHalfSpace;
+  if (!half_space) c.a = bcc_lattice_constant(spec.rock_radius);
+  if (half_space) {  // no lattice: the nominal side, the face grid spacing in place of a
+    c.l = channel_cell_side_nominal(spec.tau, spec.pillar_radius);
+    c.a = c.l / static_cast<double>(spec.half_space.grid);
+  } else if (spec.fit_rock_to_cell) {
     c.l = channel_cell_side_nominal(spec.tau, spec.pillar_radius);
     c.a = c.l / std::round(c.l / c.a);  // the same number, free of round-off in l / a
   } else {
@@ -130,8 +149,9 @@ Cell cell_geometry(const ChannelCellSpec& spec, ChannelCellResult& res) {
   res.rock_radius = spec.rock_radius;
   res.cell_side = c.l;
   res.tau_actual = channel_cell_tau(c.l, c.r);
-  res.lattice_constant = c.a;
-  res.plate_thickness = 2.0 * spec.rock_radius + 0.5 * c.a * static_cast<double>(spec.plate_layers - 1);
+  res.lattice_constant = half_space ? 0.0 : c.a;
+  res.plate_thickness =
+      half_space ? 0.0 : 2.0 * spec.rock_radius + 0.5 * c.a * static_cast<double>(spec.plate_layers - 1);
   res.target_solid_fraction = spec.concentration / (spec.proppant.density * spec.pillar_height);
   return c;
 }
@@ -197,8 +217,19 @@ void add_pillar(World& world, const ChannelCellSpec& spec, Cell& c, ChannelCellR
   res.bond_coordination = br.coordination;
 }
 
+/// Critical time step and density scaling of the grains, with the faces' stiffness when the rock is the
+/// half-space (FractureFaces), else the World's own.
+double critical_step(World& world, const FractureFaces* faces) {
+  return faces != nullptr ? faces->critical_timestep(world) : world.critical_timestep();
+}
+double scale_inertia(World& world, FractureFaces* faces, double target_dt, bool keep_larger) {
+  return faces != nullptr ? faces->apply_density_scaling(world, target_dt, keep_larger)
+                          : world.apply_density_scaling(target_dt, keep_larger);
+}
+
 /// Time step and density scaling (file comment of scenario_channel_cell.hpp).
-void set_timestep(World& world, const ChannelCellSpec& spec, const Cell& c, ChannelCellResult& res) {
+void set_timestep(World& world, const ChannelCellSpec& spec, const Cell& c, FractureFaces* faces,
+                  ChannelCellResult& res) {
   ParticleState& p = world.particles();
   if (spec.density_scaling) {
     for (std::size_t i = 0; i < c.proppant_first; ++i) p.density_scale[i] = 1e12;  // rock out of the min
@@ -206,9 +237,9 @@ void set_timestep(World& world, const ChannelCellSpec& spec, const Cell& c, Chan
     for (std::size_t i = 0; i < c.proppant_first; ++i) p.density_scale[i] = 1.0;
     res.timestep = spec.timestep_safety * dt_p;
     world.set_timestep(res.timestep);
-    res.max_density_scale = world.apply_density_scaling(dt_p);
+    res.max_density_scale = scale_inertia(world, faces, dt_p, false);
   } else {
-    res.timestep = spec.timestep_safety * world.critical_timestep();
+    res.timestep = spec.timestep_safety * critical_step(world, faces);
     world.set_timestep(res.timestep);
   }
   if (!(res.timestep > 0.0) || !std::isfinite(res.timestep)) {
@@ -218,15 +249,33 @@ void set_timestep(World& world, const ChannelCellSpec& spec, const Cell& c, Chan
 
 /// At a stage start after the first: density scaling re-applied (never lowering a factor), or without it
 /// the time step re-evaluated (never increased).
-void restep(World& world, const ChannelCellSpec& spec, ChannelCellResult& res) {
+void restep(World& world, const ChannelCellSpec& spec, FractureFaces* faces, ChannelCellResult& res) {
   if (spec.density_scaling) {
     res.max_density_scale = std::max(res.max_density_scale,
-                                     world.apply_density_scaling(res.timestep / spec.timestep_safety, true));
+                                     scale_inertia(world, faces, res.timestep / spec.timestep_safety, true));
   } else {
-    const double dt = std::min(res.timestep, spec.timestep_safety * world.critical_timestep());
+    const double dt = std::min(res.timestep, spec.timestep_safety * critical_step(world, faces));
     res.timestep = dt;
     world.set_timestep(dt);
   }
+}
+
+/// Half-space rock: the two faces (bottom mean at 0, top mean at h0), coupled to the proppant.
+std::optional<FractureFaces> make_faces(const ChannelCellSpec& spec, const Cell& c) {
+  if (spec.rock_model != RockModel::kHalfSpace) return std::nullopt;
+  const RockFaceSpec fs{.side = c.l,
+                        .origin_x = -0.5 * c.l,
+                        .origin_y = -0.5 * c.l,
+                        .mean_height = 0.0,
+                        .facing_up = true,
+                        .rock = spec.half_space,
+                        .material = spec.rock};
+  RockFaceSpec ts = fs;
+  ts.mean_height = spec.pillar_height;
+  ts.facing_up = false;
+  std::vector<std::size_t> grains(c.proppant_count);
+  for (std::size_t k = 0; k < c.proppant_count; ++k) grains[k] = c.proppant_first + k;
+  return std::optional<FractureFaces>(std::in_place, fs, ts, std::move(grains));
 }
 
 }  // namespace
@@ -236,7 +285,11 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   // ---- inputs --------------------------------------------------------------------------------------
   validate(spec_in);
   ChannelCellSpec spec = spec_in;
-  if (spec.fit_rock_to_cell) {
+  const bool half_space = spec.rock_model == RockModel::kHalfSpace;
+  if (half_space) {  // no rock particles: no lattice, one nominal "layer"
+    spec.rock_radius = 0.0;
+    spec.plate_layers = 1;
+  } else if (spec.fit_rock_to_cell) {
     spec.rock_radius = channel_cell_fitted_rock_radius(spec.tau, spec.pillar_radius, spec.rock_radius);
   }
   ChannelCellResult res;
@@ -247,10 +300,13 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   res.rock_bond_modulus = rock.bond_modulus;
   World world = make_world(spec, c, rock, res);
   // ---- particles: rock plates and platens, then the pillar --------------------------------------------
-  add_plates(world, spec, c, res);
+  if (!half_space) add_plates(world, spec, c, res);
   add_pillar(world, spec, c, res);
+  std::optional<FractureFaces> faces = make_faces(spec, c);
+  if (faces) c.faces = &*faces;
+  FractureFaces* const fp = faces ? &*faces : nullptr;
   // ---- time step ----------------------------------------------------------------------------------------
-  set_timestep(world, spec, c, res);
+  set_timestep(world, spec, c, fp, res);
   // ---- before loading -----------------------------------------------------------------------------------
   measure(world, c, res.initial);
   res.setup_seconds = seconds_since(t_start);
@@ -261,10 +317,10 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   for (std::size_t i = c.top_plate_first; i < c.top_plate_first + c.top_plate_count; ++i) top_plate[i] = 1;
   for (std::size_t k = 0; k < spec.stages.size(); ++k) {
     const auto t_stage = Clock::now();
-    if (k > 0) restep(world, spec, res);
+    if (k > 0) restep(world, spec, fp, res);
     ChannelCellStage st;
     st.target_stress = spec.stages[k];
-    load_stage(world, c, spec, top_plate, k, report, st);
+    load_stage(world, c, fp, spec, top_plate, k, report, st);
     try {
       measure(world, c, st);
     } catch (const PlatesTouch&) {

@@ -20,7 +20,9 @@ void check_resolution(const std::map<std::string, dem::CellValue>& resolution, c
       throw std::invalid_argument(fmt::format("{}: resolution.{}", source, e.what()));
     }
   }
-  if (resolution.find("rock.E_per_Ec") == resolution.end()) {
+  // The half-space rock's E is the point's modulus itself (no E_c calibration, docs/rock-face.md).
+  if (scratch.spec.rock_model != dem::RockModel::kHalfSpace &&
+      resolution.find("rock.E_per_Ec") == resolution.end()) {
     throw std::invalid_argument(fmt::format(
         "{}: required key resolution.rock.E_per_Ec is missing (the rock's macroscopic E over its contact "
         "modulus E_c, from the triaxial calibration; E_c = E / E_per_Ec)",

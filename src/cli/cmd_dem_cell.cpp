@@ -2,7 +2,8 @@
 // dem_engine/scenario_channel_cell.hpp) from a TOML config (campaign/cell_config.hpp reads it;
 // data/dem/cell-ci.toml documents the keys). Prints the cell, its cost and one line per stress stage; --out
 // writes stages.csv, profile.csv and cell.json; --vtk also writes particle and bond snapshots per stage
-// (ParaView) into DIR.
+// (ParaView) into DIR, and with the half-space rock the deformed faces (faces_NNN.vtk: u and pressure on
+// a surface mesh).
 #include <fmt/core.h>
 #include <fmt/os.h>
 #include <CLI/CLI.hpp>
@@ -67,14 +68,14 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
         "measurement_radius_mm,channel_aperture_mm,pillar_aperture_mm,pillar_height_mm,pillar_radius_mm,"
         "tensile_failures,shear_failures,rock_tensile_failures,rock_shear_failures,unbalanced_ratio,steps,"
         "converged,"
-        "wall_seconds\n");
+        "wall_seconds,face_residual_mm\n");
     const auto row = [&f](std::size_t k, const dem::ChannelCellStage& st) {
-      f.print("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, mpa(st.target_stress),
+      f.print("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, mpa(st.target_stress),
               mpa(st.platen_stress), mpa(st.bottom_platen_stress), st.porosity, st.porosity_stddev,
               st.porosity_lens, mm(st.measurement_radius), mm(st.channel_aperture), mm(st.pillar_aperture),
               mm(st.pillar_height), mm(st.pillar_radius), st.tensile_failures, st.shear_failures,
               st.rock_tensile_failures, st.rock_shear_failures, st.unbalanced_ratio, st.steps,
-              st.converged ? 1 : 0, st.wall_seconds);
+              st.converged ? 1 : 0, st.wall_seconds, mm(st.face_residual));
     };
     row(0, r.initial);
     for (std::size_t k = 0; k < r.stages.size(); ++k) row(k + 1, r.stages[k]);
@@ -100,6 +101,15 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
   doc["pillar_height_mm"] = number(mm(s.pillar_height));
   doc["rock_radius_mm"] = number(mm(r.rock_radius));
   doc["plate_layers"] = s.plate_layers;
+  const bool hs = s.rock_model == dem::RockModel::kHalfSpace;
+  doc["rock_model"] = hs ? "half-space" : "bonded-particles";
+  if (hs) {
+    doc["rock_modulus_GPa"] = number(s.half_space.modulus * 1e-9);
+    doc["rock_poisson_ratio"] = number(s.half_space.poisson);
+    doc["face_grid"] = s.half_space.grid;
+    doc["face_update_interval"] = s.half_space.update_interval;
+    doc["face_relaxation"] = number(s.half_space.relaxation);
+  }
   doc["plate_thickness_mm"] = number(mm(r.plate_thickness));
   doc["rock_contact_modulus_GPa"] = number(r.rock_contact_modulus * 1e-9);
   doc["rock_bond_modulus_GPa"] = number(r.rock_bond_modulus * 1e-9);
@@ -147,6 +157,9 @@ void run_dem_cell(const DemCellOptions& o) {
     if (o.vtk) {
       dem::write_vtk_particles(*p.world, (dir / fmt::format("particles_{:03d}.vtk", snapshot)).string());
       dem::write_vtk_bonds(*p.world, (dir / fmt::format("bonds_{:03d}.vtk", snapshot)).string());
+      if (p.faces != nullptr) {
+        dem::write_vtk_faces(*p.faces, (dir / fmt::format("faces_{:03d}.vtk", snapshot)).string());
+      }
     }
     ++snapshot;
   };
@@ -154,11 +167,18 @@ void run_dem_cell(const DemCellOptions& o) {
   fmt::print("cell side l = {:.4f} mm (lattice a = {:.4f} mm, rock R = {:.4f} mm{}), tau actual = {:.4f}\n",
              mm(r.cell_side), mm(r.lattice_constant), mm(r.rock_radius),
              spec.fit_rock_to_cell ? ", fitted to l" : "", r.tau_actual);
+  if (spec.rock_model == dem::RockModel::kHalfSpace) {
+    fmt::print(
+        "rock: elastic half-space, E = {} GPa, nu = {}, faces {} x {} (h = {:.4f} mm), update every {} "
+        "steps\n",
+        spec.half_space.modulus * 1e-9, spec.half_space.poisson, spec.half_space.grid, spec.half_space.grid,
+        mm(r.cell_side) / static_cast<double>(spec.half_space.grid), spec.half_space.update_interval);
+  }
   fmt::print(
       "particles: {} rock ({} layers, plate {:.3f} mm), {} proppant; bonds: {} rock, {} proppant "
       "(coordination {:.2f})\n",
-      r.rock_particles, spec.plate_layers, mm(r.plate_thickness), r.proppant_particles, r.rock_bonds,
-      r.initial_bonds, r.bond_coordination);
+      r.rock_particles, spec.rock_model == dem::RockModel::kHalfSpace ? 0 : spec.plate_layers,
+      mm(r.plate_thickness), r.proppant_particles, r.rock_bonds, r.initial_bonds, r.bond_coordination);
   fmt::print("pack: solid fraction {:.4f} (target {:.4f}), {} steps, converged {}\n", r.pack_solid_fraction,
              r.target_solid_fraction, r.pack_steps, r.pack_converged ? "yes" : "no");
   fmt::print("time step {:.3e} s, density scaling {} (max factor {:.3g}), damping {}\n", r.timestep,

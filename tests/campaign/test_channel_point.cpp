@@ -69,7 +69,12 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
                   {"pack.growth_stages", 7.0},
                   {"pack.relax_ratio", 5e-3},
                   {"pack.max_steps_per_stage", 999.0},
-                  {"pack.max_final_steps", 777.0}};
+                  {"pack.max_final_steps", 777.0},
+                  {"rock.model", std::string("bonded-particles")},
+                  {"rock.poisson_ratio", 0.3},
+                  {"rock.face_grid", 48.0},
+                  {"rock.face_update_interval", 5.0},
+                  {"rock.face_relaxation", 0.7}};
   std::size_t campaign_keys = 0;  // the test covers every key a campaign may set
   for (const dem::CellKey& k : dem::channel_cell_keys()) campaign_keys += k.scope == dem::CellKeyScope::any;
   CHECK(p.resolution.size() == campaign_keys);
@@ -94,6 +99,11 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   CHECK(s.pack_relax_ratio == 5e-3);
   CHECK(s.pack_max_steps_per_stage == 999);
   CHECK(s.pack_max_final_steps == 777);
+  CHECK(s.rock_model == dem::RockModel::kBondedParticles);
+  CHECK(s.half_space.poisson == 0.3);
+  CHECK(s.half_space.grid == 48);
+  CHECK(s.half_space.update_interval == 5);
+  CHECK(s.half_space.relaxation == 0.7);
   // The point's own coordinates: mesh radii are half the diameters, E_c = E / (E/E_c).
   CHECK(s.proppant_r_min == doctest::Approx(0.5 * p.d_min_m));
   CHECK(s.proppant_r_max == doctest::Approx(0.5 * p.d_max_m));
@@ -104,6 +114,24 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   CHECK(s.rock_contact_modulus == doctest::Approx(32e9 / 4.0));
   CHECK(s.rock.name == "rock");
   CHECK(s.proppant.name == "proppant");
+  dem::validate(s);
+}
+
+TEST_CASE("rock.model = half-space: the point's E is the half-space modulus, E_per_Ec not needed") {
+  const Plan plan = load_plan(ci_plan);
+  const auto set = dem::load_materials(plan.materials.string());
+  PointSpec p = expand(plan).front();
+  p.resolution = {{"rock.model", std::string("half-space")}, {"rock.face_grid", 32.0}};
+  const dem::ChannelCellSpec s =
+      channel_cell_spec(p, dem::find_material(set, "rock"), dem::find_material(set, "proppant"), "p.toml");
+  CHECK(s.rock_model == dem::RockModel::kHalfSpace);
+  CHECK(s.half_space.modulus == p.modulus_Pa);
+  CHECK(s.half_space.grid == 32);
+  CHECK(s.rock_contact_modulus == 0.0);
+  CHECK(error_of({{"rock.model", std::string("bonded-particles")}}).find("E_per_Ec") != std::string::npos);
+  CHECK(error_of({{"rock.model", std::string("soft")}}).find("allowed: bonded-particles, half-space") !=
+        std::string::npos);
+  CHECK(error_of({{"rock.E_per_Ec", 3.9}, {"rock.face_grid", 33.0}}).find("even") != std::string::npos);
   dem::validate(s);
 }
 
