@@ -74,9 +74,10 @@ void write_vtk_faces(const FractureFaces& faces, const std::string& path) {
   for (const RockFace* f : both) {
     for (std::size_t iy = 0; iy < m; ++iy) {
       for (std::size_t ix = 0; ix < m; ++ix) {
+        // Node n is node 0 of the next periodic image: shifted by one cell side.
         const Vec3 q = f->node_position(ix % n, iy % n);
-        out << q.x + static_cast<double>(ix / n) * f->spec().side << ' '
-            << q.y + static_cast<double>(iy / n) * f->spec().side << ' ' << q.z << '\n';
+        const double sx = ix == n ? f->spec().side : 0.0, sy = iy == n ? f->spec().side : 0.0;
+        out << q.x + sx << ' ' << q.y + sy << ' ' << q.z << '\n';
       }
     }
   }
