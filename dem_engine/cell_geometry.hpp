@@ -2,7 +2,8 @@
 // a cylindrical pillar of radius r is the pillar's share of the cell area over the channel's,
 //   τ = π (r/l)² / (1 − π (r/l)²),     inverse  r/l = √(τ / (π (1 + τ))),
 // r/l ∈ (0, 1/2] ⇔ τ ∈ (0, τ_max], τ_max = π/(4 − π) ≈ 3.6598 (r/l = 1/2: the pillar touches its
-// periodic images). Standard library only; inline, so the analytical model and the DEM scenario share it.
+// periodic images). At a fixed side l the same inverse gives the pillar radius (pillar_radius_from_side).
+// Standard library only; inline, so the analytical model and the DEM scenario share it.
 #pragma once
 
 #include <cmath>
@@ -41,6 +42,16 @@ inline double r_over_l_from_tau(double tau) {
     detail::eq5_reject("tau", tau, "(0, pi/(4 - pi) = 3.66]");
   const double q = std::sqrt(tau / (std::numbers::pi * (1.0 + tau)));
   return q < 0.5 ? q : 0.5;
+}
+
+/// The τ geometry at a fixed cell side (DESIGN.md §10, `cell.geometry = "fixed-side"`): the pillar radius
+/// r = l √(τ / (π (1 + τ))) = l · r_over_l_from_tau(τ) [m] of a cell of side l [m]; the paper's §4.3
+/// reading, l = 13.54 mm gives r ≈ 5 mm at τ = 0.75. Throws std::invalid_argument unless 0 < τ ≤ τ_max
+/// and l > 0.
+inline double pillar_radius_from_side(double tau, double cell_side) {
+  if (!(cell_side > 0.0) || !std::isfinite(cell_side))
+    detail::eq5_reject("cell side l [m]", cell_side, "(0, inf)");
+  return cell_side * r_over_l_from_tau(tau);
 }
 
 }  // namespace chanfrac::dem

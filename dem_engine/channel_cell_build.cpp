@@ -65,16 +65,40 @@ double channel_cell_tau(double cell_side, double pillar_radius) {
   return tau_from_r_over_l(pillar_radius / cell_side);
 }
 
-double channel_cell_side(double tau, double pillar_radius, double rock_radius) {
-  const double nominal = channel_cell_side_nominal(tau, pillar_radius);
+NominalCell channel_cell_nominal(const ChannelCellSpec& s) {
+  if (s.geometry == CellGeometry::kFixedRadius) {
+    return {.side = channel_cell_side_nominal(s.tau, s.pillar_radius), .pillar_radius = s.pillar_radius};
+  }
+  if (!(s.tau > 0.0) || s.tau > kTauMax * (1.0 + 1e-12)) bad("tau", s.tau, "in (0, pi/(4 - pi) = 3.66]");
+  if (!(s.cell_side > 0.0) || !std::isfinite(s.cell_side))
+    bad("cell_side", s.cell_side, "> 0 m (geometry fixed-side)");
+  return {.side = s.cell_side, .pillar_radius = pillar_radius_from_side(s.tau, s.cell_side)};
+}
+
+namespace channel_cell {
+
+double lattice_cell_side(double nominal_side, double pillar_radius, double rock_radius) {
   const double a = bcc_lattice_constant(rock_radius);
-  double l = bcc_periodic_extent(nominal, rock_radius);
+  double l = bcc_periodic_extent(nominal_side, rock_radius);
   while (l < 2.0 * pillar_radius * (1.0 - 1e-12)) l += a;
   return l;
 }
 
+double fitted_rock_radius(double nominal_side, double rock_radius) {
+  const double a = bcc_lattice_constant(rock_radius);
+  const double n = std::max(2.0, std::round(nominal_side / a));
+  return nominal_side * std::sqrt(3.0) / (4.0 * n);
+}
+
+}  // namespace channel_cell
+
+double channel_cell_side(double tau, double pillar_radius, double rock_radius) {
+  return channel_cell::lattice_cell_side(channel_cell_side_nominal(tau, pillar_radius), pillar_radius,
+                                         rock_radius);
+}
+
 void validate(const ChannelCellSpec& s) {
-  channel_cell_side_nominal(s.tau, s.pillar_radius);
+  (void)channel_cell_nominal(s);
   if (!(s.pillar_height > 0.0)) bad("pillar_height", s.pillar_height, "> 0 m");
   if (!(s.proppant_r_min > 0.0)) bad("proppant_r_min", s.proppant_r_min, "> 0 m");
   if (!(s.proppant_r_max >= s.proppant_r_min)) bad("proppant_r_max", s.proppant_r_max, ">= proppant_r_min");
@@ -122,10 +146,7 @@ void validate(const ChannelCellSpec& s) {
 }
 
 double channel_cell_fitted_rock_radius(double tau, double pillar_radius, double rock_radius) {
-  const double l = channel_cell_side_nominal(tau, pillar_radius);
-  const double a = bcc_lattice_constant(rock_radius);
-  const double n = std::max(2.0, std::round(l / a));
-  return l * std::sqrt(3.0) / (4.0 * n);
+  return channel_cell::fitted_rock_radius(channel_cell_side_nominal(tau, pillar_radius), rock_radius);
 }
 
 }  // namespace chanfrac::dem

@@ -1,6 +1,7 @@
 // The channel-cell key table and its checks (channel_cell_config.hpp).
 #include "dem_engine/channel_cell_config.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -23,6 +24,7 @@ constexpr CellKeyKind text = CellKeyKind::text;
 constexpr CellKeyKind numbers = CellKeyKind::numbers;
 constexpr CellKeyScope any = CellKeyScope::any;
 constexpr CellKeyScope cell_only = CellKeyScope::cell_only;
+constexpr CellKeyRock bonded = CellKeyRock::bonded_plates;
 
 /// A spec field set from a number times `scale` (edge unit → SI), a whole number, or a list.
 template <class T>
@@ -76,6 +78,21 @@ Setter rock_model() {
   };
 }
 
+/// cell.geometry: "fixed-radius" or "fixed-side".
+Setter cell_geometry() {
+  return [](Config& c, const CellValue& v) {
+    const std::string& g = std::get<std::string>(v);
+    if (g == "fixed-radius") {
+      c.spec.geometry = CellGeometry::kFixedRadius;
+    } else if (g == "fixed-side") {
+      c.spec.geometry = CellGeometry::kFixedSide;
+    } else {
+      throw std::invalid_argument("cell.geometry = \"" + g +
+                                  "\" is not a tau geometry (allowed: fixed-radius, fixed-side)");
+    }
+  };
+}
+
 /// rock.face_grid: an even number of nodes per side.
 Setter face_grid() {
   return [](Config& c, const CellValue& v) {
@@ -95,18 +112,20 @@ const std::vector<CellKey>& table() {
     {"rock_material", text, {}, "", "rock section of the material file", to_config(&Config::rock_material), cell_only, "the section [rock]", ""},
     {"proppant_material", text, {}, "", "proppant section of the material file", to_config(&Config::proppant_material), cell_only, "the section [proppant]", ""},
     {"cell.tau", number, {0, 3.67, open}, "", "nominal time ratio t_p/t_f", to(&Spec::tau), cell_only, "axes.tau", ""},
-    {"cell.pillar_radius_mm", number, {0, 1000, open}, "mm", "pillar radius r", to(&Spec::pillar_radius, 1e-3), any, "", "pillar_radius_mm"},
+    {"cell.geometry", text, {}, "", "tau geometry: \"fixed-radius\" (r = pillar_radius_mm, l from tau by Eq. 5) or \"fixed-side\" (l = side_mm, r = l sqrt(tau/(pi(1+tau))))", cell_geometry(), any, "", ""},
+    {"cell.pillar_radius_mm", number, {0, 1000, open}, "mm", "pillar radius r (fixed-radius geometry)", to(&Spec::pillar_radius, 1e-3), any, "", "pillar_radius_mm"},
+    {"cell.side_mm", number, {0, 1000, open}, "mm", "cell side l (fixed-side geometry)", to(&Spec::cell_side, 1e-3), any, "", ""},
     {"cell.pillar_height_mm", number, {0, 1000, open}, "mm", "pillar height h0 = initial aperture w0", to(&Spec::pillar_height, 1e-3), any, "", "pillar_height_mm"},
     {"proppant.radius_min_mm", number, {0, 100, open}, "mm", "smallest proppant radius", to(&Spec::proppant_r_min, 1e-3), cell_only, "axes.mesh", ""},
     {"proppant.radius_max_mm", number, {0, 100, open}, "mm", "largest proppant radius", to(&Spec::proppant_r_max, 1e-3), cell_only, "axes.mesh", ""},
     {"proppant.concentration_kg_m2", number, {0, 1000, open}, "kg/m2", "areal proppant mass over the pillar footprint", to(&Spec::concentration), cell_only, "axes.concentration_kg_m2", ""},
     {"proppant.bond_gap_ratio", number, {0, 1, closed}, "", "bond where gap <= ratio x mean radius", to(&Spec::bond_gap_ratio), any, "", "bond_gap_ratio"},
-    {"rock.radius_mm", number, {0, 100, open}, "mm", "rock grain radius R_rock", to(&Spec::rock_radius, 1e-3), any, "", "rock_radius_mm"},
-    {"rock.plate_layers", whole, {2, 100, closed}, "", "BCC layers per rock plate", to(&Spec::plate_layers), any, "", "plate_layers"},
-    {"rock.fit_to_cell", flag, {}, "", "fit the rock radius to the exact cell side of tau", to(&Spec::fit_rock_to_cell), any, "", "fit_rock_to_cell"},
-    {"rock.contact_modulus_GPa", number, {0, 1e4, open}, "GPa", "rock contact modulus E_c (instead of modulus_GPa + E_per_Ec)", to_config(&Config::rock_contact_modulus, 1e9), cell_only, "axes.modulus_GPa with rock.E_per_Ec", ""},
+    {"rock.radius_mm", number, {0, 100, open}, "mm", "rock grain radius R_rock", to(&Spec::rock_radius, 1e-3), any, "", "rock_radius_mm", bonded},
+    {"rock.plate_layers", whole, {2, 100, closed}, "", "BCC layers per rock plate", to(&Spec::plate_layers), any, "", "plate_layers", bonded},
+    {"rock.fit_to_cell", flag, {}, "", "fit the rock radius to the exact cell side of tau", to(&Spec::fit_rock_to_cell), any, "", "fit_rock_to_cell", bonded},
+    {"rock.contact_modulus_GPa", number, {0, 1e4, open}, "GPa", "rock contact modulus E_c (instead of modulus_GPa + E_per_Ec)", to_config(&Config::rock_contact_modulus, 1e9), cell_only, "axes.modulus_GPa with rock.E_per_Ec", "", bonded},
     {"rock.modulus_GPa", number, {0, 1e4, open}, "GPa", "macroscopic rock E (with E_per_Ec: E_c = E / E_per_Ec)", to_config(&Config::rock_modulus, 1e9), cell_only, "axes.modulus_GPa", ""},
-    {"rock.E_per_Ec", number, {0, 1e3, open}, "", "E over E_c from the triaxial calibration", to_config(&Config::rock_E_per_Ec, 1.0), any, "", "E_per_Ec"},
+    {"rock.E_per_Ec", number, {0, 1e3, open}, "", "E over E_c from the triaxial calibration", to_config(&Config::rock_E_per_Ec, 1.0), any, "", "E_per_Ec", bonded},
     {"rock.model", text, {}, "", "rock model: \"bonded-particles\" (the plate keys) or \"half-space\" (docs/rock-face.md; modulus_GPa is E itself)", rock_model(), any, "", ""},
     {"rock.poisson_ratio", number, {0, 0.4999, closed}, "", "half-space: Poisson ratio nu of the rock", to_half_space(&HalfSpaceRock::poisson), any, "", ""},
     {"rock.face_grid", whole, {4, 4096, closed}, "", "half-space: face grid nodes per side (even)", face_grid(), any, "", ""},
@@ -236,16 +255,51 @@ void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, co
   if (!kind_matches(k->kind, value)) fail(name, value, "must be " + std::string(kind_text(k->kind)));
   check_range(*k, value);
   k->set(config, value);
+  config.given.emplace_back(k->name);
+}
+
+void check_channel_cell_keys(const ChannelCellConfig& config) {
+  const auto given = [&config](std::string_view name) {
+    return std::find(config.given.begin(), config.given.end(), name) != config.given.end();
+  };
+  if (config.spec.geometry == CellGeometry::kFixedSide) {
+    if (!given("cell.side_mm")) {
+      throw std::invalid_argument(
+          "cell.geometry = \"fixed-side\" needs cell.side_mm (the cell side l; the pillar radius is "
+          "l sqrt(tau/(pi(1+tau))))");
+    }
+    if (given("cell.pillar_radius_mm")) {
+      throw std::invalid_argument(
+          "cell.pillar_radius_mm is a fixed-radius key: with cell.geometry = \"fixed-side\" the pillar "
+          "radius follows from cell.side_mm and tau");
+    }
+  } else if (given("cell.side_mm")) {
+    throw std::invalid_argument(
+        "cell.side_mm needs cell.geometry = \"fixed-side\" (the fixed-radius geometry, the default, takes "
+        "cell.pillar_radius_mm and the side from tau by Eq. 5)");
+  }
+  if (config.spec.rock_model != RockModel::kHalfSpace) return;
+  std::string bonded_keys;
+  for (const std::string& name : config.given) {
+    const CellKey* k = find_channel_cell_key(name);
+    if (k != nullptr && k->rock == CellKeyRock::bonded_plates &&
+        bonded_keys.find(name) == std::string::npos) {
+      bonded_keys += (bonded_keys.empty() ? "" : ", ") + name;
+    }
+  }
+  if (!bonded_keys.empty()) {
+    throw std::invalid_argument(bonded_keys +
+                                (bonded_keys.find(',') == std::string::npos ? " is a bonded-particles key"
+                                                                            : " are bonded-particles keys") +
+                                " (rock plates); rock.model = \"half-space\" has no rock particles and "
+                                "takes rock.modulus_GPa as E itself");
+  }
 }
 
 ChannelCellSpec finish_channel_cell(const ChannelCellConfig& config) {
+  check_channel_cell_keys(config);
   ChannelCellSpec s = config.spec;
   if (s.rock_model == RockModel::kHalfSpace) {  // E itself, no E_c calibration (docs/rock-face.md)
-    if (config.rock_contact_modulus || config.rock_E_per_Ec) {
-      throw std::invalid_argument(
-          "rock.contact_modulus_GPa and rock.E_per_Ec are bonded-particles keys (rock.model = \"half-space\" "
-          "takes rock.modulus_GPa as E itself)");
-    }
     if (config.rock_modulus) s.half_space.modulus = *config.rock_modulus;
     return s;
   }

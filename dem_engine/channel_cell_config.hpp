@@ -34,6 +34,7 @@ struct ChannelCellConfig {
   std::string materials = "../materials/paper.mat";  ///< material file, relative to the config file
   std::string rock_material = "rock";
   std::string proppant_material = "proppant";
+  std::vector<std::string> given;  ///< names of the keys set, in order (cross-key rules)
 };
 
 enum class CellKeyKind { number, whole, flag, text, numbers };
@@ -44,6 +45,10 @@ enum class CellKeyScope { any, cell_only };
 
 /// The reader handing a value to apply_channel_cell_key().
 enum class CellReader { dem_cell, campaign };
+
+/// The rock model a key belongs to: any, or only the bonded plates (refused under rock.model =
+/// "half-space", which has no rock particles).
+enum class CellKeyRock { any, bonded_plates };
 
 /// Allowed range of a number (each entry of a list): [lo, hi], or (lo, hi] when lo_open.
 struct CellKeyRange {
@@ -67,6 +72,7 @@ struct CellKey {
   /// Name in plans before the one naming ("rock_radius_mm"); the campaign's spec hash uses it, and a
   /// config using it is told the new name. "" = none (hashed under `name`).
   std::string_view old_name;
+  CellKeyRock rock = CellKeyRock::any;
 };
 
 /// Every key, in documentation order.
@@ -85,8 +91,15 @@ const CellKey* find_renamed_channel_cell_key(std::string_view old_name);
 void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, const CellValue& value,
                             CellReader reader);
 
-/// The spec after every key: rock E_c from rock.contact_modulus_GPa, or rock.modulus_GPa / rock.E_per_Ec
-/// (they go together; either form, not both). Throws std::invalid_argument naming the keys.
+/// The cross-key rules that need no point coordinates (ChannelCellConfig::given): the τ geometry's keys
+/// (cell.geometry = "fixed-side" needs cell.side_mm and refuses cell.pillar_radius_mm; "fixed-radius"
+/// refuses cell.side_mm) and the rock model's (rock.model = "half-space" refuses every
+/// CellKeyRock::bonded_plates key). Throws std::invalid_argument naming the keys.
+void check_channel_cell_keys(const ChannelCellConfig& config);
+
+/// The spec after every key: check_channel_cell_keys, then rock E_c from rock.contact_modulus_GPa, or
+/// rock.modulus_GPa / rock.E_per_Ec (they go together; either form, not both). Throws
+/// std::invalid_argument naming the keys.
 ChannelCellSpec finish_channel_cell(const ChannelCellConfig& config);
 
 /// A value as text for messages and the spec hash ("0.5", "true", "\"half-space\"", "[5, 10]").

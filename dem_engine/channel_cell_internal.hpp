@@ -59,6 +59,13 @@ class PlatesTouch : public std::runtime_error {
 void add_plate(World& world, const ChannelCellSpec& spec, Cell& c, double z_lo, double z_hi, bool face_up,
                std::size_t wall);
 
+/// Cell side rounded to whole rock lattice constants (bcc_periodic_extent of `nominal_side`), raised by
+/// whole lattice constants until l ≥ 2r [m].
+double lattice_cell_side(double nominal_side, double pillar_radius, double rock_radius);
+
+/// Rock radius fitted to a nominal cell side: R = l √3 / (4 n), n = max(2, round(l / a(rock_radius))) [m].
+double fitted_rock_radius(double nominal_side, double rock_radius);
+
 /// All per-stage measurements except the loading bookkeeping (stress, steps, convergence). Throws
 /// PlatesTouch when the faces meet over the pillar.
 void measure(const World& world, const Cell& c, ChannelCellStage& s);

@@ -131,23 +131,25 @@ void load_stage(World& world, const Cell& c, FractureFaces* faces, const Channel
   st.unbalanced_ratio = world.unbalanced_force_ratio();
 }
 
-/// The cell side, lattice constant and plate thickness of the spec (spec.rock_radius already fitted).
-Cell cell_geometry(const ChannelCellSpec& spec, ChannelCellResult& res) {
+/// The cell side, lattice constant and plate thickness of the spec (spec.pillar_radius already the τ
+/// geometry's, spec.rock_radius already fitted) around the nominal side l of the τ geometry.
+Cell cell_geometry(const ChannelCellSpec& spec, double nominal_side, ChannelCellResult& res) {
   Cell c;
   c.r = spec.pillar_radius;
   const bool half_space = spec.rock_model == RockModel::kHalfSpace;
   if (!half_space) c.a = bcc_lattice_constant(spec.rock_radius);
   if (half_space) {  // no lattice: the nominal side, the face grid spacing in place of a
-    c.l = channel_cell_side_nominal(spec.tau, spec.pillar_radius);
+    c.l = nominal_side;
     c.a = c.l / static_cast<double>(spec.half_space.grid);
   } else if (spec.fit_rock_to_cell) {
-    c.l = channel_cell_side_nominal(spec.tau, spec.pillar_radius);
+    c.l = nominal_side;
     c.a = c.l / std::round(c.l / c.a);  // the same number, free of round-off in l / a
   } else {
-    c.l = channel_cell_side(spec.tau, spec.pillar_radius, spec.rock_radius);
+    c.l = lattice_cell_side(nominal_side, spec.pillar_radius, spec.rock_radius);
   }
   res.rock_radius = spec.rock_radius;
   res.cell_side = c.l;
+  res.pillar_radius = c.r;
   res.tau_actual = channel_cell_tau(c.l, c.r);
   res.lattice_constant = half_space ? 0.0 : c.a;
   res.plate_thickness =
@@ -285,16 +287,18 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   // ---- inputs --------------------------------------------------------------------------------------
   validate(spec_in);
   ChannelCellSpec spec = spec_in;
+  const NominalCell nominal = channel_cell_nominal(spec);
+  spec.pillar_radius = nominal.pillar_radius;  // fixed-side: r from l and τ
   const bool half_space = spec.rock_model == RockModel::kHalfSpace;
   if (half_space) {  // no rock particles: no lattice, one nominal "layer"
     spec.rock_radius = 0.0;
     spec.plate_layers = 1;
   } else if (spec.fit_rock_to_cell) {
-    spec.rock_radius = channel_cell_fitted_rock_radius(spec.tau, spec.pillar_radius, spec.rock_radius);
+    spec.rock_radius = fitted_rock_radius(nominal.side, spec.rock_radius);
   }
   ChannelCellResult res;
   // ---- geometry and materials ------------------------------------------------------------------------
-  Cell c = cell_geometry(spec, res);
+  Cell c = cell_geometry(spec, nominal.side, res);
   const Material rock = with_contact_modulus(spec.rock, spec.rock_contact_modulus);
   res.rock_contact_modulus = rock.contact_modulus;
   res.rock_bond_modulus = rock.bond_modulus;

@@ -3,7 +3,9 @@
 // closed by a servo-controlled platen through a list of closure-stress stages, measured at each stage.
 //
 // Geometry (SI, cell centre at x = y = 0; the pillar sits on z ∈ [0, h0] before loading):
-//   - cell side l from τ by Eq. 5 inverted, r/l = √(τ / (π (1 + τ))), then rounded to a whole number
+//   - τ geometry (ChannelCellSpec::geometry): fixed-radius takes the cell side l from τ by Eq. 5
+//     inverted, r/l = √(τ / (π (1 + τ))), at the given r; fixed-side takes r = l √(τ / (π (1 + τ))) at
+//     the given l (channel_cell_nominal). Then l is rounded to a whole number
 //     n ≥ 2 of rock lattice constants a = 4 R_rock/√3 so the periodic BCC plates tile
 //     (bcc_periodic_extent); n is raised until l ≥ 2r (pillars may touch their periodic images but not
 //     overlap them). The τ of the cell actually built, τ = π (r/l)² / (1 − π (r/l)²), is returned;
@@ -96,11 +98,18 @@ namespace chanfrac::dem {
 
 class World;
 
+/// How τ sets the cell (DESIGN.md §10, key `cell.geometry`): at a fixed pillar radius r (the cell side
+/// l from τ by Eq. 5) or at a fixed cell side l (r = l √(τ / (π (1 + τ))), pillar_radius_from_side; the
+/// paper's §4.3 reading and the field's: a pulse period and pump rate fix l, τ sets r).
+enum class CellGeometry { kFixedRadius, kFixedSide };
+
 /// Inputs of one channel-cell run. SI units; defaults are the paper's geometry with a coarse rock.
 struct ChannelCellSpec {
   // ---- geometry --------------------------------------------------------------------------------
-  double tau = 0.75;            ///< nominal τ = t_p/t_f, in (0, π/(4 − π)] [-]
-  double pillar_radius = 5e-3;  ///< r [m] (paper: 10 mm pillar diameter)
+  double tau = 0.75;  ///< nominal τ = t_p/t_f, in (0, π/(4 − π)] [-]
+  CellGeometry geometry = CellGeometry::kFixedRadius;
+  double pillar_radius = 5e-3;  ///< r [m] (paper: 10 mm pillar diameter); kFixedRadius only
+  double cell_side = 0.0;       ///< l [m]; kFixedSide only (r follows from τ)
   double pillar_height = 6e-3;  ///< h0 = w0 [m]
 
   // ---- proppant pillar ---------------------------------------------------------------------------
@@ -185,6 +194,7 @@ struct ChannelCellStage {
 /// Everything a run produces. SI.
 struct ChannelCellResult {
   double cell_side = 0.0;              ///< l [m]
+  double pillar_radius = 0.0;          ///< r of the mould [m] (fixed-side: from l and τ)
   double tau_actual = 0.0;             ///< τ of the built cell (Eq. 5 with the actual l) [-]
   double lattice_constant = 0.0;       ///< a = 4 R_rock/√3 [m]
   double rock_radius = 0.0;            ///< R_rock used (spec.rock_radius, or fitted to l) [m]
@@ -228,6 +238,14 @@ struct ChannelCellProgress {
   const FractureFaces* faces = nullptr;  ///< half-space rock: the faces (valid during the call only)
 };
 using ChannelCellCallback = std::function<void(const ChannelCellProgress&)>;
+
+/// The τ geometry of a spec before any lattice rounding [m]: fixed-radius r = pillar_radius and
+/// l = channel_cell_side_nominal(τ, r); fixed-side l = cell_side and r = pillar_radius_from_side(τ, l).
+struct NominalCell {
+  double side = 0.0;
+  double pillar_radius = 0.0;
+};
+NominalCell channel_cell_nominal(const ChannelCellSpec& spec);
 
 /// Cell side l for a nominal τ before lattice rounding, l = r / √(τ / (π (1 + τ))) [m] (Eq. 5 inverse).
 /// Throws std::invalid_argument unless 0 < τ ≤ π/(4 − π) and r > 0.

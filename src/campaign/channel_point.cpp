@@ -20,6 +20,11 @@ void check_resolution(const std::map<std::string, dem::CellValue>& resolution, c
       throw std::invalid_argument(fmt::format("{}: resolution.{}", source, e.what()));
     }
   }
+  try {
+    dem::check_channel_cell_keys(scratch);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{}: resolution: {}", source, e.what()));
+  }
   // The half-space rock's E is the point's modulus itself (no E_c calibration, docs/rock-face.md).
   if (scratch.spec.rock_model != dem::RockModel::kHalfSpace &&
       resolution.find("rock.E_per_Ec") == resolution.end()) {

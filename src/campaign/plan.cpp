@@ -440,6 +440,12 @@ Plan parse_plan(std::string_view text, const std::string& source) {
       }
       p.resolution[e.name] = std::move(e.value);
     }
+    try {
+      dem::check_channel_cell_keys(scratch);
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(
+          fmt::format("{}:{}: resolution: {}", source, res->source().begin.line, err.what()));
+    }
   }
   return p;
 }

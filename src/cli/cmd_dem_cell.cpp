@@ -97,7 +97,8 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
   doc["tau_nominal"] = number(s.tau);
   doc["tau_actual"] = number(r.tau_actual);
   doc["cell_side_mm"] = number(mm(r.cell_side));
-  doc["pillar_radius_mm"] = number(mm(s.pillar_radius));
+  doc["geometry"] = s.geometry == dem::CellGeometry::kFixedSide ? "fixed-side" : "fixed-radius";
+  doc["pillar_radius_mm"] = number(mm(r.pillar_radius));
   doc["pillar_height_mm"] = number(mm(s.pillar_height));
   doc["rock_radius_mm"] = number(mm(r.rock_radius));
   doc["plate_layers"] = s.plate_layers;
@@ -142,8 +143,11 @@ void run_dem_cell(const DemCellOptions& o) {
   } else if (o.vtk) {
     throw UserError{"--vtk needs --out DIR (the snapshots are written there)"};
   }
-  fmt::print("channel cell: tau {} (nominal), r = {} mm, h0 = {} mm, seed {}\n", spec.tau,
-             mm(spec.pillar_radius), mm(spec.pillar_height), spec.seed);
+  const dem::NominalCell nominal = dem::channel_cell_nominal(spec);
+  fmt::print("channel cell: tau {} (nominal), r = {} mm, l = {} mm ({}), h0 = {} mm, seed {}\n", spec.tau,
+             mm(nominal.pillar_radius), mm(nominal.side),
+             spec.geometry == dem::CellGeometry::kFixedSide ? "fixed side" : "fixed radius",
+             mm(spec.pillar_height), spec.seed);
   std::size_t snapshot = 0;
   const auto progress = [&](const dem::ChannelCellProgress& p) {
     if (!p.stage_done) return;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -75,8 +76,12 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
                   {"rock.face_grid", 48.0},
                   {"rock.face_update_interval", 5.0},
                   {"rock.face_relaxation", 0.7}};
-  std::size_t campaign_keys = 0;  // the test covers every key a campaign may set
-  for (const dem::CellKey& k : dem::channel_cell_keys()) campaign_keys += k.scope == dem::CellKeyScope::any;
+  // The test covers every key a campaign may set, except the fixed-side geometry's (its own test below).
+  std::size_t campaign_keys = 0;
+  for (const dem::CellKey& k : dem::channel_cell_keys()) {
+    campaign_keys +=
+        k.scope == dem::CellKeyScope::any && k.name != "cell.geometry" && k.name != "cell.side_mm";
+  }
   CHECK(p.resolution.size() == campaign_keys);
   const dem::ChannelCellSpec s = channel_cell_spec(p, rock, prop, "p.toml");
   CHECK(s.pillar_radius == doctest::Approx(4.5e-3));
@@ -133,6 +138,41 @@ TEST_CASE("rock.model = half-space: the point's E is the half-space modulus, E_p
         std::string::npos);
   CHECK(error_of({{"rock.E_per_Ec", 3.9}, {"rock.face_grid", 33.0}}).find("even") != std::string::npos);
   dem::validate(s);
+}
+
+TEST_CASE("a plan's cell.geometry = fixed-side: the cell side is fixed, the pillar radius follows from tau") {
+  const Plan plan = load_plan(ci_plan);
+  const auto set = dem::load_materials(plan.materials.string());
+  PointSpec p = expand(plan).front();
+  p.resolution = {{"rock.model", std::string("half-space")},
+                  {"cell.geometry", std::string("fixed-side")},
+                  {"cell.side_mm", 13.54}};
+  const dem::ChannelCellSpec s =
+      channel_cell_spec(p, dem::find_material(set, "rock"), dem::find_material(set, "proppant"), "p.toml");
+  CHECK(s.geometry == dem::CellGeometry::kFixedSide);
+  CHECK(s.cell_side == 13.54e-3);
+  CHECK(dem::channel_cell_nominal(s).pillar_radius ==
+        doctest::Approx(13.54e-3 * std::sqrt(p.tau / (std::numbers::pi * (1.0 + p.tau)))).epsilon(1e-15));
+  dem::validate(s);
+  // Cross-key rules are the plan's too, before any point runs.
+  CHECK(error_of({{"rock.E_per_Ec", 3.9}, {"cell.geometry", std::string("fixed-side")}}) ==
+        "p.toml: resolution: cell.geometry = \"fixed-side\" needs cell.side_mm (the cell side l; the pillar "
+        "radius is l sqrt(tau/(pi(1+tau))))");
+  CHECK(error_of({{"rock.model", std::string("half-space")}, {"rock.radius_mm", 0.5}})
+            .find("p.toml: resolution: rock.radius_mm is a bonded-particles key") == 0);
+  const std::string text =
+      "name = \"x\"\noutput = \"x.h5\"\nstore = \"x\"\nrock_model = \"r\"\ngeometry = \"g\"\n"
+      "[axes]\nmesh = [\"40/70\"]\nconcentration_kg_m2 = [8]\nmodulus_GPa = [32]\n"
+      "tau = [0.75]\nstress_MPa = [5]\nseeds = 1\n[resolution.rock]\nmodel = \"half-space\"\n"
+      "plate_layers = 3\n";
+  std::string plan_error;
+  try {
+    (void)parse_plan(text, "h.toml");
+  } catch (const std::invalid_argument& e) {
+    plan_error = e.what();
+  }
+  CHECK(plan_error.starts_with("h.toml:"));
+  CHECK(plan_error.find(": resolution: rock.plate_layers is a bonded-particles key") != std::string::npos);
 }
 
 TEST_CASE("resolution errors name the plan file and the key") {

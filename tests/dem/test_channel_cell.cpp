@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dem_engine/cell_geometry.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/specimen.hpp"
@@ -110,6 +111,40 @@ TEST_CASE("channel cell: Eq. 5 side and its inverse, lattice rounding, limits") 
   CHECK_THROWS_AS((void)channel_cell_side_nominal(0.0, r), std::invalid_argument);
   CHECK_THROWS_AS((void)channel_cell_side_nominal(3.7, r), std::invalid_argument);
   CHECK_THROWS_AS((void)channel_cell_tau(1.9 * r, r), std::invalid_argument);
+}
+
+TEST_CASE("channel cell: fixed-side geometry, r = l sqrt(tau / (pi (1 + tau))) (inverse of Eq. 5)") {
+  const double pi = std::numbers::pi;
+  const double l = 13.54e-3;
+  // Closed forms: τ = 1 ⇒ r = l / √(2π); τ = 0.75 ⇒ r = l √(3 / (7π)); τ_max ⇒ r = l/2.
+  CHECK(pillar_radius_from_side(1.0, l) == doctest::Approx(l / std::sqrt(2.0 * pi)).epsilon(1e-15));
+  CHECK(pillar_radius_from_side(0.75, l) == doctest::Approx(l * std::sqrt(3.0 / (7.0 * pi))).epsilon(1e-15));
+  CHECK(pillar_radius_from_side(pi / (4.0 - pi), l) == doctest::Approx(0.5 * l).epsilon(1e-12));
+  // The paper's reading (§4.3): l = 13.54 mm gives r = 5 mm at τ 0.75 (to the 0.01 mm of its l).
+  CHECK(std::abs(pillar_radius_from_side(0.75, l) - 5e-3) < 0.01e-3);
+  for (double tau : {0.1, 0.3, 0.75, 1.12, 2.5}) {
+    CAPTURE(tau);
+    const double r = pillar_radius_from_side(tau, l);
+    CHECK(channel_cell_tau(l, r) == doctest::Approx(tau).epsilon(1e-13));           // Eq. 5 back
+    CHECK(channel_cell_side_nominal(tau, r) == doctest::Approx(l).epsilon(1e-15));  // the other inverse
+  }
+  CHECK_THROWS_AS((void)pillar_radius_from_side(0.75, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS((void)pillar_radius_from_side(3.7, l), std::invalid_argument);
+  // The spec's nominal cell under both geometries.
+  ChannelCellSpec s = ci_spec();
+  s.tau = 0.3;
+  const NominalCell radius = channel_cell_nominal(s);
+  CHECK(radius.pillar_radius == s.pillar_radius);
+  CHECK(radius.side == channel_cell_side_nominal(0.3, s.pillar_radius));
+  s.geometry = CellGeometry::kFixedSide;
+  s.cell_side = l;
+  s.pillar_radius = 1.0;  // not used by the fixed-side geometry
+  const NominalCell side = channel_cell_nominal(s);
+  CHECK(side.side == l);
+  CHECK(side.pillar_radius == pillar_radius_from_side(0.3, l));
+  CHECK_NOTHROW(validate(s));
+  s.cell_side = 0.0;
+  CHECK_THROWS_WITH_AS(validate(s), doctest::Contains("cell_side"), std::invalid_argument);
 }
 
 TEST_CASE("channel cell: rock radius fitted to the exact cell side of tau (fit_rock_to_cell)") {

@@ -126,3 +126,70 @@ TEST_CASE("data/dem/cell-ci.toml documents every key") {
     CHECK_MESSAGE(text.str().find(leaf) != std::string::npos, k.name);
   }
 }
+
+namespace {
+
+/// The message of check_channel_cell_keys after the keys (name, value) are applied, "" if none.
+std::string cross_error(const std::vector<std::pair<std::string, CellValue>>& keys) {
+  ChannelCellConfig c;
+  for (const auto& [name, v] : keys) apply_channel_cell_key(c, name, v, CellReader::dem_cell);
+  try {
+    check_channel_cell_keys(c);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("cell.geometry: fixed-radius (default, pillar_radius_mm) or fixed-side (side_mm)") {
+  ChannelCellConfig c;
+  CHECK(c.spec.geometry == CellGeometry::kFixedRadius);
+  apply_channel_cell_key(c, "cell.geometry", std::string("fixed-side"), CellReader::campaign);
+  apply_channel_cell_key(c, "cell.side_mm", 13.54, CellReader::campaign);
+  CHECK(c.spec.geometry == CellGeometry::kFixedSide);
+  CHECK(c.spec.cell_side == 13.54e-3);
+  CHECK_NOTHROW(check_channel_cell_keys(c));
+  CHECK(error_of("cell.geometry", std::string("fixed-area")) ==
+        "cell.geometry = \"fixed-area\" is not a tau geometry (allowed: fixed-radius, fixed-side)");
+  CHECK(error_of("cell.side_mm", 0.0) == "cell.side_mm = 0 is outside the allowed range (0, 1000] mm");
+  CHECK(cross_error({{"cell.geometry", std::string("fixed-side")}})
+            .find("cell.geometry = \"fixed-side\" needs cell.side_mm") == 0);
+  CHECK(cross_error({{"cell.side_mm", 13.54}}).find("cell.side_mm needs cell.geometry = \"fixed-side\"") ==
+        0);
+  CHECK(cross_error({{"cell.geometry", std::string("fixed-radius")}, {"cell.side_mm", 13.54}})
+            .find("needs cell.geometry") != std::string::npos);
+  CHECK(cross_error({{"cell.geometry", std::string("fixed-side")},
+                     {"cell.side_mm", 13.54},
+                     {"cell.pillar_radius_mm", 5.0}})
+            .find("cell.pillar_radius_mm is a fixed-radius key") == 0);
+  CHECK(
+      cross_error({{"cell.geometry", std::string("fixed-radius")}, {"cell.pillar_radius_mm", 5.0}}).empty());
+}
+
+TEST_CASE("rock.model = half-space refuses the bonded plates' keys, naming them") {
+  const CellValue hs = std::string("half-space");
+  CHECK(cross_error({{"rock.model", hs}, {"rock.face_grid", 32.0}, {"rock.poisson_ratio", 0.25}}).empty());
+  CHECK(cross_error({{"rock.model", hs}, {"rock.radius_mm", 0.5}}) ==
+        "rock.radius_mm is a bonded-particles key (rock plates); rock.model = \"half-space\" has no rock "
+        "particles and takes rock.modulus_GPa as E itself");
+  CHECK(cross_error({{"rock.plate_layers", 3.0}, {"rock.model", hs}, {"rock.fit_to_cell", true}})
+            .find("rock.plate_layers, rock.fit_to_cell are bonded-particles keys") == 0);
+  CHECK(cross_error({{"rock.model", hs}, {"rock.E_per_Ec", 1.6}}).find("rock.E_per_Ec is a bonded") == 0);
+  CHECK(cross_error({{"rock.model", hs}, {"rock.contact_modulus_GPa", 10.0}})
+            .find("rock.contact_modulus_GPa is a bonded") == 0);
+  // The same keys are fine for the bonded plates, and finish_channel_cell applies the rule too.
+  CHECK(
+      cross_error({{"rock.radius_mm", 0.5}, {"rock.plate_layers", 3.0}, {"rock.fit_to_cell", true}}).empty());
+  ChannelCellConfig c;
+  apply_channel_cell_key(c, "rock.model", hs, CellReader::dem_cell);
+  apply_channel_cell_key(c, "rock.plate_layers", 3.0, CellReader::dem_cell);
+  CHECK_THROWS_WITH_AS(finish_channel_cell(c),
+                       doctest::Contains("rock.plate_layers is a bonded-particles key"),
+                       std::invalid_argument);
+  // Every key the rule names is a rock key.
+  for (const CellKey& k : channel_cell_keys()) {
+    if (k.rock == CellKeyRock::bonded_plates) CHECK_MESSAGE(k.name.starts_with("rock."), k.name);
+  }
+}

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "dem_engine/material_file.hpp"
@@ -62,6 +63,24 @@ TEST_CASE("half-space cell: nominal geometry, no rock particles, both faces carr
     CHECK(st.porosity < 1.0);
     previous = st.channel_aperture;
   }
+}
+
+TEST_CASE("half-space cell at a fixed cell side: l as given, r from tau, the pillar packed to c") {
+  ChannelCellSpec s = half_space_spec(32e9, 1);
+  s.tau = 0.3;
+  s.geometry = CellGeometry::kFixedSide;
+  s.cell_side = 13.54e-3;
+  s.stages = {5e6};
+  const ChannelCellResult r = run_channel_cell(s);
+  const double radius = 13.54e-3 * std::sqrt(0.3 / (std::numbers::pi * 1.3));  // r = l √(τ/(π(1+τ)))
+  CHECK(r.cell_side == 13.54e-3);
+  CHECK(r.pillar_radius == doctest::Approx(radius).epsilon(1e-15));
+  CHECK(r.tau_actual == doctest::Approx(0.3).epsilon(1e-12));
+  CHECK(r.pack_solid_fraction == doctest::Approx(r.target_solid_fraction).epsilon(0.05));
+  CHECK(r.initial.pillar_radius < radius);  // √(2⟨ρ²⟩) of the centres inside the mould of radius r
+  CHECK(r.initial.pillar_radius > 0.8 * radius);
+  REQUIRE(r.stages.size() == 1);
+  CHECK(r.stages[0].converged);
 }
 
 TEST_CASE("half-space cell: the sag (pillar minus channel aperture) scales as 1/E") {
