@@ -75,6 +75,15 @@ NominalCell channel_cell_nominal(const ChannelCellSpec& s) {
   return {.side = s.cell_side, .pillar_radius = pillar_radius_from_side(s.tau, s.cell_side)};
 }
 
+double uniform_layer_areal_mass(const ChannelCellSpec& s) {
+  if (s.layer_areal_mass > 0.0) return s.layer_areal_mass;
+  return s.concentration * s.tau / (1.0 + s.tau);
+}
+
+double uniform_layer_height(const ChannelCellSpec& s) {
+  return uniform_layer_areal_mass(s) * s.pillar_height / s.concentration;
+}
+
 namespace channel_cell {
 
 double lattice_cell_side(double nominal_side, double pillar_radius, double rock_radius) {
@@ -142,6 +151,13 @@ void validate(const ChannelCellSpec& s) {
   const double phi = s.concentration / (s.proppant.density * s.pillar_height);
   if (phi < 0.05 || phi > 0.66) {
     bad("concentration / (proppant density x pillar height)", phi, "in [0.05, 0.66] (pack solid fraction)");
+  }
+  if (!(s.layer_areal_mass >= 0.0) || !std::isfinite(s.layer_areal_mass))
+    bad("layer_areal_mass", s.layer_areal_mass, ">= 0 kg/m2 (0 = c tau/(1 + tau))");
+  if (s.layout == CellLayout::kUniform && !(uniform_layer_height(s) > 2.0 * s.proppant_r_max)) {
+    bad("uniform layer height m h0 / c", uniform_layer_height(s),
+        "> 2 x proppant_r_max = " + std::to_string(2.0 * s.proppant_r_max) +
+            " m (the layer must be thicker than its largest grain)");
   }
 }
 

@@ -93,6 +93,20 @@ Setter cell_geometry() {
   };
 }
 
+/// cell.layout: "pillar" or "uniform".
+Setter cell_layout() {
+  return [](Config& c, const CellValue& v) {
+    const std::string& g = std::get<std::string>(v);
+    if (g == "pillar") {
+      c.spec.layout = CellLayout::kPillar;
+    } else if (g == "uniform") {
+      c.spec.layout = CellLayout::kUniform;
+    } else {
+      throw std::invalid_argument("cell.layout = \"" + g + "\" is not a layout (allowed: pillar, uniform)");
+    }
+  };
+}
+
 /// rock.face_grid: an even number of nodes per side.
 Setter face_grid() {
   return [](Config& c, const CellValue& v) {
@@ -115,10 +129,12 @@ const std::vector<CellKey>& table() {
     {"cell.geometry", text, {}, "", "tau geometry: \"fixed-radius\" (r = pillar_radius_mm, l from tau by Eq. 5) or \"fixed-side\" (l = side_mm, r = l sqrt(tau/(pi(1+tau))))", cell_geometry(), any, "", ""},
     {"cell.pillar_radius_mm", number, {0, 1000, open}, "mm", "pillar radius r (fixed-radius geometry)", to(&Spec::pillar_radius, 1e-3), any, "", "pillar_radius_mm"},
     {"cell.side_mm", number, {0, 1000, open}, "mm", "cell side l (fixed-side geometry)", to(&Spec::cell_side, 1e-3), any, "", ""},
+    {"cell.layout", text, {}, "", "proppant layout: \"pillar\" (the channel cell) or \"uniform\" (the conventional reference: a uniform layer over the whole cell)", cell_layout(), any, "", ""},
     {"cell.pillar_height_mm", number, {0, 1000, open}, "mm", "pillar height h0 = initial aperture w0", to(&Spec::pillar_height, 1e-3), any, "", "pillar_height_mm"},
     {"proppant.radius_min_mm", number, {0, 100, open}, "mm", "smallest proppant radius", to(&Spec::proppant_r_min, 1e-3), cell_only, "axes.mesh", ""},
     {"proppant.radius_max_mm", number, {0, 100, open}, "mm", "largest proppant radius", to(&Spec::proppant_r_max, 1e-3), cell_only, "axes.mesh", ""},
     {"proppant.concentration_kg_m2", number, {0, 1000, open}, "kg/m2", "areal proppant mass over the pillar footprint", to(&Spec::concentration), cell_only, "axes.concentration_kg_m2", ""},
+    {"proppant.areal_mass_kg_m2", number, {0, 1000, open}, "kg/m2", "uniform layout: the layer's mass per fracture area (default c tau/(1+tau), the channel cell's)", to(&Spec::layer_areal_mass), any, "", ""},
     {"proppant.bond_gap_ratio", number, {0, 1, closed}, "", "bond where gap <= ratio x mean radius", to(&Spec::bond_gap_ratio), any, "", "bond_gap_ratio"},
     {"rock.radius_mm", number, {0, 100, open}, "mm", "rock grain radius R_rock", to(&Spec::rock_radius, 1e-3), any, "", "rock_radius_mm", bonded},
     {"rock.plate_layers", whole, {2, 100, closed}, "", "BCC layers per rock plate", to(&Spec::plate_layers), any, "", "plate_layers", bonded},
@@ -277,6 +293,11 @@ void check_channel_cell_keys(const ChannelCellConfig& config) {
     throw std::invalid_argument(
         "cell.side_mm needs cell.geometry = \"fixed-side\" (the fixed-radius geometry, the default, takes "
         "cell.pillar_radius_mm and the side from tau by Eq. 5)");
+  }
+  if (config.spec.layout != CellLayout::kUniform && given("proppant.areal_mass_kg_m2")) {
+    throw std::invalid_argument(
+        "proppant.areal_mass_kg_m2 needs cell.layout = \"uniform\" (a pillar's mass is "
+        "proppant.concentration_kg_m2 over its footprint)");
   }
   if (config.spec.rock_model != RockModel::kHalfSpace) return;
   std::string bonded_keys;

@@ -93,7 +93,8 @@ void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, co
 
 /// The cross-key rules that need no point coordinates (ChannelCellConfig::given): the τ geometry's keys
 /// (cell.geometry = "fixed-side" needs cell.side_mm and refuses cell.pillar_radius_mm; "fixed-radius"
-/// refuses cell.side_mm) and the rock model's (rock.model = "half-space" refuses every
+/// refuses cell.side_mm), the layout's (proppant.areal_mass_kg_m2 needs cell.layout = "uniform") and
+/// the rock model's (rock.model = "half-space" refuses every
 /// CellKeyRock::bonded_plates key). Throws std::invalid_argument naming the keys.
 void check_channel_cell_keys(const ChannelCellConfig& config);
 

@@ -21,9 +21,11 @@ inline constexpr std::uint16_t kProppant = 1;
 
 /// Everything the stages need to measure the cell.
 struct Cell {
-  double l = 0.0;  ///< cell side
-  double a = 0.0;  ///< lattice constant
-  double r = 0.0;  ///< pillar radius (mould)
+  double l = 0.0;        ///< cell side
+  double a = 0.0;        ///< lattice constant
+  double r = 0.0;        ///< pillar radius (mould); a uniform layer: l/2, the measurement footprint
+  double h0 = 0.0;       ///< faces apart before loading: the pillar height, or the uniform layer's
+  bool uniform = false;  ///< a uniform layer (CellLayout::kUniform), not a pillar
   std::size_t top_wall = 0, bottom_wall = 0;
   std::size_t proppant_first = 0, proppant_count = 0;
   std::vector<std::size_t> top_surface, bottom_surface;  ///< tracked plate faces

@@ -151,6 +151,14 @@ Cell cell_geometry(const ChannelCellSpec& spec, double nominal_side, ChannelCell
   res.cell_side = c.l;
   res.pillar_radius = c.r;
   res.tau_actual = channel_cell_tau(c.l, c.r);
+  c.uniform = spec.layout == CellLayout::kUniform;
+  c.h0 = c.uniform ? uniform_layer_height(spec) : spec.pillar_height;
+  res.initial_gap = c.h0;
+  if (c.uniform) {  // no pillar: the footprint of the measurements is the inscribed circle
+    c.r = 0.5 * c.l;
+    res.pillar_radius = 0.0;
+    res.tau_actual = spec.tau;
+  }
   res.lattice_constant = half_space ? 0.0 : c.a;
   res.plate_thickness =
       half_space ? 0.0 : 2.0 * spec.rock_radius + 0.5 * c.a * static_cast<double>(spec.plate_layers - 1);
@@ -161,7 +169,7 @@ Cell cell_geometry(const ChannelCellSpec& spec, double nominal_side, ChannelCell
 /// The periodic box (x, y) around the plates, the materials rock (0) and proppant (1).
 World make_world(const ChannelCellSpec& spec, const Cell& c, const Material& rock,
                  const ChannelCellResult& res) {
-  const double T = res.plate_thickness, h0 = spec.pillar_height;
+  const double T = res.plate_thickness, h0 = c.h0;
   WorldSettings ws;
   ws.timestep = 1e-9;  // replaced once the critical step is known
   ws.local_damping = spec.damping;
@@ -174,7 +182,7 @@ World make_world(const ChannelCellSpec& spec, const Cell& c, const Material& roc
 
 /// Rock plates glued to their platens (bottom fixed, top driven by load_stage), bonded.
 void add_plates(World& world, const ChannelCellSpec& spec, Cell& c, ChannelCellResult& res) {
-  const double T = res.plate_thickness, h0 = spec.pillar_height;
+  const double T = res.plate_thickness, h0 = c.h0;
   Wall bottom;
   bottom.point = {0.0, 0.0, -T};
   bottom.normal = {0.0, 0.0, 1.0};
@@ -193,13 +201,17 @@ void add_plates(World& world, const ChannelCellSpec& spec, Cell& c, ChannelCellR
   res.rock_bonds = install_bonds(world, 0, res.rock_particles, 1e-3 * spec.rock_radius).bonds;
 }
 
-/// The pillar: radius expansion in the mould, then proppant–proppant bonds.
-void add_pillar(World& world, const ChannelCellSpec& spec, Cell& c, ChannelCellResult& res) {
-  const double h0 = spec.pillar_height;
-  const PackResult pack = pack_by_radius_expansion(pillar_pack_spec(
-      c.r, h0, spec.proppant_r_min, spec.proppant_r_max, res.target_solid_fraction, spec.proppant,
-      {spec.pack_growth_stages, spec.pack_relax_ratio, spec.pack_max_steps_per_stage,
-       spec.pack_max_final_steps, spec.threads, spec.seed}));
+/// The proppant: radius expansion in the pillar mould (or the periodic slab of a uniform layer), then
+/// proppant–proppant bonds.
+void add_proppant(World& world, const ChannelCellSpec& spec, Cell& c, ChannelCellResult& res) {
+  const PackTuning tuning{spec.pack_growth_stages,   spec.pack_relax_ratio, spec.pack_max_steps_per_stage,
+                          spec.pack_max_final_steps, spec.threads,          spec.seed};
+  const double phi = res.target_solid_fraction;
+  const PackResult pack =
+      pack_by_radius_expansion(c.uniform ? layer_pack_spec(c.l, c.h0, spec.proppant_r_min,
+                                                           spec.proppant_r_max, phi, spec.proppant, tuning)
+                                         : pillar_pack_spec(c.r, c.h0, spec.proppant_r_min,
+                                                            spec.proppant_r_max, phi, spec.proppant, tuning));
   res.pack_converged = pack.converged;
   res.pack_steps = pack.steps;
   double solid = 0.0, rsum = 0.0;
@@ -207,7 +219,8 @@ void add_pillar(World& world, const ChannelCellSpec& spec, Cell& c, ChannelCellR
     solid += 4.0 / 3.0 * std::numbers::pi * ri * ri * ri;
     rsum += ri;
   }
-  res.pack_solid_fraction = solid / (std::numbers::pi * c.r * c.r * h0);
+  res.pack_solid_fraction = solid / pack.container_volume;
+  res.areal_mass = spec.proppant.density * solid / (c.l * c.l);
   const double r_mean = rsum / static_cast<double>(pack.spheres.size());
   c.requested_sphere_radius = 7.0 * r_mean;
   c.proppant_first = add_spheres(world, pack.spheres, kProppant, kFlagNone);
@@ -273,7 +286,7 @@ std::optional<FractureFaces> make_faces(const ChannelCellSpec& spec, const Cell&
                         .rock = spec.half_space,
                         .material = spec.rock};
   RockFaceSpec ts = fs;
-  ts.mean_height = spec.pillar_height;
+  ts.mean_height = c.h0;
   ts.facing_up = false;
   std::vector<std::size_t> grains(c.proppant_count);
   for (std::size_t k = 0; k < c.proppant_count; ++k) grains[k] = c.proppant_first + k;
@@ -305,7 +318,7 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   World world = make_world(spec, c, rock, res);
   // ---- particles: rock plates and platens, then the pillar --------------------------------------------
   if (!half_space) add_plates(world, spec, c, res);
-  add_pillar(world, spec, c, res);
+  add_proppant(world, spec, c, res);
   std::optional<FractureFaces> faces = make_faces(spec, c);
   if (faces) c.faces = &*faces;
   FractureFaces* const fp = faces ? &*faces : nullptr;

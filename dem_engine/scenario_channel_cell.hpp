@@ -75,6 +75,16 @@
 //     stresses, unbalanced-force ratio, steps.
 // Everything is seeded by `seed`; results do not depend on `threads` (World guarantee).
 //
+// Conventional reference (layout = kUniform; DESIGN.md §10): no pillar; a uniform proppant layer over
+// the whole cell, periodic in x and y, of mass m per fracture area (uniform_layer_areal_mass) packed by
+// radius expansion in the slab x, y ∈ [−l/2, l/2), z ∈ [0, h] (layer_pack_spec) at the pillar's solid
+// fraction (h = uniform_layer_height), bonded as the pillar is; the faces start h apart (the top plate's
+// lower surface or the top face's mean at z = h) and run the same stages. The cell side is the τ
+// geometry's (τ only sets l and, by default, m). Measurements are the pillar's with the footprint the
+// inscribed circle ρ ≤ l/2 (porosity spheres and slab); w_f on the cell boundary lines is the layer's
+// aperture w (K_conv = k_p(φ) w, model::conventional_conductivity); `pillar_height` is the layer's
+// P99 − P1 thickness; the result's tau_actual is the nominal τ and its pillar_radius 0.
+//
 // Rock as an elastic half-space (rock_model = kHalfSpace; DESIGN.md §10, docs/rock-face.md): no rock
 // particles, no platens and no E_c calibration. The cell side is the nominal l of τ (no lattice), the
 // two fracture faces are FractureFaces (dem_engine/rock_face.hpp) with E and ν of `half_space`, the
@@ -103,6 +113,10 @@ class World;
 /// paper's §4.3 reading and the field's: a pulse period and pump rate fix l, τ sets r).
 enum class CellGeometry { kFixedRadius, kFixedSide };
 
+/// What the proppant forms (key `cell.layout`): the channel cell's pillar, or the conventional reference
+/// of DESIGN.md §10, a uniform layer over the whole (periodic) cell with the same faces and stages.
+enum class CellLayout { kPillar, kUniform };
+
 /// Inputs of one channel-cell run. SI units; defaults are the paper's geometry with a coarse rock.
 struct ChannelCellSpec {
   // ---- geometry --------------------------------------------------------------------------------
@@ -111,6 +125,10 @@ struct ChannelCellSpec {
   double pillar_radius = 5e-3;  ///< r [m] (paper: 10 mm pillar diameter); kFixedRadius only
   double cell_side = 0.0;       ///< l [m]; kFixedSide only (r follows from τ)
   double pillar_height = 6e-3;  ///< h0 = w0 [m]
+  CellLayout layout = CellLayout::kPillar;
+  /// kUniform: the layer's proppant mass per fracture area [kg/m²]; 0 = the channel cell's, c τ/(1 + τ)
+  /// (uniform_layer_areal_mass).
+  double layer_areal_mass = 0.0;
 
   // ---- proppant pillar ---------------------------------------------------------------------------
   Material proppant{};              ///< paper Table 2 (data/materials/paper.mat [proppant])
@@ -194,7 +212,9 @@ struct ChannelCellStage {
 /// Everything a run produces. SI.
 struct ChannelCellResult {
   double cell_side = 0.0;              ///< l [m]
-  double pillar_radius = 0.0;          ///< r of the mould [m] (fixed-side: from l and τ)
+  double pillar_radius = 0.0;          ///< r of the mould [m] (fixed-side: from l and τ; 0 for a layer)
+  double initial_gap = 0.0;            ///< faces apart before loading: h0, or the layer height [m]
+  double areal_mass = 0.0;             ///< proppant mass as built over the cell area l² [kg/m²]
   double tau_actual = 0.0;             ///< τ of the built cell (Eq. 5 with the actual l) [-]
   double lattice_constant = 0.0;       ///< a = 4 R_rock/√3 [m]
   double rock_radius = 0.0;            ///< R_rock used (spec.rock_radius, or fitted to l) [m]
@@ -246,6 +266,16 @@ struct NominalCell {
   double pillar_radius = 0.0;
 };
 NominalCell channel_cell_nominal(const ChannelCellSpec& spec);
+
+/// Uniform layout: the layer's mass per fracture area m [kg/m²], spec.layer_areal_mass or, when 0, the
+/// channel cell's c τ/(1 + τ) (the pillar's areal mass c over its footprint share τ/(1 + τ) of the cell,
+/// Eq. 5), so the reference holds the channel cell's proppant (DESIGN.md §10).
+double uniform_layer_areal_mass(const ChannelCellSpec& spec);
+
+/// Uniform layout: the layer's height at pack time h = m / (ρ_s φ0) = m h0 / c [m], packed at the
+/// pillar's initial solid fraction φ0 = c / (ρ_s h0) (the same grains as loose as in the pillar); with
+/// the default mass h = h0 τ/(1 + τ).
+double uniform_layer_height(const ChannelCellSpec& spec);
 
 /// Cell side l for a nominal τ before lattice rounding, l = r / √(τ / (π (1 + τ))) [m] (Eq. 5 inverse).
 /// Throws std::invalid_argument unless 0 < τ ≤ π/(4 − π) and r > 0.

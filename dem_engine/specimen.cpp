@@ -206,4 +206,12 @@ PackSpec pillar_pack_spec(double radius, double height, double r_min, double r_m
   return ps;
 }
 
+PackSpec layer_pack_spec(double side, double height, double r_min, double r_max, double solid_fraction,
+                         const Material& proppant, const PackTuning& tuning) {
+  PackSpec ps = pillar_pack_spec(0.5 * side, height, r_min, r_max, solid_fraction, proppant, tuning);
+  ps.container = PackContainer::kPeriodicSlab;
+  ps.box = {{-0.5 * side, -0.5 * side, 0.0}, {0.5 * side, 0.5 * side, height}};
+  return ps;
+}
+
 }  // namespace chanfrac::dem

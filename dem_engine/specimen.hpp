@@ -86,9 +86,11 @@ SphereSet bcc_cylinder(const BccCylinderSpec& spec);
 
 /// Container of a pack. For a cylinder, the mould is `mould_walls` planar walls tangent to a circle
 /// of radius R_w = R_c √(π / (N tan(π/N))), i.e. a regular N-gon whose area equals π R_c² (N ≥ 24),
-/// closed by two horizontal walls at z_lo and z_hi; for a box, its 6 faces. Container volume V_c is
-/// π R_c² (z_hi − z_lo) or the box volume, exactly the volume enclosed by the walls.
-enum class PackContainer : std::uint8_t { kCylinder, kBox };
+/// closed by two horizontal walls at z_lo and z_hi; for a box, its 6 faces; for a periodic slab, the box
+/// periodic in x and y (the pack's World wraps there) between two horizontal walls at box.lo.z and
+/// box.hi.z (a layer of a periodic cell). Container volume V_c is π R_c² (z_hi − z_lo) or the box volume,
+/// exactly the volume enclosed by the walls (and the periods).
+enum class PackContainer : std::uint8_t { kCylinder, kBox, kPeriodicSlab };
 
 /// Radius-expansion pack (PFC style).
 ///
@@ -119,7 +121,7 @@ enum class PackContainer : std::uint8_t { kCylinder, kBox };
 struct PackSpec {
   PackContainer container = PackContainer::kCylinder;
   CylinderRegion cylinder{};           ///< used when container == kCylinder
-  BoxRegion box{};                     ///< used when container == kBox
+  BoxRegion box{};                     ///< used when container == kBox or kPeriodicSlab
   int mould_walls = 32;                ///< N of the polygonal cylinder mould, ≥ 24
   double r_min = 0.0;                  ///< [m]
   double r_max = 0.0;                  ///< [m], ≥ r_min
@@ -149,6 +151,11 @@ struct PackTuning {
 /// `height` (axis z through the origin, base z = 0) to `solid_fraction`.
 PackSpec pillar_pack_spec(double radius, double height, double r_min, double r_max, double solid_fraction,
                           const Material& proppant, const PackTuning& tuning);
+
+/// Pack of a uniform proppant layer over a periodic square cell: radius expansion in the slab x, y ∈
+/// [−side/2, side/2) (periodic), z ∈ [0, height], to `solid_fraction`.
+PackSpec layer_pack_spec(double side, double height, double r_min, double r_max, double solid_fraction,
+                         const Material& proppant, const PackTuning& tuning);
 
 /// Outcome of a pack: the spheres and how well the target was met.
 struct PackResult {

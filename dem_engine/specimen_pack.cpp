@@ -40,7 +40,7 @@ void check_pack(const PackSpec& s) {
     if (!(s.cylinder.z_hi - s.cylinder.z_lo > 2.0 * s.r_max)) {
       bad("PackSpec.cylinder height", s.cylinder.z_hi - s.cylinder.z_lo, "(2 r_max, inf) m");
     }
-  } else {
+  } else {  // box or periodic slab: every side (and period) longer than the largest grain
     check_region(s.box, "PackSpec.box");
     const double m = std::min({s.box.hi.x - s.box.lo.x, s.box.hi.y - s.box.lo.y, s.box.hi.z - s.box.lo.z});
     if (!(m > 2.0 * s.r_max))
@@ -140,6 +140,9 @@ std::vector<Wall> mould_walls(const PackSpec& spec, double friction) {
     }
     make({c.centre_x, c.centre_y, c.z_lo}, {0.0, 0.0, 1.0});
     make({c.centre_x, c.centre_y, c.z_hi}, {0.0, 0.0, -1.0});
+  } else if (spec.container == PackContainer::kPeriodicSlab) {
+    make(spec.box.lo, {0.0, 0.0, 1.0});
+    make(spec.box.hi, {0.0, 0.0, -1.0});
   } else {
     const BoxRegion& b = spec.box;
     make(b.lo, {1.0, 0.0, 0.0});
@@ -233,6 +236,12 @@ PackResult pack_by_radius_expansion(const PackSpec& spec) {
   WorldSettings ws;
   ws.local_damping = 0.7;
   ws.threads = spec.threads;
+  if (spec.container == PackContainer::kPeriodicSlab) {
+    // Inserted inside [lo + r, hi − r] per axis, no two spheres overlap across the period either.
+    ws.box.lo = spec.box.lo;
+    ws.box.hi = spec.box.hi;
+    ws.box.periodic = {true, true, false};
+  }
   World w(ws, {frictionless});
   for (std::size_t i = 0; i < n; ++i) w.add_particle(centres[i], small[i], 0);
   for (const Wall& wall : mould_walls(spec, 0.0)) w.add_wall(wall);

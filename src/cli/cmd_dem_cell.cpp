@@ -100,6 +100,9 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
   doc["geometry"] = s.geometry == dem::CellGeometry::kFixedSide ? "fixed-side" : "fixed-radius";
   doc["pillar_radius_mm"] = number(mm(r.pillar_radius));
   doc["pillar_height_mm"] = number(mm(s.pillar_height));
+  doc["layout"] = s.layout == dem::CellLayout::kUniform ? "uniform" : "pillar";
+  doc["initial_gap_mm"] = number(mm(r.initial_gap));
+  doc["areal_mass_kg_m2"] = number(r.areal_mass);
   doc["rock_radius_mm"] = number(mm(r.rock_radius));
   doc["plate_layers"] = s.plate_layers;
   const bool hs = s.rock_model == dem::RockModel::kHalfSpace;
@@ -168,6 +171,11 @@ void run_dem_cell(const DemCellOptions& o) {
     ++snapshot;
   };
   const dem::ChannelCellResult r = dem::run_channel_cell(spec, progress);
+  if (spec.layout == dem::CellLayout::kUniform) {
+    fmt::print(
+        "uniform layer (conventional reference): {:.4f} kg/m2 over the cell, {:.4f} mm high at pack time\n",
+        r.areal_mass, mm(r.initial_gap));
+  }
   fmt::print("cell side l = {:.4f} mm (lattice a = {:.4f} mm, rock R = {:.4f} mm{}), tau actual = {:.4f}\n",
              mm(r.cell_side), mm(r.lattice_constant), mm(r.rock_radius),
              spec.fit_rock_to_cell ? ", fitted to l" : "", r.tau_actual);

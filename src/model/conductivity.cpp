@@ -37,6 +37,11 @@ double pillar_permeability(double d_ave_m, double porosity) {
   return d_ave_m * d_ave_m * porosity * porosity * porosity / (180.0 * solid * solid);
 }
 
+double conventional_conductivity(double porosity, double aperture_m, double d_ave_m) {
+  detail::require_positive("layer aperture w [m]", aperture_m);
+  return pillar_permeability(d_ave_m, porosity) * aperture_m;
+}
+
 double channel_permeability(double aperture_m) {
   detail::require_positive("channel aperture w_f [m]", aperture_m);
   return aperture_m * aperture_m / 12.0;

@@ -33,6 +33,11 @@ double fracture_permeability(double k_p, double k_f, double r_over_l);
 /// Eq. 12: K = k_0 w_f [m³].
 double conductivity(double k_0, double aperture_m);
 
+/// Conventional reference (DESIGN.md §10): a uniform proppant layer of porosity φ and aperture w (no
+/// channels) conducts K_conv = k_p(φ) w [m³], k_p by Eq. 6 (Kozeny–Carman, pillar_permeability) with the
+/// mesh's d_ave. Throws std::invalid_argument unless d_ave > 0, 0 < φ < 1 and w > 0.
+double conventional_conductivity(double porosity, double aperture_m, double d_ave_m);
+
 /// Eq. 13: λ = E / σ (both in Pa).
 double lambda_ratio(double E_Pa, double sigma_Pa);
 

@@ -83,6 +83,43 @@ TEST_CASE("half-space cell at a fixed cell side: l as given, r from tau, the pil
   CHECK(r.stages[0].converged);
 }
 
+TEST_CASE("uniform layer (conventional reference): mass per area and height by closed form") {
+  ChannelCellSpec s = half_space_spec(32e9, 1);
+  s.layout = CellLayout::kUniform;
+  // m = c τ/(1 + τ), h = m h0 / c = h0 τ/(1 + τ): at c 8, τ 0.75, h0 6 mm: 24/7 kg/m², 18/7 mm.
+  CHECK(uniform_layer_areal_mass(s) == doctest::Approx(24.0 / 7.0).epsilon(1e-15));
+  CHECK(uniform_layer_height(s) == doctest::Approx(18e-3 / 7.0).epsilon(1e-15));
+  ChannelCellSpec given = s;
+  given.layer_areal_mass = 4.0;  // a given areal mass: h = 4 · 6 mm / 8
+  CHECK(uniform_layer_areal_mass(given) == 4.0);
+  CHECK(uniform_layer_height(given) == doctest::Approx(3e-3).epsilon(1e-15));
+  given.layer_areal_mass = 1.0;  // 0.75 mm: thinner than a 20/40 grain (1.68 mm)
+  CHECK_THROWS_WITH_AS(validate(given), doctest::Contains("uniform layer height"), std::invalid_argument);
+  s.stages = {5e6};
+  const ChannelCellResult r = run_channel_cell(s);
+  CHECK(r.cell_side == doctest::Approx(channel_cell_side_nominal(0.75, 5e-3)).epsilon(1e-15));
+  CHECK(r.pillar_radius == 0.0);
+  CHECK(r.tau_actual == 0.75);
+  // The pack meets its solid fraction to round-off, so the mass per area is m and the gap h.
+  CHECK(r.areal_mass == doctest::Approx(24.0 / 7.0).epsilon(1e-9));
+  CHECK(r.initial_gap == doctest::Approx(18e-3 / 7.0).epsilon(1e-15));
+  CHECK(r.initial.channel_aperture == doctest::Approx(18e-3 / 7.0).epsilon(1e-12));  // flat faces
+  // The same proppant as the pillar cell at this τ: as many grains within one.
+  const ChannelCellResult& pillar = run32();
+  CHECK(
+      std::abs(static_cast<double>(r.proppant_particles) - static_cast<double>(pillar.proppant_particles)) <=
+      1.0 + 0.02 * static_cast<double>(pillar.proppant_particles));
+  REQUIRE(r.stages.size() == 1);
+  const ChannelCellStage& st = r.stages[0];
+  CHECK(st.converged);
+  CHECK(st.porosity > 0.3);  // a random pack of the layer's grains, squeezed at 5 MPa
+  CHECK(st.porosity < 0.6);
+  CHECK(st.channel_aperture < r.initial.channel_aperture);
+  CHECK(st.channel_aperture > 0.5 * r.initial.channel_aperture);
+  // No pillar, no sag: the gap at the axis and on the boundary lines agree within a grain.
+  CHECK(std::abs(st.pillar_aperture - st.channel_aperture) < 2.0 * s.proppant_r_max);
+}
+
 TEST_CASE("half-space cell: the sag (pillar minus channel aperture) scales as 1/E") {
   const ChannelCellResult& stiff = run32();
   const ChannelCellResult soft = run_channel_cell(half_space_spec(16e9, 1));

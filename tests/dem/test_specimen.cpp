@@ -246,6 +246,39 @@ TEST_CASE("radius expansion: dense box pack (40/70 radii, 0.55) converges; bonds
   CHECK(w.materials()[0].friction == doctest::Approx(0.9));
 }
 
+TEST_CASE("radius expansion in a periodic slab (uniform layer): target met, no overlap across the period") {
+  const double side = 6e-3, height = 2e-3;
+  const PackSpec spec = layer_pack_spec(side, height, 0.21e-3, 0.42e-3, 0.5, proppant_like(),
+                                        {.growth_stages = 6, .relax_ratio = 1e-2, .threads = 1, .seed = 3});
+  CHECK(spec.container == PackContainer::kPeriodicSlab);
+  CHECK(mould_walls(spec, 0.0).size() == 2);  // floor and lid only
+  const PackResult p = pack_by_radius_expansion(spec);
+  CHECK(p.container_volume == doctest::Approx(side * side * height).epsilon(1e-14));
+  CHECK(std::abs(p.solid_fraction - 0.5) <= 0.005 * 0.5);
+  CHECK(volume_fraction(p) == doctest::Approx(p.solid_fraction).epsilon(1e-12));
+  CHECK(p.converged);
+  // Overlaps by the minimum image in x and y: the pack is periodic, not a box with side walls.
+  double worst = 0.0, z_lo = 1.0, z_hi = -1.0;
+  bool crossed = false;  // some grain reaches across x or y = ±side/2
+  const SphereSet& sp = p.spheres;
+  for (std::size_t i = 0; i < sp.size(); ++i) {
+    z_lo = std::min(z_lo, sp.centres[i].z - sp.radii[i]);
+    z_hi = std::max(z_hi, sp.centres[i].z + sp.radii[i]);
+    const double ex = 0.5 * side - std::abs(sp.centres[i].x), ey = 0.5 * side - std::abs(sp.centres[i].y);
+    crossed = crossed || std::min(ex, ey) < 0.5 * sp.radii[i];
+    for (std::size_t j = i + 1; j < sp.size(); ++j) {
+      Vec3 d = sp.centres[j] - sp.centres[i];
+      d.x -= side * std::round(d.x / side);
+      d.y -= side * std::round(d.y / side);
+      worst = std::max(worst, sp.radii[i] + sp.radii[j] - norm(d));
+    }
+  }
+  CHECK(worst <= 0.01 * p.mean_radius);
+  CHECK(crossed);
+  CHECK(z_lo >= -0.01 * p.mean_radius);  // between the floor and the lid
+  CHECK(z_hi <= height + 0.01 * p.mean_radius);
+}
+
 TEST_CASE("radius expansion above the mould's jamming fraction: target met, overlap reported honestly") {
   PackSpec spec;
   spec.threads = 1;

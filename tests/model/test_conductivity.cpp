@@ -79,6 +79,18 @@ TEST_CASE("Eqs. 6 and 7: Kozeny-Carman and parallel plates") {
   check_invalid([] { m::channel_permeability(-2e-3); }, {"aperture", "-0.002"});
 }
 
+TEST_CASE("conventional reference: K_conv = k_p(phi) w (Kozeny-Carman over the layer)") {
+  // φ = 0.5, d = 1 mm: k_p = 1e-6 · 0.125 / (180 · 0.25) = 1e-6/360 m²; w = 3 mm ⇒ K = 3e-3 · 1e-6/360.
+  CHECK(m::conventional_conductivity(0.5, 3e-3, 1e-3) == doctest::Approx(3e-9 / 360.0).epsilon(1e-15));
+  // Linear in w, d² in d_ave.
+  CHECK(m::conventional_conductivity(0.35, 2e-3, 0.6e-3) ==
+        doctest::Approx(2.0 * m::conventional_conductivity(0.35, 1e-3, 0.6e-3)).epsilon(1e-15));
+  CHECK(m::conventional_conductivity(0.35, 2e-3, 1.2e-3) ==
+        doctest::Approx(4.0 * m::conventional_conductivity(0.35, 2e-3, 0.6e-3)).epsilon(1e-15));
+  check_invalid([] { m::conventional_conductivity(0.3, 0.0, 1e-3); }, {"aperture", "= 0 "});
+  check_invalid([] { m::conventional_conductivity(1.0, 1e-3, 1e-3); }, {"porosity"});
+}
+
 TEST_CASE("Eq. 11 closed form: the oracle itself") {
   // b = 0 (k_p = k_f) gives k_f exactly.
   CHECK(k0_closed(2.0, 2.0, 0.3, 1.0) == doctest::Approx(2.0).epsilon(1e-15));
