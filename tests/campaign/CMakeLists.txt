@@ -11,7 +11,7 @@ if(CHANFRAC_WITH_MPI)
 endif()
 
 chanfrac_add_test(test_campaign SOURCES test_plan.cpp test_store.cpp test_runner.cpp test_resume.cpp test_channel_point.cpp test_cost.cpp
-                  test_cell_config.cpp
+                  test_cell_config.cpp test_node_state.cpp
                   LIBS campaign campaign_fake model surrogate)
 target_compile_definitions(test_campaign PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>"
                            CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")

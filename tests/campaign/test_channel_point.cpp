@@ -71,16 +71,18 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
                   {"pack.relax_ratio", 5e-3},
                   {"pack.max_steps_per_stage", 999.0},
                   {"pack.max_final_steps", 777.0},
+                  {"cell.layout", std::string("uniform")},
                   {"rock.model", std::string("bonded-particles")},
                   {"rock.poisson_ratio", 0.3},
                   {"rock.face_grid", 48.0},
                   {"rock.face_update_interval", 5.0},
                   {"rock.face_relaxation", 0.7}};
-  // The test covers every key a campaign may set, except the fixed-side geometry's (its own test below).
+  // The test covers every key a campaign may set, except the fixed-side geometry's (its own test below)
+  // and the uniform layer's mass (the layout's cross-key rule; dem/test_channel_cell_config.cpp).
   std::size_t campaign_keys = 0;
   for (const dem::CellKey& k : dem::channel_cell_keys()) {
-    campaign_keys +=
-        k.scope == dem::CellKeyScope::any && k.name != "cell.geometry" && k.name != "cell.side_mm";
+    campaign_keys += k.scope == dem::CellKeyScope::any && k.name != "cell.geometry" &&
+                     k.name != "cell.side_mm" && k.name != "proppant.areal_mass_kg_m2";
   }
   CHECK(p.resolution.size() == campaign_keys);
   const dem::ChannelCellSpec s = channel_cell_spec(p, rock, prop, "p.toml");
@@ -104,6 +106,7 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   CHECK(s.pack_relax_ratio == 5e-3);
   CHECK(s.pack_max_steps_per_stage == 999);
   CHECK(s.pack_max_final_steps == 777);
+  CHECK(s.layout == dem::CellLayout::kUniform);
   CHECK(s.rock_model == dem::RockModel::kBondedParticles);
   CHECK(s.half_space.poisson == 0.3);
   CHECK(s.half_space.grid == 48);

@@ -193,3 +193,20 @@ TEST_CASE("rock.model = half-space refuses the bonded plates' keys, naming them"
     if (k.rock == CellKeyRock::bonded_plates) CHECK_MESSAGE(k.name.starts_with("rock."), k.name);
   }
 }
+
+TEST_CASE("cell.layout: pillar (default) or uniform; proppant.areal_mass_kg_m2 only for the layer") {
+  ChannelCellConfig c;
+  CHECK(c.spec.layout == CellLayout::kPillar);
+  apply_channel_cell_key(c, "cell.layout", std::string("uniform"), CellReader::campaign);
+  apply_channel_cell_key(c, "proppant.areal_mass_kg_m2", 3.5, CellReader::campaign);
+  CHECK(c.spec.layout == CellLayout::kUniform);
+  CHECK(c.spec.layer_areal_mass == 3.5);
+  CHECK_NOTHROW(check_channel_cell_keys(c));
+  CHECK(error_of("cell.layout", std::string("channels")) ==
+        "cell.layout = \"channels\" is not a layout (allowed: pillar, uniform)");
+  CHECK(
+      cross_error({{"proppant.areal_mass_kg_m2", 3.5}}).find("proppant.areal_mass_kg_m2 needs cell.layout") ==
+      0);
+  CHECK(cross_error({{"cell.layout", std::string("pillar")}, {"proppant.areal_mass_kg_m2", 3.5}})
+            .find("needs cell.layout = \"uniform\"") != std::string::npos);
+}
