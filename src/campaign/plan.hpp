@@ -19,7 +19,7 @@
 //   concentration_kg_m2 = [6, 8, 10]        # (0, 20]
 //   modulus_GPa = [16, 24, 32, 40]          # (0, 200]
 //   tau = [0.03, 0.1, ...]                  # (0, π/(4−π) ≈ 3.66), strictly increasing
-//   stress_MPa = { start = 2.5, step = 2.5, max = 60 }   # or an explicit list; (0, 100], increasing
+//   stress_MPa = { start = 2.5, step = 2.5, max = 60 }   # or an explicit list; (0, 200], increasing
 //   seeds = 2                               # a count (seeds 1..n) or an explicit list of integers ≥ 0
 //   materials = "../materials/paper.mat"    # optional; relative to the plan file (this default)
 //   trim_table = true                       # optional: output holds only axis values with valid nodes
@@ -53,8 +53,8 @@ namespace chanfrac::campaign {
 
 /// Largest time ratio a square cell can hold: τ = π(r/l)²/(1 − π(r/l)²) at r/l = 1/2 (DESIGN.md §4, Eq. 5).
 inline constexpr double tau_limit = std::numbers::pi / (4.0 - std::numbers::pi);
-/// Upper bound accepted for a closure-stress stage [MPa] (the default plan stops at 60).
-inline constexpr double max_stage_MPa = 100.0;
+/// Upper bound accepted for a closure-stress stage [MPa] (the default plan stops at 60, v2 at 160).
+inline constexpr double max_stage_MPa = 200.0;
 /// Accepted ranges of the other numeric axes (edge units, as written in the plan).
 inline constexpr double max_concentration_kg_m2 = 20.0;
 inline constexpr double max_modulus_GPa = 200.0;

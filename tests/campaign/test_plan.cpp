@@ -115,11 +115,11 @@ TEST_CASE("every class of plan error names the file, the key, the value and the 
   check_error(replace(b, "tau = [0.3, 0.75, 1.2]", "tau = [0, 1]"), {"axes.tau[0]", "= 0", "(0, 3.65979)"});
   check_error(replace(b, "tau = [0.3, 0.75, 1.2]", "tau = [0.75, 0.3]"),
               {"axes.tau[1]", "= 0.3", "strictly increasing"});
-  check_error(replace(b, "max = 50", "max = 120"), {"axes.stress_MPa.max", "= 120", "(0, 100] MPa"});
+  check_error(replace(b, "max = 50", "max = 250"), {"axes.stress_MPa.max", "= 250", "(0, 200] MPa"});
   check_error(replace(b, "max = 50", "max = 5"), {"axes.stress_MPa.max", "= 5", "below start"});
   check_error(replace(b, "{ start = 10, step = 10, max = 50 }", "[10, 30, 20]"),
               {"axes.stress_MPa[2]", "= 20", "strictly increasing"});
-  check_error(replace(b, "step = 10", "step = -1"), {"axes.stress_MPa.step", "= -1", "(0, 100] MPa"});
+  check_error(replace(b, "step = 10", "step = -1"), {"axes.stress_MPa.step", "= -1", "(0, 200] MPa"});
   check_error(replace(b, "concentration_kg_m2 = [8]", "concentration_kg_m2 = [-8]"),
               {"axes.concentration_kg_m2[0]", "= -8", "(0, 20] kg/m^2"});
   check_error(replace(b, "modulus_GPa = [24, 32]", "modulus_GPa = [24, 320]"),
