@@ -300,6 +300,11 @@ std::size_t Plan::point_count() const {
   return meshes.size() * concentration_kg_m2.size() * modulus_Pa.size() * tau.size() * seeds.size();
 }
 
+std::size_t Plan::conventional_point_count() const {
+  return meshes.size() * concentration_kg_m2.size() * modulus_Pa.size() * conventional_tau.size() *
+         seeds.size();
+}
+
 Plan parse_plan(std::string_view text, const std::string& source) {
   toml::table root;
   try {
@@ -309,9 +314,10 @@ Plan parse_plan(std::string_view text, const std::string& source) {
         fmt::format("{}:{}:{}: {}", source, e.source().begin.line, e.source().begin.column, e.description()));
   }
   const Checker c(source);
-  c.only_keys(root, "",
-              {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution",
-               "materials", "priority", "trim_table", "output_grid", "output_per_mesh", "grain_size"});
+  c.only_keys(
+      root, "",
+      {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution", "materials",
+       "priority", "trim_table", "output_grid", "output_per_mesh", "grain_size", "conventional"});
 
   Plan p;
   p.source = source;
@@ -425,6 +431,13 @@ Plan parse_plan(std::string_view text, const std::string& source) {
     }
   }
 
+  if (const toml::node* conv = root.get("conventional")) {
+    const toml::table& t = c.table(*conv, "conventional");
+    c.only_keys(t, "conventional.", {"tau"});
+    p.conventional_tau =
+        c.increasing_list(c.need(t, "conventional.", "tau"), "conventional.tau", 0.0, tau_limit, true, "");
+  }
+
   if (const toml::node* res = root.get("resolution")) {
     // Channel-cell keys (old names included) are checked here, with their line; the channel-cell
     // runner rejects any other key (channel_point.hpp), test runners take keys of their own.
@@ -460,28 +473,32 @@ Plan load_plan(const std::filesystem::path& file) {
 
 std::vector<PointSpec> expand(const Plan& plan) {
   std::vector<PointSpec> out;
-  out.reserve(plan.point_count());
+  out.reserve(plan.point_count() + plan.conventional_point_count());
   std::set<std::string> keys;
-  for (const auto& m : plan.meshes) {
-    for (double c : plan.concentration_kg_m2) {
-      for (double e : plan.modulus_Pa) {
-        for (double t : plan.tau) {
-          for (std::uint64_t s : plan.seeds) {
-            PointSpec p{.mesh = m.label,
-                        .d_min_m = m.d_min_m,
-                        .d_max_m = m.d_max_m,
-                        .concentration_kg_m2 = c,
-                        .modulus_Pa = e,
-                        .tau = t,
-                        .seed = s,
-                        .stages_Pa = plan.stages_Pa,
-                        .resolution = plan.resolution};
-            if (!keys.insert(p.key()).second) {
-              throw std::invalid_argument(fmt::format(
-                  "{}: two points share the key {} (mesh labels or axis values too close to tell apart)",
-                  plan.source, p.key()));
+  std::map<std::string, dem::CellValue> uniform = plan.resolution;
+  uniform["cell.layout"] = std::string("uniform");
+  for (const bool conventional : {false, true}) {
+    for (const auto& m : plan.meshes) {
+      for (double c : plan.concentration_kg_m2) {
+        for (double e : plan.modulus_Pa) {
+          for (double t : conventional ? plan.conventional_tau : plan.tau) {
+            for (std::uint64_t s : plan.seeds) {
+              PointSpec p{.mesh = m.label,
+                          .d_min_m = m.d_min_m,
+                          .d_max_m = m.d_max_m,
+                          .concentration_kg_m2 = c,
+                          .modulus_Pa = e,
+                          .tau = t,
+                          .seed = s,
+                          .stages_Pa = plan.stages_Pa,
+                          .resolution = conventional ? uniform : plan.resolution};
+              if (!keys.insert(p.key()).second) {
+                throw std::invalid_argument(fmt::format(
+                    "{}: two points share the key {} (mesh labels or axis values too close to tell apart)",
+                    plan.source, p.key()));
+              }
+              out.push_back(std::move(p));
             }
-            out.push_back(std::move(p));
           }
         }
       }

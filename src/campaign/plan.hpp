@@ -28,6 +28,10 @@
 //                                           #   a fully valid sub-grid that holds it ({mesh} → the label
 //                                           #   with '/' as '-', e.g. x-20-40.h5); must be the output's
 //                                           #   name with -{mesh} added (design looks for it there)
+//   [conventional]                          # optional: the conventional reference (DESIGN.md §10), per
+//   tau = [1.0]                             #   (mesh, c, E, seed) and each tau here a uniform proppant layer
+//                                           #   (cell.layout = "uniform") holding the channel cell's proppant
+//                                           #   c tau/(1+tau) per fracture area, same faces and stages
 //   [[priority]]                            # optional, repeatable: points matching all the lists given
 //   mesh = ["30/50"]                        #   run first, in the order of the [[priority]] tables
 //   modulus_GPa = [32, 40]                  #   (keys: mesh, concentration_kg_m2, modulus_GPa, tau;
@@ -82,6 +86,9 @@ struct Plan {
   std::vector<double> tau;        ///< nominal τ values, strictly increasing
   std::vector<double> stages_Pa;  ///< closure-stress stages, strictly increasing
   std::vector<std::uint64_t> seeds;
+  /// [conventional] tau: the τ whose channel-cell proppant each conventional reference layer holds
+  /// (empty: no conventional points), strictly increasing.
+  std::vector<double> conventional_tau;
   std::map<std::string, dem::CellValue> resolution;  ///< flattened names ("rock.radius_mm")
   bool trim_table = false;                           ///< write output trimmed to the valid axis values
   std::filesystem::path output_grid;                 ///< with trim_table: also the full plan grid (mask) here
@@ -104,8 +111,10 @@ struct Plan {
   /// Run rank of a point: index of the first [[priority]] it matches, priority.size() if none.
   std::size_t priority_rank(const PointSpec& p) const;
 
-  /// Number of points = meshes × concentrations × moduli × τ × seeds.
+  /// Number of channel-cell points = meshes × concentrations × moduli × τ × seeds.
   std::size_t point_count() const;
+  /// Number of conventional reference points = meshes × concentrations × moduli × conventional τ × seeds.
+  std::size_t conventional_point_count() const;
 };
 
 /// Parse and validate plan text; `source` names the file in messages.
@@ -113,8 +122,10 @@ Plan parse_plan(std::string_view text, const std::string& source);
 /// Read a plan file (throws std::invalid_argument if it cannot be read or is invalid).
 Plan load_plan(const std::filesystem::path& file);
 
-/// All points of the plan in table order (mesh, concentration, E, τ, seed; last fastest).
-/// Throws std::invalid_argument if two points share a key.
+/// All points of the plan in table order (mesh, concentration, E, τ, seed; last fastest): the
+/// point_count() channel-cell points, then the conventional_point_count() conventional ones (τ from
+/// conventional_tau, resolution with cell.layout = "uniform", key prefixed "u"). Throws
+/// std::invalid_argument if two points share a key.
 std::vector<PointSpec> expand(const Plan& plan);
 
 }  // namespace chanfrac::campaign

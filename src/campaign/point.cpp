@@ -29,9 +29,16 @@ std::string num(double v) { return safe(fmt::format("{:.9g}", v)); }
 
 }  // namespace
 
+bool PointSpec::conventional() const {
+  const auto it = resolution.find("cell.layout");
+  if (it == resolution.end()) return false;
+  const auto* layout = std::get_if<std::string>(&it->second);
+  return layout != nullptr && *layout == "uniform";
+}
+
 std::string PointSpec::key() const {
-  return fmt::format("m{}_c{}_E{}_t{}_s{}", safe(mesh), num(concentration_kg_m2), num(modulus_Pa / 1e9),
-                     num(tau), seed);
+  return fmt::format("{}m{}_c{}_E{}_t{}_s{}", conventional() ? "u" : "", safe(mesh), num(concentration_kg_m2),
+                     num(modulus_Pa / 1e9), num(tau), seed);
 }
 
 std::string resolution_hash_text(const std::map<std::string, dem::CellValue>& resolution) {

@@ -30,7 +30,11 @@ struct PointSpec {
   /// DEM resolution settings from the plan's [resolution], by flattened key name ("rock.radius_mm";
   /// dem_engine/channel_cell_config.hpp), values as read.
   std::map<std::string, dem::CellValue> resolution;
-  std::string key() const;  ///< stable file-name-safe identity, e.g. "m20-40_c8_E32_t0.75_s1"
+  /// Stable file-name-safe identity, e.g. "m20-40_c8_E32_t0.75_s1"; a conventional reference point (a
+  /// uniform layer, conventional()) is prefixed "u": "um20-40_c8_E32_t1_s1".
+  std::string key() const;
+  /// True for a conventional reference point: resolution cell.layout = "uniform" (DESIGN.md §10).
+  bool conventional() const;
 };
 
 /// The resolution as the spec hash sees it (store.hpp spec_hash): "name:value," per key in name order,

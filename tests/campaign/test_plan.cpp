@@ -6,6 +6,7 @@
 #include <string>
 
 #include "campaign/plan.hpp"
+#include "campaign/store.hpp"
 #include "campaign_test_util.hpp"
 #include "model/conductivity.hpp"
 #include "model/mesh.hpp"
@@ -180,6 +181,23 @@ TEST_CASE("the shipped plans are valid and cover what the table needs") {
   CHECK(ci.tau.size() == 2);
   CHECK(ci.point_count() <= 4);
 
+  // The v2 draft (issue 17): the axes the issue asks for.
+  const Plan v2 = load_plan(dir + "v2.toml");
+  CHECK(v2.meshes.size() == 3);
+  CHECK(v2.concentration_kg_m2 == std::vector<double>{4, 6, 8, 10});
+  CHECK(v2.modulus_Pa.size() >= 5);
+  CHECK(v2.modulus_Pa.front() == 10e9);
+  CHECK(v2.modulus_Pa.back() == 70e9);
+  CHECK(v2.tau.size() >= 10);
+  CHECK(v2.tau.front() == 0.1);
+  CHECK(v2.tau.back() == 2.5);
+  CHECK(v2.seeds.size() >= 3);
+  CHECK(v2.stages_Pa.front() == 2.5e6);
+  CHECK(v2.stages_Pa.back() == 160e6);
+  for (std::size_t k = 1; k < v2.stages_Pa.size(); ++k) CHECK(v2.stages_Pa[k] - v2.stages_Pa[k - 1] <= 5e6);
+  CHECK(std::get<std::string>(v2.resolution.at("rock.model")) == "half-space");
+  CHECK(std::get<std::string>(v2.resolution.at("cell.geometry")) == "fixed-side");
+
   // The throughput plan and the platen-speed study measure the production settings: same resolution as
   // the default plan except, in the study, the platen speed it varies.
   const Plan tp = load_plan(dir + "throughput.toml");
@@ -194,6 +212,37 @@ TEST_CASE("the shipped plans are valid and cover what the table needs") {
       CHECK(st.stages_Pa == d.stages_Pa);
     }
   }
+}
+
+TEST_CASE("[conventional] tau: uniform-layer points per (mesh, c, E, tau, seed) after the channel points") {
+  const std::string conv = "[conventional]\ntau = [0.75, 1.0]\n";
+  const Plan p = parse_plan(replace(base_plan(), "[resolution]", conv + "[resolution]"), "c.toml");
+  CHECK(p.conventional_tau == std::vector<double>{0.75, 1.0});
+  CHECK(p.point_count() == 2 * 1 * 2 * 3 * 2);
+  CHECK(p.conventional_point_count() == 2 * 1 * 2 * 2 * 2);
+  const auto pts = expand(p);
+  REQUIRE(pts.size() == p.point_count() + p.conventional_point_count());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const bool conventional = i >= p.point_count();
+    CAPTURE(pts[i].key());
+    CHECK(pts[i].conventional() == conventional);
+    CHECK(pts[i].key().starts_with("u") == conventional);
+    CHECK((pts[i].resolution.count("cell.layout") == 1) == conventional);
+    CHECK(pts[i].resolution.at("rock.radius_mm") == dem::CellValue(0.5));  // the plan's resolution kept
+  }
+  CHECK(pts[p.point_count()].key() == "um40-70_c8_E24_t0.75_s1");
+  // The channel points are those of the plan without the section: same keys, same spec hashes.
+  const auto plain = expand(parse_plan(base_plan(), "small.toml"));
+  REQUIRE(plain.size() == p.point_count());
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    CHECK(plain[i].key() == pts[i].key());
+    CHECK(spec_hash(plain[i]) == spec_hash(pts[i]));
+    CHECK(spec_hash(pts[i]) != spec_hash(pts[p.point_count() + (i % p.conventional_point_count())]));
+  }
+  check_error(replace(base_plan(), "[resolution]", "[conventional]\ntau = [1, 0.5]\n[resolution]"),
+              {"conventional.tau[1]", "strictly increasing"});
+  check_error(replace(base_plan(), "[resolution]", "[conventional]\nmass = 3\n[resolution]"),
+              {"conventional.mass", "not a known key (allowed: tau)"});
 }
 
 TEST_CASE("output_per_mesh: needs trim_table and {mesh}; the file name writes '/' as '-'") {
