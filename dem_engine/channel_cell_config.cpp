@@ -156,6 +156,7 @@ const std::vector<CellKey>& table() {
     {"loading.platen_max_speed_m_s", number, {0, 1e3, open}, "m/s", "servo platen speed limit", to(&Spec::platen_max_speed), any, "", "platen_max_speed_m_s"},
     {"loading.damping", number, {0, 0.99, closed}, "", "local non-viscous damping coefficient", to(&Spec::damping), any, "", "damping"},
     {"loading.density_scaling", flag, {}, "", "quasi-static inertia scaling", to(&Spec::density_scaling), any, "", "density_scaling"},
+    {"loading.stop_when_closed", flag, {}, "", "end the loading when the channel closes (w_f <= 0.1 d_ave), as at a crushed pillar", to(&Spec::stop_when_closed), any, "", ""},
     {"loading.timestep_safety", number, {0, 1, open}, "", "time step over the critical step", to(&Spec::timestep_safety), any, "", "timestep_safety"},
     {"pack.growth_stages", whole, {1, 1e4, closed}, "", "radius-expansion stages", to(&Spec::pack_growth_stages), any, "", "pack_growth_stages"},
     {"pack.relax_ratio", number, {0, 1, open}, "", "pack relaxation criterion", to(&Spec::pack_relax_ratio), any, "", "pack_relax_ratio"},

@@ -347,6 +347,12 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
       res.total_steps += st.steps;
       break;
     }
+    if (spec.stop_when_closed &&
+        channel_closed(st.channel_aperture, spec.proppant_r_min + spec.proppant_r_max)) {
+      res.closed_at_stress = st.target_stress;  // the channel closed: K = 0 here and above
+      res.total_steps += st.steps;
+      break;
+    }
     st.wall_seconds = seconds_since(t_stage);
     res.total_steps += st.steps;
     res.stages.push_back(st);

@@ -117,6 +117,16 @@ enum class CellGeometry { kFixedRadius, kFixedSide };
 /// of DESIGN.md §10, a uniform layer over the whole (periodic) cell with the same faces and stages.
 enum class CellLayout { kPillar, kUniform };
 
+/// A channel aperture at or below this fraction of the mean grain diameter closes the fracture (DESIGN.md
+/// §10; docs/formats.md "Node states"): the faces are within a tenth of a grain across the channel [-].
+inline constexpr double kClosedApertureFraction = 0.1;
+
+/// True when a channel aperture w_f [m] closes the fracture of grains of mean diameter d_ave [m]:
+/// w_f ≤ kClosedApertureFraction × d_ave.
+inline bool channel_closed(double channel_aperture, double d_ave) {
+  return channel_aperture <= kClosedApertureFraction * d_ave;
+}
+
 /// Inputs of one channel-cell run. SI units; defaults are the paper's geometry with a coarse rock.
 struct ChannelCellSpec {
   // ---- geometry --------------------------------------------------------------------------------
@@ -169,7 +179,10 @@ struct ChannelCellSpec {
   double platen_max_speed = 0.5;     ///< |v| limit of the servo platen [m/s]
   double damping = 0.7;              ///< local (Cundall) damping α [-]
   bool density_scaling = true;       ///< quasi-static inertia scaling (recorded)
-  double timestep_safety = 0.8;      ///< Δt = safety × critical step [-]
+  /// End the loading at the first stage whose channel closes (channel_closed with d_ave = r_min + r_max),
+  /// as when the faces meet over a crushed pillar: that stage and the later ones are not recorded.
+  bool stop_when_closed = false;
+  double timestep_safety = 0.8;  ///< Δt = safety × critical step [-]
 
   int threads = 1;  ///< OpenMP threads of the World (results do not depend on it)
   std::uint64_t seed = 1;
@@ -234,8 +247,8 @@ struct ChannelCellResult {
   double max_density_scale = 1.0;     ///< largest inertia factor (1 = no scaling) [-]
   ChannelCellStage initial;           ///< before loading (stress 0, after bond installation)
   /// One per ChannelCellSpec::stages, except when the plate faces meet over the pillar (the pillar is
-  /// crushed flat, e.g. τ = 0.03 carries 34 σ): loading stops there and that stage and the later ones
-  /// are not recorded (closed_at_stress says where).
+  /// crushed flat, e.g. τ = 0.03 carries 34 σ), or with stop_when_closed the channel closes: loading
+  /// stops there and that stage and the later ones are not recorded (closed_at_stress says where).
   std::vector<ChannelCellStage> stages;
   double closed_at_stress = 0.0;  ///< target σ at which the plates met [Pa]; 0 = never
   std::size_t total_steps = 0;

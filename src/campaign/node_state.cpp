@@ -16,7 +16,7 @@ std::vector<SeedState> seed_states(const PointResult& r, std::size_t stages, dou
   bool closed = false;
   for (std::size_t k = 0; k < r.stages.size(); ++k) {
     const StageRecord& s = r.stages[k];
-    closed = closed || s.channel_aperture_m <= closed_aperture_fraction * d_ave_m;
+    closed = closed || dem::channel_closed(s.channel_aperture_m, d_ave_m);
     const bool inside = s.porosity > 0 && s.porosity < 1 && s.channel_aperture_m > 0;
     if (closed) {
       out[k] = SeedState::closed;

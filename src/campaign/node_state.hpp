@@ -18,12 +18,14 @@
 #include <vector>
 
 #include "campaign/point.hpp"
+#include "dem_engine/scenario_channel_cell.hpp"
 
 namespace chanfrac::campaign {
 
 /// A channel aperture at or below this fraction of the mesh's mean DEM grain diameter closes the
-/// fracture (the faces are within a tenth of a grain of each other across the channel) [-].
-inline constexpr double closed_aperture_fraction = 0.1;
+/// fracture (the faces are within a tenth of a grain of each other across the channel; the channel
+/// cell's own rule, dem::channel_closed, which ends its loading with loading.stop_when_closed) [-].
+inline constexpr double closed_aperture_fraction = dem::kClosedApertureFraction;
 
 enum class SeedState { open, closed, unsettled };
 enum class NodeState { open, closed, hole };

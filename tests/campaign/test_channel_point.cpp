@@ -65,6 +65,7 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
                   {"loading.servo_relaxation", 0.3},
                   {"loading.platen_max_speed_m_s", 0.25},
                   {"loading.density_scaling", false},
+                  {"loading.stop_when_closed", true},
                   {"loading.timestep_safety", 0.5},
                   {"threads", 2.0},
                   {"pack.growth_stages", 7.0},
@@ -100,6 +101,7 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   CHECK(s.servo_relaxation == 0.3);
   CHECK(s.platen_max_speed == 0.25);
   CHECK_FALSE(s.density_scaling);
+  CHECK(s.stop_when_closed);
   CHECK(s.timestep_safety == 0.5);
   CHECK(s.threads == 2);
   CHECK(s.pack_growth_stages == 7);

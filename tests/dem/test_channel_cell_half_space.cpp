@@ -120,6 +120,35 @@ TEST_CASE("uniform layer (conventional reference): mass per area and height by c
   CHECK(std::abs(st.pillar_aperture - st.channel_aperture) < 2.0 * s.proppant_r_max);
 }
 
+TEST_CASE("stop_when_closed: the loading ends at the first stage whose channel closes (w_f <= 0.1 d_ave)") {
+  const double pi = std::numbers::pi;
+  CHECK(channel_closed(0.1e-3, 1.1e-3));
+  CHECK_FALSE(channel_closed(0.12e-3, 1.1e-3));
+  CHECK(kClosedApertureFraction == 0.1);
+  ChannelCellSpec s = half_space_spec(10e9, 1);  // soft rock, small tau: the channel closes early
+  s.tau = 0.1;
+  s.geometry = CellGeometry::kFixedSide;
+  s.cell_side = 13.54e-3;
+  s.stages = {10e6, 20e6, 30e6, 40e6, 50e6, 60e6};
+  const ChannelCellResult all = run_channel_cell(s);
+  s.stop_when_closed = true;
+  const ChannelCellResult stop = run_channel_cell(s);
+  const double d_ave = s.proppant_r_min + s.proppant_r_max;
+  std::size_t first_closed = all.stages.size();  // the first stage of the full run whose channel closed
+  for (std::size_t k = 0; k < all.stages.size() && first_closed == all.stages.size(); ++k) {
+    if (channel_closed(all.stages[k].channel_aperture, d_ave)) first_closed = k;
+  }
+  CAPTURE(first_closed);
+  CAPTURE(all.closed_at_stress);
+  REQUIRE(stop.closed_at_stress > 0.0);
+  CHECK(stop.stages.size() == first_closed);  // the same run up to there (same seed), then it stops
+  for (const ChannelCellStage& st : stop.stages) CHECK_FALSE(channel_closed(st.channel_aperture, d_ave));
+  for (std::size_t k = 0; k < stop.stages.size(); ++k)
+    CHECK(stop.stages[k].channel_aperture == all.stages[k].channel_aperture);
+  CHECK(stop.closed_at_stress == s.stages[first_closed]);
+  CHECK(13.54e-3 * std::sqrt(0.1 / (pi * 1.1)) == doctest::Approx(stop.pillar_radius).epsilon(1e-15));
+}
+
 TEST_CASE("half-space cell: the sag (pillar minus channel aperture) scales as 1/E") {
   const ChannelCellResult& stiff = run32();
   const ChannelCellResult soft = run_channel_cell(half_space_spec(16e9, 1));
