@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -51,7 +52,82 @@ void check_increasing(const std::vector<double>& v, const char* axis) {
   }
 }
 
+/// Shortest round-trip text of a number ("0.3", "-0", "1e-06", "nan").
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";
+  std::array<char, 32> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), res.ptr);
+}
+
+void check_node_value(const Axes& a, std::size_t k, const std::string& name, double v, const char* allowed,
+                      bool ok) {
+  if (std::isfinite(v) && ok) return;
+  std::string msg = "table field ";  // appended piecewise (GCC 12 -Wrestrict, see node_text)
+  msg += name;
+  msg += " = ";
+  msg += num(v);
+  msg += " at valid node ";
+  msg += node_text(a, k);
+  msg += std::isfinite(v) ? " is outside the allowed range " : ": non-finite value (allowed ";
+  msg += allowed;
+  if (!std::isfinite(v)) msg += ")";
+  throw std::invalid_argument(msg);
+}
+
 }  // namespace
+
+const char* field_allowed(Field f) {
+  switch (f) {
+    case Field::porosity:
+      return "(0, 1)";
+    case Field::channel_aperture:
+      return "(0, inf)";
+    default:
+      return "[0, inf)";
+  }
+}
+
+bool field_value_allowed(Field f, double v) {
+  switch (f) {
+    case Field::porosity:
+      return v > 0.0 && v < 1.0;
+    case Field::channel_aperture:
+      return v > 0.0;
+    default:
+      return v >= 0.0;
+  }
+}
+
+std::string node_text(const Axes& a, std::size_t flat) {
+  const auto shape = a.shape();
+  std::array<std::size_t, 5> i{};
+  std::size_t rest = flat;
+  for (std::size_t d = 5; d-- > 0;) {
+    i[d] = shape[d] == 0 ? 0 : rest % shape[d];
+    rest = shape[d] == 0 ? 0 : rest / shape[d];
+  }
+  // Appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&.
+  std::string s = "[";
+  for (std::size_t d = 0; d < 5; ++d) {
+    if (d > 0) s += ", ";
+    s += std::to_string(i[d]);
+  }
+  s += "]";
+  if (flat >= a.size()) return s;
+  s += " (mesh ";
+  s += a.mesh[i[0]].label;
+  s += ", c ";
+  s += num(a.concentration_kg_m2[i[1]]);
+  s += " kg/m^2, E ";
+  s += num(a.modulus_Pa[i[2]] * 1e-9);
+  s += " GPa, tau ";
+  s += num(a.tau[i[3]]);
+  s += ", sigma ";
+  s += num(a.stress_Pa[i[4]] * 1e-6);
+  s += " MPa)";
+  return s;
+}
 
 bool Axes::has_mesh(const std::string& label) const {
   return std::any_of(mesh.begin(), mesh.end(), [&label](const Mesh& m) { return m.label == label; });
@@ -123,7 +199,7 @@ void validate(const Table& t) {
     }
     d_ave.push_back(m.d_ave_m);
   }
-  check_increasing(d_ave, "mesh (d_ave)");
+  check_increasing(d_ave, "mesh_d_ave");
   check_increasing(a.concentration_kg_m2, "concentration");
   check_increasing(a.modulus_Pa, "modulus");
   check_increasing(a.tau, "tau");
@@ -145,12 +221,17 @@ void validate(const Table& t) {
           std::string("table field ") + name + " has " + std::to_string(t.values[fi].size()) +
           " values and " + std::to_string(t.spread[fi].size()) + " spreads, axes need " + std::to_string(n));
     }
-    for (std::size_t k = 0; k < n; ++k) {
-      if (t.valid[k] && !(std::isfinite(t.values[fi][k]) && std::isfinite(t.spread[fi][k]))) {
-        throw std::invalid_argument(std::string("table field ") + name + " is not finite at valid node " +
-                                    std::to_string(k));
-      }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!t.valid[k]) continue;
+    for (std::size_t fi = 0; fi < field_count; ++fi) {
+      const auto f = static_cast<Field>(fi);
+      check_node_value(a, k, field_info[fi].name, t.values[fi][k], field_allowed(f),
+                       field_value_allowed(f, t.values[fi][k]));
+      const double s = t.spread[fi][k];
+      check_node_value(a, k, std::string(field_info[fi].name) + "_spread", s, "[0, inf)", s >= 0.0);
     }
+    if (t.seeds[k] < 1) check_node_value(a, k, "seeds", t.seeds[k], ">= 1", false);
   }
 }
 

@@ -9,7 +9,11 @@
 
 namespace chanfrac::surrogate {
 
-inline constexpr int schema_version = 1;
+/// Schema written by this chanfrac. Version 2 adds a Fletcher-32 checksum to every dataset (checked by
+/// HDF5 on every read) and checksummed metadata; version 1 files (no checksums) are still read, without
+/// the integrity check, and say so (Provenance::checksummed).
+inline constexpr int schema_version = 2;
+inline constexpr int oldest_schema_version = 1;
 
 /// A proppant size class such as "20/40": diameters in m.
 struct Mesh {
@@ -69,6 +73,10 @@ struct Provenance {
   std::string plan_text;    ///< the campaign plan, verbatim
   std::string rock_model;   ///< e.g. "BCC bonded, R=0.5 mm, calibrated E_c"
   std::string geometry;     ///< e.g. "periodic square cell, r=5 mm, h0=6 mm"
+  /// Schema of the file it was read from (read_table); write_table always writes schema_version.
+  int schema_version = surrogate::schema_version;
+  /// True when every dataset's checksum was verified on reading (schema 2); false for schema 1 files.
+  bool checksummed = true;
 };
 
 struct Table {
@@ -89,8 +97,19 @@ struct Table {
   double at(Field f, std::size_t flat) const { return values[static_cast<int>(f)][flat]; }
 };
 
-/// Check axes are non-empty and strictly increasing, sizes match, values finite where valid.
-/// Throws std::invalid_argument naming the axis/field and index.
+/// Allowed range of a field's values at a valid node, as text ("(0, 1)", "[0, inf)"), and whether `v` is
+/// inside it. The assembly's validity rules (campaign/assemble.hpp): 0 < porosity < 1, channel aperture
+/// > 0; lengths, bond counts and failure counts >= 0. Spreads (standard deviations) are >= 0.
+const char* field_allowed(Field f);
+bool field_value_allowed(Field f, double v);
+
+/// Node `flat` in table coordinates: "[im, ic, ie, it, is] (mesh 30/50, c 8 kg/m^2, E 32 GPa, tau 0.75,
+/// sigma 50 MPa)".
+std::string node_text(const Axes& a, std::size_t flat);
+
+/// Check axes are non-empty and strictly increasing, sizes match, and at every valid node: every value
+/// and spread finite and allowed (field_allowed), at least one seed. Throws std::invalid_argument naming
+/// the axis or field, the node (node_text), the value and the allowed range.
 void validate(const Table& t);
 
 }  // namespace chanfrac::surrogate

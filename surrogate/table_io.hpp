@@ -1,5 +1,5 @@
 #pragma once
-// HDF5 file format of the response table (DESIGN.md §6), schema_version 1. Layout:
+// HDF5 file format of the response table (DESIGN.md §6), schema_version 2. Layout:
 //   /axes/mesh_label     fixed-length strings [n_mesh]                       units "label"
 //   /axes/mesh_d_min, mesh_d_max, mesh_d_ave   float64 [n_mesh]              units "m"
 //   /axes/concentration  float64 [n_c]   areal proppant mass                 units "kg/m^2"
@@ -11,6 +11,11 @@
 //   /fields/valid (uint8, 1 = finished node) and /fields/seeds (int32), same shape, units "1"
 //   root attributes: schema_version (int32), and the strings generator_version, git_commit,
 //       created_utc (ISO 8601), plan (the campaign plan text), rock_model, geometry
+// Integrity (schema 2): every dataset is chunked with the Fletcher-32 filter (last in the pipeline, so it
+// covers the stored bytes; HDF5 verifies it on every read), the file uses the HDF5 1.10 format
+// (checksummed superblock, object headers and chunk indexes) and string attributes are fixed-length
+// (kept in the checksummed object header). Schema 1 (the same layout, contiguous axes, no checksums) is
+// still read, without the integrity check; Provenance::checksummed and `table info` say which.
 // Every axis is strictly increasing (mesh by d_ave). Values at invalid nodes are NaN and ignored.
 #include <filesystem>
 #include <stdexcept>
@@ -20,21 +25,26 @@
 
 namespace chanfrac::surrogate {
 
-/// Any problem reading a table: the message names the file and the dataset/attribute at fault.
-class TableError : public std::runtime_error {
+/// Any problem with a table file's content (bad input, as std::invalid_argument): the message names the
+/// file and the dataset/attribute at fault.
+class TableError : public std::invalid_argument {
  public:
-  using std::runtime_error::runtime_error;
+  using std::invalid_argument::invalid_argument;
 };
 
 /// Write atomically (temporary file in the same folder, then rename): a reader never sees a partial
 /// table. An empty provenance.created_utc is filled with the current UTC time. Throws
-/// std::invalid_argument if validate(table) fails, TableError if the file cannot be written.
+/// std::invalid_argument if validate(table) fails, std::system_error (an environment problem: no such
+/// folder, no permission, disk full) if the file cannot be written.
 void write_table(const std::filesystem::path& file, const Table& table);
 
 /// Read and validate. Throws TableError "<file>: <dataset or attribute>: <problem>" for: a missing or
-/// non-HDF5 file, a corrupt (e.g. truncated) file, a missing or different schema_version, a missing
-/// dataset or attribute, missing or wrong units, a shape that does not match the axes, an axis not
-/// strictly increasing, or a non-finite value (or spread) at a valid node.
+/// non-HDF5 file, a corrupt (e.g. truncated) file or a checksum mismatch, a schema_version outside
+/// [oldest_schema_version, schema_version], a schema-2 dataset without its checksum, a missing dataset or
+/// attribute, missing or wrong units, a declared size above the reader's limits (checked before any
+/// allocation: 100000 entries per axis, 10^7 nodes), a shape that does not match the axes, an axis not
+/// strictly increasing, or a value at a valid node outside its allowed range (validate()). Schema 1 files
+/// (no checksums) are read without the integrity check; Provenance::checksummed says which.
 Table read_table(const std::filesystem::path& file);
 
 }  // namespace chanfrac::surrogate

@@ -2,6 +2,7 @@
 #include "wells/wells.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -57,7 +58,14 @@ struct Column {
   double to_si = 1.0;                               ///< multiply the file's value by this
   double Well::*required = nullptr;                 ///< for Kind::required_number
   std::optional<double> Well::*optional = nullptr;  ///< for Kind::number
+  bool whole = false;                               ///< a count: the value must be a whole number
 };
+
+/// A column whose value counts something (never truncated: 2.5 perforations is an error).
+Column whole(Column c) {
+  c.whole = true;
+  return c;
+}
 
 Column text(std::string_view name, std::string_view meaning, Kind kind) {
   return Column{{name, true, meaning}, kind};
@@ -118,8 +126,9 @@ const std::vector<Column>& columns() {
                1.0 / minute, &Well::pump_rate_lo_m3_per_s),
       optional("pump_rate_hi_m3_min", "reported pump rate, high end [m^3/min], >= low end", positive,
                1.0 / minute, &Well::pump_rate_hi_m3_per_s),
-      optional("perforations", "number of perforations (clusters) taking fluid N [-], >= 1",
-               Range{1.0, inf, true, false}, 1.0, &Well::perforations),
+      whole(optional("perforations",
+                     "number of perforations (clusters) taking fluid N [-], a whole number >= 1",
+                     Range{1.0, inf, true, false}, 1.0, &Well::perforations)),
       optional("perforation_efficiency", "effective perforation rate eta [-], in (0, 1]",
                Range{0.0, 1.0, false, true}, 1.0, &Well::perforation_efficiency),
       optional("initial_aperture_mm", "fracture aperture when the pillar is placed w0 [mm], > 0", positive,
@@ -186,7 +195,10 @@ std::optional<double> to_number(const std::string& cell) {
   double v = 0.0;
   const char* first = cell.data();
   const char* last = cell.data() + cell.size();
-  if (first != last && *first == '+') ++first;
+  if (first != last && *first == '+') {
+    ++first;
+    if (first != last && (*first == '+' || *first == '-')) return std::nullopt;  // "+-0.2", "++1"
+  }
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (ec != std::errc{} || ptr != last || !std::isfinite(v)) return std::nullopt;
   return v;
@@ -212,6 +224,25 @@ std::string joined_meshes() {
   std::string s;
   for (const auto& m : known_meshes()) s += (s.empty() ? "" : ", ") + m;
   return s;
+}
+
+/// A numeric cell converted to SI, or an error naming the column: not a number, out of range, not a
+/// whole number for a count, or too large to convert (1e303 MPa is infinite in Pa).
+std::optional<double> checked_number(RowParser& p, const Column& c, const std::string& cell) {
+  const std::string col(c.spec.name);
+  const auto v = to_number(cell);
+  if (!v) {
+    p.error(col, cell, "not a number (allowed: " + c.range.text() + ")");
+  } else if (!c.range.contains(*v)) {
+    p.error(col, cell, "out of range (allowed: " + c.range.text() + ")");
+  } else if (c.whole && *v != std::floor(*v)) {
+    p.error(col, cell, "must be a whole number (allowed: " + c.range.text() + ")");
+  } else if (const double si = *v * c.to_si; !std::isfinite(si) || (si == 0.0 && *v != 0.0)) {
+    p.error(col, cell, "too large or too small to convert to SI units (allowed: " + c.range.text() + ")");
+  } else {
+    return si;
+  }
+  return std::nullopt;
 }
 
 /// Cross-column checks once every cell of a row is read.
@@ -246,6 +277,51 @@ void check_row(RowParser& p, const Well& w) {
   }
 }
 
+/// Problems of the file as a whole, before any line is parsed: CR-only line endings (the file would be
+/// one line) and a byte-order mark after the start (concatenated files; it would join an id).
+void check_text(std::string_view text, const std::string& name) {
+  const std::size_t cr = text.find('\r');
+  if (cr != std::string_view::npos && text.find('\n') == std::string_view::npos && cr + 1 < text.size()) {
+    throw std::runtime_error(name +
+                             ": uses CR-only line endings (classic Mac OS); save it with LF or CRLF "
+                             "line endings");
+  }
+  const std::size_t bom = text.find("\xEF\xBB\xBF", 1);
+  if (bom != std::string_view::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bom), '\n');
+    throw std::runtime_error(name + ":" + std::to_string(line) +
+                             ": a byte-order mark (U+FEFF) inside the file, not at its start (were two files "
+                             "joined?); remove it");
+  }
+}
+
+/// Why a file has no header line: empty, or only comments and blank lines.
+std::string no_header(std::string_view text, const std::string& name) {
+  if (text.empty()) return name + ": the file is empty (expected a header line naming the columns)";
+  return name + ": no header line (the file holds only comments and blank lines)";
+}
+
+/// A second row with the id of an earlier one is an error (which well would the output mean?).
+void check_duplicate_ids(WellFile& out, const std::string& name) {
+  std::map<std::string, int> first;
+  std::vector<Well> kept;
+  for (Well& w : out.wells) {
+    const auto [it, fresh] = first.emplace(w.id, w.line);
+    if (fresh) {
+      kept.push_back(std::move(w));
+      continue;
+    }
+    out.errors.push_back(WellError{w.line, "id", w.id,
+                                   name + ":" + std::to_string(w.line) + ": well '" + w.id +
+                                       "': column 'id' value '" + w.id + "': duplicate id (first on line " +
+                                       std::to_string(it->second) + ")",
+                                   w.id});
+  }
+  out.wells = std::move(kept);
+  std::stable_sort(out.errors.begin(), out.errors.end(),
+                   [](const WellError& a, const WellError& b) { return a.line < b.line; });
+}
+
 }  // namespace
 
 std::optional<double> Well::tau_pumped() const {
@@ -268,6 +344,7 @@ const std::vector<ColumnSpec>& well_columns() {
 }
 
 WellFile parse_wells(std::string_view text, const std::string& name) {
+  check_text(text, name);
   WellFile out;
   std::vector<std::string> cells;
   std::vector<const Column*> header;  // column of each cell position
@@ -364,15 +441,11 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
         }
         case Kind::required_number:
         case Kind::number: {
-          const auto v = to_number(cell);
-          if (!v) {
-            p.error(col, cell, "not a number (allowed: " + c.range.text() + ")");
-          } else if (!c.range.contains(*v)) {
-            p.error(col, cell, "out of range (allowed: " + c.range.text() + ")");
-          } else if (c.kind == Kind::required_number) {
-            w.*(c.required) = *v * c.to_si;
-          } else {
-            w.*(c.optional) = *v * c.to_si;
+          const auto v = checked_number(p, c, cell);
+          if (v && c.kind == Kind::required_number) {
+            w.*(c.required) = *v;
+          } else if (v) {
+            w.*(c.optional) = *v;
           }
           break;
         }
@@ -385,16 +458,30 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
       out.errors.insert(out.errors.end(), p.errors.begin(), p.errors.end());
     }
   }
-  if (!have_header) throw std::runtime_error(name + ": no header line (file is empty)");
+  if (!have_header) throw std::runtime_error(no_header(text, name));
+  check_duplicate_ids(out, name);
+  if (out.wells.empty() && out.errors.empty())
+    throw std::runtime_error(name + ": no wells (the file has a header line but no well rows)");
   return out;
 }
 
 WellFile read_wells(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw std::runtime_error(file.string() + ": is a directory, not a well file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": cannot open well file");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return parse_wells(buf.str(), file.string());
+  // Bounded read: a device such as /dev/zero (or a wrong, huge file) must not grow without limit.
+  std::string text;
+  std::array<char, 65536> buf{};
+  while (in.read(buf.data(), buf.size()) || in.gcount() > 0) {
+    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_well_file_bytes) {
+      throw std::runtime_error(file.string() + ": larger than " + std::to_string(max_well_file_bytes >> 20) +
+                               " MiB, the limit for a well file (is it the right file?)");
+    }
+  }
+  return parse_wells(text, file.string());
 }
 
 }  // namespace chanfrac::wells

@@ -6,6 +6,7 @@
 // id, type, min_horizontal_stress_MPa, modulus_GPa, mesh. Every other column of `well_columns()` is
 // optional. Values are converted to SI on reading (MPa → Pa, GPa → Pa, min → s, mm → m, mD → m²,
 // m³/min → m³/s).
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -73,9 +74,15 @@ struct ColumnSpec {
 /// Every column the reader accepts, in the documented order.
 const std::vector<ColumnSpec>& well_columns();
 
+/// Largest well file read_wells accepts (a field's wells take kilobytes).
+inline constexpr std::size_t max_well_file_bytes = std::size_t{16} << 20;
+
 /// Parse a well CSV. Header problems (missing required or unknown columns) throw std::runtime_error
 /// naming the file and column; row problems are collected in WellFile::errors (all problems of a row,
-/// one WellError each; the row is then left out of WellFile::wells).
+/// one WellError each; the row is then left out of WellFile::wells; a second row with an earlier row's id
+/// is an error too). Whole-file problems throw std::runtime_error naming the file: a directory, more than
+/// max_well_file_bytes, an empty file, only comments, a header and no rows, CR-only line endings, a
+/// byte-order mark after the start.
 WellFile read_wells(const std::filesystem::path& file);
 
 /// As read_wells, from text already in memory; `name` is used in messages in place of the file name.

@@ -1,6 +1,7 @@
 // Well CSV reader: the shipped Shengli file, unit conversion, and one test per bad-input class.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -225,7 +226,93 @@ TEST_CASE("every documented column is accepted in a header") {
     if (!h.empty()) h += ',';
     h += c.name;
   }
-  const auto f = parse_wells(h + "\n", "w.csv");
-  CHECK(f.wells.empty());
+  // One row: the five required cells, every optional one empty.
+  const auto f = parse_wells(
+      h + "\nW,channel,50,34,30/50" + std::string(wells::well_columns().size() - 5, ',') + "\n", "w.csv");
+  CHECK(f.wells.size() == 1);
   CHECK(f.errors.empty());
+}
+
+// Issue 19 item 9: the well reader's remaining holes, one test each.
+namespace {
+
+std::string throws_message(const std::string& text) {
+  try {
+    (void)parse_wells(text, "w.csv");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  FAIL("parse_wells accepted the file");
+  return {};
+}
+
+std::filesystem::path scratch_file(const std::string& name) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("chanfrac_test_wells_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+}  // namespace
+
+TEST_CASE("whole-file problems each have their own message") {
+  CHECK(throws_message("").find("the file is empty") != std::string::npos);
+  CHECK(throws_message("# a comment\n\n# another\n").find("only comments and blank lines") !=
+        std::string::npos);
+  CHECK(throws_message(header + "\rA,channel,50,34,30/50\r").find("CR-only line endings") !=
+        std::string::npos);
+  CHECK(throws_message(header + "\n").find("header line but no well rows") != std::string::npos);
+  const std::string joined = throws_message(header + "\nA,channel,50,34,30/50\n\xEF\xBB\xBF" + header + "\n");
+  CHECK(joined.find("w.csv:3") != std::string::npos);
+  CHECK(joined.find("byte-order mark") != std::string::npos);
+  // The first line's BOM is still fine.
+  CHECK(parse_wells("\xEF\xBB\xBF" + header + "\nA,channel,50,34,30/50\n", "w.csv").wells.size() == 1);
+}
+
+TEST_CASE("a directory and an over-large file are refused before they are read whole") {
+  const auto dir = scratch_file("a_directory");
+  std::filesystem::create_directories(dir);
+  try {
+    (void)wells::read_wells(dir);
+    FAIL("accepted a directory");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("is a directory") != std::string::npos);
+  }
+  const auto big = scratch_file("big.csv");
+  {
+    std::ofstream out(big, std::ios::binary);
+    out << header << "\n";
+    const std::string row = "A,channel,50,34,30/50\n";
+    for (std::size_t n = 0; n <= wells::max_well_file_bytes / row.size(); ++n) out << row;
+  }
+  try {
+    (void)wells::read_wells(big);
+    FAIL("accepted an over-large file");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find("larger than 16 MiB") != std::string::npos);
+  }
+  std::filesystem::remove(big);
+  if (std::filesystem::exists("/dev/zero"))
+    CHECK_THROWS_AS(wells::read_wells("/dev/zero"), std::runtime_error);
+}
+
+TEST_CASE("a value too large for SI names its column") {
+  const auto e = only_error(header + "\nA,channel,1e303,34,30/50\n");
+  CHECK(e.column == "min_horizontal_stress_MPa");
+  CHECK(e.message.find("too large") != std::string::npos);
+}
+
+TEST_CASE("doubled signs, fractional counts and duplicate ids are refused") {
+  const auto sign = only_error(header + ",poisson_ratio\nA,channel,50,34,30/50,+-0.2\n");
+  CHECK(sign.column == "poisson_ratio");
+  CHECK(sign.message.find("not a number") != std::string::npos);
+  const auto perf = only_error(header + ",perforations\nA,channel,50,34,30/50,2.5\n");
+  CHECK(perf.column == "perforations");
+  CHECK(perf.message.find("whole number") != std::string::npos);
+  const auto f = parse_wells(
+      header + "\nA,channel,50,34,30/50\nB,channel,50,34,30/50\nA,channel,51,34,30/50\n", "w.csv");
+  REQUIRE(f.wells.size() == 2);
+  REQUIRE(f.errors.size() == 1);
+  CHECK(f.errors[0].line == 4);
+  CHECK(f.errors[0].message.find("duplicate id (first on line 2)") != std::string::npos);
 }

@@ -1,0 +1,309 @@
+// HDF5 reader of the response table (table_io.hpp). Every size is checked on the declared extents
+// before anything is allocated (table_hdf5.hpp limits); schema 2 files must carry the Fletcher-32
+// filter on every dataset, and HDF5 verifies it on every read; the values are then checked by
+// validate() (every valid node inside its field's allowed range).
+#include <H5Cpp.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "surrogate/table_hdf5.hpp"
+#include "surrogate/table_io.hpp"
+
+namespace chanfrac::surrogate {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace detail;
+
+H5::StrType vlen_string() { return H5::StrType(H5::PredType::C_S1, H5T_VARIABLE); }
+
+bool has_fletcher32(const H5::DataSet& ds) {
+  const H5::DSetCreatPropList pl = ds.getCreatePlist();
+  for (int i = 0; i < pl.getNfilters(); ++i) {
+    unsigned flags = 0, cd[8];
+    std::size_t n_cd = 8;
+    char name[64];
+    unsigned config = 0;
+    if (pl.getFilter(i, flags, n_cd, cd, sizeof name, name, config) == H5Z_FILTER_FLETCHER32) return true;
+  }
+  return false;
+}
+
+/// Reader state: the file name for messages, the object currently being read, and whether every
+/// dataset must carry a checksum (schema 2).
+class Reader {
+ public:
+  explicit Reader(fs::path file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw TableError(file_.string() + ": " + where_ + (where_.empty() ? "" : ": ") + what);
+  }
+  void at(std::string where) { where_ = std::move(where); }
+  void require_checksums(bool on) { checksums_ = on; }
+
+  std::string string_attr(const H5::H5Object& obj, const char* name) {
+    if (!obj.attrExists(name)) fail(std::string("attribute '") + name + "' is missing");
+    H5::Attribute a = obj.openAttribute(name);
+    if (a.getTypeClass() != H5T_STRING) fail(std::string("attribute '") + name + "' is not a string");
+    if (a.getSpace().getSimpleExtentNpoints() != 1)
+      fail(std::string("attribute '") + name + "' is not scalar");
+    const H5::StrType type = a.getStrType();
+    if (!type.isVariableStr() && type.getSize() > max_string_bytes)
+      fail(std::string("attribute '") + name + "' declares " + std::to_string(type.getSize()) +
+           " bytes, at most " + std::to_string(max_string_bytes) + " are allowed");
+    std::string v;
+    a.read(type, v);
+    // Fixed-length strings keep their padding; drop trailing NULs.
+    while (!v.empty() && v.back() == '\0') v.pop_back();
+    return v;
+  }
+
+  void check_units(const H5::DataSet& ds, const char* expected) {
+    if (!ds.attrExists(units_attr))
+      fail(std::string("attribute 'units' is missing (expected '") + expected + "')");
+    const std::string u = string_attr(ds, units_attr);
+    if (u != expected) fail("units are '" + u + "', expected '" + expected + "'");
+  }
+
+  H5::DataSet open(const H5::Group& g, const std::string& group_path, const std::string& name) {
+    at(group_path + "/" + name);
+    if (!g.nameExists(name)) fail("dataset is missing");
+    H5::DataSet ds = g.openDataSet(name);
+    if (checksums_ && !has_fletcher32(ds))
+      fail("no checksum (schema " + std::to_string(schema_version) +
+           " stores every dataset with the Fletcher-32 filter); the file was altered or not written by "
+           "chanfrac");
+    return ds;
+  }
+
+  std::vector<hsize_t> dims(const H5::DataSet& ds) {
+    const H5::DataSpace sp = ds.getSpace();
+    const int r = sp.getSimpleExtentNdims();
+    if (r < 0 || r > rank5) fail("rank " + std::to_string(r) + " is not supported");
+    std::vector<hsize_t> d(static_cast<std::size_t>(r));
+    if (r > 0) sp.getSimpleExtentDims(d.data());
+    return d;
+  }
+
+  /// The length of a 1-D dataset, refused above max_axis_entries before anything is read.
+  std::size_t length_1d(const H5::DataSet& ds) {
+    const auto d = dims(ds);
+    if (d.size() != 1) fail("expected a 1-D dataset, found rank " + std::to_string(d.size()));
+    if (d[0] > max_axis_entries)
+      fail("declares " + std::to_string(d[0]) + " entries, at most " + std::to_string(max_axis_entries) +
+           " are allowed");
+    return static_cast<std::size_t>(d[0]);
+  }
+
+  std::vector<double> axis(const H5::Group& g, const AxisSpec& spec) {
+    H5::DataSet ds = open(g, "/axes", spec.name);
+    const std::size_t n = length_1d(ds);
+    if (n == 0) fail("axis is empty");
+    const H5T_class_t cls = ds.getTypeClass();
+    if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail("expected numbers");
+    check_units(ds, spec.units);
+    std::vector<double> v(n);
+    ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+    return v;
+  }
+
+  std::vector<std::string> labels(const H5::Group& g) {
+    H5::DataSet ds = open(g, "/axes", ax_label.name);
+    const std::size_t n = length_1d(ds);
+    if (ds.getTypeClass() != H5T_STRING) fail("expected strings");
+    check_units(ds, ax_label.units);
+    std::vector<std::string> out(n);
+    const H5::StrType ftype = ds.getStrType();
+    if (ftype.isVariableStr()) {
+      std::vector<char*> ptrs(n, nullptr);
+      const H5::StrType mtype = vlen_string();
+      ds.read(ptrs.data(), mtype);
+      for (std::size_t i = 0; i < n; ++i)
+        out[i] = ptrs[i] ? std::string(ptrs[i], strnlen(ptrs[i], max_label_bytes)) : "";
+      H5::DataSet::vlenReclaim(ptrs.data(), mtype, ds.getSpace());
+    } else {
+      const std::size_t len = ftype.getSize();
+      if (len > max_label_bytes)
+        fail("labels of " + std::to_string(len) + " bytes; at most " + std::to_string(max_label_bytes));
+      std::vector<char> buf(n * len + 1, '\0');
+      H5::StrType mtype(H5::PredType::C_S1, len);
+      mtype.setStrpad(ftype.getStrpad());
+      ds.read(buf.data(), mtype);
+      for (std::size_t i = 0; i < n; ++i) {
+        const char* s = &buf[i * len];
+        out[i] = std::string(s, strnlen(s, len));
+      }
+    }
+    return out;
+  }
+
+  template <class T>
+  std::vector<T> field(const H5::Group& g, const std::string& name, const H5::PredType& mem_type,
+                       const std::array<std::size_t, rank5>& shape, const char* units) {
+    H5::DataSet ds = open(g, "/fields", name);
+    const auto d = dims(ds);
+    const std::vector<hsize_t> want(shape.begin(), shape.end());
+    if (d != want) fail("shape " + shape_text(d) + " does not match the axes " + shape_text(want));
+    const H5T_class_t cls = ds.getTypeClass();
+    if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail("expected numbers");
+    check_units(ds, units);
+    std::size_t n = 1;
+    for (std::size_t s : shape) n *= s;  // bounded by max_table_nodes (read_contents)
+    std::vector<T> v(n);
+    ds.read(v.data(), mem_type);
+    return v;
+  }
+
+  static std::string shape_text(const std::vector<hsize_t>& d) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < d.size(); ++i) s += (i ? ", " : "") + std::to_string(d[i]);
+    return s + "]";
+  }
+
+ private:
+  fs::path file_;
+  std::string where_;
+  bool checksums_ = false;
+};
+
+/// The schema version attribute; sets whether checksums are required.
+int read_schema(Reader& r, const H5::Group& root) {
+  r.at("attribute /schema_version");
+  if (!root.attrExists("schema_version")) r.fail("missing (not a chanfrac response table?)");
+  H5::Attribute a = root.openAttribute("schema_version");
+  if (a.getTypeClass() != H5T_INTEGER || a.getSpace().getSimpleExtentNpoints() != 1)
+    r.fail("not a scalar integer");
+  int version = 0;
+  a.read(H5::PredType::NATIVE_INT, &version);
+  if (version < oldest_schema_version || version > schema_version) {
+    r.fail("schema version " + std::to_string(version) + " is not supported (this chanfrac reads versions " +
+           std::to_string(oldest_schema_version) + " to " + std::to_string(schema_version) + ")");
+  }
+  r.require_checksums(version >= 2);
+  return version;
+}
+
+Provenance read_provenance(Reader& r, const H5::Group& root) {
+  std::array<std::string, std::size(root_string_attrs)> prov;
+  for (std::size_t i = 0; i < prov.size(); ++i) {
+    r.at(std::string("root"));
+    prov[i] = r.string_attr(root, root_string_attrs[i]);
+  }
+  return Provenance{.generator_version = prov[0],
+                    .git_commit = prov[1],
+                    .created_utc = prov[2],
+                    .plan_text = prov[3],
+                    .rock_model = prov[4],
+                    .geometry = prov[5]};
+}
+
+Axes read_axes(Reader& r, const H5::H5File& f) {
+  r.at("/axes");
+  if (!f.nameExists("/axes")) r.fail("group is missing");
+  const H5::Group axes = f.openGroup("/axes");
+  const std::vector<std::string> labels = r.labels(axes);
+  const std::vector<double> d_min = r.axis(axes, ax_d_min);
+  const std::vector<double> d_max = r.axis(axes, ax_d_max);
+  const std::vector<double> d_ave = r.axis(axes, ax_d_ave);
+  for (const auto* v : {&d_min, &d_max, &d_ave}) {
+    if (v->size() != labels.size()) {
+      r.fail(std::to_string(v->size()) + " entries but /axes/mesh_label has " +
+             std::to_string(labels.size()));
+    }
+  }
+  Axes a;
+  for (std::size_t i = 0; i < labels.size(); ++i) a.mesh.push_back({labels[i], d_min[i], d_max[i], d_ave[i]});
+  a.concentration_kg_m2 = r.axis(axes, ax_conc);
+  a.modulus_Pa = r.axis(axes, ax_modulus);
+  a.tau = r.axis(axes, ax_tau);
+  a.stress_Pa = r.axis(axes, ax_stress);
+  // The grid's node count, before any field is allocated (each axis is already <= max_axis_entries).
+  r.at("/axes");
+  std::size_t nodes = 1;
+  for (std::size_t n : a.shape()) {
+    if (n != 0 && nodes > max_table_nodes / n)
+      r.fail("the axes make more than " + std::to_string(max_table_nodes) + " nodes");
+    nodes *= n;
+  }
+  return a;
+}
+
+Table read_contents(Reader& r, const H5::H5File& f) {
+  Table t;
+  const H5::Group root = f.openGroup("/");
+  const int version = read_schema(r, root);
+  t.provenance = read_provenance(r, root);
+  t.provenance.schema_version = version;
+  t.provenance.checksummed = version >= 2;
+  t.axes = read_axes(r, f);
+
+  r.at("/fields");
+  if (!f.nameExists("/fields")) r.fail("group is missing");
+  const H5::Group fields = f.openGroup("/fields");
+  const auto shape = t.axes.shape();
+  for (std::size_t i = 0; i < field_count; ++i) {
+    const auto fld = static_cast<Field>(i);
+    const std::string name = field_name(fld);
+    t.values[i] = r.field<double>(fields, name, H5::PredType::NATIVE_DOUBLE, shape, field_units(fld));
+    t.spread[i] =
+        r.field<double>(fields, name + "_spread", H5::PredType::NATIVE_DOUBLE, shape, field_units(fld));
+  }
+  t.valid = r.field<unsigned char>(fields, "valid", H5::PredType::NATIVE_UINT8, shape, "1");
+  t.seeds = r.field<int>(fields, "seeds", H5::PredType::NATIVE_INT, shape, "1");
+  r.at("");
+  return t;
+}
+
+/// "/fields/<name>: " or "/axes/<name>: " for a validate() message about a field or an axis, so the
+/// refusal names the dataset.
+std::string dataset_of(const std::string& message) {
+  for (const auto& [tag, group] :
+       {std::pair{"table field ", "/fields/"}, std::pair{"table axis ", "/axes/"}}) {
+    const std::string t = tag;
+    if (message.rfind(t, 0) != 0) continue;
+    const std::size_t end = message.find_first_of(" =[", t.size());
+    return group + message.substr(t.size(), end - t.size()) + ": ";
+  }
+  return {};
+}
+
+}  // namespace
+
+Table read_table(const fs::path& file) {
+  H5::Exception::dontPrint();
+  Reader r(file);
+  std::error_code ec;
+  if (!fs::exists(file, ec)) r.fail("no such file");
+  if (!fs::is_regular_file(file, ec)) r.fail("not a regular file");
+  {
+    std::ifstream probe(file, std::ios::binary);
+    if (!probe) r.fail("cannot open for reading");
+  }
+  Table t;
+  try {
+    if (!H5::H5File::isHdf5(file.string())) r.fail("not an HDF5 file");
+    const H5::H5File f(file.string(), H5F_ACC_RDONLY);
+    t = read_contents(r, f);
+  } catch (const H5::Exception& e) {
+    const std::string why = hdf5_detail(e);
+    const bool checksum =
+        why.find("Fletcher32") != std::string::npos || why.find("checksum") != std::string::npos;
+    r.fail(std::string(checksum ? "checksum mismatch: the file is corrupt" : "corrupt or unreadable HDF5") +
+           " (" + why + ")");
+  }
+  try {
+    validate(t);
+  } catch (const std::invalid_argument& e) {
+    throw TableError(file.string() + ": " + dataset_of(e.what()) + e.what());
+  }
+  return t;
+}
+
+}  // namespace chanfrac::surrogate
