@@ -13,6 +13,7 @@ target_sources(dem_engine PRIVATE measure.cpp)
 target_sources(dem_engine PRIVATE scenario_channel_cell.cpp)
 target_sources(dem_engine PRIVATE scenario_triaxial.cpp)
 target_sources(dem_engine PRIVATE scenario_pillar.cpp)
+target_sources(dem_engine PRIVATE resource_estimate.cpp)
 target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE chanfrac_warnings chanfrac_options)
 # sqrt without the errno branch (results unchanged; nothing here reads errno).

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -72,6 +73,25 @@ void finish(const Section& s, const std::string& src) {
                range_text(kKeys[k]) + ")");
     }
   }
+}
+
+/// The file's text, refused above max_material_file_bytes (a device such as /dev/zero never ends).
+std::string read_bounded_text(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::invalid_argument("material file '" + path + "' is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("material file '" + path + "' cannot be read");
+  std::string text;
+  std::array<char, 65536> buf{};
+  while (in.read(buf.data(), buf.size()) || in.gcount() > 0) {
+    text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_material_file_bytes)
+      throw std::invalid_argument("material file '" + path + "' is larger than " +
+                                  std::to_string(max_material_file_bytes >> 20) +
+                                  " MiB (is it the right file?)");
+  }
+  return text;
 }
 
 }  // namespace
@@ -147,11 +167,7 @@ std::vector<Material> parse_materials(std::string_view text, const std::string& 
 }
 
 std::vector<Material> load_materials(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("material file '" + path + "' cannot be read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_materials(ss.str(), path);
+  return parse_materials(read_bounded_text(path), path);
 }
 
 const Material& find_material(const std::vector<Material>& set, std::string_view name) {

@@ -6,6 +6,7 @@
 // bond_radius_multiplier (SI units; every key required once per material).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,7 +20,11 @@ namespace chanfrac::dem {
 /// non-numeric values and values outside the allowed range (the message states the range).
 std::vector<Material> parse_materials(std::string_view text, const std::string& source_name);
 
-/// Reads and parses a material file (throws std::invalid_argument if it cannot be read).
+/// Largest material file load_materials reads (a material set takes a few hundred bytes).
+inline constexpr std::size_t max_material_file_bytes = std::size_t{1} << 20;
+
+/// Reads and parses a material file (throws std::invalid_argument if it cannot be read, is a directory
+/// or is larger than max_material_file_bytes).
 std::vector<Material> load_materials(const std::string& path);
 
 /// The material called `name` in `set`; throws std::invalid_argument listing the available names.

@@ -112,7 +112,11 @@ Assembly assemble(const Plan& plan, const Store& store) {
       out.failed_keys.push_back(points[i].key());
       ++out.points_failed;
     } else {
-      out.missing_keys.push_back(points[i].key());
+      if (l.state == Lookup::State::missing) {
+        out.missing_keys.push_back(points[i].key());
+      } else {
+        out.unreadable.push_back(l.problem);  // torn or foreign: say so, it is not merely "missing"
+      }
       ++out.points_missing;
     }
   }

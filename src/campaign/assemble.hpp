@@ -26,7 +26,10 @@ struct Assembly {
   surrogate::Table table;
   std::size_t points_ok = 0, points_failed = 0, points_missing = 0;  ///< missing includes torn/foreign
   std::vector<std::string> failed_keys;
-  std::vector<std::string> missing_keys;
+  std::vector<std::string> missing_keys;  ///< no point file at all
+  /// Point files that exist but are torn (corrupt) or foreign (another spec): the problem text per file.
+  /// Counted in points_missing; `campaign run` recomputes them.
+  std::vector<std::string> unreadable;
   std::size_t valid_nodes = 0, nodes = 0;
   /// Finished points whose rock plates lost bonds (a quality signal, not a validity rule: at small τ the
   /// pillar stress can break the rock physically), with the largest cumulative count and where it first

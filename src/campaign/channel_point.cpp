@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "dem_engine/material_file.hpp"
+#include "dem_engine/resource_estimate.hpp"
 
 namespace chanfrac::campaign {
 namespace {
@@ -65,6 +66,21 @@ std::string key_list() {
   std::string out;
   for (const Key& k : keys()) out += (out.empty() ? "" : ", ") + std::string(k.name);
   return out;
+}
+
+/// Every point's channel cell within the plan's memory limit, before any point runs: an oversized input is
+/// a configuration error of the plan (exit 2), never a point stored as failed.
+void check_point_resources(const Plan& plan, const dem::Material& rock, const dem::Material& proppant) {
+  const dem::ResourceLimits limits{.max_memory_bytes = plan.max_memory_GB * (1ULL << 30)};
+  const std::string raise =
+      fmt::format("max_memory_GB = ... in {} (now {:g})", plan.source, plan.max_memory_GB);
+  for (const PointSpec& point : expand(plan)) {
+    try {
+      dem::check_resources(channel_cell_spec(point, rock, proppant, plan.source), limits, raise);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{}: point {}: {}", plan.source, point.key(), e.what()));
+    }
+  }
 }
 
 }  // namespace
@@ -156,6 +172,7 @@ PointRunner channel_cell_runner(const Plan& plan) {
   const dem::Material rock = dem::find_material(set, "rock");
   const dem::Material proppant = dem::find_material(set, "proppant");
   const std::string source = plan.source;
+  check_point_resources(plan, rock, proppant);
   return [rock, proppant, source](const PointSpec& point, const Progress& progress) -> PointResult {
     const dem::ChannelCellSpec spec = channel_cell_spec(point, rock, proppant, source);
     const double n = static_cast<double>(spec.stages.size());

@@ -10,13 +10,32 @@
 #include <cstdint>
 #include <exception>
 #include <map>
+#include <optional>
 #include <string>
+#include <system_error>
+
+#include "campaign/store_lock.hpp"
 
 namespace chanfrac::campaign::mpi {
 namespace {
 
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw std::runtime_error(fmt::format("MPI error {} in {}", rc, what));
+}
+
+/// Tell the user why before MPI_Abort ends every rank (the library does not print: the CLI's on_event
+/// does), then abort. MPI_Abort's own message only gives the error code.
+[[noreturn]] void abort_all(const RunOptions& options, int rank, int size, const std::exception& e) {
+  if (options.on_event) {
+    RunEvent ev;
+    ev.kind = RunEvent::Kind::aborting;
+    ev.message = e.what();
+    ev.rank = rank;
+    ev.ranks = size;
+    options.on_event(ev);
+  }
+  MPI_Abort(MPI_COMM_WORLD, 3);
+  std::terminate();  // MPI_Abort does not return
 }
 
 /// Finalises MPI on every exit path of run_campaign_mpi.
@@ -58,10 +77,11 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
   std::vector<std::uint64_t> pending_index;
   std::uint64_t already_done = 0;
   std::vector<double> stored_wall(all.size(), 0.0);  // the store's timings, for every rank's ETA
+  std::optional<StoreLock> lock;  // rank 0 holds the store for the rank group until the table is written
   if (rank == 0) {
     try {
-      store.create();
-      store.remove_temporaries();
+      lock.emplace(plan.store, options.wait_for_store);
+      store.remove_temporaries(true);  // before any rank of this group writes
       Pending p = pending_points(plan, store, options.retry_failed);
       clear_old_markers(store, p);
       already_done = p.already_done;
@@ -81,9 +101,8 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
           options.on_event(e);
         }
       }
-    } catch (const std::exception&) {
-      MPI_Abort(MPI_COMM_WORLD, 3);
-      throw;
+    } catch (const std::exception& e) {
+      abort_all(options, rank, size, e);
     }
   }
   std::uint64_t header[2] = {pending_index.size(), already_done};
@@ -107,19 +126,29 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
     mine.push_back(all[pending_index[j]]);
   }
   PoolCounts counts;
+  std::exception_ptr store_error;  // this rank's store failed (e.g. ENOSPC): the other ranks carry on
   try {
     counts = run_pool(mine, runner, store, plan.name, options.jobs, rank, size, options.on_event,
                       std::move(timings));
-  } catch (const std::exception&) {
-    MPI_Abort(MPI_COMM_WORLD, 3);
-    throw;
+  } catch (const std::system_error&) {
+    store_error = std::current_exception();
+  } catch (const std::exception& e) {
+    abort_all(options, rank, size, e);
   }
-  std::uint64_t local[2] = {counts.finished, counts.failed}, total[2] = {0, 0};
-  check(MPI_Reduce(local, total, 2, MPI_UINT64_T, MPI_SUM, 0, MPI_COMM_WORLD), "MPI_Reduce");
+  std::uint64_t local[3] = {counts.finished, counts.failed, store_error ? 1u : 0u}, total[3] = {0, 0, 0};
+  check(MPI_Allreduce(local, total, 3, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
   summary.computed = total[0];
   summary.failed = total[1];
   // Every rank's files are renamed into place (and fsync'ed) before it reaches the barrier.
   check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
+  if (total[2] > 0) {
+    // Every other rank has stored all of its points; no table from an incomplete store.
+    if (store_error) std::rethrow_exception(store_error);
+    throw std::system_error(std::make_error_code(std::errc::io_error),
+                            fmt::format("{} of {} MPI ranks could not write to the store {} (their messages "
+                                        "name the cause); the other ranks stored all their points",
+                                        total[2], size, plan.store.string()));
+  }
   std::exception_ptr assembly_error;
   if (rank == 0) {
     try {

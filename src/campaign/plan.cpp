@@ -271,7 +271,7 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   const Checker c(source);
   c.only_keys(root, "",
               {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution",
-               "materials", "priority", "trim_table", "output_grid", "output_per_mesh"});
+               "materials", "priority", "trim_table", "output_grid", "output_per_mesh", "max_memory_GB"});
 
   Plan p;
   p.source = source;
@@ -306,6 +306,8 @@ Plan parse_plan(std::string_view text, const std::string& source) {
     p.materials = mat.is_relative() ? base / mat : mat;
   }
 
+  if (const toml::node* n = root.get("max_memory_GB"))
+    p.max_memory_GB = c.in_range(*n, "max_memory_GB", 0.0, 1e6, false, "GB");
   if (const toml::node* n = root.get("trim_table")) {
     if (!n->is_boolean()) c.fail(*n, "trim_table", "must be true or false");
     p.trim_table = *n->value<bool>();

@@ -18,6 +18,7 @@
 //   stress_MPa = { start = 2.5, step = 2.5, max = 60 }   # or an explicit list; (0, 100], increasing
 //   seeds = 2                               # a count (seeds 1..n) or an explicit list of integers ≥ 0
 //   materials = "../materials/paper.mat"    # optional; relative to the plan file (this default)
+//   max_memory_GB = 8                       # optional: refuse points estimated to need more (0, 1e6]
 //   trim_table = true                       # optional: output holds only axis values with valid nodes
 //   output_grid = "data/tables/x-grid.h5"   # optional with trim_table: the full grid with its mask
 //   output_per_mesh = "data/tables/x-{mesh}.h5"  # optional with trim_table: per mesh the output lacks,
@@ -84,6 +85,9 @@ struct Plan {
   /// output_per_mesh with "{mesh}" replaced by the label, '/' written as '-' ("20/40" → "20-40").
   std::filesystem::path per_mesh_file(const std::string& mesh_label) const;
   std::filesystem::path materials;  ///< material file (rock, proppant), resolved against the plan's folder
+  /// Plan key max_memory_GB (optional, default 8): the channel-cell runner refuses the plan when any
+  /// point's estimated memory exceeds it (dem_engine/resource_estimate.hpp). Not part of a point's identity.
+  double max_memory_GB = 8.0;
 
   /// A [[priority]] table: empty lists match every value of that axis.
   struct Priority {

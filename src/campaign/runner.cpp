@@ -2,6 +2,7 @@
 #include "campaign/runner.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <atomic>
@@ -15,7 +16,10 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
+
+#include "campaign/store_lock.hpp"
 
 #ifdef CHANFRAC_HAVE_MPI
 #include "campaign/mpi_runner.hpp"
@@ -48,6 +52,67 @@ RunEvent event(RunEvent::Kind kind, std::string key, std::string message = {}, d
   return e;
 }
 
+/// A point whose runner returned (ok) or threw (error), waiting to be stored.
+struct Finished {
+  std::size_t index = 0;
+  bool ok = false;
+  PointResult result;
+  std::string error;
+};
+
+void store_finished(const Store& store, const std::string& plan_name, const Finished& d) {
+  if (d.ok) {
+    store.write_ok(d.result, plan_name);
+  } else {
+    store.write_failed(d.result.spec, plan_name, d.error);
+  }
+  store.clear_running(d.result.spec.key());
+}
+
+template <class Emit>
+void count_finished(const Finished& d, PoolCounts& counts, CostModel& cost, Emit& emit) {
+  const std::string key = d.result.spec.key();
+  if (d.ok) {
+    cost.add(d.result.spec, d.result.wall_seconds);
+    ++counts.finished;
+    emit(event(RunEvent::Kind::finished, key, {}, 1.0));
+  } else {
+    ++counts.failed;
+    emit(event(RunEvent::Kind::failed, key, d.error, 1.0));
+  }
+}
+
+/// After a store failure, once every worker has stopped: try each unstored point once more (the space the
+/// other workers' markers held is free again, or the condition was transient), then throw the first
+/// failure, saying which finished points are stored and which could not be. `counted` is called for every
+/// point stored here.
+template <class Counted>
+[[noreturn]] void finish_unstored(const Store& store, const std::string& plan_name,
+                                  std::vector<Finished>& unstored, std::exception_ptr fatal,
+                                  Counted&& counted) {
+  std::vector<std::string> lost;
+  std::size_t kept = 0;
+  for (const Finished& d : unstored) {
+    try {
+      store_finished(store, plan_name, d);
+      counted(d);
+      ++kept;
+    } catch (...) {
+      lost.push_back(d.result.spec.key());
+    }
+  }
+  const std::string what = lost.empty()
+                               ? fmt::format("{} finished point(s) stored on a second attempt", kept)
+                               : fmt::format("finished point(s) NOT stored: {}", fmt::join(lost, ", "));
+  try {
+    std::rethrow_exception(fatal);
+  } catch (const std::system_error& e) {
+    throw std::system_error(e.code(), fmt::format("{}; the run stopped after the points in flight were "
+                                                  "stored ({})",
+                                                  e.what(), what));
+  }
+}
+
 }  // namespace
 
 PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& runner, const Store& store,
@@ -60,6 +125,7 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
   std::mutex mu;  // guards counts, fatal and on_event
   PoolCounts counts;
   std::exception_ptr fatal;
+  std::vector<Finished> unstored;  // finished points whose store write failed (guarded by mu)
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   const unsigned n = static_cast<unsigned>(std::min<std::size_t>(jobs, points.size()));
@@ -122,6 +188,7 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
       };
       const auto started = Clock::now();
       PointResult result;
+      result.spec = spec;
       std::string error;
       bool ok = false;
       try {
@@ -132,31 +199,25 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
       } catch (...) {
         error = "unknown exception";
       }
+      if (ok) {
+        result.spec = spec;  // the store identifies the point by the spec that was asked for
+        if (!(result.wall_seconds > 0)) result.wall_seconds = seconds_since(started);
+      }
+      Finished done{i, ok, std::move(result), std::move(error)};
       try {
-        if (ok) {
-          result.spec = spec;  // the store identifies the point by the spec that was asked for
-          if (!(result.wall_seconds > 0)) result.wall_seconds = seconds_since(started);
-          store.write_ok(result, plan_name);
-        } else {
-          store.write_failed(spec, plan_name, error);
-        }
-        store.clear_running(key);
+        store_finished(store, plan_name, done);
       } catch (...) {
+        // A store failure (e.g. ENOSPC) stops new points; the workers still busy finish and store theirs,
+        // and this point is tried once more when they are done (finish_unstored).
         std::lock_guard lock(mu);
         if (!fatal) fatal = std::current_exception();
         stop = true;
+        unstored.push_back(std::move(done));
         return;
       }
       std::lock_guard lock(mu);
       state[i] = kDone;
-      if (ok) {
-        cost.add(spec, result.wall_seconds);
-        ++counts.finished;
-        emit(event(RunEvent::Kind::finished, key, {}, 1.0));
-      } else {
-        ++counts.failed;
-        emit(event(RunEvent::Kind::failed, key, error, 1.0));
-      }
+      count_finished(done, counts, cost, emit);
     }
   };
 
@@ -166,7 +227,11 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
     std::vector<std::jthread> pool;
     for (unsigned w = 0; w < n; ++w) pool.emplace_back(work);
   }  // jthreads join here
-  if (fatal) std::rethrow_exception(fatal);
+  if (fatal)
+    finish_unstored(store, plan_name, unstored, fatal, [&](const Finished& d) {
+      state[d.index] = kDone;
+      count_finished(d, counts, cost, emit);
+    });
   return counts;
 }
 
@@ -214,9 +279,9 @@ void clear_old_markers(const Store& store, const Pending& pending) {
 }
 
 RunSummary run_local(const Plan& plan, const PointRunner& runner, const RunOptions& options) {
+  const StoreLock lock(plan.store, options.wait_for_store);
   const Store store(plan.store);
-  store.create();
-  store.remove_temporaries();
+  store.remove_temporaries(true);  // we hold the lock: no other run is writing
   Pending pending = pending_points(plan, store, options.retry_failed);
   clear_old_markers(store, pending);
   if (options.on_event) {

@@ -24,6 +24,7 @@ struct RunEvent {
     progress,   ///< the point runner reported progress (fraction, message = its status text)
     finished,   ///< a point finished and is stored
     failed,     ///< a point's runner threw; message is the error, recorded in the store
+    aborting,   ///< MPI: this rank is about to MPI_Abort every rank; message is the reason
   };
   Kind kind = Kind::started;
   std::string key;
@@ -38,9 +39,10 @@ struct RunEvent {
 };
 
 struct RunOptions {
-  unsigned jobs = 1;          ///< worker threads per process (per rank under MPI)
-  bool retry_failed = false;  ///< recompute points stored as failed
-  bool use_mpi = true;        ///< use MPI when the process was launched by mpirun/srun with > 1 rank
+  unsigned jobs = 1;            ///< worker threads per process (per rank under MPI)
+  bool retry_failed = false;    ///< recompute points stored as failed
+  bool use_mpi = true;          ///< use MPI when the process was launched by mpirun/srun with > 1 rank
+  bool wait_for_store = false;  ///< another run holds the store's lock: wait for it (else StoreBusy)
   /// Called for every event, serialised (never concurrently); must not throw.
   std::function<void(const RunEvent&)> on_event;
 };
@@ -57,9 +59,11 @@ struct RunSummary {
 };
 
 /// Run `points` (already filtered) with `jobs` threads, writing each to the store. Thread-safe use of
-/// `runner` is required when jobs > 1. Store I/O errors are fatal (rethrown after the workers stop);
-/// runner exceptions are recorded as failed points. Returns {finished, failed} counts. The ETA of the
-/// events comes from `cost` (timings of stored points, cost.hpp), updated with every point finished here;
+/// `runner` is required when jobs > 1. A store I/O error (e.g. ENOSPC) is fatal: no new point starts,
+/// the workers in flight finish and store their points, the point whose write failed is written once
+/// more, then the error is rethrown (std::system_error naming any finished point that could not be
+/// stored). Runner exceptions are recorded as failed points. Returns {finished, failed} counts. The ETA of
+/// the events comes from `cost` (timings of stored points, cost.hpp), updated with every point finished here;
 /// with no timing at all, from the mean time per point finished so far.
 struct PoolCounts {
   std::size_t finished = 0;
@@ -85,8 +89,9 @@ Pending pending_points(const Plan& plan, const Store& store, bool retry_failed);
 /// that are not pending (finished after the marker was written). Call before starting the pending points.
 void clear_old_markers(const Store& store, const Pending& pending);
 
-/// Local campaign: remove stale temporaries, run the pending points with options.jobs threads, assemble
-/// and write the table.
+/// Local campaign: take the store's lock (store_lock.hpp; StoreBusy if another run holds it, unless
+/// options.wait_for_store), remove the temporaries of dead writers, run the pending points with
+/// options.jobs threads, assemble and write the table.
 RunSummary run_local(const Plan& plan, const PointRunner& runner, const RunOptions& options);
 
 /// Number of ranks the launcher started, from the environment: OMPI_COMM_WORLD_SIZE (mpirun), PMI_SIZE or

@@ -288,6 +288,7 @@ fs::path Store::marker_file(const std::string& key) const {
 }
 
 void Store::write_atomic(const fs::path& target, const std::string& text, bool durable) const {
+  if (before_write) before_write(target);
   const fs::path tmp = dir_ / fmt::format(".{}{}{}-{}", target.filename().string(), temp_tag, host_name(),
                                           static_cast<long>(::getpid()));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -297,17 +298,33 @@ void Store::write_atomic(const fs::path& target, const std::string& text, bool d
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
+      const int err = errno;  // e.g. ENOSPC: leave no partial temporary behind
       ::close(fd);
+      ::unlink(tmp.c_str());
+      errno = err;
       throw_errno("cannot write", tmp);
     }
     done += static_cast<std::size_t>(n);
   }
   if (durable && ::fsync(fd) != 0) {
+    const int err = errno;
     ::close(fd);
+    ::unlink(tmp.c_str());
+    errno = err;
     throw_errno("cannot fsync", tmp);
   }
-  if (::close(fd) != 0) throw_errno("cannot close", tmp);
-  if (::rename(tmp.c_str(), target.c_str()) != 0) throw_errno("cannot rename onto", target);
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    errno = err;
+    throw_errno("cannot close", tmp);
+  }
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    errno = err;
+    throw_errno("cannot rename onto", target);
+  }
   if (durable) fsync_dir(dir_);
 }
 
@@ -400,14 +417,28 @@ std::vector<RunningMarker> Store::running() const {
   return out;
 }
 
-std::size_t Store::remove_temporaries() const {
+std::size_t Store::remove_temporaries(bool other_hosts) const {
+  const std::string here = host_name();
   std::size_t n = 0;
   std::error_code ec;
   std::vector<fs::path> doomed;
   for (const auto& entry : fs::directory_iterator(dir_, ec)) {
     const std::string name = entry.path().filename().string();
-    if (!name.empty() && name[0] == '.' && name.find(temp_tag) != std::string::npos)
-      doomed.push_back(entry.path());
+    const std::size_t tag = name.rfind(temp_tag);
+    if (name.empty() || name[0] != '.' || tag == std::string::npos) continue;
+    // .<file>.tmp-<host>-<pid>: the host may itself hold '-', the pid follows the last one.
+    const std::string owner = name.substr(tag + temp_tag.size());
+    const std::size_t dash = owner.rfind('-');
+    long pid = 0;
+    if (dash != std::string::npos) {
+      const char* b = owner.data() + dash + 1;
+      const auto [end, err] = std::from_chars(b, owner.data() + owner.size(), pid);
+      if (err != std::errc() || end != owner.data() + owner.size()) pid = 0;
+    }
+    const std::string host = dash == std::string::npos ? owner : owner.substr(0, dash);
+    const bool gone =
+        host == here ? (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) : other_hosts;
+    if (gone) doomed.push_back(entry.path());
   }
   for (const auto& p : doomed) n += fs::remove(p, ec) ? 1 : 0;
   return n;

@@ -5,6 +5,7 @@
 // <dir>/<key>.point       the finished point (status ok or failed), format below
 // <dir>/<key>.running     marker while a process works on the point: pid, host, start time (UTC)
 // <dir>/.<key>.point.tmp-<host>-<pid>   temporary, renamed onto <key>.point once complete and fsync'ed
+// <dir>/.lock             held (flock) by the one run working on the store (store_lock.hpp)
 //
 // Point file format (UTF-8 text, one record per line, numbers in shortest round-trip form):
 //   chanfrac-point 2
@@ -33,6 +34,7 @@
 // spec_hash differs from the plan's point is "foreign". Both are recomputed by `campaign run`.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -104,8 +106,15 @@ class Store {
   void clear_running(const std::string& key) const;
   /// All running markers in the directory.
   std::vector<RunningMarker> running() const;
-  /// Delete temporaries left by killed writers; returns how many.
-  std::size_t remove_temporaries() const;
+  /// Delete temporaries whose writer is gone, read from their names (.<file>.tmp-<host>-<pid>): those of
+  /// this host whose process no longer exists, and with `other_hosts` (the caller holds the store lock
+  /// and none of its own ranks has started writing) those of every other host. A live writer's
+  /// temporary is never touched. Returns how many were removed.
+  std::size_t remove_temporaries(bool other_hosts = false) const;
+
+  /// Test seam (fault injection): called with the target before every write; may throw, e.g. a
+  /// std::system_error(ENOSPC) to act as a full disk.
+  std::function<void(const std::filesystem::path&)> before_write;
 
  private:
   void write_atomic(const std::filesystem::path& target, const std::string& text, bool durable) const;

@@ -32,6 +32,7 @@ struct CampaignOptions {
   unsigned jobs = 1;
   bool retry_failed = false;
   bool no_mpi = false;
+  bool wait_for_store = false;
 };
 
 cp::Plan load(const CampaignOptions& o) {
@@ -66,6 +67,10 @@ class ProgressView {
     const std::string who = e.ranks > 1 ? fmt::format("[rank {}/{}] ", e.rank, e.ranks) : "";
     if (e.kind == K::recompute) {
       line(fmt::format("{}recomputing: {}", who, e.message));
+      return;
+    }
+    if (e.kind == K::aborting) {
+      line(fmt::format("chanfrac: {}stopping every MPI rank: {}", who, e.message));
       return;
     }
     if (e.kind == K::failed) failed_ += 1;
@@ -176,6 +181,8 @@ void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
   for (const auto& pm : a.per_mesh) {
     fmt::print("  {} (for {}): {}\n", pm.file.string(), pm.mesh, pm.shape);
   }
+  for (const auto& u : a.unreadable)
+    fmt::print("  unreadable point file (corrupt or foreign; `campaign run` recomputes it): {}\n", u);
   if (!a.missing_keys.empty()) {
     fmt::print("  missing: {} point(s), e.g. {} (run `chanfrac campaign run {}`)\n", a.missing_keys.size(),
                a.missing_keys.front(), plan.source);
@@ -189,6 +196,7 @@ void run_run(const CampaignOptions& o) {
   cp::RunOptions ro{.jobs = o.jobs,
                     .retry_failed = o.retry_failed,
                     .use_mpi = !o.no_mpi,
+                    .wait_for_store = o.wait_for_store,
                     .on_event = [view](const cp::RunEvent& e) { (*view)(e); }};
   const cp::RunSummary s = cp::run_campaign(plan, cp::channel_cell_runner(plan), ro);
   view->finish();
@@ -250,6 +258,7 @@ void run_assemble(const CampaignOptions& o) {
 
 void run_list(const CampaignOptions& o) {
   const cp::Plan plan = load(o);
+  (void)cp::channel_cell_runner(plan);  // the checks `campaign run` makes: a plan list accepts, run accepts
   for (const auto& p : cp::expand(plan)) fmt::print("{}\n", p.key());
   fmt::print(stderr, "{} points, {} stages each\n", plan.point_count(), plan.stages_Pa.size());
 }
@@ -276,6 +285,8 @@ void setup_campaign(CLI::App& app) {
       "--out", opt->out,
       "Table file (overrides the plan's `output`; a trimmed plan's full grid goes to T-grid.h5 beside it)");
   run->add_flag("--retry-failed", opt->retry_failed, "Recompute points stored as failed");
+  run->add_flag("--wait", opt->wait_for_store,
+                "If another run holds the store's lock, wait for it to finish instead of refusing (exit 4)");
   run->add_flag("--no-mpi", opt->no_mpi, "Ignore an MPI launch environment and run locally");
   run->callback([opt] { run_run(*opt); });
 

@@ -21,6 +21,7 @@
 #include "cli/json.hpp"
 #include "commands.hpp"
 #include "dem_engine/material_file.hpp"
+#include "dem_engine/resource_estimate.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/vtk.hpp"
 #include "toml_reader.hpp"
@@ -33,6 +34,7 @@ struct DemCellOptions {
   std::string out;
   bool vtk = false;
   int threads = -1;  ///< -1 = from the config
+  double max_memory_GB = dem::ResourceLimits{}.max_memory_bytes / (1ULL << 30);
 };
 
 /// The shared checked reader (ranges (lo, hi]) plus the stress-stage list of the cell config.
@@ -84,8 +86,8 @@ dem::ChannelCellSpec read_config(const std::string& path) {
                "rock", "loading", "pack"});
   dem::ChannelCellSpec s;
   const toml::table* top = &root;
-  if (const auto v = c.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
-  if (const auto v = c.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
+  if (const auto v = c.whole_number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
+  if (const auto v = c.whole_number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
 
   // Materials: a material file (paper Tables 1 and 2), path relative to the config file.
   const auto set = dem::load_materials(c.material_file());
@@ -115,7 +117,7 @@ dem::ChannelCellSpec read_config(const std::string& path) {
         {"radius_mm", "plate_layers", "fit_to_cell", "contact_modulus_GPa", "modulus_GPa", "E_per_Ec"});
   }
   if (const auto v = c.number(rock, "rock.", "radius_mm", 0.0, 100.0)) s.rock_radius = *v * 1e-3;
-  if (const auto v = c.number(rock, "rock.", "plate_layers", 1.0, 100.0))
+  if (const auto v = c.whole_number(rock, "rock.", "plate_layers", 1.0, 100.0))
     s.plate_layers = static_cast<int>(*v);
   if (const auto v = c.boolean(rock, "rock.", "fit_to_cell")) s.fit_rock_to_cell = *v;
   const auto ec = c.number(rock, "rock.", "contact_modulus_GPa", 0.0, 1e4);
@@ -143,10 +145,10 @@ dem::ChannelCellSpec read_config(const std::string& path) {
   if (const auto v = c.number(load, "loading.", "servo_tolerance", 0.0, 0.5)) s.servo_tolerance = *v;
   if (const auto v = c.number(load, "loading.", "unbalanced_threshold", 0.0, 1.0))
     s.unbalanced_threshold = *v;
-  if (const auto v = c.number(load, "loading.", "max_steps_per_stage", 0.0, 1e12)) {
+  if (const auto v = c.whole_number(load, "loading.", "max_steps_per_stage", 0.0, 1e12)) {
     s.max_steps_per_stage = static_cast<std::size_t>(*v);
   }
-  if (const auto v = c.number(load, "loading.", "check_interval", 0.0, 1e9))
+  if (const auto v = c.whole_number(load, "loading.", "check_interval", 0.0, 1e9))
     s.check_interval = static_cast<std::size_t>(*v);
   if (const auto v = c.number(load, "loading.", "servo_relaxation", 0.0, 1.0)) s.servo_relaxation = *v;
   if (const auto v = c.number(load, "loading.", "platen_max_speed_m_s", 0.0, 1e3)) s.platen_max_speed = *v;
@@ -158,13 +160,13 @@ dem::ChannelCellSpec read_config(const std::string& path) {
   if (pack != nullptr) {
     c.only_keys(*pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
   }
-  if (const auto v = c.number(pack, "pack.", "growth_stages", 0.0, 1e4))
+  if (const auto v = c.whole_number(pack, "pack.", "growth_stages", 0.0, 1e4))
     s.pack_growth_stages = static_cast<int>(*v);
   if (const auto v = c.number(pack, "pack.", "relax_ratio", 0.0, 1.0)) s.pack_relax_ratio = *v;
-  if (const auto v = c.number(pack, "pack.", "max_steps_per_stage", 0.0, 1e12)) {
+  if (const auto v = c.whole_number(pack, "pack.", "max_steps_per_stage", 0.0, 1e12)) {
     s.pack_max_steps_per_stage = static_cast<std::size_t>(*v);
   }
-  if (const auto v = c.number(pack, "pack.", "max_final_steps", 0.0, 1e12)) {
+  if (const auto v = c.whole_number(pack, "pack.", "max_final_steps", 0.0, 1e12)) {
     s.pack_max_final_steps = static_cast<std::size_t>(*v);
   }
   return s;
@@ -270,6 +272,7 @@ void run_dem_cell(const DemCellOptions& o) {
     }
     ++snapshot;
   };
+  dem::check_resources(spec, {.max_memory_bytes = o.max_memory_GB * (1ULL << 30)}, "--max-memory-GB");
   const dem::ChannelCellResult r = dem::run_channel_cell(spec, progress);
   fmt::print("cell side l = {:.4f} mm (lattice a = {:.4f} mm, rock R = {:.4f} mm{}), tau actual = {:.4f}\n",
              mm(r.cell_side), mm(r.lattice_constant), mm(r.rock_radius),
@@ -305,6 +308,9 @@ void setup_dem_cell(CLI::App& dem) {
   sub->add_option("--threads", opt->threads,
                   "OpenMP threads (overrides the config; results do not depend on it)")
       ->check(CLI::Range(0, 256));
+  sub->add_option("--max-memory-GB", opt->max_memory_GB,
+                  "Refuse a cell whose estimated memory exceeds this (dem_engine/resource_estimate.hpp)")
+      ->check(CLI::PositiveNumber);
   sub->callback([opt]() { run_dem_cell(*opt); });
 }
 

@@ -66,8 +66,8 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
               {"seed", "threads", "materials", "proppant_material", "pillar", "proppant", "loading", "pack"});
   dem::PillarSpec s;
   const toml::table* top = &root;
-  if (const auto v = r.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
-  if (const auto v = r.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
+  if (const auto v = r.whole_number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
+  if (const auto v = r.whole_number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
   const auto set = dem::load_materials(r.material_file());
   s.proppant = dem::find_material(set, r.string(top, "proppant_material").value_or("proppant"));
 
@@ -112,7 +112,7 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   if (const auto v = r.number(load, "loading.", "max_strain", 1e-4, 0.94)) s.max_strain = *v;
   if (const auto v = r.number(load, "loading.", "strain_rate_per_s", 1e-6, 1e6)) s.strain_rate = *v;
   if (const auto v = r.number(load, "loading.", "platen_friction", 0.0, 10.0)) s.platen_friction = *v;
-  if (const auto v = r.number(load, "loading.", "sample_interval", 1.0, 1e9)) {
+  if (const auto v = r.whole_number(load, "loading.", "sample_interval", 1.0, 1e9)) {
     s.sample_interval = static_cast<std::size_t>(*v);
   }
   if (const auto v = r.number(load, "loading.", "damping", 0.0, 0.99)) s.damping = *v;
@@ -126,13 +126,13 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   const toml::table* pack = r.section("pack");
   if (pack != nullptr)
     r.only_keys(*pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
-  if (const auto v = r.number(pack, "pack.", "growth_stages", 1.0, 1e4))
+  if (const auto v = r.whole_number(pack, "pack.", "growth_stages", 1.0, 1e4))
     s.pack_growth_stages = static_cast<int>(*v);
   if (const auto v = r.number(pack, "pack.", "relax_ratio", 1e-12, 1.0)) s.pack_relax_ratio = *v;
-  if (const auto v = r.number(pack, "pack.", "max_steps_per_stage", 1.0, 1e12)) {
+  if (const auto v = r.whole_number(pack, "pack.", "max_steps_per_stage", 1.0, 1e12)) {
     s.pack_max_steps_per_stage = static_cast<std::size_t>(*v);
   }
-  if (const auto v = r.number(pack, "pack.", "max_final_steps", 1.0, 1e12)) {
+  if (const auto v = r.whole_number(pack, "pack.", "max_final_steps", 1.0, 1e12)) {
     s.pack_max_final_steps = static_cast<std::size_t>(*v);
   }
   s.strain_rate *= o.rate_factor;

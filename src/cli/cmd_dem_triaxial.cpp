@@ -50,8 +50,8 @@ LoadedTriaxial read_triaxial_config(const std::string& path) {
   LoadedTriaxial out;
   dem::TriaxialSpec& s = out.spec;
   const toml::table* top = &root;
-  if (const auto v = c.number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
-  if (const auto v = c.number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
+  if (const auto v = c.whole_number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
+  if (const auto v = c.whole_number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
   out.material_path = c.material_file();
   out.materials = dem::load_materials(out.material_path);
   out.rock_name = c.string(top, "rock_material").value_or("rock");
@@ -82,12 +82,12 @@ LoadedTriaxial read_triaxial_config(const std::string& path) {
   if (const auto v = c.number(load, "loading.", "max_strain", 1e-6, 0.49)) s.max_strain = *v;
   if (const auto v = c.number(load, "loading.", "stop_fraction", 0.01, 0.99)) s.stop_fraction = *v;
   if (const auto v = c.number(load, "loading.", "platen_friction", 0.0, 10.0)) s.platen_friction = *v;
-  if (const auto v = c.number(load, "loading.", "lateral_walls", 8.0, 360.0))
+  if (const auto v = c.whole_number(load, "loading.", "lateral_walls", 8.0, 360.0))
     s.lateral_walls = static_cast<int>(*v);
-  if (const auto v = c.number(load, "loading.", "sample_interval", 1.0, 1e9)) {
+  if (const auto v = c.whole_number(load, "loading.", "sample_interval", 1.0, 1e9)) {
     s.sample_interval = static_cast<std::size_t>(*v);
   }
-  if (const auto v = c.number(load, "loading.", "max_consolidation_steps", 1.0, 1e12)) {
+  if (const auto v = c.whole_number(load, "loading.", "max_consolidation_steps", 1.0, 1e12)) {
     s.max_consolidation_steps = static_cast<std::size_t>(*v);
   }
   if (const auto v = c.number(load, "loading.", "damping", 0.0, 0.99)) s.damping = *v;

@@ -15,6 +15,7 @@
 #include <system_error>
 #include <vector>
 
+#include "campaign/table_check.hpp"
 #include "cli/json.hpp"
 #include "commands.hpp"
 #include "design/design.hpp"
@@ -350,7 +351,7 @@ void run_design(const DesignOptions& o) {
   const fs::path table_file = resolve_table(o);
   std::optional<surrogate::Surrogate> s;
   try {
-    s.emplace(surrogate::read_table(table_file));
+    s.emplace(campaign::read_checked_table(table_file));
   } catch (const std::exception& e) {
     throw UserError{fmt::format("cannot use response table (corrupt or wrong schema): {}\n{}", e.what(),
                                 make_table_hint)};

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/table_check.hpp"
 #include "commands.hpp"
 #include "report/report.hpp"
 #include "surrogate/interpolator.hpp"
@@ -43,7 +44,7 @@ void run_report(const ReportOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   surrogate::Table table;
   try {
-    table = surrogate::read_table(o.table);
+    table = campaign::read_checked_table(o.table);
   } catch (const surrogate::TableError& e) {
     throw UserError{e.what()};
   }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/table_check.hpp"
 #include "cli/json.hpp"
 #include "commands.hpp"
 #include "model/units.hpp"
@@ -168,7 +169,9 @@ void print_text(const TableInfoOptions& o, const sg::Table& t, const Summary& s)
     fmt::print("  {:<18} {}\n", label, value);
   };
   fmt::print("chanfrac response table {}\n", o.file);
-  row("schema version", fmt::format("{}", sg::schema_version));
+  row("schema version", fmt::format("{}", p.schema_version));
+  row("integrity", p.checksummed ? "every dataset's checksum verified (Fletcher-32)"
+                                 : fmt::format("not checked (schema {} has no checksums)", p.schema_version));
   row("generator", fmt::format("{} (git {})", p.generator_version, p.git_commit));
   row("created (UTC)", p.created_utc);
   row("rock model", p.rock_model);
@@ -216,7 +219,7 @@ void run_table_info(const TableInfoOptions& o) {
   }
   sg::Table t;
   try {
-    t = sg::read_table(o.file);
+    t = chanfrac::campaign::read_checked_table(o.file);
   } catch (const sg::TableError& e) {
     throw UserError{fmt::format("cannot use table: {}", e.what())};
   }

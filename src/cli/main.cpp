@@ -1,9 +1,14 @@
 // chanfrac: channel-fracturing design tool. Wires the subcommands; maps exceptions to exit codes:
-// 0 ok, 1 a result with problems (e.g. some wells rejected), 2 bad input, 3 internal error.
+// 0 ok, 1 a result with problems (e.g. some wells rejected), 2 bad input (std::invalid_argument, e.g. a
+// corrupt table: surrogate::TableError), 3 internal error, 4 the environment failed (std::system_error:
+// disk full, no permission, the store locked by another run; std::bad_alloc: out of memory).
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <new>
+#include <stdexcept>
+#include <system_error>
 
 #include "chanfrac_version.hpp"
 #include "commands.hpp"
@@ -30,6 +35,12 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "chanfrac: {}\n", e.what());
     return 2;
+  } catch (const std::system_error& e) {
+    fmt::print(stderr, "chanfrac: environment error: {}\n", e.what());
+    return 4;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "chanfrac: environment error: out of memory\n");
+    return 4;
   } catch (const std::exception& e) {
     fmt::print(stderr, "chanfrac: error: {}\n", e.what());
     return 3;

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 #include <toml++/toml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
@@ -66,6 +67,16 @@ class TomlReader {
       if (!(v >= lo && v <= hi))
         fail(*n, name, fmt::format("= {} is outside the allowed range [{}, {}]", v, lo, hi));
     }
+    return v;
+  }
+
+  /// As number(), and the value must be a whole number: a count, a seed or a step limit is never
+  /// truncated ("seed = 1.5" is an error, not seed 1).
+  [[nodiscard]] std::optional<double> whole_number(const toml::table* t, const std::string& prefix,
+                                                   std::string_view key, double lo, double hi) const {
+    const std::optional<double> v = number(t, prefix, key, lo, hi);
+    if (v && *v != std::floor(*v))
+      fail(*t->get(key), prefix + std::string(key), fmt::format("= {} must be a whole number", *v));
     return v;
   }
 

@@ -7,13 +7,14 @@ add_executable(campaign_driver campaign_driver.cpp)
 target_link_libraries(campaign_driver PRIVATE campaign_fake campaign chanfrac_warnings chanfrac_options)
 
 chanfrac_add_test(test_campaign SOURCES test_plan.cpp test_store.cpp test_runner.cpp test_resume.cpp test_channel_point.cpp test_cost.cpp
+                  test_store_lock.cpp test_table_check.cpp test_resources.cpp
                   LIBS campaign campaign_fake model surrogate)
 target_compile_definitions(test_campaign PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>"
                            CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_campaign campaign_driver)
 
 # The CLI end to end (needs the chanfrac executable; points come from campaign_driver).
-chanfrac_add_test(test_campaign_cli SOURCES test_cli_campaign.cpp LIBS surrogate)
+chanfrac_add_test(test_campaign_cli SOURCES test_cli_campaign.cpp test_robustness_cli.cpp LIBS surrogate)
 target_compile_definitions(test_campaign_cli PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>")
 add_dependencies(test_campaign_cli campaign_driver chanfrac)
 

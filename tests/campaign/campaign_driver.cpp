@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <system_error>
 
 #include "campaign/plan.hpp"
 #include "campaign/runner.hpp"
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("unknown flag " + flag);
     }
     ro.on_event = [](const campaign::RunEvent& e) {
+      if (e.kind == campaign::RunEvent::Kind::aborting)
+        std::fprintf(stderr, "aborting: %s\n", e.message.c_str());
       if (e.kind == campaign::RunEvent::Kind::finished || e.kind == campaign::RunEvent::Kind::failed) {
         std::printf("rank %d/%d: %zu/%zu %s\n", e.rank, e.ranks, e.done, e.todo, e.key.c_str());
       }
@@ -50,6 +53,9 @@ int main(int argc, char** argv) {
                   s.already_done, s.computed, s.failed, s.ranks, s.assembly.valid_nodes, s.assembly.nodes);
     }
     return 0;
+  } catch (const std::system_error& e) {
+    std::fprintf(stderr, "campaign_driver: %s\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "campaign_driver: %s\n", e.what());
     return 3;

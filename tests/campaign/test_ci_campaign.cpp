@@ -122,10 +122,18 @@ TEST_CASE("ci plan: campaign -> table -> design, 2 MPI ranks = 1 rank, SIGKILL +
     const pid_t pid = testing::spawn({exe, "campaign", "run", ci_plan, "--store", store.string(), "--out",
                                       (dir / "kill.h5").string(), "--jobs", "1"},
                                      dir / "kill1.txt");
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (testing::stored_keys(store).empty() && std::chrono::steady_clock::now() < deadline) {
+    // Wait on the event (the first point file appears, or the run ends), not on a wall-clock budget: a
+    // loaded machine may take minutes for the first point; ctest's timeout is the only limit.
+    int status = 0;
+    bool exited = false;
+    while (testing::stored_keys(store).empty()) {
+      if (::waitpid(pid, &status, WNOHANG) == pid) {
+        exited = true;
+        break;
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
+    REQUIRE_MESSAGE(!exited, read_file(dir / "kill1.txt"));
     ::kill(pid, SIGKILL);
     REQUIRE(testing::wait_child(pid) == 128 + SIGKILL);
     const auto finished = testing::stored_keys(store);
@@ -141,7 +149,8 @@ TEST_CASE("ci plan: campaign -> table -> design, 2 MPI ranks = 1 rank, SIGKILL +
     CHECK(resumed.text.find("1 computed, 0 failed") != std::string::npos);
     CHECK(read_file(first) == before);  // not recomputed: same bytes, same finish time
     CHECK(testing::stored_keys(store).size() == 2);
-    for (const auto& e : fs::directory_iterator(store)) CHECK(e.path().extension() == ".point");
+    for (const auto& e : fs::directory_iterator(store))
+      CHECK((e.path().extension() == ".point" || e.path().filename() == ".lock"));
     CHECK(testing::table_difference(table(dir / "kill.h5"), t_ref).empty());
   }
 }

@@ -71,8 +71,9 @@ TEST_CASE("a campaign killed mid-run resumes without recomputing finished points
   CHECK(recomputed.size() == 24 - finished.size());
   CHECK(std::set<std::string>(recomputed.begin(), recomputed.end()).size() == recomputed.size());
   CHECK(testing::stored_keys(p.store).size() == 24);
-  // No marker or temporary is left behind.
-  for (const auto& e : fs::directory_iterator(p.store)) CHECK(e.path().extension() == ".point");
+  // No marker or temporary is left behind (.lock is the store's lock file, store_lock.hpp).
+  for (const auto& e : fs::directory_iterator(p.store))
+    CHECK((e.path().extension() == ".point" || e.path().filename() == ".lock"));
 
   CHECK(testing::table_difference(table_of(plan), table_of(ref_plan)).empty());
 }

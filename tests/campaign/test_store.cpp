@@ -179,7 +179,9 @@ TEST_CASE("running markers carry pid and host; a dead process's marker is stale"
   store.clear_running("alive");
   CHECK(store.running().size() == 1);
 
+  // Another host's temporary: kept unless the caller holds the store lock (test_store_lock.cpp).
   testing::write_file(dir / ".x.point.tmp-h-1", "partial");
-  CHECK(store.remove_temporaries() == 1);
+  CHECK(store.remove_temporaries() == 0);
+  CHECK(store.remove_temporaries(true) == 1);
   CHECK_FALSE(std::filesystem::exists(dir / ".x.point.tmp-h-1"));
 }
