@@ -14,6 +14,7 @@ option(CHANFRAC_WERROR "Treat warnings as errors" OFF)
 option(CHANFRAC_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(CHANFRAC_WITH_MPI "Build the MPI campaign runner" ON)
 option(CHANFRAC_BUILD_TESTS "Build the doctest unit tests" ON)
+option(CHANFRAC_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; preset fuzz)" OFF)
 option(CHANFRAC_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
 
 include(cmake/warnings.cmake)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs every Debian package chanfrac needs (build, tests, report, MPI campaign) and builds it.
-# Usage: tools/setup.sh [preset]   (preset: release (default), ci, dev, asan-ubsan)
+# Usage: tools/setup.sh [preset]   (preset: release (default), ci, dev, asan-ubsan, fuzz)
 # Debian 12. Runs as root or with sudo. Nothing is downloaded from outside Debian's archive.
 set -euo pipefail
 preset=${1:-release}
@@ -8,6 +8,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 packages=(build-essential cmake ninja-build pkg-config git
   libnlopt-cxx-dev libeigen3-dev libgsl-dev libhdf5-dev libcli11-dev libfmt-dev doctest-dev
   libtomlplusplus-dev libopenmpi-dev openmpi-bin gnuplot-nox)
+# The fuzz preset (tests/fuzz, libFuzzer) needs clang with its runtime and OpenMP; no other preset does.
+if [ "$preset" = fuzz ]; then packages+=(clang libclang-rt-14-dev libomp-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets (tests/fuzz) on their committed corpora: tools/fuzz.sh [RUNS] [TARGET...]
+# (default 1000000 runs each, targets wells table plan). Needs the fuzz preset:
+#   tools/setup.sh fuzz      (or: cmake --preset fuzz && cmake --build --preset fuzz)
+# New inputs that raise coverage go to build/fuzz/corpus-<target>/ (not the committed corpus); a crash
+# writes crash-* in the working directory: add it to tests/fuzz/corpus/<target>/ with the fix.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+runs=${1:-1000000}
+shift || true
+targets=("$@")
+((${#targets[@]})) || targets=(wells table plan)
+for t in "${targets[@]}"; do
+  out="$here/build/fuzz/corpus-$t"
+  mkdir -p "$out"
+  echo "fuzz_$t: $runs runs"
+  "$here/build/fuzz/tests/fuzz/fuzz_$t" -runs="$runs" -max_len=65536 -print_final_stats=1 \
+    "$out" "$here/tests/fuzz/corpus/$t" 2>&1 | grep -E '^(stat::|#[0-9]+ *DONE|==[0-9]+==ERROR|SUMMARY)' || true
+done
