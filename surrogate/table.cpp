@@ -225,6 +225,19 @@ void validate(const Table& t) {
   for (std::size_t k = 0; k < n; ++k) {
     if (!t.valid[k]) continue;
     for (std::size_t fi = 0; fi < field_count; ++fi) {
+      check_node_value(a, k, field_info[fi].name, t.values[fi][k], "finite", true);
+      check_node_value(a, k, std::string(field_info[fi].name) + "_spread", t.spread[fi][k], "finite", true);
+    }
+  }
+}
+
+void validate_response(const Table& t) {
+  validate(t);
+  const Axes& a = t.axes;
+  const std::size_t n = a.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!t.valid[k]) continue;
+    for (std::size_t fi = 0; fi < field_count; ++fi) {
       const auto f = static_cast<Field>(fi);
       check_node_value(a, k, field_info[fi].name, t.values[fi][k], field_allowed(f),
                        field_value_allowed(f, t.values[fi][k]));

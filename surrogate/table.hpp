@@ -107,9 +107,14 @@ bool field_value_allowed(Field f, double v);
 /// sigma 50 MPa)".
 std::string node_text(const Axes& a, std::size_t flat);
 
-/// Check axes are non-empty and strictly increasing, sizes match, and at every valid node: every value
-/// and spread finite and allowed (field_allowed), at least one seed. Throws std::invalid_argument naming
-/// the axis or field, the node (node_text), the value and the allowed range.
+/// Check axes are non-empty and strictly increasing, sizes match, values and spreads finite where valid.
+/// Throws std::invalid_argument naming the axis or field, the node (node_text) and the value. The
+/// structural check every table passes (the interpolator's too, whatever its numbers mean).
 void validate(const Table& t);
+
+/// validate(), and at every valid node the physical rules of a response table: each value inside its
+/// field's allowed range (field_allowed), spreads >= 0, at least one seed. What write_table and read_table
+/// enforce. Throws std::invalid_argument naming the field, the node, the value and the allowed range.
+void validate_response(const Table& t);
 
 }  // namespace chanfrac::surrogate

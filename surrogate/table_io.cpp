@@ -176,7 +176,7 @@ std::string detail::hdf5_detail(const H5::Exception& e) {
 }
 
 void write_table(const fs::path& file, const Table& table) {
-  validate(table);
+  validate_response(table);
   H5::Exception::dontPrint();
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();

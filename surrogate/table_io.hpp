@@ -34,8 +34,8 @@ class TableError : public std::invalid_argument {
 
 /// Write atomically (temporary file in the same folder, then rename): a reader never sees a partial
 /// table. An empty provenance.created_utc is filled with the current UTC time. Throws
-/// std::invalid_argument if validate(table) fails, std::system_error (an environment problem: no such
-/// folder, no permission, disk full) if the file cannot be written.
+/// std::invalid_argument if validate_response(table) fails, std::system_error (an environment problem: no
+/// such folder, no permission, disk full) if the file cannot be written.
 void write_table(const std::filesystem::path& file, const Table& table);
 
 /// Read and validate. Throws TableError "<file>: <dataset or attribute>: <problem>" for: a missing or
@@ -43,8 +43,8 @@ void write_table(const std::filesystem::path& file, const Table& table);
 /// [oldest_schema_version, schema_version], a schema-2 dataset without its checksum, a missing dataset or
 /// attribute, missing or wrong units, a declared size above the reader's limits (checked before any
 /// allocation: 100000 entries per axis, 10^7 nodes), a shape that does not match the axes, an axis not
-/// strictly increasing, or a value at a valid node outside its allowed range (validate()). Schema 1 files
-/// (no checksums) are read without the integrity check; Provenance::checksummed says which.
+/// strictly increasing, or a value at a valid node outside its allowed range (validate_response()). Schema 1
+/// files (no checksums) are read without the integrity check; Provenance::checksummed says which.
 Table read_table(const std::filesystem::path& file);
 
 }  // namespace chanfrac::surrogate

@@ -1,7 +1,7 @@
 // HDF5 reader of the response table (table_io.hpp). Every size is checked on the declared extents
 // before anything is allocated (table_hdf5.hpp limits); schema 2 files must carry the Fletcher-32
 // filter on every dataset, and HDF5 verifies it on every read; the values are then checked by
-// validate() (every valid node inside its field's allowed range).
+// validate_response() (every valid node inside its field's allowed range).
 #include <H5Cpp.h>
 
 #include <algorithm>
@@ -299,7 +299,7 @@ Table read_table(const fs::path& file) {
            " (" + why + ")");
   }
   try {
-    validate(t);
+    validate_response(t);
   } catch (const std::invalid_argument& e) {
     throw TableError(file.string() + ": " + dataset_of(e.what()) + e.what());
   }

@@ -47,7 +47,12 @@ fs::path ci_plan_with(const fs::path& dir, const std::string& key, const std::st
   } else {
     text += "\n" + key + " = " + value + "\n";
   }
-  if (!top.empty()) text.insert(text.find("\n[meshes."), "\n" + top + "\n");
+  // The copy lives in a scratch folder: point it at the repository's material file unless `top` names one.
+  const std::string materials =
+      top.find("materials") != std::string::npos
+          ? top
+          : top + "\nmaterials = \"" + std::string(CHANFRAC_SOURCE_DIR) + "/data/materials/paper.mat\"";
+  text.insert(text.find("\n[meshes."), "\n" + materials + "\n");
   const fs::path p = dir / "plan.toml";
   write_file(p, text);
   return p;
