@@ -14,6 +14,8 @@ for t in "${targets[@]}"; do
   out="$here/build/fuzz/corpus-$t"
   mkdir -p "$out"
   echo "fuzz_$t: $runs runs"
-  "$here/build/fuzz/tests/fuzz/fuzz_$t" -runs="$runs" -max_len=65536 -print_final_stats=1 \
+  # libhdf5 leaks on some corrupted files (its own error path, see README): leaks are not checked there.
+  extra=(); [ "$t" = table ] && extra=(-detect_leaks=0)
+  "$here/build/fuzz/tests/fuzz/fuzz_$t" "${extra[@]}" -runs="$runs" -max_len=65536 -print_final_stats=1 \
     "$out" "$here/tests/fuzz/corpus/$t" 2>&1 | grep -E '^(stat::|#[0-9]+ *DONE|==[0-9]+==ERROR|SUMMARY)' || true
 done
