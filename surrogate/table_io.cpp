@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <exception>
 #include <fstream>
 #include <string>
 #include <system_error>
@@ -106,6 +107,14 @@ void write_field(H5::Group& g, const std::string& name, const H5::PredType& file
   write_units(ds, units);
 }
 
+/// The DEM-size provenance (grain-size reading, initial pillar height): see table_io.hpp.
+void write_dem_provenance(H5::Group& root, const Provenance& p) {
+  write_string_attr(root, "grain_size", p.grain_size);
+  H5::Attribute a =
+      root.createAttribute("initial_pillar_height_m", H5::PredType::IEEE_F64LE, H5::DataSpace(H5S_SCALAR));
+  a.write(H5::PredType::NATIVE_DOUBLE, &p.initial_pillar_height_m);
+}
+
 void write_contents(H5::H5File& f, const Table& t) {
   H5::Group root = f.openGroup("/");
   {
@@ -121,6 +130,7 @@ void write_contents(H5::H5File& f, const Table& t) {
   write_string_attr(root, "plan", p.plan_text);
   write_string_attr(root, "rock_model", p.rock_model);
   write_string_attr(root, "geometry", p.geometry);
+  write_dem_provenance(root, p);
 
   const Axes& a = t.axes;
   H5::Group axes = f.createGroup("/axes");

@@ -16,6 +16,12 @@
 // (checksummed superblock, object headers and chunk indexes) and string attributes are fixed-length
 // (kept in the checksummed object header). Schema 1 (the same layout, contiguous axes, no checksums) is
 // still read, without the integrity check; Provenance::checksummed and `table info` say which.
+//       created_utc (ISO 8601), plan (the campaign plan text), rock_model, geometry, grain_size
+//       ("paper-radius" or "sieve-diameter"), and initial_pillar_height_m (float64, the DEM pillar's h0)
+//   Older tables lack the last two, and read_table fills them in by these rules (the one place they
+//   live): grain_size absent ⇒ "paper-radius" (every such table was made so); initial_pillar_height_m
+//   absent ⇒ the plan text's `pillar_height_mm = X` line ([resolution]) if it has one, else 6 mm
+//   (unrecorded_pillar_height_m); Provenance::initial_pillar_height_source says which.
 // Every axis is strictly increasing (mesh by d_ave). Values at invalid nodes are NaN and ignored.
 #include <filesystem>
 #include <stdexcept>
@@ -46,5 +52,9 @@ void write_table(const std::filesystem::path& file, const Table& table);
 /// strictly increasing, or a value at a valid node outside its allowed range (validate_response()). Schema 1
 /// files (no checksums) are read without the integrity check; Provenance::checksummed says which.
 Table read_table(const std::filesystem::path& file);
+
+/// The `pillar_height_mm = X` line of a plan text in m, NaN if it has none (the rule read_table applies to
+/// tables without initial_pillar_height_m).
+double pillar_height_from_plan_text_m(const std::string& plan_text);
 
 }  // namespace chanfrac::surrogate

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <string>
 #include <system_error>
@@ -173,6 +175,54 @@ class Reader {
   bool checksums_ = false;
 };
 
+/// `pillar_height_mm = X` on a line of the plan text (the [resolution] key), in m; NaN if none.
+double plan_pillar_height(const std::string& plan) {
+  std::size_t at = 0;
+  while (at < plan.size()) {
+    const std::size_t end = std::min(plan.find('\n', at), plan.size());
+    const std::string line = plan.substr(at, end - at);
+    at = end + 1;
+    const std::size_t k = line.find_first_not_of(" \t");
+    if (k == std::string::npos || line.compare(k, 16, "pillar_height_mm") != 0) continue;
+    const std::size_t eq = line.find_first_not_of(" \t", k + 16);
+    if (eq == std::string::npos || line[eq] != '=') continue;
+    try {
+      return std::stod(line.substr(eq + 1)) * 1e-3;
+    } catch (const std::exception&) {
+      return std::nan("");
+    }
+  }
+  return std::nan("");
+}
+
+/// Reads grain_size and initial_pillar_height_m, applying the rules for tables without them (header).
+void read_dem_provenance(Reader& r, const H5::Group& root, Provenance& p) {
+  r.at("root");
+  p.grain_size = root.attrExists("grain_size") ? r.string_attr(root, "grain_size") : "paper-radius";
+  if (root.attrExists("initial_pillar_height_m")) {
+    r.at("attribute /initial_pillar_height_m");
+    H5::Attribute a = root.openAttribute("initial_pillar_height_m");
+    if (a.getTypeClass() != H5T_FLOAT || a.getSpace().getSimpleExtentNpoints() != 1)
+      r.fail("not a scalar float");
+    a.read(H5::PredType::NATIVE_DOUBLE, &p.initial_pillar_height_m);
+    if (!(p.initial_pillar_height_m > 0.0 && std::isfinite(p.initial_pillar_height_m)))
+      r.fail("value " + std::to_string(p.initial_pillar_height_m) +
+             " is outside the allowed range (0, inf) m");
+    p.initial_pillar_height_source = "table attribute initial_pillar_height_m";
+    return;
+  }
+  const double from_plan = plan_pillar_height(p.plan_text);
+  if (from_plan > 0.0) {
+    p.initial_pillar_height_m = from_plan;
+    p.initial_pillar_height_source = "not recorded; resolution.pillar_height_mm of the plan text";
+  } else {
+    p.initial_pillar_height_m = unrecorded_pillar_height_m;
+    p.initial_pillar_height_source =
+        "not recorded; 6 mm, the channel cell's pillar height when the table was made (its plan sets no "
+        "pillar_height_mm)";
+  }
+}
+
 /// The schema version attribute; sets whether checksums are required.
 int read_schema(Reader& r, const H5::Group& root) {
   r.at("attribute /schema_version");
@@ -240,6 +290,7 @@ Table read_contents(Reader& r, const H5::H5File& f) {
   const H5::Group root = f.openGroup("/");
   const int version = read_schema(r, root);
   t.provenance = read_provenance(r, root);
+  read_dem_provenance(r, root, t.provenance);
   t.provenance.schema_version = version;
   t.provenance.checksummed = version >= 2;
   t.axes = read_axes(r, f);
@@ -305,5 +356,7 @@ Table read_table(const fs::path& file) {
   }
   return t;
 }
+
+double pillar_height_from_plan_text_m(const std::string& plan_text) { return plan_pillar_height(plan_text); }
 
 }  // namespace chanfrac::surrogate

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "campaign/plan.hpp"
-#include "model/conductivity.hpp"
+#include "model/mesh.hpp"
 #include "surrogate/table_io.hpp"
 
 namespace chanfrac::campaign {
@@ -93,14 +93,14 @@ void check_plan(const surrogate::Table& t, const std::filesystem::path& file) {
 }  // namespace
 
 bool catalogue_readings(const std::string& label, MeshReading& paper_radius, MeshReading& sieve_diameter) {
-  for (const model::ProppantMesh& m : model::proppant_meshes()) {
-    if (m.label != label) continue;
-    // Today's catalogue holds the paper-radius diameters (twice the sieve sizes; model/conductivity.hpp).
-    paper_radius = {"paper-radius", m.d_min_m, m.d_max_m};
-    sieve_diameter = {"sieve-diameter", 0.5 * m.d_min_m, 0.5 * m.d_max_m};
-    return true;
-  }
-  return false;
+  if (!model::is_proppant_mesh(label)) return false;
+  const model::ProppantMesh& m = model::proppant_mesh(label);
+  // The catalogue (model/mesh.hpp) holds the sieve sizes; a "paper-radius" table's rows hold the DEM grains'
+  // diameters (the paper's Table 2 numbers read as radii), a "sieve-diameter" one the sieve sizes.
+  const model::GrainDiameters pr = model::dem_grain_diameters(m, model::GrainSize::paper_radius);
+  paper_radius = {"paper-radius", pr.d_min_m, pr.d_max_m};
+  sieve_diameter = {"sieve-diameter", m.d_min_m(), m.d_max_m()};
+  return true;
 }
 
 void check_table_content(const surrogate::Table& table, const std::filesystem::path& file) {

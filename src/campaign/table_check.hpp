@@ -18,9 +18,9 @@ struct MeshReading {
 };
 
 /// The diameters a table row labelled `label` holds under each reading, from the proppant catalogue
-/// (model::proppant_meshes(), DESIGN.md §3): "paper-radius" reads the paper's Table 2 numbers as radii,
-/// "sieve-diameter" as diameters. False for a label the catalogue does not know (a plan's own mesh).
-/// The one place to re-point when the catalogue changes.
+/// (model/mesh.hpp, DESIGN.md §3): "paper-radius" the DEM grains of the paper's Table 2 numbers read as
+/// radii (model::dem_grain_diameters), "sieve-diameter" the sieve sizes. False for a label the catalogue
+/// does not know (a plan's own mesh). The one place that maps the catalogue onto table rows.
 bool catalogue_readings(const std::string& label, MeshReading& paper_radius, MeshReading& sieve_diameter);
 
 /// Throws surrogate::TableError "<file>: /axes/...: ..." when

@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "model/conductivity.hpp"
+#include "model/mesh.hpp"
 #include "model/units.hpp"
 
 namespace chanfrac::wells {
@@ -90,7 +91,8 @@ const std::vector<Column>& columns() {
       required("min_horizontal_stress_MPa", "minimum horizontal stress = closure stress sigma [MPa], > 0",
                positive, MPa, &Well::min_horizontal_stress_Pa),
       required("modulus_GPa", "rock Young's modulus E [GPa], > 0", positive, GPa, &Well::modulus_Pa),
-      text("mesh", "proppant mesh: 20/40, 30/50 or 40/70", Kind::mesh),
+      text("mesh", "proppant mesh: a label of the catalogue (40/70, 30/50, 20/40; model/mesh.hpp)",
+           Kind::mesh),
       optional("concentration_kg_m2",
                "proppant areal concentration over the pillar footprint [kg/m^2], > 0; empty => 8", positive,
                1.0, &Well::concentration_kg_m2),
@@ -220,12 +222,6 @@ struct RowParser {
   }
 };
 
-std::string joined_meshes() {
-  std::string s;
-  for (const auto& m : known_meshes()) s += (s.empty() ? "" : ", ") + m;
-  return s;
-}
-
 /// A numeric cell converted to SI, or an error naming the column: not a number, out of range, not a
 /// whole number for a count, or too large to convert (1e303 MPa is infinite in Pa).
 std::optional<double> checked_number(RowParser& p, const Column& c, const std::string& cell) {
@@ -329,11 +325,6 @@ std::optional<double> Well::tau_pumped() const {
   return std::nullopt;
 }
 
-const std::vector<std::string>& known_meshes() {
-  static const std::vector<std::string> m = {"20/40", "30/50", "40/70"};
-  return m;
-}
-
 const std::vector<ColumnSpec>& well_columns() {
   static const std::vector<ColumnSpec> specs = [] {
     std::vector<ColumnSpec> s;
@@ -432,9 +423,8 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
           break;
         }
         case Kind::mesh: {
-          const auto& m = known_meshes();
-          if (std::find(m.begin(), m.end(), cell) == m.end()) {
-            p.error(col, cell, "unknown mesh (allowed: " + joined_meshes() + ")");
+          if (!model::is_proppant_mesh(cell)) {
+            p.error(col, cell, "unknown mesh (allowed: " + model::proppant_mesh_labels() + ")");
           }
           w.mesh = cell;
           break;
