@@ -7,7 +7,14 @@
 // and the setup time (pack -> World, spatial sort, bonds, first neighbour list; not in the timed loop).
 // Usage: bench_dem [--pack tools/bench/pack.xyzr.gz] [--steps 5000] [--runs 3] [--threads 1,2]
 //                  [--case unbonded|bonded|both] [--blocks B (WorldSettings::parallel_blocks; default the
-//                  engine's)]
+//                  engine's)] [--dump FILE] [--contact linear|hertz]
+// --contact hertz: Hertz–Mindlin contacts (LAMMPS gran/hertz/history form) instead of the linear law, grains
+// with E = 2 GPa, ν = 0.25 (E* = 1.07 GPa, G* = 0.23 GPa for two grains; tangent k_n = 2 E* √(R* δ) = 1.07e5
+// N/m at δ = 1 % of d), dashpots γ_n = 3.2e9, γ_t = γ_n/2 1/(m s) (the linear γ_n / √(R* · 1e-5 m));
+// everything else as for the linear law.
+// --dump FILE writes the final state of the last run of each case and thread count (positions, velocities,
+// spins, forces, torques of every particle as hex floats, then the bonds' loads) to FILE.<case>.<threads>,
+// so two builds can be compared bit for bit (`cmp`).
 #include <omp.h>
 
 #include <algorithm>
@@ -21,6 +28,7 @@
 #include <vector>
 
 #include "dem_engine/world.hpp"
+#include "tool_args.hpp"
 
 namespace {
 
@@ -54,7 +62,7 @@ Pack read_pack(const std::string& path) {
   return p;
 }
 
-World make_world(const Pack& pack, int threads, bool bonded, int blocks) {
+World make_world(const Pack& pack, int threads, bool bonded, int blocks, bool hertz) {
   // k_particle = kn_factor * D * E_c = 2e5 N/m so that the series contact is k_n = 1e5 N/m.
   Material m;
   m.name = "bench";
@@ -68,10 +76,16 @@ World make_world(const Pack& pack, int threads, bool bonded, int blocks) {
   m.bond_ks_factor = 1.0;
   m.bond_tensile_strength = 1e30;  // no bond breaks
   m.bond_shear_strength = 1e30;
+  if (hertz) {
+    m.contact_model = chanfrac::dem::ContactModel::kHertzMindlin;
+    m.youngs_modulus = 2e9;
+    m.poisson_ratio = 0.25;
+  }
   WorldSettings s;
   s.timestep = 7.5e-7;
   s.local_damping = 0.0;
-  s.damping = {1.6e5, 0.8e5};
+  s.damping =
+      hertz ? chanfrac::dem::ContactDamping{3.2e9, 1.6e9} : chanfrac::dem::ContactDamping{1.6e5, 0.8e5};
   s.box = Box{{0.0, 0.0, 0.0}, {pack.side, pack.side, pack.side}, {true, true, true}};
   s.neighbour.skin = 0.15e-3;
   s.threads = threads;
@@ -93,6 +107,24 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+/// Writes every particle's x, v, ω, F, T and every bond's load as exact hex floats.
+void dump_state(const World& w, const std::string& path) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error("cannot write " + path);
+  const auto& p = w.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::fprintf(f, "%a %a %a %a %a %a %a %a %a %a %a %a %a %a %a\n", p.x[i], p.y[i], p.z[i], p.vx[i],
+                 p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i], p.fx[i], p.fy[i], p.fz[i], p.tx[i], p.ty[i],
+                 p.tz[i]);
+  }
+  const auto& b = w.bonds();
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    std::fprintf(f, "bond %u %u %d %a %a %a %a %a %a %a %a\n", b.a[k], b.b[k], static_cast<int>(b.state[k]),
+                 b.fn[k], b.fsx[k], b.fsy[k], b.fsz[k], b.twist[k], b.bendx[k], b.bendy[k], b.bendz[k]);
+  }
+  std::fclose(f);
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -100,7 +132,21 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
+constexpr const char* usage =
+    "bench_dem: particle-steps per second of the DEM engine on the reference pack (docs/performance.md).\n"
+    "Usage: bench_dem [--pack FILE.xyzr.gz] [--steps 5000] [--runs 3] [--threads 1,2]\n"
+    "                 [--case unbonded|bonded|both] [--blocks B] [--dump FILE] [--contact linear|hertz]\n"
+    "  --pack     sphere pack, 'side' then x y z r vx vy vz per sphere (default tools/bench/pack.xyzr.gz)\n"
+    "  --steps    time steps per run;  --runs  runs per case (the median is printed)\n"
+    "  --threads  comma-separated OpenMP thread counts;  --case  unbonded, bonded (P&C bonds) or both\n"
+    "  --blocks   WorldSettings::parallel_blocks (default: the engine's)\n"
+    "  --dump     write the final state as hex floats (bitwise comparison of two builds)\n"
+    "  --contact  linear (the paper's law) or hertz (Hertz-Mindlin, LAMMPS gran/hertz/history form)\n"
+    "Example: bench_dem --steps 2000 --runs 3 --threads 1\n"
+    "Runs for minutes: a benchmark, never a test. Exit codes: 0 ok, 2 bad option, 3 error.\n";
+
 int main(int argc, char** argv) {
+  if (chanfrac::tools::help_or_version(argc, argv, "bench_dem", usage)) return 0;
   try {
     std::string pack_path = std::string(CHANFRAC_SOURCE_DIR) + "/tools/bench/pack.xyzr.gz";
     std::size_t steps = 5000;
@@ -108,6 +154,10 @@ int main(int argc, char** argv) {
     std::vector<int> threads{1, 2};
     std::string which = "both";
     int blocks = 0;  // 0 = the engine's default
+    std::string dump;
+    bool hertz = false;
+    if (argc % 2 == 0)
+      throw std::invalid_argument(std::string("option ") + argv[argc - 1] + " needs a value");
     for (int a = 1; a + 1 < argc; a += 2) {
       const std::string k = argv[a], v = argv[a + 1];
       if (k == "--pack") {
@@ -118,6 +168,12 @@ int main(int argc, char** argv) {
         runs = std::stoi(v);
       } else if (k == "--blocks") {
         blocks = std::stoi(v);
+      } else if (k == "--contact") {
+        if (v != "linear" && v != "hertz")
+          throw std::invalid_argument("--contact " + v + ": use linear or hertz");
+        hertz = v == "hertz";
+      } else if (k == "--dump") {
+        dump = v;
       } else if (k == "--case") {
         which = v;
       } else if (k == "--threads") {
@@ -133,15 +189,15 @@ int main(int argc, char** argv) {
     const double n = static_cast<double>(pack.v.size() / 7);
     {
       const auto t0 = std::chrono::steady_clock::now();
-      World w = make_world(pack, 1, false, blocks);
+      World w = make_world(pack, 1, false, blocks, hertz);
       const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::size_t pairs = 0;
       w.for_each_contact([&](const chanfrac::dem::ContactInfo&) { ++pairs; });
       std::printf(
           "chanfrac particles %.0f contacts_per_particle %.4f neighbour_pairs_per_particle %.4f setup_s %.3f "
-          "parallel_blocks %d\n",
+          "parallel_blocks %d contact %s\n",
           n, 2.0 * static_cast<double>(w.contact_count()) / n, static_cast<double>(pairs) / n, setup,
-          w.settings().parallel_blocks);
+          w.settings().parallel_blocks, hertz ? "hertz-mindlin" : "linear");
     }
     for (const bool bonded : {false, true}) {
       if ((bonded && which == "unbonded") || (!bonded && which == "bonded")) continue;
@@ -151,7 +207,7 @@ int main(int argc, char** argv) {
         double ke = 0.0;
         for (int r = 0; r < runs; ++r) {
           const auto s0 = std::chrono::steady_clock::now();
-          World w = make_world(pack, t, bonded, blocks);
+          World w = make_world(pack, t, bonded, blocks, hertz);
           setups.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
           bonds = w.bonds().size();
           const double c0 = cpu_seconds();
@@ -162,6 +218,9 @@ int main(int argc, char** argv) {
           cpu_rates.push_back(n * static_cast<double>(steps) / (cpu_seconds() - c0));
           rebuilds = w.neighbour_rebuilds();
           ke = w.kinetic_energy();
+          if (!dump.empty() && r + 1 == runs) {
+            dump_state(w, dump + (bonded ? ".bonded." : ".unbonded.") + std::to_string(t));
+          }
         }
         std::printf(
             "chanfrac %s %d %.4g   (per CPU-second %.4g; setup %.3f s; bonds %zu, list builds %zu, final KE "
@@ -172,8 +231,11 @@ int main(int argc, char** argv) {
       }
     }
     return 0;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "bench_dem: " << e.what() << " (see bench_dem --help)\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "bench_dem: " << e.what() << '\n';
-    return 1;
+    return 3;
   }
 }

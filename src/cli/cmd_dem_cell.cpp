@@ -311,6 +311,7 @@ void setup_dem_cell(CLI::App& dem) {
   sub->add_option("--max-memory-GB", opt->max_memory_GB,
                   "Refuse a cell whose estimated memory exceeds this (dem_engine/resource_estimate.hpp)")
       ->check(CLI::PositiveNumber);
+  sub->footer("Example:\n  chanfrac dem cell data/dem/cell-ci.toml --out /tmp/cell --threads 2");
   sub->callback([opt]() { run_dem_cell(*opt); });
 }
 

@@ -78,7 +78,7 @@ TEST_CASE("a second run on a store in use is refused, naming the holder; no poin
                                     dir / "outB.txt");
   const std::string out_b = testing::read_file(dir / "outB.txt");
   INFO(out_b);
-  CHECK(rb == 4);  // an environment problem, not bad input
+  CHECK(rb == 3);  // an environment problem, not bad input (2)
   CHECK(out_b.find("in use by another campaign run") != std::string::npos);
   CHECK(out_b.find("pid " + std::to_string(a)) != std::string::npos);
   CHECK(out_b.find("host " + host_name()) != std::string::npos);
@@ -189,7 +189,7 @@ TEST_CASE("a full disk (a small tmpfs) stops the run with an environment error; 
   const int rc = testing::run_child({driver, plan.string(), "--jobs", "2"}, dir / "out.txt");
   const std::string out = testing::read_file(dir / "out.txt");
   INFO(out);
-  CHECK(rc == 4);
+  CHECK(rc == 3);
   CHECK(out.find("No space left on device") != std::string::npos);
   const Plan p = load_plan(plan);
   const Store store(p.store);

@@ -23,8 +23,7 @@ surrogate::Table small_table(const std::string& name) {
   const auto dir = testing::scratch(name);
   const Plan plan = parse_plan(testing::small_plan(dir), (dir / "small.toml").string());
   RunOptions o;
-  o.use_mpi = false;
-  run_campaign(plan, testing::fake_runner({}), o);
+  run_local(plan, testing::fake_runner({}), o);
   return surrogate::read_table(plan.output);
 }
 

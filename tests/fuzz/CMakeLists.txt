@@ -9,7 +9,7 @@ set(fuzz_libs_wells wells)
 set(fuzz_libs_table surrogate)
 # The plan parser alone (plan.cpp, point.cpp): linking the whole campaign library would pull in the DEM
 # engine, which the fuzz build need not instrument.
-set(fuzz_libs_plan surrogate fmt::fmt tomlplusplus::tomlplusplus)
+set(fuzz_libs_plan surrogate model fmt::fmt tomlplusplus::tomlplusplus)
 set(fuzz_sources_plan ${PROJECT_SOURCE_DIR}/src/campaign/plan.cpp ${PROJECT_SOURCE_DIR}/src/campaign/point.cpp)
 foreach(t IN LISTS CHANFRAC_FUZZ_TARGETS)
   if(CHANFRAC_FUZZ)
