@@ -114,6 +114,7 @@ void validate(const ChannelCellSpec& s) {
     bad("rock.contact_modulus", 0.0, "set (material not given)");
   validate(s.proppant);
   validate(s.rock);
+  if (s.rock_model == RockModel::kHalfSpace) validate(s.half_space);
   const double phi = s.concentration / (s.proppant.density * s.pillar_height);
   if (phi < 0.05 || phi > 0.66) {
     bad("concentration / (proppant density x pillar height)", phi, "in [0.05, 0.66] (pack solid fraction)");

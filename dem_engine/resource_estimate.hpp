@@ -5,11 +5,13 @@
 // a std::bad_alloc half-way through a run or a point stored as failed.
 //
 //   cell side l     = channel_cell_side_nominal(τ, r)             (Eq. 5; the actual side differs by < a)
-//   rock spheres    = 2 plates × L layers × (l / a)²,  a = 4 R_rock / √3 (BCC lattice constant)
+//   rock spheres    = 2 plates × L layers × (l / a)²,  a = 4 R_rock / √3 (BCC lattice constant);
+//                     none for the half-space rock, which has 2 faces × n² grid nodes instead
 //   proppant grains = c π r² / (ρ 4/3 π E[r³]),  E[r³] = (r_max⁴ − r_min⁴) / (4 (r_max − r_min)) for radii
 //                     uniform in [r_min, r_max]
 //   grid cells      = l² (h0 + 2 plate thickness) / (2 r_max)³   (neighbour grid cells of the largest grain)
 //   memory          = bytes_per_particle × particles + bytes_per_grid_cell × grid cells
+//                     + bytes_per_face_node × face nodes
 // bytes_per_particle is an upper estimate (state arrays, neighbour pairs with their contact history,
 // bonds); the estimate is meant to catch inputs that are off by orders of magnitude, not to budget.
 #include <cstddef>
@@ -29,6 +31,7 @@ struct ResourceEstimate {
   double rock_particles = 0;
   double proppant_particles = 0;
   double grid_cells = 0;
+  double face_nodes = 0;  ///< half-space rock only
   double memory_bytes = 0;
   std::size_t stages = 0;
   double particles() const { return rock_particles + proppant_particles; }
@@ -36,6 +39,9 @@ struct ResourceEstimate {
 
 inline constexpr double bytes_per_particle = 2048.0;
 inline constexpr double bytes_per_grid_cell = 16.0;
+/// A half-space face node: 4 doubles of the face (u, p, force sum, target), the kernel and FFT arrays of
+/// its half-space (~3 doubles per node on the n × (n/2 + 1) spectrum), ~56 B; rounded up.
+inline constexpr double bytes_per_face_node = 128.0;
 
 /// The estimate above; throws std::invalid_argument for a spec validate() refuses (τ, radii, …).
 ResourceEstimate estimate_channel_cell(const ChannelCellSpec& spec);

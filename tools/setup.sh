@@ -14,7 +14,7 @@ done
 here=$(cd "$(dirname "$0")/.." && pwd)
 packages=(build-essential cmake ninja-build pkg-config git
   libnlopt-cxx-dev libeigen3-dev libgsl-dev libhdf5-dev libcli11-dev libfmt-dev doctest-dev
-  libtomlplusplus-dev libopenmpi-dev openmpi-bin gnuplot-nox
+  libtomlplusplus-dev libfftw3-dev nlohmann-json3-dev libopenmpi-dev openmpi-bin gnuplot-nox clang-format clang-tidy
   help2man man-db)   # the man page at build time; `man -l` in tests/cli/test_install.sh
 if ((slurm)); then packages+=(slurm-wlm munge); fi
 # The fuzz preset (tests/fuzz, libFuzzer) needs clang with its runtime and OpenMP; no other preset does.

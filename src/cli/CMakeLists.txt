@@ -10,7 +10,7 @@ file(RELATIVE_PATH chanfrac_bin_to_data /prefix/${CMAKE_INSTALL_BINDIR} /prefix/
 target_compile_definitions(chanfrac_cli PRIVATE CHANFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            CHANFRAC_BIN_TO_DATA="${chanfrac_bin_to_data}")
 target_link_libraries(chanfrac_cli PUBLIC model surrogate wells design campaign report dem_engine text
-                      CLI11::CLI11 fmt::fmt
+                      chanfrac_json CLI11::CLI11 fmt::fmt
                       PRIVATE chanfrac_warnings chanfrac_options chanfrac_version tomlplusplus::tomlplusplus)
 
 # chanfrac: every command; links no MPI (`ldd chanfrac | grep -c mpi` is 0, tests/cli/test_install).

@@ -62,6 +62,25 @@ TEST_CASE("the estimate is the closed form of its header") {
   CHECK(e.memory_bytes < 1e8);
 }
 
+TEST_CASE("the half-space rock has no rock spheres but two face grids") {
+  ChannelCellSpec s = base_spec();
+  s.rock_model = RockModel::kHalfSpace;
+  s.half_space.grid = 64;
+  const ResourceEstimate e = estimate_channel_cell(s);
+  CHECK(e.rock_particles == 0.0);
+  CHECK(e.face_nodes == 2.0 * 64.0 * 64.0);
+  const double l = channel_cell_side_nominal(0.75, 5e-3);
+  const double cell = 2.0 * 0.3e-3;  // no plates: the grid spans the pillar height only
+  CHECK(e.grid_cells == doctest::Approx(l * l * 6e-3 / (cell * cell * cell)));
+  CHECK(e.memory_bytes ==
+        doctest::Approx(bytes_per_particle * e.proppant_particles + bytes_per_grid_cell * e.grid_cells +
+                        bytes_per_face_node * e.face_nodes));
+  CHECK(refusal(s).empty());
+  s.half_space.grid = 4096;  // the largest grid the key allows: ~4 GiB of faces, under the default limit
+  CHECK(refusal(s).empty());
+  CHECK(refusal(s, {.max_memory_bytes = 1e9}).find("rock-face nodes") != std::string::npos);
+}
+
 TEST_CASE("inputs off by orders of magnitude are refused with the estimate and how to raise the limit") {
   ChannelCellSpec rock = base_spec();
   rock.rock_radius = 1e-7;  // 1e-4 mm

@@ -7,10 +7,13 @@
 set(CHANFRAC_FUZZ_TARGETS wells table plan)
 set(fuzz_libs_wells wells)
 set(fuzz_libs_table surrogate)
-# The plan parser alone (plan.cpp, point.cpp): linking the whole campaign library would pull in the DEM
-# engine, which the fuzz build need not instrument.
-set(fuzz_libs_plan surrogate model fmt::fmt tomlplusplus::tomlplusplus)
-set(fuzz_sources_plan ${PROJECT_SOURCE_DIR}/src/campaign/plan.cpp ${PROJECT_SOURCE_DIR}/src/campaign/point.cpp)
+# The plan parser (plan.cpp, point.cpp, cell_config.cpp) without the rest of the campaign library
+# (runner, store, MPI); its [resolution] keys are the channel cell's one key table
+# (dem_engine/channel_cell_config.cpp), so it links dem_engine: the static link pulls only that table and
+# what it calls.
+set(fuzz_libs_plan surrogate model dem_engine fmt::fmt tomlplusplus::tomlplusplus)
+set(fuzz_sources_plan ${PROJECT_SOURCE_DIR}/src/campaign/plan.cpp ${PROJECT_SOURCE_DIR}/src/campaign/point.cpp
+                      ${PROJECT_SOURCE_DIR}/src/campaign/cell_config.cpp)
 foreach(t IN LISTS CHANFRAC_FUZZ_TARGETS)
   if(CHANFRAC_FUZZ)
     add_executable(fuzz_${t} fuzz_${t}.cpp ${fuzz_sources_${t}})

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "campaign_test_util.hpp"
+#include "campaign/campaign_test_util.hpp"
 
 namespace fs = std::filesystem;
 using chanfrac::testing::read_file;
@@ -63,7 +63,7 @@ fs::path ci_plan_with(const fs::path& dir, const std::string& key, const std::st
 TEST_CASE("huge channel cells are configuration errors: exit 2 at once, no point stored") {
   const auto dir = chanfrac::testing::scratch("robust-huge");
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"rock_radius_mm", "1e-4"}, {"pillar_radius_mm", "1000"}}) {
+           {"rock.radius_mm", "1e-4"}, {"cell.pillar_radius_mm", "1000"}}) {
     CAPTURE(key);
     const fs::path plan = ci_plan_with(dir, key, value);
     const Out r = cli(dir, {"campaign", "run", plan.string(), "--store", (dir / "store").string(), "--out",
@@ -76,9 +76,9 @@ TEST_CASE("huge channel cells are configuration errors: exit 2 at once, no point
     CHECK(r.seconds < 30);  // refused before building anything (a generous bound for a loaded machine)
   }
   // The limit can be raised: the same check then passes `campaign list` (which makes run's checks).
-  const fs::path raised = ci_plan_with(dir, "rock_radius_mm", "1e-4", "max_memory_GB = 1e6");
+  const fs::path raised = ci_plan_with(dir, "rock.radius_mm", "1e-4", "max_memory_GB = 1e6");
   CHECK(cli(dir, {"campaign", "list", raised.string()}).code == 0);  // ~4e4 GiB is below 1e6
-  const fs::path fine = ci_plan_with(dir, "rock_radius_mm", "1.0", "max_memory_GB = 0.5");
+  const fs::path fine = ci_plan_with(dir, "rock.radius_mm", "1.0", "max_memory_GB = 0.5");
   CHECK(cli(dir, {"campaign", "list", fine.string()}).code == 0);
 }
 
@@ -89,8 +89,10 @@ TEST_CASE("campaign list refuses what campaign run refuses") {
   INFO(l.text);
   CHECK(l.code == 2);
   CHECK(l.text.find("resolution.no_such_key is not a known key") != std::string::npos);
-  const fs::path frac = ci_plan_with(dir, "plate_layers", "2.5");
-  CHECK(cli(dir, {"campaign", "list", frac.string()}).code == 2);
+  const fs::path frac = ci_plan_with(dir, "rock.plate_layers", "2.5");
+  const Out f = cli(dir, {"campaign", "list", frac.string()});
+  CHECK(f.code == 2);
+  CHECK(f.text.find("resolution.rock.plate_layers = 2.5 must be a whole number") != std::string::npos);
   const fs::path no_mat = ci_plan_with(dir, "threads", "1", "materials = \"/nonexistent.mat\"");
   CHECK(cli(dir, {"campaign", "list", no_mat.string()}).code == 2);
 }
