@@ -309,9 +309,10 @@ Plan parse_plan(std::string_view text, const std::string& source) {
         fmt::format("{}:{}:{}: {}", source, e.source().begin.line, e.source().begin.column, e.description()));
   }
   const Checker c(source);
-  c.only_keys(root, "",
-              {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution",
-               "materials", "priority", "trim_table", "output_grid", "output_per_mesh", "grain_size", "max_memory_GB"});
+  c.only_keys(
+      root, "",
+      {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution", "materials",
+       "priority", "trim_table", "output_grid", "output_per_mesh", "grain_size", "max_memory_GB"});
 
   Plan p;
   p.source = source;
