@@ -23,7 +23,8 @@ std::string g(double v) {
 ResourceEstimate estimate_channel_cell(const ChannelCellSpec& s) {
   ResourceEstimate e;
   e.stages = s.stages.size();
-  e.cell_side_m = channel_cell_side_nominal(s.tau, s.pillar_radius);
+  const NominalCell cell = channel_cell_nominal(s);  // fixed pillar radius or fixed side
+  e.cell_side_m = cell.side;
   if (!(s.rock_radius > 0.0)) throw std::invalid_argument("channel cell: rock_radius must be > 0 m");
   if (!(s.proppant_r_min > 0.0 && s.proppant_r_max >= s.proppant_r_min))
     throw std::invalid_argument("channel cell: proppant radii must satisfy 0 < r_min <= r_max");
@@ -39,7 +40,7 @@ ResourceEstimate estimate_channel_cell(const ChannelCellSpec& s) {
   const double r0 = s.proppant_r_min, r1 = s.proppant_r_max;
   const double mean_r3 = r1 > r0 ? (r1 * r1 * r1 * r1 - r0 * r0 * r0 * r0) / (4.0 * (r1 - r0)) : r0 * r0 * r0;
   const double grain_mass = s.proppant.density * 4.0 / 3.0 * std::numbers::pi * mean_r3;
-  const double pillar_mass = s.concentration * std::numbers::pi * s.pillar_radius * s.pillar_radius;
+  const double pillar_mass = s.concentration * std::numbers::pi * cell.pillar_radius * cell.pillar_radius;
   e.proppant_particles = grain_mass > 0.0 ? pillar_mass / grain_mass : 0.0;
   const double plate =
       half_space ? 0.0 : 2.0 * s.rock_radius + 0.5 * a * static_cast<double>(std::max(s.plate_layers - 1, 0));

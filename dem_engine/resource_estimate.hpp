@@ -4,7 +4,8 @@
 // configuration error (std::invalid_argument naming the estimate, the limit and how to raise it), never
 // a std::bad_alloc half-way through a run or a point stored as failed.
 //
-//   cell side l     = channel_cell_side_nominal(τ, r)             (Eq. 5; the actual side differs by < a)
+//   cell side l     = channel_cell_nominal(spec): l from (τ, r) by Eq. 5, or the fixed side and its r
+//                     (the actual side differs by < a)
 //   rock spheres    = 2 plates × L layers × (l / a)²,  a = 4 R_rock / √3 (BCC lattice constant);
 //                     none for the half-space rock, which has 2 faces × n² grid nodes instead
 //   proppant grains = c π r² / (ρ 4/3 π E[r³]),  E[r³] = (r_max⁴ − r_min⁴) / (4 (r_max − r_min)) for radii

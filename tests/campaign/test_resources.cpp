@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem_engine/cell_geometry.hpp"
 #include "dem_engine/resource_estimate.hpp"
 #include "dem_engine/specimen.hpp"
 
@@ -62,6 +63,17 @@ TEST_CASE("the estimate is the closed form of its header") {
   CHECK(e.memory_bytes < 1e8);
 }
 
+TEST_CASE("a fixed-side cell is estimated on its side and the pillar radius that follows from tau") {
+  ChannelCellSpec s = base_spec();
+  s.geometry = CellGeometry::kFixedSide;
+  s.cell_side = 12e-3;
+  const ResourceEstimate e = estimate_channel_cell(s);
+  CHECK(e.cell_side_m == 12e-3);
+  const double r = pillar_radius_from_side(0.75, 12e-3);
+  const double grain = 2650.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(0.3e-3, 3);
+  CHECK(e.proppant_particles == doctest::Approx(8.0 * std::numbers::pi * r * r / grain));
+}
+
 TEST_CASE("the half-space rock has no rock spheres but two face grids") {
   ChannelCellSpec s = base_spec();
   s.rock_model = RockModel::kHalfSpace;
@@ -91,7 +103,10 @@ TEST_CASE("inputs off by orders of magnitude are refused with the estimate and h
   grains.proppant_r_min = grains.proppant_r_max = 0.5e-6;  // 0.001 mm diameter
   ChannelCellSpec tau = base_spec();
   tau.tau = 1e-300;
-  for (const ChannelCellSpec* s : {&rock, &pillar, &grains, &tau}) {
+  ChannelCellSpec side = base_spec();  // fixed-side geometry: the side, not the pillar radius, is given
+  side.geometry = CellGeometry::kFixedSide;
+  side.cell_side = 1.0;
+  for (const ChannelCellSpec* s : {&rock, &pillar, &grains, &tau, &side}) {
     const std::string msg = refusal(*s);
     INFO(msg);
     CHECK(msg.find("GiB") != std::string::npos);
