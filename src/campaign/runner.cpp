@@ -84,7 +84,7 @@ void count_finished(const Finished& d, PoolCounts& counts, CostModel& cost, Emit
 /// point stored here.
 template <class Counted>
 [[noreturn]] void finish_unstored(const Store& store, const std::string& plan_name,
-                                  std::vector<Finished>& unstored, std::exception_ptr fatal,
+                                  std::vector<Finished>& unstored, const std::exception_ptr& fatal,
                                   Counted&& counted) {
   std::vector<std::string> lost;
   std::size_t kept = 0;
