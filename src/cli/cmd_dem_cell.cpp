@@ -22,6 +22,7 @@
 
 #include "campaign/cell_config.hpp"
 #include "commands.hpp"
+#include "dem_engine/resource_estimate.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/vtk.hpp"
 #include "json/document.hpp"
@@ -34,6 +35,7 @@ struct DemCellOptions {
   std::string out;
   bool vtk = false;
   int threads = -1;  ///< -1 = from the config
+  double max_memory_GB = dem::ResourceLimits{}.max_memory_bytes / (1ULL << 30);
 };
 
 dem::ChannelCellSpec read_config(const std::string& path) {
@@ -167,6 +169,7 @@ void run_dem_cell(const DemCellOptions& o) {
     }
     ++snapshot;
   };
+  dem::check_resources(spec, {.max_memory_bytes = o.max_memory_GB * (1ULL << 30)}, "--max-memory-GB");
   const dem::ChannelCellResult r = dem::run_channel_cell(spec, progress);
   fmt::print("cell side l = {:.4f} mm (lattice a = {:.4f} mm, rock R = {:.4f} mm{}), tau actual = {:.4f}\n",
              mm(r.cell_side), mm(r.lattice_constant), mm(r.rock_radius),
@@ -209,6 +212,9 @@ void setup_dem_cell(CLI::App& dem) {
   sub->add_option("--threads", opt->threads,
                   "OpenMP threads (overrides the config; results do not depend on it)")
       ->check(CLI::Range(0, 256));
+  sub->add_option("--max-memory-GB", opt->max_memory_GB,
+                  "Refuse a cell whose estimated memory exceeds this (dem_engine/resource_estimate.hpp)")
+      ->check(CLI::PositiveNumber);
   sub->footer("Example:\n  chanfrac dem cell data/dem/cell-ci.toml --out /tmp/cell --threads 2");
   sub->callback([opt]() { run_dem_cell(*opt); });
 }

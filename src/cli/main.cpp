@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -34,6 +35,12 @@ int exit_code_of(const std::exception_ptr& error, const std::string& program) {
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "{}: {}\n", program, e.what());
     return exit_bad_input;
+  } catch (const std::system_error& e) {  // disk full, no permission, the store locked by another run
+    fmt::print(stderr, "{}: environment error: {}\n", program, e.what());
+    return exit_internal;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "{}: environment error: out of memory\n", program);
+    return exit_internal;
   } catch (const std::exception& e) {
     fmt::print(stderr, "{}: error: {}\n", program, e.what());
     return exit_internal;
