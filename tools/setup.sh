@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs every Debian package chanfrac needs (build, tests, report, MPI campaign) and builds it.
-# Usage: tools/setup.sh [preset] [--slurm]   (preset: release (default), ci, dev, asan-ubsan)
+# Usage: tools/setup.sh [preset] [--slurm]   (preset: release (default), ci, dev, asan-ubsan, fuzz)
 #   --slurm also installs slurm-wlm and munge for tools/slurm/local_cluster.sh (not needed to build or test)
 # Debian 12. Runs as root or with sudo. Nothing is downloaded from outside Debian's archive.
 set -euo pipefail
@@ -17,6 +17,8 @@ packages=(build-essential cmake ninja-build pkg-config git
   libtomlplusplus-dev libfftw3-dev nlohmann-json3-dev libopenmpi-dev openmpi-bin gnuplot-nox clang-format clang-tidy
   help2man man-db)   # the man page at build time; `man -l` in tests/cli/test_install.sh
 if ((slurm)); then packages+=(slurm-wlm munge); fi
+# The fuzz preset (tests/fuzz, libFuzzer) needs clang with its runtime and OpenMP; no other preset does.
+if [ "$preset" = fuzz ]; then packages+=(clang libclang-rt-14-dev libomp-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

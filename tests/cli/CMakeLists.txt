@@ -8,7 +8,7 @@ chanfrac_add_test(test_report_cli SOURCES test_report_cli.cpp LIBS surrogate CLI
 chanfrac_add_test(test_dem_cli SOURCES test_dem_cli.cpp LIBS nlohmann_json::nlohmann_json CLI LABELS dem)
 
 # The campaign CLI end to end (points come from campaign_driver, tests/campaign).
-chanfrac_add_test(test_campaign_cli SOURCES test_campaign_cli.cpp LIBS surrogate CLI)
+chanfrac_add_test(test_campaign_cli SOURCES test_campaign_cli.cpp test_robustness_cli.cpp LIBS surrogate CLI)
 target_compile_definitions(test_campaign_cli PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>")
 add_dependencies(test_campaign_cli campaign_driver)
 
