@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "campaign/cell_toml.hpp"
+#include "campaign/stage_range.hpp"
 #include "dem_engine/channel_cell_config.hpp"
 #include "dem_engine/material_file.hpp"
 
@@ -20,7 +21,7 @@ namespace {
   throw std::invalid_argument(fmt::format("{}:{}: {}", source, n.source().begin.line, what));
 }
 
-/// {start, step, max} → start, start + step, ... ≤ max (1e-12 relative slack so max itself is kept).
+/// {start, step, max} → the stage list of campaign/stage_range.hpp (the plan's axes use the same).
 std::vector<double> range_list(const toml::table& r, const std::string& source, const std::string& name) {
   std::vector<double> v;
   for (const char* part : {"start", "step", "max"}) {
@@ -33,15 +34,11 @@ std::vector<double> range_list(const toml::table& r, const std::string& source, 
       fail_at(source, node,
               fmt::format("{}.{} is not a known key (allowed: start, step, max)", name, k.str()));
   }
-  if (!(v[1] > 0.0) || !std::isfinite(v[0]) || !std::isfinite(v[2]) || (v[2] - v[0]) / v[1] > 1e4)
-    fail_at(source, r, fmt::format("{}.step = {} must be > 0 and give at most 10000 stages", name, v[1]));
-  std::vector<double> out;
-  for (int k = 0;; ++k) {
-    const double x = v[0] + k * v[1];
-    if (x > v[2] * (1.0 + 1e-12)) break;
-    out.push_back(x);
+  try {
+    return expand_stage_range(v[0], v[1], v[2], name);
+  } catch (const std::invalid_argument& e) {
+    fail_at(source, r, e.what());
   }
-  return out;
 }
 
 dem::CellValue value_of(const toml::node& n, const std::string& source, const std::string& name) {

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "campaign/cell_toml.hpp"
+#include "campaign/stage_range.hpp"
 #include "model/mesh.hpp"
 #include "surrogate/table.hpp"
 
@@ -23,6 +24,7 @@ namespace {
 class Checker {
  public:
   explicit Checker(std::string source) : source_(std::move(source)) {}
+  [[nodiscard]] const std::string& source() const { return source_; }
 
   [[noreturn]] void fail(const toml::node& at, const std::string& key, const std::string& problem) const {
     throw std::invalid_argument(
@@ -225,17 +227,11 @@ std::vector<double> parse_stages_MPa(const Checker& c, const toml::node& n) {
       c.in_range(c.need(t, key + ".", "step"), key + ".step", 0.0, max_stage_MPa, false, "MPa");
   const toml::node& max_node = c.need(t, key + ".", "max");
   const double max = c.in_range(max_node, key + ".max", 0.0, max_stage_MPa, false, "MPa");
-  if (max < start) c.fail(max_node, key + ".max", fmt::format("is below start = {}", start));
-  // A small tolerance so that e.g. start 2.5, step 2.5, max 60 includes 60 despite rounding.
-  const double count = std::floor((max - start) / step + 1e-9) + 1.0;
-  if (count > 10000.0) c.fail(n, key, fmt::format("gives {} stages (at most 10000 allowed)", count));
-  const auto n_stages = static_cast<std::size_t>(count);
-  std::vector<double> out;
-  for (std::size_t i = 0; i < n_stages; ++i) {
-    const double v = start + static_cast<double>(i) * step;
-    out.push_back(i + 1 == n_stages && v > max ? max : v);
+  try {
+    return expand_stage_range(start, step, max, key);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{}:{}: {}", c.source(), n.source().begin.line, e.what()));
   }
-  return out;
 }
 
 std::vector<std::uint64_t> parse_seeds(const Checker& c, const toml::node& n) {

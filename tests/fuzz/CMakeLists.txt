@@ -13,7 +13,7 @@ set(fuzz_libs_table surrogate)
 # what it calls.
 set(fuzz_libs_plan surrogate model dem_engine fmt::fmt tomlplusplus::tomlplusplus)
 set(fuzz_sources_plan ${PROJECT_SOURCE_DIR}/src/campaign/plan.cpp ${PROJECT_SOURCE_DIR}/src/campaign/point.cpp
-                      ${PROJECT_SOURCE_DIR}/src/campaign/cell_config.cpp)
+                      ${PROJECT_SOURCE_DIR}/src/campaign/cell_config.cpp ${PROJECT_SOURCE_DIR}/src/campaign/stage_range.cpp)
 foreach(t IN LISTS CHANFRAC_FUZZ_TARGETS)
   if(CHANFRAC_FUZZ)
     add_executable(fuzz_${t} fuzz_${t}.cpp ${fuzz_sources_${t}})
