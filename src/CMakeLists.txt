@@ -22,7 +22,8 @@ target_include_directories(wells PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(wells PUBLIC model PRIVATE text chanfrac_warnings chanfrac_options chanfrac_json)
 
 add_library(design STATIC design/design.cpp design/nlopt.cpp design/production.cpp design/design_output.cpp
-            design/companion_table.cpp)
+            design/companion_table.cpp design/uncertainty.cpp
+            design/design_text.cpp)
 target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES}
                       chanfrac_json fmt::fmt)

@@ -20,6 +20,7 @@
 #include "design/companion_table.hpp"
 #include "design/design.hpp"
 #include "design/design_output.hpp"
+#include "design/design_text.hpp"
 #include "model/mesh.hpp"
 #include "model/units.hpp"
 #include "surrogate/interpolator.hpp"
@@ -42,6 +43,7 @@ struct DesignOptions {
   double band_fraction = 0.9;
   bool extrapolate = false;
   std::string format = "text";
+  int replicates = 100;  ///< bootstrap replicates of the intervals; 0: none
 };
 
 using Rejected = design::RejectedWell;
@@ -53,86 +55,6 @@ std::string per_mesh_hint(const fs::path& table_file, const surrogate::Table& t,
     return fmt::format("the table for {} is {}: run again with --table {}", mesh, c->string(), c->string());
   }
   return "--extrapolate clamps to the table's edge and flags the result";
-}
-
-double um2cm(double K) { return units::um2_cm_from_m3(K); }
-double mdft(double K) { return units::mD_ft_from_m3(K); }
-double minutes(double s) { return s / units::minute; }
-
-std::string pumped_text(const design::Result& r) {
-  if (r.conventional) return "n/a (conventional)";
-  if (!r.tau_pumped) return "not given";
-  return fmt::format("{:.3f} ({})", *r.tau_pumped, *r.pumped_in_band ? "in band" : "OUTSIDE band");
-}
-
-// ---------------------------------------------------------------------------------------------------
-void print_text(const fs::path& table_file, const surrogate::Table& table, const DesignOptions& o,
-                const std::vector<Designed>& done, const std::vector<Rejected>& rejected) {
-  fmt::print("chanfrac design: {} wells designed, {} rejected\n", done.size(), rejected.size());
-  fmt::print("table: {} (generator {}, commit {}, created {})\n", table_file.string(),
-             table.provenance.generator_version, table.provenance.git_commit, table.provenance.created_utc);
-  fmt::print("band: K >= {} K(tau*); recommended tau rule: {}\n\n", o.band_fraction,
-             design::recommendation_rule_text);
-  if (!done.empty()) {
-    fmt::print("{:<12} {:<12} {:>7} {:>6} {:>6} {:>7} {:>10} {:>9} {:>15} {:>7} {:>20}\n", "well", "type",
-               "sig_MPa", "E_GPa", "lambda", "tau*", "K*_um2.cm", "K*_mD.ft", "band [lo, hi]", "tau_rec",
-               "pumped tau");
-    for (const auto& d : done) {
-      const auto& r = d.result;
-      const std::string band =
-          fmt::format("[{:.3f}{}, {:.3f}{}]", r.band_lo, r.band_lo_at_table_edge ? "*" : "", r.band_hi,
-                      r.band_hi_at_table_edge ? "*" : "");
-      fmt::print(
-          "{:<12} {:<12} {:>7.1f} {:>6.1f} {:>6.0f} {:>7.3f} {:>10.4g} {:>9.4g} {:>15} {:>7.3f} {:>20}\n",
-          d.well->id, d.well->fracturing_type, units::MPa_from_Pa(r.conditions.stress_Pa),
-          units::GPa_from_Pa(r.conditions.modulus_Pa), r.lambda, r.tau_star, um2cm(r.K_star_m3),
-          mdft(r.K_star_m3), band, r.tau_recommended, pumped_text(r));
-    }
-    const bool clipped = std::any_of(done.begin(), done.end(), [](const Designed& d) {
-      return d.result.band_lo_at_table_edge || d.result.band_hi_at_table_edge;
-    });
-    if (clipped) fmt::print("(* band edge clipped at the table's tau limit)\n");
-  }
-  for (const auto& d : done) {
-    const auto& r = d.result;
-    const auto& w = *d.well;
-    fmt::print("\n== {} (line {}, {}{}): mesh {}, c = {:g} kg/m^2{}\n", w.id, w.line, w.fracturing_type,
-               r.conventional ? ": designed at its conditions; pumped tau not applicable" : "",
-               r.conditions.mesh, r.conditions.concentration_kg_m2,
-               r.default_concentration ? " (default)" : "");
-    fmt::print("   {:<13} {:>7} {:>9} {:>6} {:>14} {:>17}\n", "", "tau", "K_um2.cm", "K/K*", "bond failures",
-               "height retention");
-    auto row = [&](const char* name, const design::CurvePoint& p) {
-      fmt::print("   {:<13} {:>7.3f} {:>9.4g} {:>6.3f} {:>13.1f}% {:>16.1f}%{}\n", name, p.tau, um2cm(p.k.K),
-                 p.k.K / r.K_star_m3, 100.0 * p.bond_failure_fraction, 100.0 * p.height_retention,
-                 p.extrapolated ? "  (extrapolated)" : "");
-    };
-    row("band lo", r.at_lo);
-    row("tau*", r.at_star);
-    row("recommended", r.at_recommended);
-    row("band hi", r.at_hi);
-    if (r.at_pumped) row("pumped", *r.at_pumped);
-    if (r.at_pumped_period) {
-      fmt::print(
-          "   at the pumped period t_p + t_f = {:.2f} min: recommended t_p = {:.2f} min, t_f = {:.2f} min\n",
-          minutes(r.at_pumped_period->t_tot_s), minutes(r.at_pumped_period->t_p_s),
-          minutes(r.at_pumped_period->t_f_s));
-    }
-    if (r.schedule) {
-      const auto& s = *r.schedule;
-      fmt::print(
-          "   pulse schedule (Eqs. 2-4) at tau = {:.3f}: r = {:.2f} mm, l = {:.2f} mm, t_p = {:.3g} s, "
-          "t_f = {:.3g} s, period {:.3g} s\n",
-          s.tau, units::mm_from_m(s.pillar_radius_m), units::mm_from_m(s.spacing_m), s.t_p_s, s.t_f_s,
-          s.t_tot_s);
-    }
-    for (const auto& m : r.warnings) fmt::print("   warning: {}\n", m);
-    for (const auto& m : r.notes) fmt::print("   note: {}\n", m);
-  }
-  if (!rejected.empty()) {
-    fmt::print("\nRejected wells ({}):\n", rejected.size());
-    for (const auto& x : rejected) fmt::print("  {}\n", x.message);
-  }
 }
 
 /// The well file given as `-`.
@@ -174,6 +96,7 @@ void run_design(const DesignOptions& o) {
   design::Options opts;
   opts.band_fraction = o.band_fraction;
   opts.allow_extrapolation = o.extrapolate;
+  if (o.replicates > 0) opts.uncertainty = design::UncertaintyOptions{.replicates = o.replicates};
   for (const auto& w : file.wells) {
     try {
       done.push_back({&w, design::design_well(*s, w, opts)});
@@ -196,7 +119,11 @@ void run_design(const DesignOptions& o) {
     fmt::print("{}", design::design_csv({table_file.string(), o.band_fraction, done, rejected}));
     for (const auto& x : rejected) fmt::print(stderr, "rejected: {}\n", x.message);
   } else {
-    print_text(table_file, s->table(), o, done, rejected);
+    const auto& p = s->table().provenance;
+    fmt::print(
+        "{}", design::design_text({table_file.string(), o.band_fraction, done, rejected},
+                                  fmt::format("{} (generator {}, commit {}, created {})", table_file.string(),
+                                              p.generator_version, p.git_commit, p.created_utc)));
   }
   if (!rejected.empty()) {
     // Count rejected wells (a bad row can carry several errors).
@@ -226,6 +153,10 @@ void setup_design(CLI::App& app) {
   sub->add_flag(
       "--extrapolate", opt->extrapolate,
       "clamp wells outside the table to its edge (flagged in the output) instead of rejecting them");
+  sub->add_option("--replicates", opt->replicates,
+                  "bootstrap replicates of the intervals on tau*, the band edges and K* (seed spread of the "
+                  "table; 0: no intervals, >= 10 otherwise)")
+      ->default_val(100);
   sub->add_option("--format", opt->format, "output format: text, json or csv")->default_val("text");
   sub->footer(
       "Examples:\n"

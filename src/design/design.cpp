@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "design/nlopt.hpp"
+#include "design/uncertainty.hpp"
 #include "model/gsl.hpp"
 #include "model/mesh.hpp"
 #include "model/units.hpp"
@@ -21,8 +22,6 @@ namespace {
 
 using nlopt::Maximum;
 using surrogate::Query;
-
-constexpr int global_evaluations = 120;  // DIRECT-L budget over [τ_0, τ_n]
 
 Query query_at(const Conditions& c, double tau) {
   Query q;
@@ -100,6 +99,10 @@ void check_options(const Options& o) {
   if (o.samples < 2) {
     throw std::invalid_argument("design samples = " + std::to_string(o.samples) + " must be >= 2");
   }
+  if (o.global_evaluations < 10) {
+    throw std::invalid_argument("design global evaluations = " + std::to_string(o.global_evaluations) +
+                                " must be >= 10");
+  }
 }
 
 void check_conditions(const Conditions& c) {
@@ -153,7 +156,8 @@ std::vector<double> tau_grid(const surrogate::Surrogate& s, int samples) {
 /// τ* from K sampled on the grid: BOBYQA from every grid maximum within 2 % of the best, each bounded by
 /// its grid neighbours; then DIRECT-L over the whole range (catches a narrow peak between grid points),
 /// polished locally inside its grid interval. The best of all.
-Maximum find_optimum(Evaluator& ev, const std::vector<double>& grid, const std::vector<double>& Ks) {
+Maximum find_optimum(Evaluator& ev, const std::vector<double>& grid, const std::vector<double>& Ks,
+                     int global_evaluations) {
   const std::function<double(double)> K = [&ev](double tau) { return ev.K(tau); };
   const std::size_t n = grid.size();
   const std::size_t best = static_cast<std::size_t>(std::max_element(Ks.begin(), Ks.end()) - Ks.begin());
@@ -177,31 +181,32 @@ Maximum find_optimum(Evaluator& ev, const std::vector<double>& grid, const std::
   return top;
 }
 
-/// Band edges: walk out from τ* along the grid to the first point with K < f K*, then Brent in that
-/// interval; clipped (and flagged) at the table's τ edges.
-void find_band(Evaluator& ev, const std::vector<double>& grid, Result& r) {
-  const double target = r.band_fraction * r.K_star_m3;
+/// Band edges: walk out from τ* along the grid (K sampled there, Ks) to the first point with K < f K*,
+/// then Brent in that interval; clipped (and flagged) at the table's τ edges.
+void find_band(Evaluator& ev, const std::vector<double>& grid, const std::vector<double>& Ks, double f,
+               Band& b) {
+  const double target = f * b.K_star_m3;
   const std::function<double(double)> g = [&ev, target](double tau) { return ev.K(tau) - target; };
   const std::size_t n = grid.size();
-  const auto above = std::upper_bound(grid.begin(), grid.end(), r.tau_star);
+  const auto above = std::upper_bound(grid.begin(), grid.end(), b.tau_star);
   std::size_t j = static_cast<std::size_t>(above - grid.begin());  // first grid point > τ*
-  while (j < n && r.curve[j].k.K >= target) ++j;
+  while (j < n && Ks[j] >= target) ++j;
   if (j == n) {
-    r.band_hi = grid.back();
-    r.band_hi_at_table_edge = true;
+    b.band_hi = grid.back();
+    b.band_hi_at_table_edge = true;
   } else {
-    const double a = (j == 0 || grid[j - 1] < r.tau_star) ? r.tau_star : grid[j - 1];
-    r.band_hi = model::gsl::brent_root(g, a, grid[j], 1e-10);
+    const double a = (j == 0 || grid[j - 1] < b.tau_star) ? b.tau_star : grid[j - 1];
+    b.band_hi = model::gsl::brent_root(g, a, grid[j], 1e-10);
   }
   std::ptrdiff_t i = static_cast<std::ptrdiff_t>(above - grid.begin()) - 1;  // last grid point ≤ τ*
-  while (i >= 0 && r.curve[static_cast<std::size_t>(i)].k.K >= target) --i;
+  while (i >= 0 && Ks[static_cast<std::size_t>(i)] >= target) --i;
   if (i < 0) {
-    r.band_lo = grid.front();
-    r.band_lo_at_table_edge = true;
+    b.band_lo = grid.front();
+    b.band_lo_at_table_edge = true;
   } else {
     const auto iu = static_cast<std::size_t>(i);
-    const double b = (iu + 1 >= n || grid[iu + 1] > r.tau_star) ? r.tau_star : grid[iu + 1];
-    r.band_lo = model::gsl::brent_root(g, grid[iu], b, 1e-10);
+    const double e = (iu + 1 >= n || grid[iu + 1] > b.tau_star) ? b.tau_star : grid[iu + 1];
+    b.band_lo = model::gsl::brent_root(g, grid[iu], e, 1e-10);
   }
 }
 
@@ -259,8 +264,24 @@ Optimum optimum(const surrogate::Surrogate& s, const Query& q, const Options& o)
   std::vector<double> Ks;
   Ks.reserve(grid.size());
   for (const double tau : grid) Ks.push_back(ev.K(tau));
-  const Maximum m = find_optimum(ev, grid, Ks);
+  const Maximum m = find_optimum(ev, grid, Ks, o.global_evaluations);
   return {m.x, m.f};
+}
+
+Band tau_band(const surrogate::Surrogate& s, const Conditions& c, const Options& o) {
+  check_options(o);
+  check_conditions(c);
+  const std::vector<double> grid = tau_grid(s, o.samples);
+  Evaluator ev(s, query_at(c, grid.front()), o.allow_extrapolation);
+  std::vector<double> Ks;
+  Ks.reserve(grid.size());
+  for (const double tau : grid) Ks.push_back(ev.K(tau));
+  const Maximum m = find_optimum(ev, grid, Ks, o.global_evaluations);
+  Band b{};
+  b.tau_star = m.x;
+  b.K_star_m3 = m.f;
+  find_band(ev, grid, Ks, o.band_fraction, b);
+  return b;
 }
 
 CurvePoint evaluate_at(const surrogate::Surrogate& s, const Conditions& c, double tau, const Options& o) {
@@ -284,10 +305,17 @@ Result design(const surrogate::Surrogate& s, const Conditions& c, const Options&
     r.curve.push_back(ev.point(tau));
     Ks.push_back(r.curve.back().k.K);
   }
-  const Maximum top = find_optimum(ev, grid, Ks);
-  r.tau_star = top.x;
-  r.K_star_m3 = top.f;
-  find_band(ev, grid, r);
+  const Maximum top = find_optimum(ev, grid, Ks, o.global_evaluations);
+  Band b{};
+  b.tau_star = top.x;
+  b.K_star_m3 = top.f;
+  find_band(ev, grid, Ks, r.band_fraction, b);
+  r.tau_star = b.tau_star;
+  r.K_star_m3 = b.K_star_m3;
+  r.band_lo = b.band_lo;
+  r.band_hi = b.band_hi;
+  r.band_lo_at_table_edge = b.band_lo_at_table_edge;
+  r.band_hi_at_table_edge = b.band_hi_at_table_edge;
   r.tau_recommended = 0.5 * (r.tau_star + r.band_hi);
   r.recommendation_rule = recommendation_rule_text;
   if (r.band_hi_at_table_edge) r.recommendation_rule += "; the upper edge used is the table's tau limit";
@@ -296,6 +324,7 @@ Result design(const surrogate::Surrogate& s, const Conditions& c, const Options&
   r.at_hi = ev.point(r.band_hi);
   r.at_recommended = ev.point(r.tau_recommended);
   add_warnings(ev, grid, r);
+  if (o.uncertainty) r.uncertainty = seed_uncertainty(s, c, o, *o.uncertainty);
   return r;
 }
 

@@ -7,17 +7,18 @@
 //   K(τ) = model::evaluate(φ(τ), w_f(τ), d_ave, r/l(τ)).K, φ and w_f interpolated by the surrogate,
 //   d_ave the sieve d_ave of the mesh (analytic_d_ave_m).
 //   Global stage: K on a dense grid (the table's τ nodes plus `Options::samples` even points, which
-//   the band walk and the printed curve reuse) and NLopt GN_DIRECT_L over [τ_0, τ_n] (120
-//   evaluations). Local stage: NLopt LN_BOBYQA from every grid maximum within 2 % of the best and from
-//   the DIRECT-L optimum, each bounded by its two grid neighbours (x tolerance 1e-9). τ* = the best.
-//   Band: walking out from τ* along the grid to the first point with K < f K*; the edge is the root of
-//   K(τ) − f K* in that grid interval (GSL Brent, x tolerance 1e-10). If K ≥ f K* up to τ_0 or τ_n the
-//   band is clipped there and flagged (band_lo_at_table_edge / band_hi_at_table_edge).
-//   Recommended τ (paper §5.2 advises a slightly larger τ than the optimum for pillar stability):
+//   the band walk and the printed curve reuse) and NLopt GN_DIRECT_L over [τ_0, τ_n]
+//   (`Options::global_evaluations`, default 120). Local stage: NLopt LN_BOBYQA from every grid maximum within
+//   2 % of the best and from the DIRECT-L optimum, each bounded by its two grid neighbours (x tolerance
+//   1e-9). τ* = the best. Band: walking out from τ* along the grid to the first point with K < f K*; the edge
+//   is the root of K(τ) − f K* in that grid interval (GSL Brent, x tolerance 1e-10). If K ≥ f K* up to τ_0 or
+//   τ_n the band is clipped there and flagged (band_lo_at_table_edge / band_hi_at_table_edge). Recommended τ
+//   (paper §5.2 advises a slightly larger τ than the optimum for pillar stability):
 //     τ_rec = (τ* + band_hi) / 2,
 //   the midpoint between the optimum and the upper band edge. It leans to the stable side, stays in the
 //   band (K(τ_rec) ≥ f K*), and needs no bond-failure threshold that the paper does not give; the
 //   stability indicators at τ*, τ_rec and the edges are reported so the gain can be judged.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -40,10 +41,33 @@ inline constexpr const char* recommendation_rule_text =
     "(paper 5.2: a slightly larger tau than the optimum keeps pillars more stable; the midpoint stays "
     "inside the band, so K(tau_rec) >= f K*)";
 
+/// Bootstrap settings of the intervals (method in design/uncertainty.hpp).
+struct UncertaintyOptions {
+  int replicates = 100;           ///< bootstrap replicates (≥ 10)
+  std::uint64_t seed = 20261217;  ///< fixed: the same table and well give the same intervals
+  double coverage = 0.9;          ///< central quantile range, in (0, 1)
+};
+
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+  double width() const { return hi - lo; }
+};
+
+struct Uncertainty {
+  Interval tau_star, band_lo, band_hi, K_star_m3;
+  int replicates = 0;
+  double coverage = 0.0;
+  bool spread_available = false;  ///< some node of the table has more than one seed and spread > 0
+};
+
 struct Options {
   double band_fraction = 0.9;  ///< f in K ≥ f K(τ*), in (0, 1)
   bool allow_extrapolation = false;
-  int samples = 64;  ///< K(τ) samples reported along the curve
+  int samples = 64;              ///< K(τ) samples reported along the curve
+  int global_evaluations = 120;  ///< DIRECT-L budget over [τ_0, τ_n] (≥ 10)
+  /// Intervals from the table's seed spread (design/uncertainty.hpp); std::nullopt: none computed.
+  std::optional<UncertaintyOptions> uncertainty;
 };
 
 /// Conditions of one design (SI); built from a Well or given directly (what-if).
@@ -94,6 +118,7 @@ struct Result {
   std::optional<CurvePoint> at_pumped;  ///< K and stability at the pumped τ (inside the table)
   std::optional<PulseTimes> at_pumped_period;  ///< τ_rec split over the well's pumped t_p + t_f
   std::vector<std::string> notes;              ///< informational (e.g. why no pulse schedule was computed)
+  std::optional<Uncertainty> uncertainty;      ///< when Options::uncertainty is set
 };
 
 /// d_ave [m] the analytical model (Eq. 6) uses at a mesh coordinate of the table: the sieve d_ave of the
@@ -118,6 +143,16 @@ struct Optimum {
   double K_star_m3;
 };
 Optimum optimum(const surrogate::Surrogate& s, const surrogate::Query& q, const Options& o = {});
+
+/// τ*, K* and the band edges only (no curve, no stability indicators): what design() finds, by the same
+/// grid, optimiser and root finder, for callers that need many bands (the uncertainty replicates).
+struct Band {
+  double tau_star;
+  double K_star_m3;
+  double band_lo, band_hi;
+  bool band_lo_at_table_edge = false, band_hi_at_table_edge = false;
+};
+Band tau_band(const surrogate::Surrogate& s, const Conditions& c, const Options& o);
 
 /// K(τ) at the conditions (throws surrogate::OutOfTable outside the table unless extrapolating).
 CurvePoint evaluate_at(const surrogate::Surrogate& s, const Conditions& c, double tau, const Options& o);

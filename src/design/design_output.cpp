@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "design/uncertainty.hpp"
 #include "json/document.hpp"
 #include "model/units.hpp"
 
@@ -51,6 +52,20 @@ json well_json(const wells::Well& w, const Result& r) {
             {"tau_recommended", number(r.tau_recommended)},
             {"recommendation_rule", r.recommendation_rule},
             {"extrapolated", r.extrapolated}};
+  if (const auto& u = r.uncertainty) {
+    auto pair = [](const Interval& i, double scale = 1.0) {
+      return json{number(i.lo * scale), number(i.hi * scale)};
+    };
+    j["tau_star_interval"] = pair(u->tau_star);
+    j["band_lo_interval"] = pair(u->band_lo);
+    j["band_hi_interval"] = pair(u->band_hi);
+    j["K_star_interval_um2_cm"] = pair(u->K_star_m3, um2cm(1.0));
+    j["K_star_interval_mD_ft"] = pair(u->K_star_m3, mdft(1.0));
+    j["uncertainty"] = {{"method", uncertainty_method_text},
+                        {"replicates", u->replicates},
+                        {"coverage", number(u->coverage)},
+                        {"seed_spread_available", u->spread_available}};
+  }
   json at = {{"band_lo", point_json(r.at_lo, r.K_star_m3)},
              {"tau_star", point_json(r.at_star, r.K_star_m3)},
              {"recommended", point_json(r.at_recommended, r.K_star_m3)},

@@ -3,3 +3,4 @@ chanfrac_add_test(test_design SOURCES test_design.cpp LIBS design model surrogat
 chanfrac_add_test(test_design_output SOURCES test_design_output.cpp LIBS design model surrogate wells
                   nlohmann_json::nlohmann_json)
 chanfrac_add_test(test_production SOURCES test_production.cpp LIBS design model)
+chanfrac_add_test(test_uncertainty SOURCES test_uncertainty.cpp LIBS design model surrogate wells)

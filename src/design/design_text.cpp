@@ -1,0 +1,149 @@
+// Text of a design run (design_text.hpp).
+#include "design/design_text.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "design/uncertainty.hpp"
+#include "model/units.hpp"
+
+namespace chanfrac::design {
+namespace {
+
+double um2cm(double K) { return units::um2_cm_from_m3(K); }
+double minutes(double s) { return s / units::minute; }
+
+/// v rounded to `decimals` places (negative: to tens, hundreds, ...), as text.
+std::string fixed(double v, int decimals) {
+  if (decimals >= 0) return fmt::format("{:.{}f}", v, decimals);
+  const double step = std::pow(10.0, -decimals);
+  return fmt::format("{:.0f}", std::round(v / step) * step);
+}
+
+std::string pumped_text(const Result& r) {
+  if (r.conventional) return "n/a (conventional)";
+  if (!r.tau_pumped) return "not given";
+  return fmt::format("{:.3f} ({})", *r.tau_pumped, *r.pumped_in_band ? "in band" : "OUTSIDE band");
+}
+
+std::string summary(const std::vector<DesignedWell>& done) {
+  std::string out =
+      fmt::format("{:<12} {:<12} {:>7} {:>6} {:>6} {:>19} {:>19} {:>19} {:>18} {:>22} {:>7} {:>20}\n", "well",
+                  "type", "sig_MPa", "E_GPa", "lambda", "tau* [interval]", "band lo [interval]",
+                  "band hi [interval]", "K*_um2.cm [int.]", "K*_mD.ft [int.]", "tau_rec", "pumped tau");
+  for (const auto& d : done) {
+    const Result& r = d.result;
+    const Uncertainty* u = r.uncertainty ? &*r.uncertainty : nullptr;
+    const std::string lo =
+        with_interval(r.band_lo, u ? &u->band_lo : nullptr) + (r.band_lo_at_table_edge ? "*" : "");
+    const std::string hi =
+        with_interval(r.band_hi, u ? &u->band_hi : nullptr) + (r.band_hi_at_table_edge ? "*" : "");
+    Interval k_um2{}, k_mdft{};
+    if (u) k_um2 = {um2cm(u->K_star_m3.lo), um2cm(u->K_star_m3.hi)};
+    if (u) k_mdft = {units::mD_ft_from_m3(u->K_star_m3.lo), units::mD_ft_from_m3(u->K_star_m3.hi)};
+    out += fmt::format(
+        "{:<12} {:<12} {:>7.1f} {:>6.1f} {:>6.0f} {:>19} {:>19} {:>19} {:>18} {:>22} {:>7.3f} {:>20}\n",
+        d.well->id, d.well->fracturing_type, units::MPa_from_Pa(r.conditions.stress_Pa),
+        units::GPa_from_Pa(r.conditions.modulus_Pa), r.lambda,
+        with_interval(r.tau_star, u ? &u->tau_star : nullptr), lo, hi,
+        with_interval(um2cm(r.K_star_m3), u ? &k_um2 : nullptr, 0),
+        with_interval(units::mD_ft_from_m3(r.K_star_m3), u ? &k_mdft : nullptr, -3), r.tau_recommended,
+        pumped_text(r));
+  }
+  const bool clipped = std::any_of(done.begin(), done.end(), [](const DesignedWell& d) {
+    return d.result.band_lo_at_table_edge || d.result.band_hi_at_table_edge;
+  });
+  if (clipped) out += "(* band edge clipped at the table's tau limit)\n";
+  return out;
+}
+
+std::string stability_rows(const Result& r) {
+  std::string out = fmt::format("   {:<13} {:>7} {:>9} {:>6} {:>14} {:>17}\n", "", "tau", "K_um2.cm", "K/K*",
+                                "bond failures", "height retention");
+  auto row = [&](const char* name, const CurvePoint& p) {
+    out += fmt::format("   {:<13} {:>7.3f} {:>9.4g} {:>6.3f} {:>13.1f}% {:>16.1f}%{}\n", name, p.tau,
+                       um2cm(p.k.K), p.k.K / r.K_star_m3, 100.0 * p.bond_failure_fraction,
+                       100.0 * p.height_retention, p.extrapolated ? "  (extrapolated)" : "");
+  };
+  row("band lo", r.at_lo);
+  row("tau*", r.at_star);
+  row("recommended", r.at_recommended);
+  row("band hi", r.at_hi);
+  if (r.at_pumped) row("pumped", *r.at_pumped);
+  return out;
+}
+
+std::string uncertainty_line(const Result& r) {
+  if (!r.uncertainty) return "";
+  const Uncertainty& u = *r.uncertainty;
+  if (!u.spread_available) {
+    return "   intervals: none (the table has one seed per node, no seed spread to propagate)\n";
+  }
+  Interval k{um2cm(u.K_star_m3.lo), um2cm(u.K_star_m3.hi)};
+  return fmt::format(
+      "   intervals ({:.0f} % of {} bootstrap replicates over the seed spread): tau* {}; band lo {}; "
+      "band hi {}; K* {} um2.cm\n",
+      100.0 * u.coverage, u.replicates, with_interval(r.tau_star, &u.tau_star),
+      with_interval(r.band_lo, &u.band_lo), with_interval(r.band_hi, &u.band_hi),
+      with_interval(um2cm(r.K_star_m3), &k, 0));
+}
+
+std::string well_block(const DesignedWell& d) {
+  const Result& r = d.result;
+  const wells::Well& w = *d.well;
+  std::string out = fmt::format(
+      "\n== {} (line {}, {}{}): mesh {}, c = {:g} kg/m^2{}\n", w.id, w.line, w.fracturing_type,
+      r.conventional ? ": designed at its conditions; pumped tau not applicable" : "", r.conditions.mesh,
+      r.conditions.concentration_kg_m2, r.default_concentration ? " (default)" : "");
+  out += stability_rows(r);
+  out += uncertainty_line(r);
+  if (r.at_pumped_period) {
+    out += fmt::format(
+        "   at the pumped period t_p + t_f = {:.2f} min: recommended t_p = {:.2f} min, t_f = {:.2f} min\n",
+        minutes(r.at_pumped_period->t_tot_s), minutes(r.at_pumped_period->t_p_s),
+        minutes(r.at_pumped_period->t_f_s));
+  }
+  if (r.schedule) {
+    const auto& s = *r.schedule;
+    out += fmt::format(
+        "   pulse schedule (Eqs. 2-4) at tau = {:.3f}: r = {:.2f} mm, l = {:.2f} mm, t_p = {:.3g} s, "
+        "t_f = {:.3g} s, period {:.3g} s\n",
+        s.tau, units::mm_from_m(s.pillar_radius_m), units::mm_from_m(s.spacing_m), s.t_p_s, s.t_f_s,
+        s.t_tot_s);
+  }
+  for (const auto& m : r.warnings) out += fmt::format("   warning: {}\n", m);
+  for (const auto& m : r.notes) out += fmt::format("   note: {}\n", m);
+  return out;
+}
+
+}  // namespace
+
+std::string with_interval(double v, const Interval* i, int fallback) {
+  if (!i || !(i->width() > 0.0)) return fixed(v, fallback);
+  const int d = decimals_for_width(i->width(), fallback);
+  return fixed(v, d) + " [" + fixed(i->lo, d) + ", " + fixed(i->hi, d) + "]";
+}
+
+std::string design_text(const DesignRun& run, const std::string& table_line) {
+  std::string out = fmt::format("chanfrac design: {} wells designed, {} rejected\n", run.designed.size(),
+                                run.rejected.size());
+  out += fmt::format("table: {}\n", table_line);
+  out += fmt::format("band: K >= {} K(tau*); recommended tau rule: {}\n", run.band_fraction,
+                     recommendation_rule_text);
+  if (std::any_of(run.designed.begin(), run.designed.end(),
+                  [](const DesignedWell& d) { return d.result.uncertainty.has_value(); })) {
+    out += fmt::format("intervals: {}\n", uncertainty_method_text);
+  }
+  out += "\n";
+  if (!run.designed.empty()) out += summary(run.designed);
+  for (const auto& d : run.designed) out += well_block(d);
+  if (!run.rejected.empty()) {
+    out += fmt::format("\nRejected wells ({}):\n", run.rejected.size());
+    for (const auto& x : run.rejected) out += fmt::format("  {}\n", x.message);
+  }
+  return out;
+}
+
+}  // namespace chanfrac::design
