@@ -21,6 +21,7 @@
 #include "design/design.hpp"
 #include "design/design_output.hpp"
 #include "design/design_text.hpp"
+#include "design/recommend.hpp"
 #include "model/mesh.hpp"
 #include "model/units.hpp"
 #include "surrogate/interpolator.hpp"
@@ -44,6 +45,7 @@ struct DesignOptions {
   bool extrapolate = false;
   std::string format = "text";
   int replicates = 100;  ///< bootstrap replicates of the intervals; 0: none
+  design::StabilityThresholds stability;
 };
 
 using Rejected = design::RejectedWell;
@@ -71,6 +73,22 @@ void run_design(const DesignOptions& o) {
   if (!(o.band_fraction > 0.0 && o.band_fraction < 1.0)) {
     throw UserError{fmt::format("--band-fraction {} is outside the allowed range (0, 1)", o.band_fraction)};
   }
+  if (o.replicates != 0 && o.replicates < 10) {
+    throw UserError{fmt::format("--replicates {} must be 0 (no intervals) or >= 10", o.replicates)};
+  }
+  const auto& st = o.stability;
+  if (!(st.max_bond_failure_fraction >= 0.0 && st.max_bond_failure_fraction <= 1.0)) {
+    throw UserError{fmt::format("--max-bond-failures {} is outside the allowed range [0, 1]",
+                                st.max_bond_failure_fraction)};
+  }
+  if (!(st.min_height_retention >= 0.0 && st.min_height_retention <= 1.0)) {
+    throw UserError{fmt::format("--min-height-retention {} is outside the allowed range [0, 1]",
+                                st.min_height_retention)};
+  }
+  if (!(st.min_channel_grains >= 0.0 && st.min_channel_grains < 100.0)) {
+    throw UserError{
+        fmt::format("--min-channel-grains {} is outside the allowed range [0, 100)", st.min_channel_grains)};
+  }
   if (o.format != "text" && o.format != "json" && o.format != "csv") {
     throw UserError{fmt::format("--format {} is not one of: text, json, csv", o.format)};
   }
@@ -96,6 +114,7 @@ void run_design(const DesignOptions& o) {
   design::Options opts;
   opts.band_fraction = o.band_fraction;
   opts.allow_extrapolation = o.extrapolate;
+  opts.stability = o.stability;
   if (o.replicates > 0) opts.uncertainty = design::UncertaintyOptions{.replicates = o.replicates};
   for (const auto& w : file.wells) {
     try {
@@ -113,17 +132,18 @@ void run_design(const DesignOptions& o) {
   std::sort(rejected.begin(), rejected.end(),
             [](const Rejected& a, const Rejected& b) { return a.line < b.line; });
 
+  const design::DesignRun run{table_file.string(), o.band_fraction, done, rejected,
+                              design::recommendation_rule(o.stability)};
   if (o.format == "json") {
-    fmt::print("{}", design::design_json({table_file.string(), o.band_fraction, done, rejected}));
+    fmt::print("{}", design::design_json(run));
   } else if (o.format == "csv") {
-    fmt::print("{}", design::design_csv({table_file.string(), o.band_fraction, done, rejected}));
+    fmt::print("{}", design::design_csv(run));
     for (const auto& x : rejected) fmt::print(stderr, "rejected: {}\n", x.message);
   } else {
     const auto& p = s->table().provenance;
-    fmt::print(
-        "{}", design::design_text({table_file.string(), o.band_fraction, done, rejected},
-                                  fmt::format("{} (generator {}, commit {}, created {})", table_file.string(),
-                                              p.generator_version, p.git_commit, p.created_utc)));
+    fmt::print("{}", design::design_text(
+                         run, fmt::format("{} (generator {}, commit {}, created {})", table_file.string(),
+                                          p.generator_version, p.git_commit, p.created_utc)));
   }
   if (!rejected.empty()) {
     // Count rejected wells (a bad row can carry several errors).
@@ -157,6 +177,16 @@ void setup_design(CLI::App& app) {
                   "bootstrap replicates of the intervals on tau*, the band edges and K* (seed spread of the "
                   "table; 0: no intervals, >= 10 otherwise)")
       ->default_val(100);
+  sub->add_option("--max-bond-failures", opt->stability.max_bond_failure_fraction,
+                  "stability threshold of the recommended tau: largest bond-failure fraction (tensile + "
+                  "shear) / initial bonds")
+      ->default_val(0.05);
+  sub->add_option("--min-height-retention", opt->stability.min_height_retention,
+                  "stability threshold: smallest pillar height / initial height")
+      ->default_val(0.5);
+  sub->add_option("--min-channel-grains", opt->stability.min_channel_grains,
+                  "stability threshold: smallest channel aperture in grain diameters d_ave")
+      ->default_val(1.0);
   sub->add_option("--format", opt->format, "output format: text, json or csv")->default_val("text");
   sub->footer(
       "Examples:\n"
@@ -164,6 +194,10 @@ void setup_design(CLI::App& app) {
       "  chanfrac design wells.csv --format json --band-fraction 0.85\n"
       "  chanfrac design - --format csv < wells.csv > designs.csv\n"
       "  CHANFRAC_TABLE=my.h5 chanfrac design wells.csv        (or --table my.h5)\n"
+      "Recommended tau: tau* when the pillar there meets every stability threshold above (bond failures,\n"
+      "height retention, channel aperture, read from the table); otherwise the smallest tau in\n"
+      "(tau*, band_hi] that meets them all; if none does, tau* with a warning. K is never lowered\n"
+      "unless the indicators gain. Rule and defaults: docs/design.md.\n"
       "Well columns: data/wells/README.md (installed: share/chanfrac/wells/README.md).");
   sub->callback([opt] { run_design(*opt); });
 }

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "design/nlopt.hpp"
+#include "design/recommend.hpp"
 #include "design/uncertainty.hpp"
 #include "model/gsl.hpp"
 #include "model/mesh.hpp"
@@ -316,72 +317,19 @@ Result design(const surrogate::Surrogate& s, const Conditions& c, const Options&
   r.band_hi = b.band_hi;
   r.band_lo_at_table_edge = b.band_lo_at_table_edge;
   r.band_hi_at_table_edge = b.band_hi_at_table_edge;
-  r.tau_recommended = 0.5 * (r.tau_star + r.band_hi);
-  r.recommendation_rule = recommendation_rule_text;
-  if (r.band_hi_at_table_edge) r.recommendation_rule += "; the upper edge used is the table's tau limit";
+  const Recommendation rec = recommend(
+      r.curve, [&ev](double tau) { return ev.point(tau); }, r.tau_star, r.band_hi, ev.d_ave_m, o.stability);
+  r.tau_recommended = rec.tau;
+  r.recommendation_rule = recommendation_rule(o.stability);
+  r.recommendation_reason = rec.reason;
+  if (rec.which == RecommendationCase::kNoStableInBand)
+    r.warnings.push_back("recommended tau: " + rec.reason);
   r.at_star = ev.point(r.tau_star);
   r.at_lo = ev.point(r.band_lo);
   r.at_hi = ev.point(r.band_hi);
   r.at_recommended = ev.point(r.tau_recommended);
   add_warnings(ev, grid, r);
   if (o.uncertainty) r.uncertainty = seed_uncertainty(s, c, o, *o.uncertainty);
-  return r;
-}
-
-Result design_well(const surrogate::Surrogate& s, const wells::Well& w, const Options& o) {
-  Conditions c{w.mesh, w.concentration_kg_m2.value_or(default_concentration_kg_m2), w.modulus_Pa,
-               w.min_horizontal_stress_Pa};
-  Result r = design(s, c, o);
-  r.conventional = w.conventional();
-  if (!w.concentration_kg_m2) {
-    r.default_concentration = true;
-    r.warnings.push_back("no proppant concentration given: using " + fmt_num(default_concentration_kg_m2) +
-                         " kg/m^2 (the paper's base case)");
-  }
-  if (w.lambda_reported) {
-    const double rel = std::abs(*w.lambda_reported - r.lambda) / r.lambda;
-    if (rel > lambda_report_tolerance) {
-      r.warnings.push_back("reported lambda " + fmt_num(*w.lambda_reported) + " differs from E/sigma = " +
-                           fmt_num(r.lambda) + " by " + fmt_num(100.0 * rel, 3) + " % (> " +
-                           fmt_num(100.0 * lambda_report_tolerance) + " %): check E and sigma units");
-    }
-  }
-  if (!r.conventional) {
-    r.tau_pumped = w.tau_pumped();
-    if (r.tau_pumped) {
-      r.pumped_in_band = *r.tau_pumped >= r.band_lo && *r.tau_pumped <= r.band_hi;
-      const auto& taus = s.table().axes.tau;
-      if (*r.tau_pumped >= taus.front() && *r.tau_pumped <= taus.back()) {
-        r.at_pumped = evaluate_at(s, c, *r.tau_pumped, o);
-      } else {
-        r.notes.push_back("pumped tau " + fmt_num(*r.tau_pumped) + " lies outside the table's tau range [" +
-                          fmt_num(taus.front()) + ", " + fmt_num(taus.back()) + "]");
-      }
-      if (w.tau_reported && std::abs(*w.tau_reported - *r.tau_pumped) > 0.01) {
-        r.warnings.push_back("reported tau " + fmt_num(*w.tau_reported) +
-                             " differs from t_p/t_f = " + fmt_num(*r.tau_pumped));
-      }
-      const double period = *w.t_p_s + *w.t_f_s;
-      const double tr = r.tau_recommended;
-      r.at_pumped_period = PulseTimes{tr * period / (1.0 + tr), period / (1.0 + tr), period};
-    }
-  }
-  // Pulse schedule, Eqs. 2–4: needs Q, N, η, w0 and one of r / t_tot.
-  std::vector<std::string> missing;
-  if (!w.pump_rate_m3_per_s) missing.emplace_back("pump_rate_m3_min");
-  if (!w.perforations) missing.emplace_back("perforations");
-  if (!w.perforation_efficiency) missing.emplace_back("perforation_efficiency");
-  if (!w.initial_aperture_m) missing.emplace_back("initial_aperture_mm");
-  if (!w.pillar_radius_m && !w.pulse_period_s) missing.emplace_back("pillar_radius_mm or pulse_period_min");
-  if (missing.empty()) {
-    const model::PumpSetup pump{*w.pump_rate_m3_per_s, *w.perforations, *w.perforation_efficiency,
-                                *w.initial_aperture_m};
-    r.schedule = model::pulse_schedule(r.tau_recommended, pump, w.pillar_radius_m, w.pulse_period_s);
-  } else {
-    std::string m = "no pulse schedule (Eqs. 2-4): the well does not give ";
-    for (std::size_t k = 0; k < missing.size(); ++k) m += (k ? ", " : "") + missing[k];
-    r.notes.push_back(m);
-  }
   return r;
 }
 

@@ -12,18 +12,16 @@
 //   2 % of the best and from the DIRECT-L optimum, each bounded by its two grid neighbours (x tolerance
 //   1e-9). τ* = the best. Band: walking out from τ* along the grid to the first point with K < f K*; the edge
 //   is the root of K(τ) − f K* in that grid interval (GSL Brent, x tolerance 1e-10). If K ≥ f K* up to τ_0 or
-//   τ_n the band is clipped there and flagged (band_lo_at_table_edge / band_hi_at_table_edge). Recommended τ
-//   (paper §5.2 advises a slightly larger τ than the optimum for pillar stability):
-//     τ_rec = (τ* + band_hi) / 2,
-//   the midpoint between the optimum and the upper band edge. It leans to the stable side, stays in the
-//   band (K(τ_rec) ≥ f K*), and needs no bond-failure threshold that the paper does not give; the
-//   stability indicators at τ*, τ_rec and the edges are reported so the gain can be judged.
+//   τ_n the band is clipped there and flagged (band_lo_at_table_edge / band_hi_at_table_edge). Recommended τ:
+//   the rule of design/recommend.hpp, backed by the table's stability indicators (bond failures, height
+//   retention, channel opening) with the thresholds of StabilityThresholds.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "design/cycles.hpp"
 #include "model/conductivity.hpp"
 #include "model/pulse.hpp"
 #include "surrogate/interpolator.hpp"
@@ -35,11 +33,13 @@ inline constexpr double default_concentration_kg_m2 = 8.0;  // paper's base case
 inline constexpr double lambda_screen = 275.0;              // Schlumberger (2012), via paper §5.2
 inline constexpr double lambda_report_tolerance = 0.02;  // |λ_reported − E/σ| / (E/σ) above ⇒ warning
 
-/// The recommendation rule in words (printed with every result).
-inline constexpr const char* recommendation_rule_text =
-    "tau_rec = (tau* + band_hi) / 2: midpoint between the conductivity optimum and the upper band edge "
-    "(paper 5.2: a slightly larger tau than the optimum keeps pillars more stable; the midpoint stays "
-    "inside the band, so K(tau_rec) >= f K*)";
+/// Pillar-stability thresholds of the recommendation rule (design/recommend.hpp). The paper gives
+/// none; these are the tool's stated choices, user-settable.
+struct StabilityThresholds {
+  double max_bond_failure_fraction = 0.05;  ///< (tensile + shear) / initial bonds
+  double min_height_retention = 0.5;        ///< pillar height / h0
+  double min_channel_grains = 1.0;          ///< channel aperture / d_ave
+};
 
 /// Bootstrap settings of the intervals (method in design/uncertainty.hpp).
 struct UncertaintyOptions {
@@ -68,6 +68,7 @@ struct Options {
   int global_evaluations = 120;  ///< DIRECT-L budget over [τ_0, τ_n] (≥ 10)
   /// Intervals from the table's seed spread (design/uncertainty.hpp); std::nullopt: none computed.
   std::optional<UncertaintyOptions> uncertainty;
+  StabilityThresholds stability;  ///< of the recommended τ
 };
 
 /// Conditions of one design (SI); built from a Well or given directly (what-if).
@@ -103,8 +104,9 @@ struct Result {
   double band_lo, band_hi;  ///< τ interval where K ≥ f K*
   bool band_lo_at_table_edge = false, band_hi_at_table_edge = false;
   double tau_recommended;
-  std::string recommendation_rule;  ///< the rule, in words, that gave tau_recommended
-  std::vector<CurvePoint> curve;    ///< K(τ) over the table's τ range
+  std::string recommendation_rule;    ///< the rule, in words, that gave tau_recommended
+  std::string recommendation_reason;  ///< why this τ: the indicators that decided
+  std::vector<CurvePoint> curve;      ///< K(τ) over the table's τ range
   CurvePoint at_star, at_lo, at_hi, at_recommended;
   std::optional<model::PulseSchedule> schedule;
   std::optional<double> tau_pumped;
@@ -119,6 +121,8 @@ struct Result {
   std::optional<PulseTimes> at_pumped_period;  ///< τ_rec split over the well's pumped t_p + t_f
   std::vector<std::string> notes;              ///< informational (e.g. why no pulse schedule was computed)
   std::optional<Uncertainty> uncertainty;      ///< when Options::uncertainty is set
+  std::vector<PumpCycle> cycles;               ///< pumped and recommended cycles (design/cycles.hpp)
+  std::string cycle_assumptions;               ///< Q, w0 and the proppant relation used for `cycles`
 };
 
 /// d_ave [m] the analytical model (Eq. 6) uses at a mesh coordinate of the table: the sieve d_ave of the

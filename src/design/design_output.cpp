@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "design/recommend.hpp"
 #include "design/uncertainty.hpp"
 #include "json/document.hpp"
 #include "model/units.hpp"
@@ -51,6 +52,7 @@ json well_json(const wells::Well& w, const Result& r) {
             {"band_hi_clipped", r.band_hi_at_table_edge},
             {"tau_recommended", number(r.tau_recommended)},
             {"recommendation_rule", r.recommendation_rule},
+            {"recommendation_reason", r.recommendation_reason},
             {"extrapolated", r.extrapolated}};
   if (const auto& u = r.uncertainty) {
     auto pair = [](const Interval& i, double scale = 1.0) {
@@ -90,6 +92,21 @@ json well_json(const wells::Well& w, const Result& r) {
                      {"t_f_s", number(s->t_f_s)},
                      {"period_s", number(s->t_tot_s)}};
   }
+  json cycles = json::array();
+  for (const PumpCycle& c : r.cycles) {
+    cycles.push_back({{"cycle", c.label},
+                      {"tau", number(c.tau)},
+                      {"t_p_min", number(minutes(c.t_p_s))},
+                      {"t_f_min", number(minutes(c.t_f_s))},
+                      {"slurry_m3", number(c.slurry_m3)},
+                      {"slurry_bbl", number(c.slurry_m3 / units::barrel)},
+                      {"clean_m3", number(c.clean_m3)},
+                      {"clean_bbl", number(c.clean_m3 / units::barrel)},
+                      {"proppant_kg", number(c.proppant_kg)},
+                      {"proppant_lb", number(c.proppant_kg / units::pound)}});
+  }
+  j["pump_cycles"] = std::move(cycles);
+  j["pump_cycle_assumptions"] = r.cycle_assumptions;
   json curve = json::array();
   for (const CurvePoint& p : r.curve) {
     curve.push_back(
@@ -120,7 +137,7 @@ std::string design_json(const DesignRun& run) {
   json doc = chanfrac::json::document(design_json_schema_version);
   doc["table"] = run.table_file;
   doc["band_fraction"] = number(run.band_fraction);
-  doc["recommendation_rule"] = recommendation_rule_text;
+  doc["recommendation_rule"] = run.recommendation_rule;
   json wells = json::array();
   for (const DesignedWell& d : run.designed) wells.push_back(well_json(*d.well, d.result));
   doc["wells"] = std::move(wells);

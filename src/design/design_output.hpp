@@ -36,6 +36,7 @@ struct DesignRun {
   double band_fraction = 0.9;
   std::vector<DesignedWell> designed;
   std::vector<RejectedWell> rejected;
+  std::string recommendation_rule;  ///< recommendation_rule(thresholds) of the run
 };
 
 /// The JSON document of a run (ends with a newline).

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "design/recommend.hpp"
 #include "design/uncertainty.hpp"
 #include "model/units.hpp"
 
@@ -28,6 +29,12 @@ std::string pumped_text(const Result& r) {
   return fmt::format("{:.3f} ({})", *r.tau_pumped, *r.pumped_in_band ? "in band" : "OUTSIDE band");
 }
 
+/// τ_rec with the digits of τ*'s interval (it is as uncertain as τ*).
+std::string tau_rec_text(const Result& r) {
+  const int d = r.uncertainty ? decimals_for_width(r.uncertainty->tau_star.width(), 3) : 3;
+  return fixed(r.tau_recommended, d);
+}
+
 std::string summary(const std::vector<DesignedWell>& done) {
   std::string out =
       fmt::format("{:<12} {:<12} {:>7} {:>6} {:>6} {:>19} {:>19} {:>19} {:>18} {:>22} {:>7} {:>20}\n", "well",
@@ -44,7 +51,7 @@ std::string summary(const std::vector<DesignedWell>& done) {
     if (u) k_um2 = {um2cm(u->K_star_m3.lo), um2cm(u->K_star_m3.hi)};
     if (u) k_mdft = {units::mD_ft_from_m3(u->K_star_m3.lo), units::mD_ft_from_m3(u->K_star_m3.hi)};
     out += fmt::format(
-        "{:<12} {:<12} {:>7.1f} {:>6.1f} {:>6.0f} {:>19} {:>19} {:>19} {:>18} {:>22} {:>7.3f} {:>20}\n",
+        "{:<12} {:<12} {:>7.1f} {:>6.1f} {:>6.0f} {:>19} {:>19} {:>19} {:>18} {:>22} {:>7} {:>20}\n",
         d.well->id, d.well->fracturing_type, units::MPa_from_Pa(r.conditions.stress_Pa),
         units::GPa_from_Pa(r.conditions.modulus_Pa), r.lambda,
         with_interval(r.tau_star, u ? &u->tau_star : nullptr), lo, hi,
@@ -90,6 +97,28 @@ std::string uncertainty_line(const Result& r) {
       with_interval(um2cm(r.K_star_m3), &k, 0));
 }
 
+std::string cycle_rows(const Result& r) {
+  if (r.cycles.empty()) return "";
+  std::string out = fmt::format("   pump cycles ({}):\n", r.cycle_assumptions);
+  out += fmt::format("     {:<12} {:>6} {:<9} {:>7} {:>8} {:>8} {:>12} {:>12}\n", "cycle", "tau", "stage",
+                     "min", "m3", "bbl", "proppant_kg", "proppant_lb");
+  for (const PumpCycle& c : r.cycles) {
+    out += fmt::format("     {:<12} {:>6.3f} {:<9} {:>7.2f} {:>8.2f} {:>8.1f} {:>12.0f} {:>12.0f}\n", c.label,
+                       c.tau, "proppant", minutes(c.t_p_s), c.slurry_m3, c.slurry_m3 / units::barrel,
+                       c.proppant_kg, c.proppant_kg / units::pound);
+    out += fmt::format("     {:<12} {:>6} {:<9} {:>7.2f} {:>8.2f} {:>8.1f} {:>12} {:>12}\n", "", "", "clean",
+                       minutes(c.t_f_s), c.clean_m3, c.clean_m3 / units::barrel, 0, 0);
+  }
+  if (r.cycles.size() == 2 && r.at_pumped) {
+    const PumpCycle& p = r.cycles[0];
+    const PumpCycle& q = r.cycles[1];
+    out += fmt::format("     recommended vs pumped: proppant per cycle {:+.0f} %, K {:+.1f} %\n",
+                       100.0 * (q.proppant_kg / p.proppant_kg - 1.0),
+                       100.0 * (r.at_recommended.k.K / r.at_pumped->k.K - 1.0));
+  }
+  return out;
+}
+
 std::string well_block(const DesignedWell& d) {
   const Result& r = d.result;
   const wells::Well& w = *d.well;
@@ -99,12 +128,14 @@ std::string well_block(const DesignedWell& d) {
       r.conditions.concentration_kg_m2, r.default_concentration ? " (default)" : "");
   out += stability_rows(r);
   out += uncertainty_line(r);
+  out += fmt::format("   recommended tau {}: {}\n", tau_rec_text(r), r.recommendation_reason);
   if (r.at_pumped_period) {
     out += fmt::format(
         "   at the pumped period t_p + t_f = {:.2f} min: recommended t_p = {:.2f} min, t_f = {:.2f} min\n",
         minutes(r.at_pumped_period->t_tot_s), minutes(r.at_pumped_period->t_p_s),
         minutes(r.at_pumped_period->t_f_s));
   }
+  out += cycle_rows(r);
   if (r.schedule) {
     const auto& s = *r.schedule;
     out += fmt::format(
@@ -131,7 +162,7 @@ std::string design_text(const DesignRun& run, const std::string& table_line) {
                                 run.rejected.size());
   out += fmt::format("table: {}\n", table_line);
   out += fmt::format("band: K >= {} K(tau*); recommended tau rule: {}\n", run.band_fraction,
-                     recommendation_rule_text);
+                     run.recommendation_rule);
   if (std::any_of(run.designed.begin(), run.designed.end(),
                   [](const DesignedWell& d) { return d.result.uncertainty.has_value(); })) {
     out += fmt::format("intervals: {}\n", uncertainty_method_text);

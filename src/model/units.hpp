@@ -14,6 +14,13 @@ inline constexpr double foot = 0.3048;              // m
 inline constexpr double um2_cm = 1e-12 * 1e-2;      // µm²·cm in m³
 inline constexpr double mD_ft = millidarcy * foot;  // mD·ft in m³
 inline constexpr double minute = 60.0;              // s
+// Field units (DESIGN.md §3), exact by definition unless noted.
+inline constexpr double inch = 0.0254;                       // m
+inline constexpr double pound = 0.45359237;                  // kg (avoirdupois)
+inline constexpr double barrel = 0.158987294928;             // m³ (US oil barrel, 42 US gal)
+inline constexpr double lb_per_ft2 = pound / (foot * foot);  // kg/m² (= 4.8824)
+inline constexpr double Mpsi = 1e6 * psi;                    // Pa
+inline constexpr double bbl_per_min = barrel / minute;       // m³/s
 
 constexpr double m_from_mm(double v_mm) { return v_mm * mm; }
 constexpr double mm_from_m(double v_m) { return v_m / mm; }

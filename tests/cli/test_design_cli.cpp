@@ -122,7 +122,7 @@ TEST_CASE("Shengli wells: every well designed, conventional ones marked, default
   CHECK(contains(r.out, "n/a (conventional)"));
   CHECK(contains(r.out, "pumped tau not applicable"));
   CHECK(contains(r.out, "using 8 kg/m^2"));
-  CHECK(contains(r.out, "(tau* + band_hi) / 2"));
+  CHECK(contains(r.out, "tau_rec = tau* if the pillar there is stable"));  // the rule of issue 18
   CHECK(contains(r.out, "K*_um2.cm"));
   CHECK(contains(r.out, "K*_mD.ft"));
   CHECK(contains(r.out, "no pulse schedule"));

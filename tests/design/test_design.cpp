@@ -15,6 +15,7 @@
 #include <string>
 
 #include "design/design.hpp"
+#include "design/recommend.hpp"
 #include "model/conductivity.hpp"
 #include "support/synthetic_table.hpp"
 #include "wells/wells.hpp"
@@ -183,14 +184,31 @@ TEST_CASE("linear table: tau*, K* and band edges match the analytical model with
   }
 }
 
-TEST_CASE("recommended tau: the documented rule (midpoint of tau* and the upper edge), inside the band") {
+TEST_CASE("recommended tau: the documented rule on the linear table's bond failures (closed form)") {
+  // b(τ) = (tensile + shear) / bonds = (420 − 60τ) / (3000 + 400τ) at σ = 50 MPa (linear fields above);
+  // height retention and channel opening pass everywhere. b ≤ b_max from τ = (420 − 3000 b_max) /
+  // (60 + 400 b_max) on.
   const design::Conditions c{"30/50", 8.0, 32e9, 50e6};
-  const auto r = design::design(linear_surrogate(), c, {});
-  CHECK(r.tau_recommended == doctest::Approx(0.5 * (r.tau_star + r.band_hi)).epsilon(1e-14));
-  CHECK(r.tau_recommended > r.tau_star);
+  design::Options o;
+  o.stability.max_bond_failure_fraction = 0.0655;
+  const auto r = design::design(linear_surrogate(), c, o);
+  const double crossing = (420.0 - 3000.0 * 0.0655) / (60.0 + 400.0 * 0.0655);
+  REQUIRE(r.tau_star < crossing);
+  REQUIRE(crossing < r.band_hi);
+  CHECK(r.tau_recommended == doctest::Approx(crossing).epsilon(1e-6));
   CHECK(r.at_recommended.k.K >= r.band_fraction * r.K_star_m3);
-  CHECK(r.recommendation_rule == design::recommendation_rule_text);
-  CHECK(r.recommendation_rule.find("(tau* + band_hi) / 2") != std::string::npos);
+  CHECK(r.at_recommended.bond_failure_fraction <= 0.0655 + 1e-9);
+  CHECK(r.recommendation_rule == design::recommendation_rule(o.stability));
+  CHECK(r.recommendation_reason.find("bond failures") != std::string::npos);
+  // Default 5 %: reached only at τ = 3.375, beyond the band: τ_rec stays at τ*, with a warning.
+  const auto d = design::design(linear_surrogate(), c, {});
+  CHECK(d.tau_recommended == d.tau_star);
+  CHECK(contains(d.warnings, "no tau up to band_hi meets every threshold"));
+  // Lenient 10 %: τ* is stable, τ_rec = τ* (never a lower K without a gain).
+  o.stability.max_bond_failure_fraction = 0.10;
+  const auto e = design::design(linear_surrogate(), c, o);
+  CHECK(e.tau_recommended == e.tau_star);
+  CHECK(e.warnings.size() == d.warnings.size() - 1);
 }
 
 TEST_CASE("stability indicators along the band equal the closed forms of the linear fields") {
@@ -206,8 +224,8 @@ TEST_CASE("stability indicators along the band equal the closed forms of the lin
     CHECK(p->aperture_m == doctest::Approx(lin_aperture(tau, 50e6, 32e9)).epsilon(1e-9));
     CHECK_FALSE(p->extrapolated);
   }
-  // with these fields a larger tau breaks fewer bonds: the recommendation is the more stable side
-  CHECK(r.at_recommended.bond_failure_fraction < r.at_star.bond_failure_fraction);
+  // with these fields a larger tau breaks fewer bonds: the band's upper edge is the more stable side
+  CHECK(r.at_hi.bond_failure_fraction < r.at_star.bond_failure_fraction);
 }
 
 TEST_CASE("nonlinear (saturating) table: optimiser and root finder agree with scan + bisection") {
@@ -244,9 +262,8 @@ TEST_CASE("band clipped at the table's tau edges is flagged and warned about") {
   CHECK(r.band_hi_at_table_edge);
   CHECK(r.band_lo == 2.3);
   CHECK(r.band_hi == 2.7);
-  CHECK(r.tau_recommended == doctest::Approx(0.5 * (r.tau_star + 2.7)));
+  CHECK(r.tau_recommended == r.tau_star);  // bond failures > 5 % up to 2.7 (b(2.7) = 6.3 %)
   CHECK(contains(r.warnings, "band clipped"));
-  CHECK(r.recommendation_rule.find("table's tau limit") != std::string::npos);
 }
 
 TEST_CASE("optimum on the table's tau edge is warned about") {

@@ -42,7 +42,7 @@ wells::Well well(const std::string& id) {
 
 TEST_CASE("design JSON: versioned header, the design's numbers, rejected rows; valid for any bytes") {
   const wells::Well w = well("A1");
-  design::DesignRun run{"t.h5", 0.9, {designed(w)}, {{5, "B\xFF", "w.csv:5: bad \xC3", "mesh", "2\xB0/40"}}};
+  design::DesignRun run{"t.h5", 0.9, {designed(w)}, {{5, "B\xFF", "w.csv:5: bad \xC3", "mesh", "2\xB0/40"}}, "rule"};
   const nlohmann::json doc = nlohmann::json::parse(design::design_json(run));
   CHECK(doc.at("schema_version") == design::design_json_schema_version);
   CHECK(doc.at("chanfrac_version").is_string());
@@ -62,7 +62,7 @@ TEST_CASE("design JSON: versioned header, the design's numbers, rejected rows; v
 
 TEST_CASE("design CSV: one header and one row per designed well, tau* as in the JSON") {
   const wells::Well a = well("A1"), b = well("with,comma");
-  const design::DesignRun run{"t.h5", 0.9, {designed(a), designed(b)}, {}};
+  const design::DesignRun run{"t.h5", 0.9, {designed(a), designed(b)}, {}, "rule"};
   const std::string csv = design::design_csv(run);
   CHECK(csv.rfind("id,type,line,mesh,", 0) == 0);
   std::size_t rows = 0;

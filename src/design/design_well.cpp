@@ -1,0 +1,122 @@
+// Design for a well of a well file (design.hpp): the τ design at the well's conditions plus what the
+// well's own columns add — pumped τ against the band, the pulse split at the pumped period, pump cycles
+// with their proppant, the Eqs. 2–4 schedule.
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "design/cycles.hpp"
+#include "design/design.hpp"
+#include "model/pulse.hpp"
+
+namespace chanfrac::design {
+
+namespace {
+
+std::string fmt_num(double v, int precision = 4) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
+
+/// Pumped τ against the band, its K and stability, and τ_rec's split of the pumped period.
+void pumped_part(const surrogate::Surrogate& s, const wells::Well& w, const Conditions& c, const Options& o,
+                 Result& r) {
+  r.tau_pumped = w.tau_pumped();
+  if (!r.tau_pumped) return;
+  r.pumped_in_band = *r.tau_pumped >= r.band_lo && *r.tau_pumped <= r.band_hi;
+  const auto& taus = s.table().axes.tau;
+  if (*r.tau_pumped >= taus.front() && *r.tau_pumped <= taus.back()) {
+    r.at_pumped = evaluate_at(s, c, *r.tau_pumped, o);
+  } else {
+    r.notes.push_back("pumped tau " + fmt_num(*r.tau_pumped) + " lies outside the table's tau range [" +
+                      fmt_num(taus.front()) + ", " + fmt_num(taus.back()) + "]");
+  }
+  if (w.tau_reported && std::abs(*w.tau_reported - *r.tau_pumped) > 0.01) {
+    r.warnings.push_back("reported tau " + fmt_num(*w.tau_reported) +
+                         " differs from t_p/t_f = " + fmt_num(*r.tau_pumped));
+  }
+  if (r.uncertainty && r.uncertainty->spread_available && *r.tau_pumped >= r.uncertainty->tau_star.lo &&
+      *r.tau_pumped <= r.uncertainty->tau_star.hi) {
+    r.notes.push_back("pumped tau " + fmt_num(*r.tau_pumped, 3) + " lies inside the interval of tau* [" +
+                      fmt_num(r.uncertainty->tau_star.lo, 2) + ", " + fmt_num(r.uncertainty->tau_star.hi, 2) +
+                      "]: the table cannot tell it from the optimum");
+  }
+  const double period = *w.t_p_s + *w.t_f_s;
+  const double tr = r.tau_recommended;
+  r.at_pumped_period = PulseTimes{tr * period / (1.0 + tr), period / (1.0 + tr), period};
+}
+
+/// Pump cycles (cycles.hpp) at the pumped and the recommended τ over the pumped period (else the
+/// schedule's), when a pump rate is known; assumptions said in notes.
+void cycles_part(const surrogate::Surrogate& s, const wells::Well& w, const Conditions& c, Result& r) {
+  std::optional<double> Q = w.pump_rate_m3_per_s;
+  std::string q_note = "the well's pump rate";
+  if (!Q && w.pump_rate_lo_m3_per_s && w.pump_rate_hi_m3_per_s) {
+    Q = 0.5 * (*w.pump_rate_lo_m3_per_s + *w.pump_rate_hi_m3_per_s);
+    q_note = "the middle of the well's pump-rate range";
+  }
+  std::optional<double> period;
+  if (r.at_pumped_period) period = r.at_pumped_period->t_tot_s;
+  if (!period && r.schedule) period = r.schedule->t_tot_s;
+  if (!Q || !period) return;
+  const double w0 = w.initial_aperture_m.value_or(s.table().provenance.initial_pillar_height_m);
+  const std::string w0_note =
+      w.initial_aperture_m ? "the well's initial aperture" : "the table's pillar height h0";
+  if (r.tau_pumped)
+    r.cycles.push_back(pump_cycle("pumped", *r.tau_pumped, *period, *Q, c.concentration_kg_m2, w0));
+  r.cycles.push_back(pump_cycle("recommended", r.tau_recommended, *period, *Q, c.concentration_kg_m2, w0));
+  r.cycle_assumptions = "Q = " + fmt_num(*Q * 60.0, 3) + " m3/min (" + q_note +
+                        "), w0 = " + fmt_num(w0 * 1e3, 3) + " mm (" + w0_note +
+                        "), proppant per cycle c Q t_p / w0 (Eq. 2; slurry loading c/w0 = " +
+                        fmt_num(c.concentration_kg_m2 / w0, 4) + " kg/m3)";
+}
+
+/// Pulse schedule, Eqs. 2–4: needs Q, N, η, w0 and one of r / t_tot.
+void schedule_part(const wells::Well& w, Result& r) {
+  std::vector<std::string> missing;
+  if (!w.pump_rate_m3_per_s) missing.emplace_back("pump_rate_m3_min");
+  if (!w.perforations) missing.emplace_back("perforations");
+  if (!w.perforation_efficiency) missing.emplace_back("perforation_efficiency");
+  if (!w.initial_aperture_m) missing.emplace_back("initial_aperture_mm");
+  if (!w.pillar_radius_m && !w.pulse_period_s) missing.emplace_back("pillar_radius_mm or pulse_period_min");
+  if (missing.empty()) {
+    const model::PumpSetup pump{*w.pump_rate_m3_per_s, *w.perforations, *w.perforation_efficiency,
+                                *w.initial_aperture_m};
+    r.schedule = model::pulse_schedule(r.tau_recommended, pump, w.pillar_radius_m, w.pulse_period_s);
+  } else {
+    std::string m = "no pulse schedule (Eqs. 2-4): the well does not give ";
+    for (std::size_t k = 0; k < missing.size(); ++k) m += (k ? ", " : "") + missing[k];
+    r.notes.push_back(m);
+  }
+}
+
+}  // namespace
+
+Result design_well(const surrogate::Surrogate& s, const wells::Well& w, const Options& o) {
+  const Conditions c{w.mesh, w.concentration_kg_m2.value_or(default_concentration_kg_m2), w.modulus_Pa,
+                     w.min_horizontal_stress_Pa};
+  Result r = design(s, c, o);
+  r.conventional = w.conventional();
+  if (!w.concentration_kg_m2) {
+    r.default_concentration = true;
+    r.warnings.push_back("no proppant concentration given: using " + fmt_num(default_concentration_kg_m2) +
+                         " kg/m^2 (the paper's base case)");
+  }
+  if (w.lambda_reported) {
+    const double rel = std::abs(*w.lambda_reported - r.lambda) / r.lambda;
+    if (rel > lambda_report_tolerance) {
+      r.warnings.push_back("reported lambda " + fmt_num(*w.lambda_reported) + " differs from E/sigma = " +
+                           fmt_num(r.lambda) + " by " + fmt_num(100.0 * rel, 3) + " % (> " +
+                           fmt_num(100.0 * lambda_report_tolerance) + " %): check E and sigma units");
+    }
+  }
+  if (!r.conventional) pumped_part(s, w, c, o, r);
+  schedule_part(w, r);
+  if (!r.conventional) cycles_part(s, w, c, r);
+  return r;
+}
+
+}  // namespace chanfrac::design
