@@ -46,6 +46,7 @@ struct DesignOptions {
   std::string format = "text";
   int replicates = 100;  ///< bootstrap replicates of the intervals; 0: none
   design::StabilityThresholds stability;
+  design::DrainageAssumptions drainage;
 };
 
 using Rejected = design::RejectedWell;
@@ -89,6 +90,11 @@ void run_design(const DesignOptions& o) {
     throw UserError{
         fmt::format("--min-channel-grains {} is outside the allowed range [0, 100)", st.min_channel_grains)};
   }
+  if (!(o.drainage.wellbore_radius > 0.0 && o.drainage.drainage_radius > o.drainage.wellbore_radius)) {
+    throw UserError{
+        fmt::format("--drainage-radius-m {} and --wellbore-radius-m {} must satisfy r_e > r_w > 0",
+                    o.drainage.drainage_radius, o.drainage.wellbore_radius)};
+  }
   if (o.format != "text" && o.format != "json" && o.format != "csv") {
     throw UserError{fmt::format("--format {} is not one of: text, json, csv", o.format)};
   }
@@ -115,6 +121,7 @@ void run_design(const DesignOptions& o) {
   opts.band_fraction = o.band_fraction;
   opts.allow_extrapolation = o.extrapolate;
   opts.stability = o.stability;
+  opts.drainage = o.drainage;
   if (o.replicates > 0) opts.uncertainty = design::UncertaintyOptions{.replicates = o.replicates};
   for (const auto& w : file.wells) {
     try {
@@ -187,6 +194,12 @@ void setup_design(CLI::App& app) {
   sub->add_option("--min-channel-grains", opt->stability.min_channel_grains,
                   "stability threshold: smallest channel aperture in grain diameters d_ave")
       ->default_val(1.0);
+  sub->add_option("--drainage-radius-m", opt->drainage.drainage_radius,
+                  "r_e of the folds-of-increase estimate (pseudo-steady state)")
+      ->default_val(400.0);
+  sub->add_option("--wellbore-radius-m", opt->drainage.wellbore_radius,
+                  "r_w of the folds-of-increase estimate")
+      ->default_val(0.1);
   sub->add_option("--format", opt->format, "output format: text, json or csv")->default_val("text");
   sub->footer(
       "Examples:\n"

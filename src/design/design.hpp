@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "design/cycles.hpp"
+#include "design/production_types.hpp"
 #include "model/conductivity.hpp"
 #include "model/pulse.hpp"
 #include "surrogate/interpolator.hpp"
@@ -69,6 +70,7 @@ struct Options {
   /// Intervals from the table's seed spread (design/uncertainty.hpp); std::nullopt: none computed.
   std::optional<UncertaintyOptions> uncertainty;
   StabilityThresholds stability;  ///< of the recommended τ
+  DrainageAssumptions drainage;   ///< r_e, r_w of the folds of increase (design_well)
 };
 
 /// Conditions of one design (SI); built from a Well or given directly (what-if).
@@ -123,6 +125,12 @@ struct Result {
   std::optional<Uncertainty> uncertainty;      ///< when Options::uncertainty is set
   std::vector<PumpCycle> cycles;               ///< pumped and recommended cycles (design/cycles.hpp)
   std::string cycle_assumptions;               ///< Q, w0 and the proppant relation used for `cycles`
+  // The stress the table was read at (design_well):
+  double min_horizontal_stress_Pa = 0.0;      ///< σ_hmin of the well
+  std::optional<double> flowing_pressure_Pa;  ///< p_wf if given; then conditions.stress_Pa = σ_hmin − p_wf
+  std::string stress_basis;                   ///< which stress, in words
+  std::optional<Interval> pore_pressure_Pa;   ///< ρ_eq g z at mid-depth, over the pressure-coefficient range
+  std::optional<ProductionEstimate> production;  ///< design/well_production.hpp
 };
 
 /// d_ave [m] the analytical model (Eq. 6) uses at a mesh coordinate of the table: the sieve d_ave of the

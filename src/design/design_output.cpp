@@ -33,6 +33,33 @@ json point_json(const CurvePoint& p, double K_star) {
           {"extrapolated", p.extrapolated}};
 }
 
+json production_point_json(const ProductionPoint& p) {
+  return {{"label", p.label},
+          {"tau", number(p.tau)},
+          {"K_um2_cm", number(um2cm(p.K_m3))},
+          {"K_mD_ft", number(mdft(p.K_m3))},
+          {"F_CD", number(p.fcd)},
+          {"effective_wellbore_radius_m", number(p.rw.radius)},
+          {"folds_of_increase", number(p.folds)}};
+}
+
+json production_json(const ProductionEstimate& e) {
+  json channel = json::array();
+  for (const auto& p : e.channel) channel.push_back(production_point_json(p));
+  return {{"permeability_mD", number(e.permeability_m2 / units::millidarcy)},
+          {"half_length_m", number(e.half_length_m)},
+          {"half_length_basis", e.half_length_basis},
+          {"drainage_radius_m", number(e.drainage.drainage_radius)},
+          {"wellbore_radius_m", number(e.drainage.wellbore_radius)},
+          {"reference_tau", number(e.reference_tau)},
+          {"channel", std::move(channel)},
+          {"conventional", production_point_json(e.conventional_point)},
+          {"conventional_source", e.conventional.from_table ? "table" : "analytical fallback"},
+          {"conventional_areal_mass_kg_m2", number(e.conventional.areal_mass_kg_m2)},
+          {"conventional_porosity", number(e.conventional.porosity)},
+          {"conventional_thickness_mm", number(units::mm_from_m(e.conventional.thickness_m))}};
+}
+
 json well_json(const wells::Well& w, const Result& r) {
   json j = {{"id", w.id},
             {"line", w.line},
@@ -92,6 +119,17 @@ json well_json(const wells::Well& w, const Result& r) {
                      {"t_f_s", number(s->t_f_s)},
                      {"period_s", number(s->t_tot_s)}};
   }
+  j["sigma_hmin_MPa"] = number(units::MPa_from_Pa(r.min_horizontal_stress_Pa));
+  j["bottomhole_flowing_pressure_MPa"] =
+      r.flowing_pressure_Pa ? number(units::MPa_from_Pa(*r.flowing_pressure_Pa)) : json(nullptr);
+  j["stress_basis"] = r.stress_basis;
+  j["pore_pressure_MPa_interval"] = r.pore_pressure_Pa
+                                        ? json{number(units::MPa_from_Pa(r.pore_pressure_Pa->lo)),
+                                               number(units::MPa_from_Pa(r.pore_pressure_Pa->hi))}
+                                        : json(nullptr);
+  j["production"] = r.production ? production_json(*r.production) : json(nullptr);
+  j["production_ratio_channel_over_conventional"] =
+      r.production ? number(r.production->ratio) : json(nullptr);
   json cycles = json::array();
   for (const PumpCycle& c : r.cycles) {
     cycles.push_back({{"cycle", c.label},

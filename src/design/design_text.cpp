@@ -119,6 +119,58 @@ std::string cycle_rows(const Result& r) {
   return out;
 }
 
+std::string production_rows(const Result& r) {
+  if (!r.production) return "";
+  const ProductionEstimate& e = *r.production;
+  std::string out = fmt::format(
+      "   production (k = {:.3g} mD, x_f = {:.0f} m {}; r_e = {:g} m, r_w = {:g} m; Cinco-Ley F_CD, folds "
+      "J/J0 at "
+      "pseudo-steady state):\n",
+      e.permeability_m2 / units::millidarcy, e.half_length_m,
+      e.half_length_basis == "given" ? "(given)" : "(estimated)", e.drainage.drainage_radius,
+      e.drainage.wellbore_radius);
+  if (e.half_length_basis != "given") out += fmt::format("     x_f {}\n", e.half_length_basis);
+  if (e.half_length_m > 0.5 * e.drainage.drainage_radius) {
+    out += fmt::format(
+        "     note: x_f / r_e = {:.2f} > 0.5: the pseudo-radial folds-of-increase picture is at its limit "
+        "(set r_e with --drainage-radius-m)\n",
+        e.half_length_m / e.drainage.drainage_radius);
+  }
+  out += fmt::format("     {:<13} {:>6} {:>10} {:>11} {:>9} {:>8} {:>7}\n", "", "tau", "K_um2.cm", "K_mD.ft",
+                     "F_CD", "r_w'_m", "J/J0");
+  auto row = [&out](const ProductionPoint& p) {
+    out += fmt::format("     {:<13} {:>6.3f} {:>10.4g} {:>11.4g} {:>9.3g} {:>8.3g} {:>7.2f}\n", p.label,
+                       p.tau, um2cm(p.K_m3), units::mD_ft_from_m3(p.K_m3), p.fcd, p.rw.radius, p.folds);
+  };
+  for (const auto& p : e.channel) row(p);
+  row(e.conventional_point);
+  const auto& c = e.conventional;
+  out += fmt::format(
+      "     conventional: {} - a uniform layer of the same proppant mass {:.3g} kg/m^2 (c tau/(1+tau) at tau "
+      "{:.3f}), porosity {:.3f}, thickness {:.3g} mm, K = k_p(phi) w (Eq. 6)\n",
+      c.from_table ? "the table's conventional reference"
+                   : "ANALYTICAL FALLBACK (the table has no conventional reference)",
+      c.areal_mass_kg_m2, e.reference_tau, c.porosity, units::mm_from_m(c.thickness_m));
+  out += fmt::format("     production ratio channel / conventional (J/J0 at tau {:.3f}): {:.2f}{}\n",
+                     e.reference_tau, e.ratio, c.from_table ? "" : " (analytical conventional pack)");
+  return out;
+}
+
+std::string stress_lines(const Result& r) {
+  std::string out = fmt::format("   table read at {}\n", r.stress_basis);
+  if (r.pore_pressure_Pa) {
+    const Interval& p = *r.pore_pressure_Pa;
+    out +=
+        p.width() > 0.0
+            ? fmt::format(
+                  "   implied initial pore pressure {:.1f}-{:.1f} MPa (depth x pressure coefficient x g)\n",
+                  p.lo / 1e6, p.hi / 1e6)
+            : fmt::format("   implied initial pore pressure {:.1f} MPa (depth x pressure coefficient x g)\n",
+                          p.lo / 1e6);
+  }
+  return out;
+}
+
 std::string well_block(const DesignedWell& d) {
   const Result& r = d.result;
   const wells::Well& w = *d.well;
@@ -126,6 +178,7 @@ std::string well_block(const DesignedWell& d) {
       "\n== {} (line {}, {}{}): mesh {}, c = {:g} kg/m^2{}\n", w.id, w.line, w.fracturing_type,
       r.conventional ? ": designed at its conditions; pumped tau not applicable" : "", r.conditions.mesh,
       r.conditions.concentration_kg_m2, r.default_concentration ? " (default)" : "");
+  out += stress_lines(r);
   out += stability_rows(r);
   out += uncertainty_line(r);
   out += fmt::format("   recommended tau {}: {}\n", tau_rec_text(r), r.recommendation_reason);
@@ -144,6 +197,7 @@ std::string well_block(const DesignedWell& d) {
         s.tau, units::mm_from_m(s.pillar_radius_m), units::mm_from_m(s.spacing_m), s.t_p_s, s.t_f_s,
         s.t_tot_s);
   }
+  out += production_rows(r);
   for (const auto& m : r.warnings) out += fmt::format("   warning: {}\n", m);
   for (const auto& m : r.notes) out += fmt::format("   note: {}\n", m);
   return out;

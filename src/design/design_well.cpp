@@ -1,6 +1,7 @@
 // Design for a well of a well file (design.hpp): the τ design at the well's conditions plus what the
 // well's own columns add — pumped τ against the band, the pulse split at the pumped period, pump cycles
 // with their proppant, the Eqs. 2–4 schedule.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -8,6 +9,8 @@
 
 #include "design/cycles.hpp"
 #include "design/design.hpp"
+#include "design/production.hpp"
+#include "design/well_production.hpp"
 #include "model/pulse.hpp"
 
 namespace chanfrac::design {
@@ -93,12 +96,65 @@ void schedule_part(const wells::Well& w, Result& r) {
   }
 }
 
+/// The stress the table is read at: σ_eff = σ_hmin − p_wf with p_wf given, else σ_hmin (the paper's).
+double closure_stress(const wells::Well& w, std::string& basis) {
+  if (w.flowing_pressure_Pa) {
+    const double s = effective_closure_stress(w.min_horizontal_stress_Pa, *w.flowing_pressure_Pa);
+    basis = "effective closure stress sigma_eff = sigma_hmin - p_wf = " +
+            fmt_num(w.min_horizontal_stress_Pa / 1e6) + " - " + fmt_num(*w.flowing_pressure_Pa / 1e6) +
+            " = " + fmt_num(s / 1e6) + " MPa";
+    return s;
+  }
+  basis = "sigma_hmin = " + fmt_num(w.min_horizontal_stress_Pa / 1e6) +
+          " MPa (the paper's choice; give bottomhole_flowing_pressure_MPa to read the table at sigma_hmin - "
+          "p_wf)";
+  return w.min_horizontal_stress_Pa;
+}
+
+/// Initial pore pressure ρ_eq g z at mid-depth over the well's pressure-coefficient range; warned when
+/// it reaches σ_hmin (closure stress at or below pore pressure: the well's numbers disagree).
+void pore_pressure_part(const wells::Well& w, Result& r) {
+  const auto& lo = w.pressure_coefficient_lo_g_cm3;
+  const auto& hi = w.pressure_coefficient_hi_g_cm3;
+  if (!(w.depth_top_m || w.depth_bottom_m) || !(lo || hi)) return;
+  const double z = w.depth_top_m && w.depth_bottom_m ? 0.5 * (*w.depth_top_m + *w.depth_bottom_m)
+                                                     : w.depth_top_m.value_or(w.depth_bottom_m.value_or(0.0));
+  // The well reader keeps the coefficient in g/cm³ (its column's unit): ×1000 for kg/m³.
+  const double p_lo = initial_pore_pressure(z, 1000.0 * lo.value_or(*hi));
+  const double p_hi = initial_pore_pressure(z, 1000.0 * hi.value_or(*lo));
+  r.pore_pressure_Pa = Interval{std::min(p_lo, p_hi), std::max(p_lo, p_hi)};
+  const double sh = w.min_horizontal_stress_Pa;
+  if (r.pore_pressure_Pa->hi >= sh) {
+    // Built by appending (GCC 12's -Wrestrict misfires on "literal" + std::string&&).
+    std::string m = "implied pore pressure ";
+    m += fmt_num(r.pore_pressure_Pa->lo / 1e6, 3);
+    if (p_lo != p_hi) {
+      m += '-';
+      m += fmt_num(r.pore_pressure_Pa->hi / 1e6, 3);
+    }
+    m += " MPa (pressure coefficient x g x mid-depth ";
+    m += fmt_num(z, 4);
+    m += r.pore_pressure_Pa->lo >= sh ? " m) reaches" : " m) may reach";
+    m += " sigma_hmin = ";
+    m += fmt_num(sh / 1e6, 3);
+    m += " MPa: a closure stress at or below the pore pressure cannot hold a fracture closed; check "
+         "min_horizontal_stress and the pressure coefficient";
+    r.warnings.push_back(m);
+  }
+}
+
 }  // namespace
 
 Result design_well(const surrogate::Surrogate& s, const wells::Well& w, const Options& o) {
+  std::string basis;
+  const double sigma = closure_stress(w, basis);
   const Conditions c{w.mesh, w.concentration_kg_m2.value_or(default_concentration_kg_m2), w.modulus_Pa,
-                     w.min_horizontal_stress_Pa};
+                     sigma};
   Result r = design(s, c, o);
+  r.min_horizontal_stress_Pa = w.min_horizontal_stress_Pa;
+  r.flowing_pressure_Pa = w.flowing_pressure_Pa;
+  r.stress_basis = basis;
+  pore_pressure_part(w, r);
   r.conventional = w.conventional();
   if (!w.concentration_kg_m2) {
     r.default_concentration = true;
@@ -116,6 +172,9 @@ Result design_well(const surrogate::Surrogate& s, const wells::Well& w, const Op
   if (!r.conventional) pumped_part(s, w, c, o, r);
   schedule_part(w, r);
   if (!r.conventional) cycles_part(s, w, c, r);
+  std::string why_not;
+  r.production = estimate_production(s, w, r, o, o.drainage, why_not);
+  if (!r.production) r.notes.push_back(why_not);
   return r;
 }
 

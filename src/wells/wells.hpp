@@ -37,6 +37,8 @@ struct Well {
   std::optional<double> initial_aperture_m;      ///< w0
   std::optional<double> pillar_radius_m;         ///< r, or
   std::optional<double> pulse_period_s;          ///< t_tot
+  std::optional<double> flowing_pressure_Pa;     ///< bottom-hole flowing pressure p_wf
+  std::optional<double> half_length_m;           ///< propped fracture half-length x_f
   int line = 0;                                  ///< 1-based line in the file
   /// Reported range of the pump rate (informational; the pulse schedule needs the single value Q above).
   std::optional<double> pump_rate_lo_m3_per_s, pump_rate_hi_m3_per_s;
