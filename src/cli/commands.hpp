@@ -12,6 +12,8 @@ namespace chanfrac::cli {
 void setup_conductivity(CLI::App& app);
 void setup_table(CLI::App& app);
 void setup_design(CLI::App& app);
+/// `chanfrac wells template` (file cmd_wells.cpp).
+void setup_wells(CLI::App& app);
 /// `chanfrac campaign ...` is set up by setup_campaign in campaign_command.hpp (it takes its runner).
 void setup_report(CLI::App& app);
 void setup_dem(CLI::App& app);

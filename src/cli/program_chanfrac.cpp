@@ -18,6 +18,7 @@ void setup_program(CLI::App& app) {
                        std::string("chanfrac ") + chanfrac::version + " (" + chanfrac::git_commit + ")");
   app.require_subcommand(1);
   setup_design(app);
+  setup_wells(app);
   setup_conductivity(app);
   setup_table(app);
   setup_report(app);
