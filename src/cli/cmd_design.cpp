@@ -47,6 +47,7 @@ struct DesignOptions {
   int replicates = 100;  ///< bootstrap replicates of the intervals; 0: none
   design::StabilityThresholds stability;
   design::DrainageAssumptions drainage;
+  std::string units = "si";
 };
 
 using Rejected = design::RejectedWell;
@@ -95,6 +96,9 @@ void run_design(const DesignOptions& o) {
         fmt::format("--drainage-radius-m {} and --wellbore-radius-m {} must satisfy r_e > r_w > 0",
                     o.drainage.drainage_radius, o.drainage.wellbore_radius)};
   }
+  if (o.units != "si" && o.units != "field") {
+    throw UserError{fmt::format("--units {} is not one of: si, field", o.units)};
+  }
   if (o.format != "text" && o.format != "json" && o.format != "csv") {
     throw UserError{fmt::format("--format {} is not one of: text, json, csv", o.format)};
   }
@@ -139,8 +143,12 @@ void run_design(const DesignOptions& o) {
   std::sort(rejected.begin(), rejected.end(),
             [](const Rejected& a, const Rejected& b) { return a.line < b.line; });
 
-  const design::DesignRun run{table_file.string(), o.band_fraction, done, rejected,
-                              design::recommendation_rule(o.stability)};
+  const design::DesignRun run{table_file.string(),
+                              o.band_fraction,
+                              done,
+                              rejected,
+                              design::recommendation_rule(o.stability),
+                              design::OutUnits{o.units == "field"}};
   if (o.format == "json") {
     fmt::print("{}", design::design_json(run));
   } else if (o.format == "csv") {
@@ -200,6 +208,11 @@ void setup_design(CLI::App& app) {
   sub->add_option("--wellbore-radius-m", opt->drainage.wellbore_radius,
                   "r_w of the folds-of-increase estimate")
       ->default_val(0.1);
+  sub->add_option(
+         "--units", opt->units,
+         "units of the output: si (MPa, GPa, kg/m^2, m, mm) or field (psi, Mpsi, lb/ft^2, ft, in); names "
+         "carry the unit, K is always given in um2.cm and mD.ft")
+      ->default_val("si");
   sub->add_option("--format", opt->format, "output format: text, json or csv")->default_val("text");
   sub->footer(
       "Examples:\n"

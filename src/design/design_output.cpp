@@ -21,10 +21,10 @@ double um2cm(double K) { return units::um2_cm_from_m3(K); }
 double mdft(double K) { return units::mD_ft_from_m3(K); }
 double minutes(double s) { return s / units::minute; }
 
-json point_json(const CurvePoint& p, double K_star) {
+json point_json(const CurvePoint& p, double K_star, const OutUnits& u) {
   return {{"tau", number(p.tau)},
           {"porosity", number(p.porosity)},
-          {"channel_aperture_mm", number(units::mm_from_m(p.aperture_m))},
+          {u.small_key("channel_aperture"), number(u.small(p.aperture_m))},
           {"K_um2_cm", number(um2cm(p.k.K))},
           {"K_mD_ft", number(mdft(p.k.K))},
           {"K_over_K_star", number(p.k.K / K_star)},
@@ -33,42 +33,42 @@ json point_json(const CurvePoint& p, double K_star) {
           {"extrapolated", p.extrapolated}};
 }
 
-json production_point_json(const ProductionPoint& p) {
+json production_point_json(const ProductionPoint& p, const OutUnits& u) {
   return {{"label", p.label},
           {"tau", number(p.tau)},
           {"K_um2_cm", number(um2cm(p.K_m3))},
           {"K_mD_ft", number(mdft(p.K_m3))},
           {"F_CD", number(p.fcd)},
-          {"effective_wellbore_radius_m", number(p.rw.radius)},
+          {u.length_key("effective_wellbore_radius"), number(u.length(p.rw.radius))},
           {"folds_of_increase", number(p.folds)}};
 }
 
-json production_json(const ProductionEstimate& e) {
+json production_json(const ProductionEstimate& e, const OutUnits& u) {
   json channel = json::array();
-  for (const auto& p : e.channel) channel.push_back(production_point_json(p));
+  for (const auto& p : e.channel) channel.push_back(production_point_json(p, u));
   return {{"permeability_mD", number(e.permeability_m2 / units::millidarcy)},
-          {"half_length_m", number(e.half_length_m)},
+          {u.length_key("half_length"), number(u.length(e.half_length_m))},
           {"half_length_basis", e.half_length_basis},
-          {"drainage_radius_m", number(e.drainage.drainage_radius)},
-          {"wellbore_radius_m", number(e.drainage.wellbore_radius)},
+          {u.length_key("drainage_radius"), number(u.length(e.drainage.drainage_radius))},
+          {u.length_key("wellbore_radius"), number(u.length(e.drainage.wellbore_radius))},
           {"reference_tau", number(e.reference_tau)},
           {"channel", std::move(channel)},
-          {"conventional", production_point_json(e.conventional_point)},
+          {"conventional", production_point_json(e.conventional_point, u)},
           {"conventional_source", e.conventional.from_table ? "table" : "analytical fallback"},
           {"conventional_areal_mass_kg_m2", number(e.conventional.areal_mass_kg_m2)},
           {"conventional_porosity", number(e.conventional.porosity)},
-          {"conventional_thickness_mm", number(units::mm_from_m(e.conventional.thickness_m))}};
+          {u.small_key("conventional_thickness"), number(u.small(e.conventional.thickness_m))}};
 }
 
-json well_json(const wells::Well& w, const Result& r) {
+json well_json(const wells::Well& w, const Result& r, const OutUnits& u) {
   json j = {{"id", w.id},
             {"line", w.line},
             {"type", w.fracturing_type},
             {"mesh", r.conditions.mesh},
-            {"concentration_kg_m2", number(r.conditions.concentration_kg_m2)},
+            {u.conc_key("concentration"), number(u.conc(r.conditions.concentration_kg_m2))},
             {"concentration_default", r.default_concentration},
-            {"sigma_MPa", number(units::MPa_from_Pa(r.conditions.stress_Pa))},
-            {"E_GPa", number(units::GPa_from_Pa(r.conditions.modulus_Pa))},
+            {u.stress_key("sigma"), number(u.stress(r.conditions.stress_Pa))},
+            {u.modulus_key("E"), number(u.modulus(r.conditions.modulus_Pa))},
             {"lambda", number(r.lambda)},
             {"tau_star", number(r.tau_star)},
             {"K_star_um2_cm", number(um2cm(r.K_star_m3))},
@@ -81,25 +81,25 @@ json well_json(const wells::Well& w, const Result& r) {
             {"recommendation_rule", r.recommendation_rule},
             {"recommendation_reason", r.recommendation_reason},
             {"extrapolated", r.extrapolated}};
-  if (const auto& u = r.uncertainty) {
+  if (const auto& unc = r.uncertainty) {
     auto pair = [](const Interval& i, double scale = 1.0) {
       return json{number(i.lo * scale), number(i.hi * scale)};
     };
-    j["tau_star_interval"] = pair(u->tau_star);
-    j["band_lo_interval"] = pair(u->band_lo);
-    j["band_hi_interval"] = pair(u->band_hi);
-    j["K_star_interval_um2_cm"] = pair(u->K_star_m3, um2cm(1.0));
-    j["K_star_interval_mD_ft"] = pair(u->K_star_m3, mdft(1.0));
+    j["tau_star_interval"] = pair(unc->tau_star);
+    j["band_lo_interval"] = pair(unc->band_lo);
+    j["band_hi_interval"] = pair(unc->band_hi);
+    j["K_star_interval_um2_cm"] = pair(unc->K_star_m3, um2cm(1.0));
+    j["K_star_interval_mD_ft"] = pair(unc->K_star_m3, mdft(1.0));
     j["uncertainty"] = {{"method", uncertainty_method_text},
-                        {"replicates", u->replicates},
-                        {"coverage", number(u->coverage)},
-                        {"seed_spread_available", u->spread_available}};
+                        {"replicates", unc->replicates},
+                        {"coverage", number(unc->coverage)},
+                        {"seed_spread_available", unc->spread_available}};
   }
-  json at = {{"band_lo", point_json(r.at_lo, r.K_star_m3)},
-             {"tau_star", point_json(r.at_star, r.K_star_m3)},
-             {"recommended", point_json(r.at_recommended, r.K_star_m3)},
-             {"band_hi", point_json(r.at_hi, r.K_star_m3)}};
-  if (r.at_pumped) at["pumped"] = point_json(*r.at_pumped, r.K_star_m3);
+  json at = {{"band_lo", point_json(r.at_lo, r.K_star_m3, u)},
+             {"tau_star", point_json(r.at_star, r.K_star_m3, u)},
+             {"recommended", point_json(r.at_recommended, r.K_star_m3, u)},
+             {"band_hi", point_json(r.at_hi, r.K_star_m3, u)}};
+  if (r.at_pumped) at["pumped"] = point_json(*r.at_pumped, r.K_star_m3, u);
   j["at"] = std::move(at);
   j["tau_pumped"] = r.tau_pumped ? number(*r.tau_pumped) : json(nullptr);
   j["pumped_in_band"] = r.pumped_in_band ? json(*r.pumped_in_band) : json(nullptr);
@@ -113,21 +113,21 @@ json well_json(const wells::Well& w, const Result& r) {
   if (const auto& s = r.schedule) {
     j["schedule"] = {{"tau", number(s->tau)},
                      {"r_over_l", number(s->r_over_l)},
-                     {"pillar_radius_mm", number(units::mm_from_m(s->pillar_radius_m))},
-                     {"spacing_mm", number(units::mm_from_m(s->spacing_m))},
+                     {u.small_key("pillar_radius"), number(u.small(s->pillar_radius_m))},
+                     {u.small_key("spacing"), number(u.small(s->spacing_m))},
                      {"t_p_s", number(s->t_p_s)},
                      {"t_f_s", number(s->t_f_s)},
                      {"period_s", number(s->t_tot_s)}};
   }
-  j["sigma_hmin_MPa"] = number(units::MPa_from_Pa(r.min_horizontal_stress_Pa));
-  j["bottomhole_flowing_pressure_MPa"] =
-      r.flowing_pressure_Pa ? number(units::MPa_from_Pa(*r.flowing_pressure_Pa)) : json(nullptr);
+  j[u.stress_key("sigma_hmin")] = number(u.stress(r.min_horizontal_stress_Pa));
+  j[u.stress_key("bottomhole_flowing_pressure")] =
+      r.flowing_pressure_Pa ? number(u.stress(*r.flowing_pressure_Pa)) : json(nullptr);
   j["stress_basis"] = r.stress_basis;
-  j["pore_pressure_MPa_interval"] = r.pore_pressure_Pa
-                                        ? json{number(units::MPa_from_Pa(r.pore_pressure_Pa->lo)),
-                                               number(units::MPa_from_Pa(r.pore_pressure_Pa->hi))}
-                                        : json(nullptr);
-  j["production"] = r.production ? production_json(*r.production) : json(nullptr);
+  j[u.stress_key("pore_pressure") + "_interval"] =
+      r.pore_pressure_Pa
+          ? json{number(u.stress(r.pore_pressure_Pa->lo)), number(u.stress(r.pore_pressure_Pa->hi))}
+          : json(nullptr);
+  j["production"] = r.production ? production_json(*r.production, u) : json(nullptr);
   j["production_ratio_channel_over_conventional"] =
       r.production ? number(r.production->ratio) : json(nullptr);
   json cycles = json::array();
@@ -171,13 +171,20 @@ std::string opt_num(const std::optional<double>& v) { return v ? fmt::format("{}
 
 }  // namespace
 
+double OutUnits::stress(double Pa) const { return field ? units::psi_from_Pa(Pa) : units::MPa_from_Pa(Pa); }
+double OutUnits::modulus(double Pa) const { return field ? Pa / units::Mpsi : units::GPa_from_Pa(Pa); }
+double OutUnits::conc(double kg_m2) const { return field ? kg_m2 / units::lb_per_ft2 : kg_m2; }
+double OutUnits::length(double m) const { return field ? m / units::foot : m; }
+double OutUnits::small(double m) const { return field ? m / units::inch : units::mm_from_m(m); }
+
 std::string design_json(const DesignRun& run) {
   json doc = chanfrac::json::document(design_json_schema_version);
   doc["table"] = run.table_file;
   doc["band_fraction"] = number(run.band_fraction);
+  doc["units"] = run.units.field ? "field" : "si";
   doc["recommendation_rule"] = run.recommendation_rule;
   json wells = json::array();
-  for (const DesignedWell& d : run.designed) wells.push_back(well_json(*d.well, d.result));
+  for (const DesignedWell& d : run.designed) wells.push_back(well_json(*d.well, d.result, run.units));
   doc["wells"] = std::move(wells);
   json rejected = json::array();
   for (const RejectedWell& x : run.rejected) {
@@ -189,29 +196,42 @@ std::string design_json(const DesignRun& run) {
 }
 
 std::string design_csv(const DesignRun& run) {
-  std::string out =
-      "id,type,line,mesh,concentration_kg_m2,concentration_default,sigma_MPa,E_GPa,lambda,tau_star,"
+  const OutUnits& u = run.units;
+  std::string out = fmt::format(
+      "id,type,line,mesh,{},concentration_default,{},{},lambda,tau_star,"
       "K_star_um2_cm,K_star_mD_ft,band_lo,band_hi,band_lo_clipped,band_hi_clipped,tau_recommended,"
       "bond_failure_fraction_at_star,bond_failure_fraction_at_recommended,height_retention_at_star,"
       "height_retention_at_recommended,tau_pumped,pumped_in_band,recommended_t_p_min,recommended_t_f_min,"
-      "extrapolated,warnings\n";
+      "extrapolated,tau_star_lo,tau_star_hi,band_lo_lo,band_lo_hi,band_hi_lo,band_hi_hi,"
+      "production_ratio_channel_over_conventional,conventional_source,warnings\n",
+      u.conc_key("concentration"), u.stress_key("sigma"), u.modulus_key("E"));
   for (const DesignedWell& d : run.designed) {
     const Result& r = d.result;
     std::string warnings;
     for (const auto& m : r.warnings) warnings += (warnings.empty() ? "" : " | ") + m;
     const auto& pp = r.at_pumped_period;
+    const auto& un = r.uncertainty;
+    auto iv = [&un](const Interval Uncertainty::*f, bool hi) {
+      return un ? fmt::format("{}", hi ? ((*un).*f).hi : ((*un).*f).lo) : std::string();
+    };
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
+                       csv_cell(d.well->id), d.well->fracturing_type, d.well->line, r.conditions.mesh,
+                       u.conc(r.conditions.concentration_kg_m2), r.default_concentration ? 1 : 0,
+                       u.stress(r.conditions.stress_Pa), u.modulus(r.conditions.modulus_Pa), r.lambda,
+                       r.tau_star, um2cm(r.K_star_m3), mdft(r.K_star_m3), r.band_lo, r.band_hi,
+                       r.band_lo_at_table_edge ? 1 : 0, r.band_hi_at_table_edge ? 1 : 0, r.tau_recommended,
+                       r.at_star.bond_failure_fraction, r.at_recommended.bond_failure_fraction,
+                       r.at_star.height_retention, r.at_recommended.height_retention, opt_num(r.tau_pumped),
+                       r.pumped_in_band ? (*r.pumped_in_band ? "1" : "0") : "",
+                       pp ? fmt::format("{}", minutes(pp->t_p_s)) : "",
+                       pp ? fmt::format("{}", minutes(pp->t_f_s)) : "", r.extrapolated ? 1 : 0);
     out += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-        csv_cell(d.well->id), d.well->fracturing_type, d.well->line, r.conditions.mesh,
-        r.conditions.concentration_kg_m2, r.default_concentration ? 1 : 0,
-        units::MPa_from_Pa(r.conditions.stress_Pa), units::GPa_from_Pa(r.conditions.modulus_Pa), r.lambda,
-        r.tau_star, um2cm(r.K_star_m3), mdft(r.K_star_m3), r.band_lo, r.band_hi,
-        r.band_lo_at_table_edge ? 1 : 0, r.band_hi_at_table_edge ? 1 : 0, r.tau_recommended,
-        r.at_star.bond_failure_fraction, r.at_recommended.bond_failure_fraction, r.at_star.height_retention,
-        r.at_recommended.height_retention, opt_num(r.tau_pumped),
-        r.pumped_in_band ? (*r.pumped_in_band ? "1" : "0") : "",
-        pp ? fmt::format("{}", minutes(pp->t_p_s)) : "", pp ? fmt::format("{}", minutes(pp->t_f_s)) : "",
-        r.extrapolated ? 1 : 0, csv_cell(warnings));
+        "{},{},{},{},{},{},{},{},{}\n", iv(&Uncertainty::tau_star, false), iv(&Uncertainty::tau_star, true),
+        iv(&Uncertainty::band_lo, false), iv(&Uncertainty::band_lo, true), iv(&Uncertainty::band_hi, false),
+        iv(&Uncertainty::band_hi, true),
+        r.production ? fmt::format("{}", r.production->ratio) : std::string(),
+        r.production ? (r.production->conventional.from_table ? "table" : "analytical fallback") : "",
+        csv_cell(warnings));
   }
   return out;
 }

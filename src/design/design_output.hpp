@@ -4,6 +4,7 @@
 // (schema_version design_json_schema_version, chanfrac version, shortest round-trip numbers, valid
 // UTF-8); CSV has one row per designed well, header first. Field names carry their units.
 #include <string>
+
 #include <vector>
 
 #include "design/design.hpp"
@@ -14,6 +15,23 @@ namespace chanfrac::design {
 /// Version of the design JSON document; raise it when a field changes meaning or goes away.
 ///   1  2026-12-17: first versioned form (fields as before, plus the document header)
 inline constexpr int design_json_schema_version = 1;
+
+/// Units of the output's dimensional fields (`--units`): SI-with-paper-units (MPa, GPa, kg/m², m, mm) or
+/// field (psi, Mpsi, lb/ft², ft, in). Each field's name carries its unit (sigma_MPa or sigma_psi);
+/// conductivity is always given in both µm²·cm and mD·ft; volumes and masses of the pump cycles in both.
+struct OutUnits {
+  bool field = false;
+  std::string stress_key(const std::string& base) const { return base + (field ? "_psi" : "_MPa"); }
+  double stress(double Pa) const;
+  std::string modulus_key(const std::string& base) const { return base + (field ? "_Mpsi" : "_GPa"); }
+  double modulus(double Pa) const;
+  std::string conc_key(const std::string& base) const { return base + (field ? "_lb_ft2" : "_kg_m2"); }
+  double conc(double kg_m2) const;
+  std::string length_key(const std::string& base) const { return base + (field ? "_ft" : "_m"); }
+  double length(double m) const;
+  std::string small_key(const std::string& base) const { return base + (field ? "_in" : "_mm"); }
+  double small(double m) const;
+};
 
 /// A well that got a design.
 struct DesignedWell {
@@ -37,6 +55,7 @@ struct DesignRun {
   std::vector<DesignedWell> designed;
   std::vector<RejectedWell> rejected;
   std::string recommendation_rule;  ///< recommendation_rule(thresholds) of the run
+  OutUnits units{};
 };
 
 /// The JSON document of a run (ends with a newline).

@@ -35,28 +35,28 @@ std::string tau_rec_text(const Result& r) {
   return fixed(r.tau_recommended, d);
 }
 
-std::string summary(const std::vector<DesignedWell>& done) {
+std::string summary(const std::vector<DesignedWell>& done, const OutUnits& u) {
   std::string out =
       fmt::format("{:<12} {:<12} {:>7} {:>6} {:>6} {:>19} {:>19} {:>19} {:>18} {:>22} {:>7} {:>20}\n", "well",
-                  "type", "sig_MPa", "E_GPa", "lambda", "tau* [interval]", "band lo [interval]",
-                  "band hi [interval]", "K*_um2.cm [int.]", "K*_mD.ft [int.]", "tau_rec", "pumped tau");
+                  "type", u.field ? "sig_psi" : "sig_MPa", u.field ? "E_Mpsi" : "E_GPa", "lambda",
+                  "tau* [interval]", "band lo [interval]", "band hi [interval]", "K*_um2.cm [int.]",
+                  "K*_mD.ft [int.]", "tau_rec", "pumped tau");
   for (const auto& d : done) {
     const Result& r = d.result;
-    const Uncertainty* u = r.uncertainty ? &*r.uncertainty : nullptr;
+    const Uncertainty* un = r.uncertainty ? &*r.uncertainty : nullptr;
     const std::string lo =
-        with_interval(r.band_lo, u ? &u->band_lo : nullptr) + (r.band_lo_at_table_edge ? "*" : "");
+        with_interval(r.band_lo, un ? &un->band_lo : nullptr) + (r.band_lo_at_table_edge ? "*" : "");
     const std::string hi =
-        with_interval(r.band_hi, u ? &u->band_hi : nullptr) + (r.band_hi_at_table_edge ? "*" : "");
+        with_interval(r.band_hi, un ? &un->band_hi : nullptr) + (r.band_hi_at_table_edge ? "*" : "");
     Interval k_um2{}, k_mdft{};
-    if (u) k_um2 = {um2cm(u->K_star_m3.lo), um2cm(u->K_star_m3.hi)};
-    if (u) k_mdft = {units::mD_ft_from_m3(u->K_star_m3.lo), units::mD_ft_from_m3(u->K_star_m3.hi)};
+    if (un) k_um2 = {um2cm(un->K_star_m3.lo), um2cm(un->K_star_m3.hi)};
+    if (un) k_mdft = {units::mD_ft_from_m3(un->K_star_m3.lo), units::mD_ft_from_m3(un->K_star_m3.hi)};
     out += fmt::format(
-        "{:<12} {:<12} {:>7.1f} {:>6.1f} {:>6.0f} {:>19} {:>19} {:>19} {:>18} {:>22} {:>7} {:>20}\n",
-        d.well->id, d.well->fracturing_type, units::MPa_from_Pa(r.conditions.stress_Pa),
-        units::GPa_from_Pa(r.conditions.modulus_Pa), r.lambda,
-        with_interval(r.tau_star, u ? &u->tau_star : nullptr), lo, hi,
-        with_interval(um2cm(r.K_star_m3), u ? &k_um2 : nullptr, 0),
-        with_interval(units::mD_ft_from_m3(r.K_star_m3), u ? &k_mdft : nullptr, -3), r.tau_recommended,
+        "{:<12} {:<12} {:>7.1f} {:>6.2f} {:>6.0f} {:>19} {:>19} {:>19} {:>18} {:>22} {:>7} {:>20}\n",
+        d.well->id, d.well->fracturing_type, u.stress(r.conditions.stress_Pa),
+        u.modulus(r.conditions.modulus_Pa), r.lambda, with_interval(r.tau_star, un ? &un->tau_star : nullptr),
+        lo, hi, with_interval(um2cm(r.K_star_m3), un ? &k_um2 : nullptr, 0),
+        with_interval(units::mD_ft_from_m3(r.K_star_m3), un ? &k_mdft : nullptr, -3), tau_rec_text(r),
         pumped_text(r));
   }
   const bool clipped = std::any_of(done.begin(), done.end(), [](const DesignedWell& d) {
@@ -119,16 +119,16 @@ std::string cycle_rows(const Result& r) {
   return out;
 }
 
-std::string production_rows(const Result& r) {
+std::string production_rows(const Result& r, const OutUnits& u) {
   if (!r.production) return "";
   const ProductionEstimate& e = *r.production;
+  const char* len = u.field ? "ft" : "m";
   std::string out = fmt::format(
-      "   production (k = {:.3g} mD, x_f = {:.0f} m {}; r_e = {:g} m, r_w = {:g} m; Cinco-Ley F_CD, folds "
-      "J/J0 at "
-      "pseudo-steady state):\n",
-      e.permeability_m2 / units::millidarcy, e.half_length_m,
-      e.half_length_basis == "given" ? "(given)" : "(estimated)", e.drainage.drainage_radius,
-      e.drainage.wellbore_radius);
+      "   production (k = {:.3g} mD, x_f = {:.0f} {} {}; r_e = {:.4g} {}, r_w = {:.3g} {}; Cinco-Ley F_CD, "
+      "folds J/J0 at pseudo-steady state):\n",
+      e.permeability_m2 / units::millidarcy, u.length(e.half_length_m), len,
+      e.half_length_basis == "given" ? "(given)" : "(estimated)", u.length(e.drainage.drainage_radius), len,
+      u.length(e.drainage.wellbore_radius), len);
   if (e.half_length_basis != "given") out += fmt::format("     x_f {}\n", e.half_length_basis);
   if (e.half_length_m > 0.5 * e.drainage.drainage_radius) {
     out += fmt::format(
@@ -136,49 +136,49 @@ std::string production_rows(const Result& r) {
         "(set r_e with --drainage-radius-m)\n",
         e.half_length_m / e.drainage.drainage_radius);
   }
-  out += fmt::format("     {:<13} {:>6} {:>10} {:>11} {:>9} {:>8} {:>7}\n", "", "tau", "K_um2.cm", "K_mD.ft",
-                     "F_CD", "r_w'_m", "J/J0");
-  auto row = [&out](const ProductionPoint& p) {
-    out += fmt::format("     {:<13} {:>6.3f} {:>10.4g} {:>11.4g} {:>9.3g} {:>8.3g} {:>7.2f}\n", p.label,
-                       p.tau, um2cm(p.K_m3), units::mD_ft_from_m3(p.K_m3), p.fcd, p.rw.radius, p.folds);
+  out += fmt::format("     {:<13} {:>6} {:>10} {:>11} {:>9} {:>9} {:>7}\n", "", "tau", "K_um2.cm", "K_mD.ft",
+                     "F_CD", u.field ? "r_w'_ft" : "r_w'_m", "J/J0");
+  auto row = [&out, &u](const ProductionPoint& p) {
+    out +=
+        fmt::format("     {:<13} {:>6.3f} {:>10.4g} {:>11.4g} {:>9.3g} {:>9.3g} {:>7.2f}\n", p.label, p.tau,
+                    um2cm(p.K_m3), units::mD_ft_from_m3(p.K_m3), p.fcd, u.length(p.rw.radius), p.folds);
   };
   for (const auto& p : e.channel) row(p);
   row(e.conventional_point);
   const auto& c = e.conventional;
   out += fmt::format(
-      "     conventional: {} - a uniform layer of the same proppant mass {:.3g} kg/m^2 (c tau/(1+tau) at tau "
-      "{:.3f}), porosity {:.3f}, thickness {:.3g} mm, K = k_p(phi) w (Eq. 6)\n",
+      "     conventional: {} - a uniform layer of the same proppant mass {:.3g} {} (c tau/(1+tau) at tau "
+      "{:.3f}), porosity {:.3f}, thickness {:.3g} {}, K = k_p(phi) w (Eq. 6)\n",
       c.from_table ? "the table's conventional reference"
                    : "ANALYTICAL FALLBACK (the table has no conventional reference)",
-      c.areal_mass_kg_m2, e.reference_tau, c.porosity, units::mm_from_m(c.thickness_m));
+      u.conc(c.areal_mass_kg_m2), u.field ? "lb/ft^2" : "kg/m^2", e.reference_tau, c.porosity,
+      u.small(c.thickness_m), u.field ? "in" : "mm");
   out += fmt::format("     production ratio channel / conventional (J/J0 at tau {:.3f}): {:.2f}{}\n",
                      e.reference_tau, e.ratio, c.from_table ? "" : " (analytical conventional pack)");
   return out;
 }
 
-std::string stress_lines(const Result& r) {
+std::string stress_lines(const Result& r, const OutUnits& u) {
   std::string out = fmt::format("   table read at {}\n", r.stress_basis);
   if (r.pore_pressure_Pa) {
     const Interval& p = *r.pore_pressure_Pa;
-    out +=
-        p.width() > 0.0
-            ? fmt::format(
-                  "   implied initial pore pressure {:.1f}-{:.1f} MPa (depth x pressure coefficient x g)\n",
-                  p.lo / 1e6, p.hi / 1e6)
-            : fmt::format("   implied initial pore pressure {:.1f} MPa (depth x pressure coefficient x g)\n",
-                          p.lo / 1e6);
+    const int d = u.field ? 0 : 1;
+    const std::string lo = fixed(u.stress(p.lo), d), hi = fixed(u.stress(p.hi), d);
+    out += fmt::format("   implied initial pore pressure {} {} (depth x pressure coefficient x g)\n",
+                       p.width() > 0.0 ? lo + "-" + hi : lo, u.field ? "psi" : "MPa");
   }
   return out;
 }
 
-std::string well_block(const DesignedWell& d) {
+std::string well_block(const DesignedWell& d, const OutUnits& u) {
   const Result& r = d.result;
   const wells::Well& w = *d.well;
-  std::string out = fmt::format(
-      "\n== {} (line {}, {}{}): mesh {}, c = {:g} kg/m^2{}\n", w.id, w.line, w.fracturing_type,
-      r.conventional ? ": designed at its conditions; pumped tau not applicable" : "", r.conditions.mesh,
-      r.conditions.concentration_kg_m2, r.default_concentration ? " (default)" : "");
-  out += stress_lines(r);
+  std::string out =
+      fmt::format("\n== {} (line {}, {}{}): mesh {}, c = {:.4g} {}{}\n", w.id, w.line, w.fracturing_type,
+                  r.conventional ? ": designed at its conditions; pumped tau not applicable" : "",
+                  r.conditions.mesh, u.conc(r.conditions.concentration_kg_m2), u.field ? "lb/ft^2" : "kg/m^2",
+                  r.default_concentration ? " (default)" : "");
+  out += stress_lines(r, u);
   out += stability_rows(r);
   out += uncertainty_line(r);
   out += fmt::format("   recommended tau {}: {}\n", tau_rec_text(r), r.recommendation_reason);
@@ -197,7 +197,7 @@ std::string well_block(const DesignedWell& d) {
         s.tau, units::mm_from_m(s.pillar_radius_m), units::mm_from_m(s.spacing_m), s.t_p_s, s.t_f_s,
         s.t_tot_s);
   }
-  out += production_rows(r);
+  out += production_rows(r, u);
   for (const auto& m : r.warnings) out += fmt::format("   warning: {}\n", m);
   for (const auto& m : r.notes) out += fmt::format("   note: {}\n", m);
   return out;
@@ -222,8 +222,8 @@ std::string design_text(const DesignRun& run, const std::string& table_line) {
     out += fmt::format("intervals: {}\n", uncertainty_method_text);
   }
   out += "\n";
-  if (!run.designed.empty()) out += summary(run.designed);
-  for (const auto& d : run.designed) out += well_block(d);
+  if (!run.designed.empty()) out += summary(run.designed, run.units);
+  for (const auto& d : run.designed) out += well_block(d, run.units);
   if (!run.rejected.empty()) {
     out += fmt::format("\nRejected wells ({}):\n", run.rejected.size());
     for (const auto& x : run.rejected) out += fmt::format("  {}\n", x.message);

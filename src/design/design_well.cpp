@@ -12,6 +12,7 @@
 #include "design/production.hpp"
 #include "design/well_production.hpp"
 #include "model/pulse.hpp"
+#include "model/units.hpp"
 
 namespace chanfrac::design {
 
@@ -106,7 +107,8 @@ double closure_stress(const wells::Well& w, std::string& basis) {
     return s;
   }
   basis = "sigma_hmin = " + fmt_num(w.min_horizontal_stress_Pa / 1e6) +
-          " MPa (the paper's choice; give bottomhole_flowing_pressure_MPa to read the table at sigma_hmin - "
+          " MPa = " + fmt_num(units::psi_from_Pa(w.min_horizontal_stress_Pa), 4) +
+          " psi (the paper's choice; give bottomhole_flowing_pressure_MPa to read the table at sigma_hmin - "
           "p_wf)";
   return w.min_horizontal_stress_Pa;
 }
