@@ -22,6 +22,7 @@
 #include "design/design_output.hpp"
 #include "design/design_text.hpp"
 #include "design/recommend.hpp"
+#include "exit_codes.hpp"
 #include "model/mesh.hpp"
 #include "model/units.hpp"
 #include "surrogate/interpolator.hpp"
@@ -42,7 +43,8 @@ struct DesignOptions {
   std::string wells;
   std::string table;  ///< empty: search the default locations
   double band_fraction = 0.9;
-  bool extrapolate = false;
+  bool clamp =
+      false;  ///< --clamp (old name --extrapolate): coordinates outside the table clamped to its edge
   std::string format = "text";
   int replicates = 100;  ///< bootstrap replicates of the intervals; 0: none
   design::StabilityThresholds stability;
@@ -53,12 +55,12 @@ struct DesignOptions {
 using Rejected = design::RejectedWell;
 using Designed = design::DesignedWell;
 
-/// For a well whose mesh the table lacks: the companion table that holds it, else the --extrapolate hint.
+/// For a well whose mesh the table lacks: the companion table that holds it, else the --clamp hint.
 std::string per_mesh_hint(const fs::path& table_file, const surrogate::Table& t, const std::string& mesh) {
   if (const auto c = design::companion_table(table_file, t, mesh)) {
     return fmt::format("the table for {} is {}: run again with --table {}", mesh, c->string(), c->string());
   }
-  return "--extrapolate clamps to the table's edge and flags the result";
+  return "--clamp reads the table at its nearest edge instead, flags every such number and exits 4";
 }
 
 /// The well file given as `-`.
@@ -123,7 +125,7 @@ void run_design(const DesignOptions& o) {
   std::vector<Designed> done;
   design::Options opts;
   opts.band_fraction = o.band_fraction;
-  opts.allow_extrapolation = o.extrapolate;
+  opts.allow_extrapolation = o.clamp;
   opts.stability = o.stability;
   opts.drainage = o.drainage;
   if (o.replicates > 0) opts.uncertainty = design::UncertaintyOptions{.replicates = o.replicates};
@@ -160,6 +162,15 @@ void run_design(const DesignOptions& o) {
                          run, fmt::format("{} (generator {}, commit {}, created {})", table_file.string(),
                                           p.generator_version, p.git_commit, p.created_utc)));
   }
+  const auto clamped =
+      std::count_if(done.begin(), done.end(), [](const Designed& d) { return d.result.extrapolated; });
+  if (rejected.empty() && clamped > 0) {
+    throw UserError{
+        fmt::format("{} of {} wells answered with caveats: read at the table's edge (--clamp); every "
+                    "affected number is marked (extrapolated)",
+                    clamped, done.size()),
+        exit_caveats};
+  }
   if (!rejected.empty()) {
     // Count rejected wells (a bad row can carry several errors).
     std::vector<int> lines;
@@ -186,8 +197,10 @@ void setup_design(CLI::App& app) {
   sub->add_option("--band-fraction", opt->band_fraction, "f: the band is where K >= f K(tau*), f in (0, 1)")
       ->default_val(0.9);
   sub->add_flag(
-      "--extrapolate", opt->extrapolate,
-      "clamp wells outside the table to its edge (flagged in the output) instead of rejecting them");
+      "--clamp,--extrapolate", opt->clamp,
+      "wells outside the table: read the table at its nearest edge (a clamp, not an extrapolation: "
+      "the numbers are the edge's), mark every affected number (extrapolated) and exit 4 instead of "
+      "rejecting the well; --extrapolate is the old name of this flag");
   sub->add_option("--replicates", opt->replicates,
                   "bootstrap replicates of the intervals on tau*, the band edges and K* (seed spread of the "
                   "table; 0: no intervals, >= 10 otherwise)")

@@ -291,17 +291,21 @@ TEST_CASE("multi-well file: good wells answered, bad ones listed, exit code 1") 
   CHECK(contains(r.err, "2 of 4 wells rejected"));
 }
 
-TEST_CASE("outside the table: rejected with a hint, designed and flagged with --extrapolate") {
+TEST_CASE("outside the table: rejected with a hint, read at the edge and flagged with --clamp (exit 4)") {
   const fs::path f = write_file("deep.csv", header + "DEEP,channel,70,34,30/50\nOK,channel,50,34,30/50\n");
   const Run r = run(quoted(f) + with_table());
   INFO(r.all());
   CHECK(r.code == 1);
   CHECK(contains(r.out, "well 'DEEP': outside the response table"));
-  CHECK(contains(r.out, "--extrapolate"));
-  const Run x = run(quoted(f) + with_table() + " --extrapolate");
-  INFO(x.all());
-  CHECK(x.code == 0);
-  CHECK(contains(x.out, "extrapolated (clamped to the table's edge)"));
+  CHECK(contains(r.out, "--clamp"));
+  // Issue 18: --extrapolate clamped and exited 0; it is now --clamp (old name kept) and says caveats.
+  for (const char* flag : {" --clamp", " --extrapolate"}) {
+    const Run x = run(quoted(f) + with_table() + flag);
+    INFO(x.all());
+    CHECK(x.code == 4);
+    CHECK(contains(x.out, "extrapolated (clamped to the table's edge)"));
+    CHECK(contains(x.err, "1 of 2 wells answered with caveats"));
+  }
 }
 
 TEST_CASE("a well whose mesh the table lacks is pointed to the campaign's per-mesh table beside it") {
@@ -316,7 +320,7 @@ TEST_CASE("a well whose mesh the table lacks is pointed to the campaign's per-me
   INFO(none.all());
   CHECK(none.code == 1);
   CHECK(contains(none.out, "mesh '40/70' is not in the table"));
-  CHECK(contains(none.out, "--extrapolate"));  // no per-mesh table yet: the old hint
+  CHECK(contains(none.out, "--clamp"));  // no per-mesh table yet: the clamp hint
   const fs::path sibling = work_dir() / "nofine-40-70.h5";
   fs::copy_file(table_file(), sibling, fs::copy_options::overwrite_existing);
   const Run hint = run(quoted(f) + table_arg);
@@ -344,10 +348,10 @@ TEST_CASE("lambda screen and lambda cross-check are warnings, not refusals") {
   const fs::path f = write_file("lambda.csv",
                                 "id,type,min_horizontal_stress_MPa,modulus_GPa,mesh,lambda_reported\n"
                                 "SOFT,channel,62,16.5,30/50,\nODD,channel,50,34,30/50,0.68\n");
-  // E = 16.5 GPa lies below the table's E axis: design it with --extrapolate.
-  const Run r = run(quoted(f) + with_table() + " --extrapolate");
+  // E = 16.5 GPa lies below the table's E axis: design it with --clamp (exit 4: caveats).
+  const Run r = run(quoted(f) + with_table() + " --clamp");
   INFO(r.all());
-  CHECK(r.code == 0);
+  CHECK(r.code == 4);
   CHECK(contains(r.out, "< 275"));
   CHECK(contains(r.out, "reported lambda 0.68 differs from E/sigma = 680"));
 }
