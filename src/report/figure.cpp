@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "model/units.hpp"
+#include "report/sobol.hpp"
 
 namespace chanfrac::report::detail {
 
@@ -188,6 +189,9 @@ void build(Context& cx, const std::string& id, const std::string& title,
     }
   } catch (const surrogate::OutOfTable& e) {
     skip(cx, id, title, fmt::format("the table cannot answer a point of this figure: {}", e.what()));
+    return;
+  } catch (const TooFewFiniteRows& e) {
+    skip(cx, id, title, fmt::format("the table's valid nodes are too few for this estimate: {}", e.what()));
     return;
   }
   emit(cx, std::move(f));

@@ -99,6 +99,15 @@ struct Context {
   Summary& summary;
   design::Options design_options;
   AxisNotes axis_notes;
+  /// The sensitivity figures' optimiser settings: the design's, on a coarser τ grid (16 even points plus
+  /// the table's τ nodes) and DIRECT-L budget (30): the BOBYQA polish still reaches each optimum, and the
+  /// tornado and Sobol runs call design::optimum thousands of times.
+  design::Options sensitivity_options = coarse(design_options);
+  static design::Options coarse(design::Options o) {
+    o.samples = 16;
+    o.global_evaluations = 30;
+    return o;
+  }
 };
 
 /// Runs a figure builder (a reason ⇒ skipped), writes its CSV and images; a table hole (OutOfTable)

@@ -52,7 +52,7 @@ void sensitivity_tornado(Context& cx) {
     if (cx.ax.tau.size() < 2) return needs("τ", cx.ax.tau.size());
     At base = base_at(b);
     base.mesh.clear();  // the mesh moves through d_ave
-    const design::Optimum o0 = design::optimum(cx.s, query(base), cx.design_options);
+    const design::Optimum o0 = design::optimum(cx.s, query(base), cx.sensitivity_options);
     f.rows.push_back({"base", "base", base, "K_star_um2_cm", units::um2_cm_from_m3(o0.K_star_m3)});
     f.rows.push_back({"base", "base", base, "tau_star", o0.tau_star});
     Panel pk, pt;
@@ -93,8 +93,8 @@ void sensitivity_tornado(Context& cx) {
         At lo = base, hi = base;
         fac.set(lo, st.lo);
         fac.set(hi, st.hi);
-        const design::Optimum ol = design::optimum(cx.s, query(lo), cx.design_options);
-        const design::Optimum oh = design::optimum(cx.s, query(hi), cx.design_options);
+        const design::Optimum ol = design::optimum(cx.s, query(lo), cx.sensitivity_options);
+        const design::Optimum oh = design::optimum(cx.s, query(hi), cx.sensitivity_options);
         const std::string row = fmt::format("{} {}", fac.name, st.label);
         // d_ave moves the table's mesh coordinate; the row shows the sieve d_ave the model used there.
         const auto shown = [&](double v) {
@@ -181,7 +181,8 @@ void sensitivity_sobol(Context& cx) {
     };
     const UnitModel k_star = [&](std::span<const double> u) {
       return guarded([&] {
-        return units::um2_cm_from_m3(design::optimum(cx.s, query(point(u)), cx.design_options).K_star_m3);
+        return units::um2_cm_from_m3(
+            design::optimum(cx.s, query(point(u)), cx.sensitivity_options).K_star_m3);
       });
     };
     const UnitModel k_fixed = [&](std::span<const double> u) {

@@ -48,7 +48,7 @@ SobolEstimate estimate(const Eigen::VectorXd& fA, const Eigen::VectorXd& fB, con
   e.samples = static_cast<std::size_t>(n);
   e.dropped = static_cast<std::size_t>(n) - rows.size();
   if (rows.size() < 8) {
-    throw std::runtime_error(
+    throw TooFewFiniteRows(
         fmt::format("sobol: only {} of {} sample rows have finite model values", rows.size(), n));
   }
   const auto m = static_cast<double>(rows.size());

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <functional>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 namespace chanfrac::report {
@@ -44,7 +45,15 @@ struct SobolResult {
 
 /// Sobol first-order and total indices of `model` over [0, 1)^dimensions at N = `samples` and 2N
 /// (see the file comment). Throws std::invalid_argument unless 1 ≤ dimensions ≤ 20, samples ≥ 8 and
-/// tolerance > 0, and std::runtime_error if fewer than 8 rows remain after dropping or V(Y) = 0.
+/// tolerance > 0, TooFewFiniteRows if fewer than 8 rows remain after dropping, and std::runtime_error
+/// if V(Y) = 0.
+/// Too few sample rows with finite model values (the table's holes cover most of the domain): the
+/// indices cannot be estimated. The report names the figure it could not draw and goes on.
+class TooFewFiniteRows : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 SobolResult sobol_indices(const UnitModel& model, std::size_t dimensions, std::size_t samples,
                           double tolerance);
 
