@@ -103,7 +103,7 @@ double closure_stress(const wells::Well& w, std::string& basis) {
     const double s = effective_closure_stress(w.min_horizontal_stress_Pa, *w.flowing_pressure_Pa);
     basis = "effective closure stress sigma_eff = sigma_hmin - p_wf = " +
             fmt_num(w.min_horizontal_stress_Pa / 1e6) + " - " + fmt_num(*w.flowing_pressure_Pa / 1e6) +
-            " = " + fmt_num(s / 1e6) + " MPa";
+            " = " + fmt_num(s / 1e6) + " MPa = " + fmt_num(units::psi_from_Pa(s), 4) + " psi";
     return s;
   }
   basis = "sigma_hmin = " + fmt_num(w.min_horizontal_stress_Pa / 1e6) +
@@ -156,6 +156,7 @@ Result design_well(const surrogate::Surrogate& s, const wells::Well& w, const Op
   r.min_horizontal_stress_Pa = w.min_horizontal_stress_Pa;
   r.flowing_pressure_Pa = w.flowing_pressure_Pa;
   r.stress_basis = basis;
+  for (const auto& e : w.unit_echoes) r.notes.push_back("input converted: " + e);
   pore_pressure_part(w, r);
   r.conventional = w.conventional();
   if (!w.concentration_kg_m2) {

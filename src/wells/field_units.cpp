@@ -83,20 +83,21 @@ namespace chanfrac::wells {
 std::string well_template(bool field_units) {
   struct Cell {
     std::string_view si_column;
-    double si_value;  ///< in the SI column's unit; NaN: left empty
+    double si_value;     ///< in the SI column's unit; NaN: left empty
+    double field_value;  ///< the same, rounded as a field file would carry it
   };
   const double none = std::numeric_limits<double>::quiet_NaN();
   // A11-X2 (paper Table 3; pump rate the middle of its 5-6 m3/min); p_wf and x_f left for the user.
   const std::vector<Cell> numbers = {
-      {"min_horizontal_stress_MPa", 52.0},
-      {"modulus_GPa", 34.0},
-      {"concentration_kg_m2", 8.0},
-      {"depth_top_m", 3612.4},
-      {"depth_bottom_m", 3812.8},
-      {"pay_zone_m", 23.9},
-      {"pump_rate_m3_min", 5.5},
-      {"half_length_m", none},
-      {"bottomhole_flowing_pressure_MPa", none},
+      {"min_horizontal_stress_MPa", 52.0, 7540.0},
+      {"modulus_GPa", 34.0, 4.93},
+      {"concentration_kg_m2", 8.0, 1.6},
+      {"depth_top_m", 3612.4, 11852.0},
+      {"depth_bottom_m", 3812.8, 12509.0},
+      {"pay_zone_m", 23.9, 78.4},
+      {"pump_rate_m3_min", 5.5, 34.6},
+      {"half_length_m", none, none},
+      {"bottomhole_flowing_pressure_MPa", none, none},
   };
   std::string out =
       "# chanfrac well file (format: data/wells/README.md). One well per line; an empty cell means not "
@@ -115,8 +116,7 @@ std::string well_template(bool field_units) {
     header += ',';
     header += field_units ? q->field_column : q->si_column;
     row += ',';
-    if (c.si_value == c.si_value)
-      row += fmt::format("{:.6g}", field_units ? c.si_value / q->field_to_si : c.si_value);
+    if (c.si_value == c.si_value) row += fmt::format("{:g}", field_units ? c.field_value : c.si_value);
   }
   return out + header + "\n" + row + "\n";
 }

@@ -17,6 +17,7 @@
 #include "model/mesh.hpp"
 #include "model/units.hpp"
 #include "text/suggest.hpp"
+#include "wells/field_units.hpp"
 
 namespace chanfrac::wells {
 
@@ -51,6 +52,13 @@ constexpr Range positive{0.0, inf, false, false};
 constexpr Range non_negative{0.0, inf, true, false};
 constexpr Range unit_open{0.0, 1.0, false, false};
 
+std::string fmt_g(double v) {
+  std::ostringstream s;
+  s.precision(7);
+  s << v;
+  return s.str();
+}
+
 enum class Kind { id, type, mesh, required_number, number };
 
 struct Column {
@@ -60,6 +68,10 @@ struct Column {
   double to_si = 1.0;                               ///< multiply the file's value by this
   double Well::*required = nullptr;                 ///< for Kind::required_number
   std::optional<double> Well::*optional = nullptr;  ///< for Kind::number
+  /// A field-unit column: its value is first converted to the SI column's unit (× this), then to SI
+  /// (× to_si), the SI column's own path: a field file and the SI file of its converted values give
+  /// bit-identical wells.
+  double field_to_si_column = 1.0;
 };
 
 Column text(std::string_view name, std::string_view meaning, Kind kind) {
@@ -71,6 +83,33 @@ Column required(std::string_view name, std::string_view meaning, Range r, double
 Column optional(std::string_view name, std::string_view meaning, Range r, double to_si,
                 std::optional<double> Well::*m) {
   return Column{{name, false, meaning}, Kind::number, r, to_si, nullptr, m};
+}
+
+/// The SI columns plus, for each quantity of field_units.hpp, its field-unit column: the SI column's
+/// copy with the field name, the field unit's conversion and the same range (plausibility is checked
+/// apart, unit_checks).
+const std::vector<Column>& with_field_units(const std::vector<Column>& si) {
+  static const std::vector<Column> all = [&si] {
+    static std::vector<std::string> meanings;  // storage of the field columns' meanings
+    meanings.reserve(unit_quantities().size());
+    std::vector<Column> out = si;
+    for (const UnitQuantity& q : unit_quantities()) {
+      const auto it =
+          std::find_if(si.begin(), si.end(), [&q](const Column& c) { return c.spec.name == q.si_column; });
+      Column f = *it;
+      f.spec.name = q.field_column;
+      f.field_to_si_column = q.field_to_si;
+      f.range.lo /= q.field_to_si;
+      if (f.range.hi != inf) f.range.hi /= q.field_to_si;
+      meanings.push_back(std::string(q.si_column) + " in " + std::string(q.field_unit) + " (1 " +
+                         std::string(q.field_unit) + " = " + fmt_g(q.field_to_si) + " " +
+                         std::string(q.si_unit) + "); one of the two per file");
+      f.spec.meaning = meanings.back();
+      out.push_back(f);
+    }
+    return out;
+  }();
+  return all;
 }
 
 const std::vector<Column>& columns() {
@@ -132,8 +171,15 @@ const std::vector<Column>& columns() {
                positive, mm, &Well::pillar_radius_m),
       optional("pulse_period_min", "target pulse period t_p + t_f [min], > 0 (or pillar_radius_mm)", positive,
                minute, &Well::pulse_period_s),
+      optional("half_length_m",
+               "propped fracture half-length x_f [m], > 0 (else estimated from the proppant)", positive, 1.0,
+               &Well::half_length_m),
+      optional("bottomhole_flowing_pressure_MPa",
+               "bottom-hole flowing pressure p_wf [MPa], >= 0 and < sigma_hmin (the table is then read at "
+               "sigma_hmin - p_wf)",
+               non_negative, MPa, &Well::flowing_pressure_Pa),
   };
-  return cols;
+  return with_field_units(cols);
 }
 
 std::string trim(std::string_view s) {
@@ -211,6 +257,35 @@ struct RowParser {
     errors.push_back(WellError{line, column, value, msg, id});
   }
 };
+
+/// One unit per quantity per file: a header naming both the SI and the field column of one is refused.
+void check_units_once(const std::map<std::string, int>& seen, const std::string& name, int line_no) {
+  for (const UnitQuantity& q : unit_quantities()) {
+    if (seen.count(std::string(q.si_column)) && seen.count(std::string(q.field_column))) {
+      throw std::runtime_error(name + ":" + std::to_string(line_no) + ": columns '" +
+                               std::string(q.si_column) + "' and '" + std::string(q.field_column) +
+                               "' give the same quantity in two units; keep one per file");
+    }
+  }
+}
+
+/// Plausible limits of every quantity with a field unit (a refusal names the unit the value would be
+/// plausible in), and the echo of each field-unit value converted ("7250 psi = 49.99 MPa").
+void unit_checks(RowParser& p, Well& w, const std::vector<const Column*>& header,
+                 const std::vector<std::string>& cells) {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    bool is_field = false;
+    const UnitQuantity* q = unit_quantity_of(header[i]->spec.name, is_field);
+    if (!q || cells[i].empty()) continue;
+    const auto v = to_number(cells[i]);
+    if (!v || !header[i]->range.contains(*v)) continue;  // reported by the cell's own check
+    if (const std::string why = plausibility_problem(*q, is_field, *v); !why.empty()) {
+      p.error(std::string(header[i]->spec.name), cells[i], why);
+    } else if (is_field) {
+      w.unit_echoes.push_back(std::string(q->field_column) + " " + conversion_echo(*q, *v));
+    }
+  }
+}
 
 /// Cross-column checks once every cell of a row is read.
 void check_row(RowParser& p, const Well& w) {
@@ -308,7 +383,12 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
         }
         header.push_back(&*it);
       }
+      check_units_once(seen, name, line_no);
       for (const auto& c : columns()) {
+        bool is_field = false;
+        const UnitQuantity* q = unit_quantity_of(c.spec.name, is_field);
+        if (is_field) continue;  // a field column stands in for its SI column
+        if (q && seen.count(std::string(q->field_column))) continue;
         if (c.spec.required && !seen.count(std::string(c.spec.name))) {
           throw std::runtime_error(name + ":" + std::to_string(line_no) + ": missing required column '" +
                                    std::string(c.spec.name) + "' (" + std::string(c.spec.meaning) + ")");
@@ -373,14 +453,15 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
           } else if (!c.range.contains(*v)) {
             p.error(col, cell, "out of range (allowed: " + c.range.text() + ")");
           } else if (c.kind == Kind::required_number) {
-            w.*(c.required) = *v * c.to_si;
+            w.*(c.required) = *v * c.field_to_si_column * c.to_si;
           } else {
-            w.*(c.optional) = *v * c.to_si;
+            w.*(c.optional) = *v * c.field_to_si_column * c.to_si;
           }
           break;
         }
       }
     }
+    unit_checks(p, w, header, cells);
     check_row(p, w);
     if (p.errors.empty()) {
       out.wells.push_back(std::move(w));

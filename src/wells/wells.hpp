@@ -5,7 +5,9 @@
 // blank lines are ignored; cells may be double-quoted; an empty cell means "not given". Required columns:
 // id, type, min_horizontal_stress_MPa, modulus_GPa, mesh. Every other column of `well_columns()` is
 // optional. Values are converted to SI on reading (MPa → Pa, GPa → Pa, min → s, mm → m, mD → m²,
-// m³/min → m³/s).
+// m³/min → m³/s). A quantity of wells/field_units.hpp may come in its field-unit column instead
+// (min_horizontal_stress_psi, modulus_Mpsi, ...; one of the two per file), and every such quantity is
+// checked against plausible limits that name the likely unit of a mix-up.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -39,7 +41,8 @@ struct Well {
   std::optional<double> pulse_period_s;          ///< t_tot
   std::optional<double> flowing_pressure_Pa;     ///< bottom-hole flowing pressure p_wf
   std::optional<double> half_length_m;           ///< propped fracture half-length x_f
-  int line = 0;                                  ///< 1-based line in the file
+  std::vector<std::string> unit_echoes;  ///< each field-unit value converted, "... 7250 psi = 49.99 MPa"
+  int line = 0;                          ///< 1-based line in the file
   /// Reported range of the pump rate (informational; the pulse schedule needs the single value Q above).
   std::optional<double> pump_rate_lo_m3_per_s, pump_rate_hi_m3_per_s;
 

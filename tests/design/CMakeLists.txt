@@ -7,3 +7,4 @@ chanfrac_add_test(test_uncertainty SOURCES test_uncertainty.cpp LIBS design mode
 chanfrac_add_test(test_recommend SOURCES test_recommend.cpp LIBS design model surrogate wells)
 chanfrac_add_test(test_cycles SOURCES test_cycles.cpp LIBS design model)
 chanfrac_add_test(test_well_production SOURCES test_well_production.cpp LIBS design model surrogate wells)
+chanfrac_add_test(test_field_units SOURCES test_field_units.cpp LIBS design model surrogate wells fmt::fmt)
