@@ -14,7 +14,11 @@ namespace chanfrac::design {
 
 /// Version of the design JSON document; raise it when a field changes meaning or goes away.
 ///   1  2026-12-17: first versioned form (fields as before, plus the document header)
-inline constexpr int design_json_schema_version = 1;
+///   2  2026-12-17: issue 18 - tau_recommended by the stability rule (recommendation_reason), intervals
+///      (tau_star_interval, band_lo_interval, band_hi_interval, K_star_interval_*), stress basis and pore
+///      pressure, production (F_CD, folds, production_ratio_channel_over_conventional), pump_cycles,
+///      "units": with --units field the dimensional names carry field units (sigma_psi, E_Mpsi, ...)
+inline constexpr int design_json_schema_version = 2;
 
 /// Units of the output's dimensional fields (`--units`): SI-with-paper-units (MPa, GPa, kg/m², m, mm) or
 /// field (psi, Mpsi, lb/ft², ft, in). Each field's name carries its unit (sigma_MPa or sigma_psi);

@@ -166,7 +166,7 @@ TEST_CASE("json stays valid JSON for a well file with bytes that are not UTF-8")
   CHECK(r.code == 1);  // the good well is designed, the bad rows are listed
   nlohmann::json doc;
   REQUIRE_NOTHROW(doc = nlohmann::json::parse(r.out));
-  CHECK(doc.at("schema_version") == 1);
+  CHECK(doc.at("schema_version") == 2);
   CHECK(doc.at("chanfrac_version").is_string());
   REQUIRE(doc.at("wells").size() == 1);
   CHECK(doc.at("wells")[0].at("id") == "A1");
