@@ -8,6 +8,7 @@
 #include <string>
 
 #include "model/units.hpp"
+#include "wells/field_units.hpp"
 #include "wells/wells.hpp"
 
 using namespace chanfrac;
@@ -220,14 +221,20 @@ TEST_CASE("missing file and empty file throw") {
 }
 
 TEST_CASE("every documented column is accepted in a header") {
-  std::string h;
-  for (const auto& c : wells::well_columns()) {
-    if (!h.empty()) h += ',';
-    h += c.name;
+  // Issue 18: a quantity's SI and field-unit columns may not share a file, so one header per system.
+  for (const bool field : {false, true}) {
+    std::string h;
+    for (const auto& c : wells::well_columns()) {
+      bool is_field = false;
+      const auto* q = wells::unit_quantity_of(c.name, is_field);
+      if (q && is_field != field) continue;
+      if (!h.empty()) h += ',';
+      h += c.name;
+    }
+    const auto f = parse_wells(h + "\n", "w.csv");
+    CHECK(f.wells.empty());
+    CHECK(f.errors.empty());
   }
-  const auto f = parse_wells(h + "\n", "w.csv");
-  CHECK(f.wells.empty());
-  CHECK(f.errors.empty());
 }
 
 TEST_CASE("a row that is not UTF-8 is rejected at its line; a header that is not, stops the file") {
