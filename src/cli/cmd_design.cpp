@@ -21,6 +21,9 @@
 #include "design/companion_table.hpp"
 #include "design/design.hpp"
 #include "design/design_output.hpp"
+#include "design/design_text.hpp"
+#include "design/recommend.hpp"
+#include "exit_codes.hpp"
 #include "model/mesh.hpp"
 #include "model/units.hpp"
 #include "surrogate/interpolator.hpp"
@@ -41,99 +44,24 @@ struct DesignOptions {
   std::string wells;
   std::string table;  ///< empty: search the default locations
   double band_fraction = 0.9;
-  bool extrapolate = false;
+  bool clamp =
+      false;  ///< --clamp (old name --extrapolate): coordinates outside the table clamped to its edge
   std::string format = "text";
+  int replicates = 100;  ///< bootstrap replicates of the intervals; 0: none
+  design::StabilityThresholds stability;
+  design::DrainageAssumptions drainage;
+  std::string units = "si";
 };
 
 using Rejected = design::RejectedWell;
 using Designed = design::DesignedWell;
 
-/// For a well whose mesh the table lacks: the companion table that holds it, else the --extrapolate hint.
+/// For a well whose mesh the table lacks: the companion table that holds it, else the --clamp hint.
 std::string per_mesh_hint(const fs::path& table_file, const surrogate::Table& t, const std::string& mesh) {
   if (const auto c = design::companion_table(table_file, t, mesh)) {
     return fmt::format("the table for {} is {}: run again with --table {}", mesh, c->string(), c->string());
   }
-  return "--extrapolate clamps to the table's edge and flags the result";
-}
-
-double um2cm(double K) { return units::um2_cm_from_m3(K); }
-double mdft(double K) { return units::mD_ft_from_m3(K); }
-double minutes(double s) { return s / units::minute; }
-
-std::string pumped_text(const design::Result& r) {
-  if (r.conventional) return "n/a (conventional)";
-  if (!r.tau_pumped) return "not given";
-  return fmt::format("{:.3f} ({})", *r.tau_pumped, *r.pumped_in_band ? "in band" : "OUTSIDE band");
-}
-
-// ---------------------------------------------------------------------------------------------------
-void print_text(const fs::path& table_file, const surrogate::Table& table, const DesignOptions& o,
-                const std::vector<Designed>& done, const std::vector<Rejected>& rejected) {
-  fmt::print("chanfrac design: {} wells designed, {} rejected\n", done.size(), rejected.size());
-  fmt::print("table: {} (generator {}, commit {}, created {})\n", table_file.string(),
-             table.provenance.generator_version, table.provenance.git_commit, table.provenance.created_utc);
-  fmt::print("band: K >= {} K(tau*); recommended tau rule: {}\n\n", o.band_fraction,
-             design::recommendation_rule_text);
-  if (!done.empty()) {
-    fmt::print("{:<12} {:<12} {:>7} {:>6} {:>6} {:>7} {:>10} {:>9} {:>15} {:>7} {:>20}\n", "well", "type",
-               "sig_MPa", "E_GPa", "lambda", "tau*", "K*_um2.cm", "K*_mD.ft", "band [lo, hi]", "tau_rec",
-               "pumped tau");
-    for (const auto& d : done) {
-      const auto& r = d.result;
-      const std::string band =
-          fmt::format("[{:.3f}{}, {:.3f}{}]", r.band_lo, r.band_lo_at_table_edge ? "*" : "", r.band_hi,
-                      r.band_hi_at_table_edge ? "*" : "");
-      fmt::print(
-          "{:<12} {:<12} {:>7.1f} {:>6.1f} {:>6.0f} {:>7.3f} {:>10.4g} {:>9.4g} {:>15} {:>7.3f} {:>20}\n",
-          d.well->id, d.well->fracturing_type, units::MPa_from_Pa(r.conditions.stress_Pa),
-          units::GPa_from_Pa(r.conditions.modulus_Pa), r.lambda, r.tau_star, um2cm(r.K_star_m3),
-          mdft(r.K_star_m3), band, r.tau_recommended, pumped_text(r));
-    }
-    const bool clipped = std::any_of(done.begin(), done.end(), [](const Designed& d) {
-      return d.result.band_lo_at_table_edge || d.result.band_hi_at_table_edge;
-    });
-    if (clipped) fmt::print("(* band edge clipped at the table's tau limit)\n");
-  }
-  for (const auto& d : done) {
-    const auto& r = d.result;
-    const auto& w = *d.well;
-    fmt::print("\n== {} (line {}, {}{}): mesh {}, c = {:g} kg/m^2{}\n", w.id, w.line, w.fracturing_type,
-               r.conventional ? ": designed at its conditions; pumped tau not applicable" : "",
-               r.conditions.mesh, r.conditions.concentration_kg_m2,
-               r.default_concentration ? " (default)" : "");
-    fmt::print("   {:<13} {:>7} {:>9} {:>6} {:>14} {:>17}\n", "", "tau", "K_um2.cm", "K/K*", "bond failures",
-               "height retention");
-    auto row = [&](const char* name, const design::CurvePoint& p) {
-      fmt::print("   {:<13} {:>7.3f} {:>9.4g} {:>6.3f} {:>13.1f}% {:>16.1f}%{}\n", name, p.tau, um2cm(p.k.K),
-                 p.k.K / r.K_star_m3, 100.0 * p.bond_failure_fraction, 100.0 * p.height_retention,
-                 p.extrapolated ? "  (extrapolated)" : "");
-    };
-    row("band lo", r.at_lo);
-    row("tau*", r.at_star);
-    row("recommended", r.at_recommended);
-    row("band hi", r.at_hi);
-    if (r.at_pumped) row("pumped", *r.at_pumped);
-    if (r.at_pumped_period) {
-      fmt::print(
-          "   at the pumped period t_p + t_f = {:.2f} min: recommended t_p = {:.2f} min, t_f = {:.2f} min\n",
-          minutes(r.at_pumped_period->t_tot_s), minutes(r.at_pumped_period->t_p_s),
-          minutes(r.at_pumped_period->t_f_s));
-    }
-    if (r.schedule) {
-      const auto& s = *r.schedule;
-      fmt::print(
-          "   pulse schedule (Eqs. 2-4) at tau = {:.3f}: r = {:.2f} mm, l = {:.2f} mm, t_p = {:.3g} s, "
-          "t_f = {:.3g} s, period {:.3g} s\n",
-          s.tau, units::mm_from_m(s.pillar_radius_m), units::mm_from_m(s.spacing_m), s.t_p_s, s.t_f_s,
-          s.t_tot_s);
-    }
-    for (const auto& m : r.warnings) fmt::print("   warning: {}\n", m);
-    for (const auto& m : r.notes) fmt::print("   note: {}\n", m);
-  }
-  if (!rejected.empty()) {
-    fmt::print("\nRejected wells ({}):\n", rejected.size());
-    for (const auto& x : rejected) fmt::print("  {}\n", x.message);
-  }
+  return "--clamp reads the table at its nearest edge instead, flags every such number and exits 4";
 }
 
 /// The well file given as `-`.
@@ -149,6 +77,30 @@ std::string read_stdin() {
 void run_design(const DesignOptions& o) {
   if (!(o.band_fraction > 0.0 && o.band_fraction < 1.0)) {
     throw UserError{fmt::format("--band-fraction {} is outside the allowed range (0, 1)", o.band_fraction)};
+  }
+  if (o.replicates != 0 && o.replicates < 10) {
+    throw UserError{fmt::format("--replicates {} must be 0 (no intervals) or >= 10", o.replicates)};
+  }
+  const auto& st = o.stability;
+  if (!(st.max_bond_failure_fraction >= 0.0 && st.max_bond_failure_fraction <= 1.0)) {
+    throw UserError{fmt::format("--max-bond-failures {} is outside the allowed range [0, 1]",
+                                st.max_bond_failure_fraction)};
+  }
+  if (!(st.min_height_retention >= 0.0 && st.min_height_retention <= 1.0)) {
+    throw UserError{fmt::format("--min-height-retention {} is outside the allowed range [0, 1]",
+                                st.min_height_retention)};
+  }
+  if (!(st.min_channel_grains >= 0.0 && st.min_channel_grains < 100.0)) {
+    throw UserError{
+        fmt::format("--min-channel-grains {} is outside the allowed range [0, 100)", st.min_channel_grains)};
+  }
+  if (!(o.drainage.wellbore_radius > 0.0 && o.drainage.drainage_radius > o.drainage.wellbore_radius)) {
+    throw UserError{
+        fmt::format("--drainage-radius-m {} and --wellbore-radius-m {} must satisfy r_e > r_w > 0",
+                    o.drainage.drainage_radius, o.drainage.wellbore_radius)};
+  }
+  if (o.units != "si" && o.units != "field") {
+    throw UserError{fmt::format("--units {} is not one of: si, field", o.units)};
   }
   if (o.format != "text" && o.format != "json" && o.format != "csv") {
     throw UserError{fmt::format("--format {} is not one of: text, json, csv", o.format)};
@@ -174,7 +126,10 @@ void run_design(const DesignOptions& o) {
   std::vector<Designed> done;
   design::Options opts;
   opts.band_fraction = o.band_fraction;
-  opts.allow_extrapolation = o.extrapolate;
+  opts.allow_extrapolation = o.clamp;
+  opts.stability = o.stability;
+  opts.drainage = o.drainage;
+  if (o.replicates > 0) opts.uncertainty = design::UncertaintyOptions{.replicates = o.replicates};
   for (const auto& w : file.wells) {
     try {
       done.push_back({&w, design::design_well(*s, w, opts)});
@@ -191,13 +146,31 @@ void run_design(const DesignOptions& o) {
   std::sort(rejected.begin(), rejected.end(),
             [](const Rejected& a, const Rejected& b) { return a.line < b.line; });
 
+  const design::DesignRun run{table_file.string(),
+                              o.band_fraction,
+                              done,
+                              rejected,
+                              design::recommendation_rule(o.stability),
+                              design::OutUnits{o.units == "field"}};
   if (o.format == "json") {
-    fmt::print("{}", design::design_json({table_file.string(), o.band_fraction, done, rejected}));
+    fmt::print("{}", design::design_json(run));
   } else if (o.format == "csv") {
-    fmt::print("{}", design::design_csv({table_file.string(), o.band_fraction, done, rejected}));
+    fmt::print("{}", design::design_csv(run));
     for (const auto& x : rejected) fmt::print(stderr, "rejected: {}\n", x.message);
   } else {
-    print_text(table_file, s->table(), o, done, rejected);
+    const auto& p = s->table().provenance;
+    fmt::print("{}", design::design_text(
+                         run, fmt::format("{} (generator {}, commit {}, created {})", table_file.string(),
+                                          p.generator_version, p.git_commit, p.created_utc)));
+  }
+  const auto clamped =
+      std::count_if(done.begin(), done.end(), [](const Designed& d) { return d.result.extrapolated; });
+  if (rejected.empty() && clamped > 0) {
+    throw UserError{
+        fmt::format("{} of {} wells answered with caveats: read at the table's edge (--clamp); every "
+                    "affected number is marked (extrapolated)",
+                    clamped, done.size()),
+        exit_caveats};
   }
   if (!rejected.empty()) {
     // Count rejected wells (a bad row can carry several errors).
@@ -225,8 +198,35 @@ void setup_design(CLI::App& app) {
   sub->add_option("--band-fraction", opt->band_fraction, "f: the band is where K >= f K(tau*), f in (0, 1)")
       ->default_val(0.9);
   sub->add_flag(
-      "--extrapolate", opt->extrapolate,
-      "clamp wells outside the table to its edge (flagged in the output) instead of rejecting them");
+      "--clamp,--extrapolate", opt->clamp,
+      "wells outside the table: read the table at its nearest edge (a clamp, not an extrapolation: "
+      "the numbers are the edge's), mark every affected number (extrapolated) and exit 4 instead of "
+      "rejecting the well; --extrapolate is the old name of this flag");
+  sub->add_option("--replicates", opt->replicates,
+                  "bootstrap replicates of the intervals on tau*, the band edges and K* (seed spread of the "
+                  "table; 0: no intervals, >= 10 otherwise)")
+      ->default_val(100);
+  sub->add_option("--max-bond-failures", opt->stability.max_bond_failure_fraction,
+                  "stability threshold of the recommended tau: largest bond-failure fraction (tensile + "
+                  "shear) / initial bonds")
+      ->default_val(0.05);
+  sub->add_option("--min-height-retention", opt->stability.min_height_retention,
+                  "stability threshold: smallest pillar height / initial height")
+      ->default_val(0.5);
+  sub->add_option("--min-channel-grains", opt->stability.min_channel_grains,
+                  "stability threshold: smallest channel aperture in grain diameters d_ave")
+      ->default_val(1.0);
+  sub->add_option("--drainage-radius-m", opt->drainage.drainage_radius,
+                  "r_e of the folds-of-increase estimate (pseudo-steady state)")
+      ->default_val(400.0);
+  sub->add_option("--wellbore-radius-m", opt->drainage.wellbore_radius,
+                  "r_w of the folds-of-increase estimate")
+      ->default_val(0.1);
+  sub->add_option(
+         "--units", opt->units,
+         "units of the output: si (MPa, GPa, kg/m^2, m, mm) or field (psi, Mpsi, lb/ft^2, ft, in); names "
+         "carry the unit, K is always given in um2.cm and mD.ft")
+      ->default_val("si");
   sub->add_option("--format", opt->format, "output format: text, json or csv")->default_val("text");
   sub->footer(
       "Examples:\n"
@@ -234,6 +234,10 @@ void setup_design(CLI::App& app) {
       "  chanfrac design wells.csv --format json --band-fraction 0.85\n"
       "  chanfrac design - --format csv < wells.csv > designs.csv\n"
       "  CHANFRAC_TABLE=my.h5 chanfrac design wells.csv        (or --table my.h5)\n"
+      "Recommended tau: tau* when the pillar there meets every stability threshold above (bond failures,\n"
+      "height retention, channel aperture, read from the table); otherwise the smallest tau in\n"
+      "(tau*, band_hi] that meets them all; if none does, tau* with a warning. K is never lowered\n"
+      "unless the indicators gain. Rule and defaults: docs/design.md.\n"
       "Well columns: data/wells/README.md (installed: share/chanfrac/wells/README.md).");
   sub->callback([opt] { run_design(*opt); });
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "model/units.hpp"
+#include "wells/field_units.hpp"
 #include "wells/wells.hpp"
 
 using namespace chanfrac;
@@ -221,16 +222,26 @@ TEST_CASE("missing file and empty file throw") {
 }
 
 TEST_CASE("every documented column is accepted in a header") {
-  std::string h;
-  for (const auto& c : wells::well_columns()) {
-    if (!h.empty()) h += ',';
-    h += c.name;
+  // Issue 18: a quantity's SI and field-unit columns may not share a file, so one header per system.
+  // Issue 19: a header without rows is refused, so each header carries one row: the five required cells
+  // (stress and modulus in the system's unit), every optional one empty.
+  for (const bool field : {false, true}) {
+    std::string h;
+    std::size_t n = 0;
+    for (const auto& c : wells::well_columns()) {
+      bool is_field = false;
+      const auto* q = wells::unit_quantity_of(c.name, is_field);
+      if (q && is_field != field) continue;
+      if (!h.empty()) h += ',';
+      h += c.name;
+      ++n;
+    }
+    CAPTURE(h);
+    const std::string required = field ? "W,channel,7250,4.93,30/50" : "W,channel,50,34,30/50";
+    const auto f = parse_wells(h + "\n" + required + std::string(n - 5, ',') + "\n", "w.csv");
+    CHECK(f.wells.size() == 1);
+    CHECK(f.errors.empty());
   }
-  // One row: the five required cells, every optional one empty.
-  const auto f = parse_wells(
-      h + "\nW,channel,50,34,30/50" + std::string(wells::well_columns().size() - 5, ',') + "\n", "w.csv");
-  CHECK(f.wells.size() == 1);
-  CHECK(f.errors.empty());
 }
 
 // Issue 19 item 9: the well reader's remaining holes, one test each.
