@@ -104,6 +104,8 @@ void validate(const ChannelCellSpec& s) {
   if (!(s.servo_relaxation > 0.0) || s.servo_relaxation > 1.0)
     bad("servo_relaxation", s.servo_relaxation, "in (0, 1]");
   if (!(s.platen_max_speed > 0.0)) bad("platen_max_speed", s.platen_max_speed, "> 0 m/s");
+  if (!(s.platen_max_travel >= 0.0) || s.platen_max_travel >= 1.0)
+    bad("platen_max_travel", s.platen_max_travel, "in [0, 1) mean proppant radii per step");
   if (!(s.damping >= 0.0) || s.damping >= 1.0) bad("damping", s.damping, "in [0, 1)");
   if (!(s.timestep_safety > 0.0) || s.timestep_safety > 1.0)
     bad("timestep_safety", s.timestep_safety, "in (0, 1]");

@@ -119,6 +119,7 @@ const std::vector<CellKey>& table() {
     {"loading.check_interval", whole, {1, 1e9, closed}, "", "steps between equilibrium checks", to(&Spec::check_interval), any, "", "check_interval"},
     {"loading.servo_relaxation", number, {0, 1, open}, "", "servo gain alpha", to(&Spec::servo_relaxation), any, "", "servo_relaxation"},
     {"loading.platen_max_speed_m_s", number, {0, 1e3, open}, "m/s", "servo platen speed limit", to(&Spec::platen_max_speed), any, "", "platen_max_speed_m_s"},
+    {"loading.platen_max_travel_per_step", number, {0, 0.999, open}, "", "servo platen speed limit as travel per step over the mean proppant radius (replaces platen_max_speed_m_s)", to(&Spec::platen_max_travel), any, "", ""},
     {"loading.damping", number, {0, 0.99, closed}, "", "local non-viscous damping coefficient", to(&Spec::damping), any, "", "damping"},
     {"loading.density_scaling", flag, {}, "", "quasi-static inertia scaling", to(&Spec::density_scaling), any, "", "density_scaling"},
     {"loading.timestep_safety", number, {0, 1, open}, "", "time step over the critical step", to(&Spec::timestep_safety), any, "", "timestep_safety"},

@@ -119,6 +119,17 @@ void measure_plates(const World& world, const Cell& c, ChannelCellStage& s, doub
   }
 }
 
+/// ChannelCellStage::overlap_p99: P99 of overlap / (R_A + R_B) over touching proppant pairs.
+double proppant_overlap_p99(const World& world, const Cell& c) {
+  const ParticleState& p = world.particles();
+  std::vector<double> ratio;
+  world.for_each_contact([&](const ContactInfo& ci) {
+    if (!ci.touching || !c.is_proppant(ci.a) || !c.is_proppant(ci.b)) return;
+    ratio.push_back(ci.overlap / (p.radius[ci.a] + p.radius[ci.b]));
+  });
+  return ratio.empty() ? 0.0 : percentile(ratio, 0.99);
+}
+
 }  // namespace
 
 void measure(const World& world, const Cell& c, ChannelCellStage& s) {
@@ -172,6 +183,7 @@ void measure(const World& world, const Cell& c, ChannelCellStage& s) {
       ++(tension ? s.tensile_failures : s.shear_failures);
     }
   }
+  s.overlap_p99 = proppant_overlap_p99(world, c);
   s.platen_stress = c.top_stress(world);
   s.bottom_platen_stress = c.bottom_stress(world);
 }

@@ -31,8 +31,8 @@ double seconds_since(Clock::time_point t0) {
 /// (a sample costs about a quarter of a step) and averaged exponentially over 20 steps, and the platen
 /// velocity changes by at most max_speed / 100 per step, so the servo does not excite (and then feed on)
 /// the rock plate's own vibration, whose period is a few steps.
-SmoothedServoSettings platen_servo(const ChannelCellSpec& spec) {
-  return {spec.servo_relaxation, spec.platen_max_speed, 5, 20.0, 100.0};
+SmoothedServoSettings platen_servo(const ChannelCellSpec& spec, double dt) {
+  return {spec.servo_relaxation, platen_speed_limit(spec, dt), 5, 20.0, 100.0};
 }
 
 /// What the pillar does to the top plate: the upward force of the proppant contacts on the top plate
@@ -91,7 +91,7 @@ void load_stage(World& world, const Cell& c, FractureFaces* faces, const Channel
   const double area = c.l * c.l;
   double ratio = std::numeric_limits<double>::infinity();
   std::size_t steps = 0;
-  SmoothedForceServo servo(platen_servo(spec));
+  SmoothedForceServo servo(platen_servo(spec, world.settings().timestep));
   {
     const FaceLoad fl = face_load(world, c, top_plate);
     servo.start(fl.force, fl.stiffness);  // the platen is at rest between stages
@@ -280,6 +280,11 @@ std::optional<FractureFaces> make_faces(const ChannelCellSpec& spec, const Cell&
 
 }  // namespace
 
+double platen_speed_limit(const ChannelCellSpec& spec, double dt) {
+  if (!(spec.platen_max_travel > 0.0)) return spec.platen_max_speed;
+  return spec.platen_max_travel * 0.5 * (spec.proppant_r_min + spec.proppant_r_max) / dt;
+}
+
 ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const ChannelCellCallback& progress) {
   const auto t_start = Clock::now();
   // ---- inputs --------------------------------------------------------------------------------------
@@ -308,6 +313,7 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
   // ---- time step ----------------------------------------------------------------------------------------
   set_timestep(world, spec, c, fp, res);
   // ---- before loading -----------------------------------------------------------------------------------
+  res.platen_speed_limit = platen_speed_limit(spec, res.timestep);
   measure(world, c, res.initial);
   res.setup_seconds = seconds_since(t_start);
   const Reporter report{progress, spec, world, c};

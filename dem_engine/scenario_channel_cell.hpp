@@ -144,6 +144,12 @@ struct ChannelCellSpec {
   bool density_scaling = true;       ///< quasi-static inertia scaling (recorded)
   double timestep_safety = 0.8;      ///< Δt = safety × critical step [-]
 
+  /// > 0: the platen's |v| limit as travel per step over the mean proppant radius r̄ = (r_min + r_max)/2,
+  /// v_max = platen_max_travel × r̄ / Δt, replacing platen_max_speed (stiffer grains, whose Δt is
+  /// shorter, then close the same millimetres in the same steps; docs/model-identification.md §7);
+  /// 0 = platen_max_speed [-]
+  double platen_max_travel = 0.0;
+
   int threads = 1;  ///< OpenMP threads of the World (results do not depend on it)
   std::uint64_t seed = 1;
 };
@@ -180,6 +186,10 @@ struct ChannelCellStage {
   std::size_t steps = 0;                  ///< steps of this stage
   bool converged = false;                 ///< both equilibrium criteria met within max_steps_per_stage
   double wall_seconds = 0.0;              ///< elapsed time of the stage [s]
+
+  /// 99th percentile over the touching proppant–proppant contacts of overlap / (R_A + R_B), the
+  /// overlap over the pair's mean diameter (0 without contacts) [-]
+  double overlap_p99 = 0.0;
 };
 
 /// Everything a run produces. SI.
@@ -202,6 +212,7 @@ struct ChannelCellResult {
   double rock_bond_modulus = 0.0;     ///< Ē_c used for the rock bonds [Pa]
   double timestep = 0.0;              ///< Δt [s]
   double max_density_scale = 1.0;     ///< largest inertia factor (1 = no scaling) [-]
+  double platen_speed_limit = 0.0;    ///< servo platen |v| limit used (platen_speed_limit()) [m/s]
   ChannelCellStage initial;           ///< before loading (stress 0, after bond installation)
   /// One per ChannelCellSpec::stages, except when the plate faces meet over the pillar (the pillar is
   /// crushed flat, e.g. τ = 0.03 carries 34 σ): loading stops there and that stage and the later ones
@@ -247,6 +258,10 @@ double channel_cell_fitted_rock_radius(double tau, double pillar_radius, double 
 
 /// Checks a spec; throws std::invalid_argument naming the field, its value and the allowed range.
 void validate(const ChannelCellSpec& spec);
+
+/// The servo platen's |v| limit [m/s] at time step `dt`: platen_max_travel × (r_min + r_max)/2 / dt when
+/// platen_max_travel > 0, else platen_max_speed.
+double platen_speed_limit(const ChannelCellSpec& spec, double dt);
 
 /// Builds the cell, loads it through spec.stages and measures (see the file comment).
 /// Throws std::invalid_argument for a bad spec.

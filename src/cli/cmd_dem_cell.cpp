@@ -68,14 +68,14 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
         "measurement_radius_mm,channel_aperture_mm,pillar_aperture_mm,pillar_height_mm,pillar_radius_mm,"
         "tensile_failures,shear_failures,rock_tensile_failures,rock_shear_failures,unbalanced_ratio,steps,"
         "converged,"
-        "wall_seconds,face_residual_mm\n");
+        "wall_seconds,face_residual_mm,overlap_p99\n");
     const auto row = [&f](std::size_t k, const dem::ChannelCellStage& st) {
-      f.print("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, mpa(st.target_stress),
+      f.print("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", k, mpa(st.target_stress),
               mpa(st.platen_stress), mpa(st.bottom_platen_stress), st.porosity, st.porosity_stddev,
               st.porosity_lens, mm(st.measurement_radius), mm(st.channel_aperture), mm(st.pillar_aperture),
               mm(st.pillar_height), mm(st.pillar_radius), st.tensile_failures, st.shear_failures,
               st.rock_tensile_failures, st.rock_shear_failures, st.unbalanced_ratio, st.steps,
-              st.converged ? 1 : 0, st.wall_seconds, mm(st.face_residual));
+              st.converged ? 1 : 0, st.wall_seconds, mm(st.face_residual), st.overlap_p99);
     };
     row(0, r.initial);
     for (std::size_t k = 0; k < r.stages.size(); ++k) row(k + 1, r.stages[k]);
@@ -122,6 +122,7 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
   doc["rock_bonds"] = r.rock_bonds;
   doc["timestep_s"] = number(r.timestep);
   doc["max_density_scale"] = number(r.max_density_scale);
+  doc["platen_speed_limit_m_s"] = number(r.platen_speed_limit);
   doc["density_scaling"] = s.density_scaling;
   doc["damping"] = number(s.damping);
   doc["seed"] = s.seed;

@@ -59,6 +59,8 @@ TEST_CASE("values are converted from the edge units to SI") {
   apply_channel_cell_key(c, "loading.stress_MPa", std::vector<double>{5, 10}, CellReader::dem_cell);
   apply_channel_cell_key(c, "loading.max_steps_per_stage", 1234.0, CellReader::dem_cell);
   apply_channel_cell_key(c, "materials", std::string("x.mat"), CellReader::dem_cell);
+  apply_channel_cell_key(c, "loading.platen_max_travel_per_step", 4e-4, CellReader::campaign);
+  CHECK(c.spec.platen_max_travel == 4e-4);
   CHECK(c.spec.rock_radius == 0.5e-3);
   CHECK(c.spec.pillar_radius == 4e-3);
   CHECK(c.spec.plate_layers == 3);

@@ -71,3 +71,28 @@ TEST_CASE("half-space cell: the sag (pillar minus channel aperture) scales as 1/
   const auto sag = [](const ChannelCellStage& s) { return s.pillar_aperture - s.channel_aperture; };
   CHECK(sag(soft.stages[1]) / sag(stiff.stages[1]) == doctest::Approx(2.0).epsilon(0.1));
 }
+
+TEST_CASE("half-space cell: the platen speed limit per step over the mean radius, the contact overlaps") {
+  const ChannelCellResult& ref = run32();
+  CHECK(ref.platen_speed_limit == 0.5);  // platen_max_speed, the default
+  // The same travel per step as 0.5 m/s at this Δt: the same limit, so the same run.
+  ChannelCellSpec s = half_space_spec(32e9, 1);
+  const double mean_radius = 0.5 * (s.proppant_r_min + s.proppant_r_max);
+  s.platen_max_travel = 0.5 * ref.timestep / mean_radius;
+  s.platen_max_speed = 123.0;  // ignored when the travel is set
+  CHECK(platen_speed_limit(s, ref.timestep) == doctest::Approx(0.5).epsilon(1e-14));
+  CHECK(platen_speed_limit(s, 0.5 * ref.timestep) == doctest::Approx(1.0).epsilon(1e-14));
+  const ChannelCellResult r = run_channel_cell(s);
+  CHECK(r.platen_speed_limit == doctest::Approx(0.5).epsilon(1e-14));
+  REQUIRE(r.stages.size() == ref.stages.size());
+  for (std::size_t k = 0; k < r.stages.size(); ++k) {
+    CAPTURE(k);
+    CHECK(r.stages[k].channel_aperture == doctest::Approx(ref.stages[k].channel_aperture).epsilon(1e-6));
+    // P99 of overlap / (R_A + R_B): positive, small for these soft grains at 5-10 MPa, growing with σ.
+    CHECK(r.stages[k].overlap_p99 > 0.0);
+    CHECK(r.stages[k].overlap_p99 < 0.5);
+  }
+  CHECK(ref.stages[1].overlap_p99 > ref.stages[0].overlap_p99);
+  s.platen_max_travel = 1.0;
+  CHECK_THROWS_AS(validate(s), std::invalid_argument);
+}
