@@ -66,14 +66,22 @@ SERIES = {
     "bond50": (["20/40"], [8], [32], [0.75], "-bond50"),
     "bond70": (["20/40"], [8], [32], [0.75], "-bond70"),
     "bond80": (["20/40"], [8], [32], [0.75], "-bond80"),
+    # the tau geometry at a fixed cell side l = 13.54 mm (r = 5 mm at tau 0.75; protocol §2), its own store
+    "tau-fixedside": (["20/40"], [8], [32], [0.03, 0.1, 0.3, 0.5, 0.75, 1.01], ""),
 }
+FIXED_SIDE = """cell.geometry = "fixed-side"
+cell.side_mm = 13.54
+"""
 
 
 def plan(reading, sieve, series, seeds):
     mesh, conc, mod, tau, suffix = SERIES[series]
     grain = "sieve-diameter" if sieve else "paper-radius"
+    resolution = RESOLUTION.format(omega=OMEGA[reading])
+    if series == "tau-fixedside":
+        resolution = resolution.replace("cell.pillar_radius_mm = 5.0\n", FIXED_SIDE)
     tag = reading + ("-sieve" if sieve else "")
-    store = tag + suffix
+    store = tag + suffix + ("-fixedside" if series == "tau-fixedside" else "")
     name = f"ident-{tag}-{series}"
     lst = lambda v: "[" + ", ".join(str(x) if not isinstance(x, str) else f'"{x}"' for x in v) + "]"
     return f"""# Model identification (docs/model-identification.md §3), reading {reading}, grain size {grain},
@@ -95,7 +103,7 @@ tau = {lst(tau)}
 stress_MPa = {STAGES}
 seeds = {seeds}
 
-{RESOLUTION.format(omega=OMEGA[reading])}"""
+{resolution}"""
 
 
 def cell_config(reading, sieve):

@@ -152,9 +152,10 @@ class Conductivity:
 class Reading:
     """The points of one reading (one grain size): the main store and the bond-strength stores."""
 
-    def __init__(self, tag, kcalc):
+    def __init__(self, tag, kcalc, tau_store=None):
         self.tag = tag
         self.main = load_store(tag)
+        self.taus = self.main if tau_store is None else load_store(tau_store)
         self.bond = {s: load_store(f"{tag}-bond{s}") for s in (50, 70, 80)}
         self.bond[500] = self.main
         self.k = kcalc
@@ -241,8 +242,11 @@ def u_shape(rd, **pt):
     return ok, f"min phi {xmin[1]:.3f} at {xmin[0]:g} MPa, phi(50)-min {rev:+.4f} (sd {p50[2]:.2g}/{xmin[2]:.2g})"
 
 
+TAU_ROWS = {"F13", "F14", "F15", "F17", "F18"}
+
+
 def rows(rd):
-    """[(row, text, verdict)] for one reading."""
+    """[(row, text, verdict)] for one reading (the tau rows on rd.taus)."""
     out = []
     meshes = ["20/40", "30/50", "40/70"]
     concs = [6.0, 8.0, 10.0]
@@ -375,21 +379,21 @@ def rows(rd):
         texts.append(f"c{c:g} {fmt(v, 3)}")
     out.append(("F12", "slope ratio 30-50 / 5-10 " + ", ".join(texts), verdict(None if None in oks else all(oks))))
     # F13 reversal decreasing in tau; none at 1.01
-    ser = [(t,) + rd.value(rd.reversal, tau=t) for t in taus]
+    ser = [(t,) + rd.value(rd.reversal, tau=t, store=rd.taus) for t in taus]
     ser = [p for p in ser if p[1] is not None]
     o, t = monotone(ser, -1)
-    p101 = rd.value(rd.col(50, "porosity"), tau=1.01)
-    m101 = rd.value(lambda st, mm, tt: rd.minimum(st, mm, tt)[1], tau=1.01)
+    p101 = rd.value(rd.col(50, "porosity"), tau=1.01, store=rd.taus)
+    m101 = rd.value(lambda st, mm, tt: rd.minimum(st, mm, tt)[1], tau=1.01, store=rd.taus)
     last_ok = None if p101[0] is None else not significant(p101[0], p101[1], m101[0], m101[1], p101[2])
     ok = None if o is None or last_ok is None else (o and last_ok)
     out.append(("F13", "reversal " + ", ".join(f"t{p[0]:g} {p[1]:+.4f}±{p[2]:.2g}" for p in ser) + f"; {t}",
                 verdict(ok)))
     # F14 failures at 50 MPa decreasing in tau; f(0.1) >= 10 f(1.01)
-    ser = [(t,) + rd.value(rd.failures(50), tau=t) for t in taus]
+    ser = [(t,) + rd.value(rd.failures(50), tau=t, store=rd.taus) for t in taus]
     ser = [p for p in ser if p[1] is not None]
     o, t = monotone(ser, -1)
-    f01 = rd.value(rd.failures(50), tau=0.1)
-    f101 = rd.value(rd.failures(50), tau=1.01)
+    f01 = rd.value(rd.failures(50), tau=0.1, store=rd.taus)
+    f101 = rd.value(rd.failures(50), tau=1.01, store=rd.taus)
     if o is None or f01[0] is None or f101[0] is None:
         ok = None
     else:
@@ -399,7 +403,7 @@ def rows(rd):
     # F15 w_f increasing in tau at every sigma
     fails, have = [], True
     for x in EVERY:
-        ser = [(tt,) + rd.value(rd.col(x, "channel_aperture_m"), tau=tt) for tt in taus]
+        ser = [(tt,) + rd.value(rd.col(x, "channel_aperture_m"), tau=tt, store=rd.taus) for tt in taus]
         ser = [p for p in ser if p[1] is not None]
         o, _ = monotone(ser, +1)
         if o is None:
@@ -413,7 +417,7 @@ def rows(rd):
     # F17 K(tau) peak and band at 10, 30, 50 MPa
     texts, oks = [], []
     for x in (10, 30, 50):
-        ser = [(tt, rd.value(rd.kval(x), tau=tt)[0]) for tt in taus]
+        ser = [(tt, rd.value(rd.kval(x), tau=tt, store=rd.taus)[0]) for tt in taus]
         ser = [p for p in ser if p[1] is not None]
         if len(ser) < 3:
             oks.append(None)
@@ -444,16 +448,19 @@ def rows(rd):
     ok = False if False in oks else (None if None in oks else True)
     out.append(("F17", "; ".join(texts), verdict(ok)))
     # F18 K decreasing in sigma for each tau
-    fails, have = [], True
+    fails, have, nodata = [], True, []
     for tt in taus:
-        ser = [(x,) + rd.value(rd.kval(x), tau=tt) for x in EVERY]
+        ser = [(x,) + rd.value(rd.kval(x), tau=tt, store=rd.taus) for x in EVERY]
         ser = [p for p in ser if p[1] is not None]
         o, _ = monotone(ser, -1)
         if o is None:
             have = False
+            nodata.append(f"{tt:g}")
         elif not o:
             fails.append(f"{tt:g}")
-    out.append(("F18", "K(sigma) decreasing" + (f"; fails at tau {','.join(fails)}" if fails else " at every tau"),
+    out.append(("F18", "K(sigma) decreasing" + (f"; fails at tau {','.join(fails)}" if fails else
+                                                 " at every tau with data") +
+                (f"; fewer than 3 stages with K (closed) at tau {','.join(nodata)}" if nodata else ""),
                 verdict(None if not have and not fails else not fails)))
     # F19 w_f(E40) - w_f(E16) at 41.4
     a = rd.seeds(rd.main, "20/40", 8.0, 40.0, 0.75)
@@ -573,6 +580,15 @@ def main():
     a = ap.parse_args()
     k = Conductivity(a.chanfrac)
     for tag in a.readings.split(","):
+        if (STORES / f"{tag}-fixedside").is_dir():
+            fs = Reading(tag, k, tau_store=f"{tag}-fixedside")
+            print(f"## reading {tag}, tau rows at a fixed cell side l = 13.54 mm "
+                  f"({len(fs.taus)} points)\n")
+            print("| row | measured | score |\n|---|---|---|")
+            for r, txt, v in rows(fs):
+                if r in TAU_ROWS:
+                    print(f"| {r}{' (core)' if r in CORE else ''} | {txt} | {v} |")
+            print()
         rd = Reading(tag, k)
         if not rd.main:
             print(f"## reading {tag}: no points\n")
