@@ -561,7 +561,7 @@ def plausibility(rd, reading, p4dir):
     out.append(("P3", f"bond failure strain {eps:.3g}", "R" if 1e-3 <= eps <= 3e-2 else "N"))
     vals = []
     if p4dir:
-        for f in sorted(pathlib.Path(p4dir).glob(f"{rd.tag}-s*/stages.csv")):
+        for f in sorted(pathlib.Path(p4dir).glob(f"{rd.tag}-s[0-9]*/stages.csv")):
             import csv
             for row in csv.DictReader(open(f)):
                 if abs(float(row["target_stress_MPa"]) - 50) < 1e-9:
@@ -579,6 +579,7 @@ def main():
     ap.add_argument("--p4", default="", help="directory of the P4 dem cell runs")
     a = ap.parse_args()
     k = Conductivity(a.chanfrac)
+    matrix = {}
     for tag in a.readings.split(","):
         if (STORES / f"{tag}-fixedside").is_dir():
             fs = Reading(tag, k, tau_store=f"{tag}-fixedside")
@@ -600,12 +601,26 @@ def main():
         allrows = rows(rd) + plausibility(rd, reading, a.p4)
         for r, txt, v in allrows:
             print(f"| {r}{' (core)' if r in CORE else ''} | {txt} | {v} |")
+        matrix[tag] = {r: v for r, _, v in allrows}
         nr = sum(1 for r, _, v in allrows if r.startswith("F") and v == "R")
         nn = sum(1 for r, _, v in allrows if r.startswith("F") and v == "N")
         core_n = sum(1 for r, _, v in allrows if r in CORE and v == "N")
         pfail = [r for r, _, v in allrows if r.startswith("P") and v == "N"]
         print(f"\nsummary {tag}: R {nr}, N {nn}, core N {core_n}, plausibility fails {','.join(pfail) or 'none'}\n")
         sys.stdout.flush()
+    if matrix:
+        tags = list(matrix)
+        names = list(next(iter(matrix.values())))
+        print("## readings x rows\n")
+        print("| row | " + " | ".join(tags) + " |\n|---|" + "---|" * len(tags))
+        for r in names:
+            print(f"| {r}{' (core)' if r in CORE else ''} | " + " | ".join(matrix[t][r] for t in tags) + " |")
+        for what, test in (("R (F rows)", lambda r, v: r.startswith("F") and v == "R"),
+                           ("N (F rows)", lambda r, v: r.startswith("F") and v == "N"),
+                           ("N (core rows)", lambda r, v: r in CORE and v == "N"),
+                           ("N (P rows)", lambda r, v: r.startswith("P") and v == "N")):
+            print(f"| {what} | " + " | ".join(str(sum(1 for r in names if test(r, matrix[t][r]))) for t in tags) + " |")
+        print()
 
 
 if __name__ == "__main__":
