@@ -64,6 +64,7 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
                   {"loading.check_interval", 50.0},
                   {"loading.servo_relaxation", 0.3},
                   {"loading.platen_max_speed_m_s", 0.25},
+                  {"loading.platen_max_travel_per_step", 4e-4},
                   {"loading.density_scaling", false},
                   {"loading.timestep_safety", 0.5},
                   {"threads", 2.0},
@@ -97,6 +98,7 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   CHECK(s.check_interval == 50);
   CHECK(s.servo_relaxation == 0.3);
   CHECK(s.platen_max_speed == 0.25);
+  CHECK(s.platen_max_travel == 4e-4);
   CHECK_FALSE(s.density_scaling);
   CHECK(s.timestep_safety == 0.5);
   CHECK(s.threads == 2);
