@@ -20,6 +20,7 @@ target_sources(dem_engine PRIVATE scenario_channel_cell.cpp channel_cell_build.c
 target_sources(dem_engine PRIVATE channel_cell_config.cpp)
 target_sources(dem_engine PRIVATE scenario_triaxial.cpp)
 target_sources(dem_engine PRIVATE scenario_pillar.cpp)
+target_sources(dem_engine PRIVATE resource_estimate.cpp)
 # Rock as an elastic half-space (DESIGN.md §10, docs/rock-face.md):
 target_sources(dem_engine PRIVATE half_space.cpp rock_face.cpp)
 target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})

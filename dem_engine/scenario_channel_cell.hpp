@@ -75,6 +75,16 @@
 //     stresses, unbalanced-force ratio, steps.
 // Everything is seeded by `seed`; results do not depend on `threads` (World guarantee).
 //
+// Conventional reference (layout = kUniform; DESIGN.md §10): no pillar; a uniform proppant layer over
+// the whole cell, periodic in x and y, of mass m per fracture area (uniform_layer_areal_mass) packed by
+// radius expansion in the slab x, y ∈ [−l/2, l/2), z ∈ [0, h] (layer_pack_spec) at the pillar's solid
+// fraction (h = uniform_layer_height), bonded as the pillar is; the faces start h apart (the top plate's
+// lower surface or the top face's mean at z = h) and run the same stages. The cell side is the τ
+// geometry's (τ only sets l and, by default, m). Measurements are the pillar's with the footprint the
+// inscribed circle ρ ≤ l/2 (porosity spheres and slab); w_f on the cell boundary lines is the layer's
+// aperture w (K_conv = k_p(φ) w, model::conventional_conductivity); `pillar_height` is the layer's
+// P99 − P1 thickness; the result's tau_actual is the nominal τ and its pillar_radius 0.
+//
 // Rock as an elastic half-space (rock_model = kHalfSpace; DESIGN.md §10, docs/rock-face.md): no rock
 // particles, no platens and no E_c calibration. The cell side is the nominal l of τ (no lattice), the
 // two fracture faces are FractureFaces (dem_engine/rock_face.hpp) with E and ν of `half_space`, the
@@ -103,6 +113,20 @@ class World;
 /// paper's §4.3 reading and the field's: a pulse period and pump rate fix l, τ sets r).
 enum class CellGeometry { kFixedRadius, kFixedSide };
 
+/// What the proppant forms (key `cell.layout`): the channel cell's pillar, or the conventional reference
+/// of DESIGN.md §10, a uniform layer over the whole (periodic) cell with the same faces and stages.
+enum class CellLayout { kPillar, kUniform };
+
+/// A channel aperture at or below this fraction of the mean grain diameter closes the fracture (DESIGN.md
+/// §10; docs/formats.md "Node states"): the faces are within a tenth of a grain across the channel [-].
+inline constexpr double kClosedApertureFraction = 0.1;
+
+/// True when a channel aperture w_f [m] closes the fracture of grains of mean diameter d_ave [m]:
+/// w_f ≤ kClosedApertureFraction × d_ave.
+inline bool channel_closed(double channel_aperture, double d_ave) {
+  return channel_aperture <= kClosedApertureFraction * d_ave;
+}
+
 /// Inputs of one channel-cell run. SI units; defaults are the paper's geometry with a coarse rock.
 struct ChannelCellSpec {
   // ---- geometry --------------------------------------------------------------------------------
@@ -111,6 +135,10 @@ struct ChannelCellSpec {
   double pillar_radius = 5e-3;  ///< r [m] (paper: 10 mm pillar diameter); kFixedRadius only
   double cell_side = 0.0;       ///< l [m]; kFixedSide only (r follows from τ)
   double pillar_height = 6e-3;  ///< h0 = w0 [m]
+  CellLayout layout = CellLayout::kPillar;
+  /// kUniform: the layer's proppant mass per fracture area [kg/m²]; 0 = the channel cell's, c τ/(1 + τ)
+  /// (uniform_layer_areal_mass).
+  double layer_areal_mass = 0.0;
 
   // ---- proppant pillar ---------------------------------------------------------------------------
   Material proppant{};              ///< paper Table 2 (data/materials/paper.mat [proppant])
@@ -151,7 +179,10 @@ struct ChannelCellSpec {
   double platen_max_speed = 0.5;     ///< |v| limit of the servo platen [m/s]
   double damping = 0.7;              ///< local (Cundall) damping α [-]
   bool density_scaling = true;       ///< quasi-static inertia scaling (recorded)
-  double timestep_safety = 0.8;      ///< Δt = safety × critical step [-]
+  /// End the loading at the first stage whose channel closes (channel_closed with d_ave = r_min + r_max),
+  /// as when the faces meet over a crushed pillar: that stage and the later ones are not recorded.
+  bool stop_when_closed = false;
+  double timestep_safety = 0.8;  ///< Δt = safety × critical step [-]
 
   /// > 0: the platen's |v| limit as travel per step over the mean proppant radius r̄ = (r_min + r_max)/2,
   /// v_max = platen_max_travel × r̄ / Δt, replacing platen_max_speed (stiffer grains, whose Δt is
@@ -204,7 +235,9 @@ struct ChannelCellStage {
 /// Everything a run produces. SI.
 struct ChannelCellResult {
   double cell_side = 0.0;              ///< l [m]
-  double pillar_radius = 0.0;          ///< r of the mould [m] (fixed-side: from l and τ)
+  double pillar_radius = 0.0;          ///< r of the mould [m] (fixed-side: from l and τ; 0 for a layer)
+  double initial_gap = 0.0;            ///< faces apart before loading: h0, or the layer height [m]
+  double areal_mass = 0.0;             ///< proppant mass as built over the cell area l² [kg/m²]
   double tau_actual = 0.0;             ///< τ of the built cell (Eq. 5 with the actual l) [-]
   double lattice_constant = 0.0;       ///< a = 4 R_rock/√3 [m]
   double rock_radius = 0.0;            ///< R_rock used (spec.rock_radius, or fitted to l) [m]
@@ -225,8 +258,8 @@ struct ChannelCellResult {
   double platen_speed_limit = 0.0;    ///< servo platen |v| limit used (platen_speed_limit()) [m/s]
   ChannelCellStage initial;           ///< before loading (stress 0, after bond installation)
   /// One per ChannelCellSpec::stages, except when the plate faces meet over the pillar (the pillar is
-  /// crushed flat, e.g. τ = 0.03 carries 34 σ): loading stops there and that stage and the later ones
-  /// are not recorded (closed_at_stress says where).
+  /// crushed flat, e.g. τ = 0.03 carries 34 σ), or with stop_when_closed the channel closes: loading
+  /// stops there and that stage and the later ones are not recorded (closed_at_stress says where).
   std::vector<ChannelCellStage> stages;
   double closed_at_stress = 0.0;  ///< target σ at which the plates met [Pa]; 0 = never
   std::size_t total_steps = 0;
@@ -257,6 +290,16 @@ struct NominalCell {
   double pillar_radius = 0.0;
 };
 NominalCell channel_cell_nominal(const ChannelCellSpec& spec);
+
+/// Uniform layout: the layer's mass per fracture area m [kg/m²], spec.layer_areal_mass or, when 0, the
+/// channel cell's c τ/(1 + τ) (the pillar's areal mass c over its footprint share τ/(1 + τ) of the cell,
+/// Eq. 5), so the reference holds the channel cell's proppant (DESIGN.md §10).
+double uniform_layer_areal_mass(const ChannelCellSpec& spec);
+
+/// Uniform layout: the layer's height at pack time h = m / (ρ_s φ0) = m h0 / c [m], packed at the
+/// pillar's initial solid fraction φ0 = c / (ρ_s h0) (the same grains as loose as in the pillar); with
+/// the default mass h = h0 τ/(1 + τ).
+double uniform_layer_height(const ChannelCellSpec& spec);
 
 /// Cell side l for a nominal τ before lattice rounding, l = r / √(τ / (π (1 + τ))) [m] (Eq. 5 inverse).
 /// Throws std::invalid_argument unless 0 < τ ≤ π/(4 − π) and r > 0.

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "campaign/cell_toml.hpp"
+#include "campaign/stage_range.hpp"
 #include "model/mesh.hpp"
 #include "surrogate/table.hpp"
 
@@ -23,6 +24,7 @@ namespace {
 class Checker {
  public:
   explicit Checker(std::string source) : source_(std::move(source)) {}
+  [[nodiscard]] const std::string& source() const { return source_; }
 
   [[noreturn]] void fail(const toml::node& at, const std::string& key, const std::string& problem) const {
     throw std::invalid_argument(
@@ -225,17 +227,11 @@ std::vector<double> parse_stages_MPa(const Checker& c, const toml::node& n) {
       c.in_range(c.need(t, key + ".", "step"), key + ".step", 0.0, max_stage_MPa, false, "MPa");
   const toml::node& max_node = c.need(t, key + ".", "max");
   const double max = c.in_range(max_node, key + ".max", 0.0, max_stage_MPa, false, "MPa");
-  if (max < start) c.fail(max_node, key + ".max", fmt::format("is below start = {}", start));
-  // A small tolerance so that e.g. start 2.5, step 2.5, max 60 includes 60 despite rounding.
-  const double count = std::floor((max - start) / step + 1e-9) + 1.0;
-  if (count > 10000.0) c.fail(n, key, fmt::format("gives {} stages (at most 10000 allowed)", count));
-  const auto n_stages = static_cast<std::size_t>(count);
-  std::vector<double> out;
-  for (std::size_t i = 0; i < n_stages; ++i) {
-    const double v = start + static_cast<double>(i) * step;
-    out.push_back(i + 1 == n_stages && v > max ? max : v);
+  try {
+    return expand_stage_range(start, step, max, key);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{}:{}: {}", c.source(), n.source().begin.line, e.what()));
   }
-  return out;
 }
 
 std::vector<std::uint64_t> parse_seeds(const Checker& c, const toml::node& n) {
@@ -300,6 +296,11 @@ std::size_t Plan::point_count() const {
   return meshes.size() * concentration_kg_m2.size() * modulus_Pa.size() * tau.size() * seeds.size();
 }
 
+std::size_t Plan::conventional_point_count() const {
+  return meshes.size() * concentration_kg_m2.size() * modulus_Pa.size() * conventional_tau.size() *
+         seeds.size();
+}
+
 Plan parse_plan(std::string_view text, const std::string& source) {
   toml::table root;
   try {
@@ -311,7 +312,8 @@ Plan parse_plan(std::string_view text, const std::string& source) {
   const Checker c(source);
   c.only_keys(root, "",
               {"name", "output", "store", "rock_model", "geometry", "meshes", "axes", "resolution",
-               "materials", "priority", "trim_table", "output_grid", "output_per_mesh", "grain_size"});
+               "materials", "priority", "trim_table", "output_grid", "output_per_mesh", "grain_size",
+               "max_memory_GB", "conventional"});
 
   Plan p;
   p.source = source;
@@ -356,6 +358,8 @@ Plan parse_plan(std::string_view text, const std::string& source) {
     p.materials = mat.is_relative() ? base / mat : mat;
   }
 
+  if (const toml::node* n = root.get("max_memory_GB"))
+    p.max_memory_GB = c.in_range(*n, "max_memory_GB", 0.0, 1e6, false, "GB");
   if (const toml::node* n = root.get("trim_table")) {
     if (!n->is_boolean()) c.fail(*n, "trim_table", "must be true or false");
     p.trim_table = *n->value<bool>();
@@ -425,6 +429,13 @@ Plan parse_plan(std::string_view text, const std::string& source) {
     }
   }
 
+  if (const toml::node* conv = root.get("conventional")) {
+    const toml::table& t = c.table(*conv, "conventional");
+    c.only_keys(t, "conventional.", {"tau"});
+    p.conventional_tau =
+        c.increasing_list(c.need(t, "conventional.", "tau"), "conventional.tau", 0.0, tau_limit, true, "");
+  }
+
   if (const toml::node* res = root.get("resolution")) {
     // Channel-cell keys (old names included) are checked here, with their line; the channel-cell
     // runner rejects any other key (channel_point.hpp), test runners take keys of their own.
@@ -460,28 +471,32 @@ Plan load_plan(const std::filesystem::path& file) {
 
 std::vector<PointSpec> expand(const Plan& plan) {
   std::vector<PointSpec> out;
-  out.reserve(plan.point_count());
+  out.reserve(plan.point_count() + plan.conventional_point_count());
   std::set<std::string> keys;
-  for (const auto& m : plan.meshes) {
-    for (double c : plan.concentration_kg_m2) {
-      for (double e : plan.modulus_Pa) {
-        for (double t : plan.tau) {
-          for (std::uint64_t s : plan.seeds) {
-            PointSpec p{.mesh = m.label,
-                        .d_min_m = m.d_min_m,
-                        .d_max_m = m.d_max_m,
-                        .concentration_kg_m2 = c,
-                        .modulus_Pa = e,
-                        .tau = t,
-                        .seed = s,
-                        .stages_Pa = plan.stages_Pa,
-                        .resolution = plan.resolution};
-            if (!keys.insert(p.key()).second) {
-              throw std::invalid_argument(fmt::format(
-                  "{}: two points share the key {} (mesh labels or axis values too close to tell apart)",
-                  plan.source, p.key()));
+  std::map<std::string, dem::CellValue> uniform = plan.resolution;
+  uniform["cell.layout"] = std::string("uniform");
+  for (const bool conventional : {false, true}) {
+    for (const auto& m : plan.meshes) {
+      for (double c : plan.concentration_kg_m2) {
+        for (double e : plan.modulus_Pa) {
+          for (double t : conventional ? plan.conventional_tau : plan.tau) {
+            for (std::uint64_t s : plan.seeds) {
+              PointSpec p{.mesh = m.label,
+                          .d_min_m = m.d_min_m,
+                          .d_max_m = m.d_max_m,
+                          .concentration_kg_m2 = c,
+                          .modulus_Pa = e,
+                          .tau = t,
+                          .seed = s,
+                          .stages_Pa = plan.stages_Pa,
+                          .resolution = conventional ? uniform : plan.resolution};
+              if (!keys.insert(p.key()).second) {
+                throw std::invalid_argument(fmt::format(
+                    "{}: two points share the key {} (mesh labels or axis values too close to tell apart)",
+                    plan.source, p.key()));
+              }
+              out.push_back(std::move(p));
             }
-            out.push_back(std::move(p));
           }
         }
       }

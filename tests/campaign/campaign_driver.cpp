@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("unknown flag " + flag);
     }
     ro.on_event = [](const campaign::RunEvent& e) {
+      if (e.kind == campaign::RunEvent::Kind::aborting)
+        std::fprintf(stderr, "aborting: %s\n", e.message.c_str());
       if (e.kind == campaign::RunEvent::Kind::finished || e.kind == campaign::RunEvent::Kind::failed) {
         std::printf("rank %d/%d: %zu/%zu %s\n", e.rank, e.ranks, e.done, e.todo, e.key.c_str());
       }
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
                   s.already_done, s.computed, s.failed, s.ranks, s.assembly.valid_nodes, s.assembly.nodes);
     }
     return 0;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // environment (std::system_error) or internal: 3, as in the CLI
     std::fprintf(stderr, "campaign_driver: %s\n", e.what());
     return 3;
   }
