@@ -3,7 +3,9 @@
 //  2. contact + bond kernels per pair (pair_kernels.hpp), block by block (WorldSettings::parallel_blocks):
 //     pairs inside a block add straight into the accumulators, pairs across blocks and loose bonds write
 //     per-pair slots that each particle gathers afterwards in index order; the summation order is fixed
-//     by the blocks, not by the threads, so the trajectories are bitwise identical for any thread count;
+//     by the blocks, not by the threads, so the trajectories are bitwise identical for any thread count
+//     (blocks and particle chunks are assigned to threads dynamically, so a thread without a core stalls
+//     the others by one block or chunk at most);
 //  3. wall contacts and servo (serial, fixed order; walls.cpp);
 //  4. leapfrog update with local damping (parallel; integrate.hpp).
 #include <omp.h>
@@ -21,6 +23,12 @@ namespace chanfrac::dem {
 namespace {
 
 using namespace kernel;
+
+/// Particles (or loose bonds) per dynamically assigned chunk of the per-particle loops: large enough that
+/// taking a chunk (one atomic increment) is noise next to its work, small enough that a thread descheduled
+/// by another process delays the loop's barrier by little. Per-particle work has no summation across
+/// particles, so the chunking never changes a result.
+constexpr int kChunk = 512;
 
 /// Forces of block b's pairs [k0, k1): a pair whose j is inside the block (j < hi) adds its force straight
 /// into the accumulators, in pair order; a pair that crosses into a later block stores it in po[k] for the
@@ -140,7 +148,7 @@ void World::Impl::step_once() {
       }
       ac[i] = a;
     };
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
     for (std::size_t i = 0; i < n; ++i) {
       kn[i] = KinRec{Pl.x[i],  Pl.y[i], Pl.z[i],  Pl.radius[i], Pl.vx[i], Pl.vy[i],
                      Pl.vz[i], 0.0,     Pl.wx[i], Pl.wy[i],     Pl.wz[i], 0.0};
@@ -150,14 +158,15 @@ void World::Impl::step_once() {
     }
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];
-    // A block's direct adds touch only its own particles, so blocks may go to any thread in any order;
-    // static, so that a thread's blocks are the particle range its static loops below also own (cache).
-#pragma omp for schedule(static) nowait
+    // A block's direct adds touch only its own particles, so blocks may go to any thread in any order:
+    // dynamic, so that a thread that lost its core to another process holds up at most the block it is
+    // in, while the others take the rest (the summation order is the blocks', not the threads').
+#pragma omp for schedule(dynamic, 1) nowait
     for (std::size_t b = 0; b < nblk; ++b) {
       run_block(block_bonds[b] != 0, hertz, kn, sh, ps, pb, block_pair[b], block_pair[b + 1], block_lo[b + 1],
                 tc, pf, po, ac, bp, bf, dt, failed);
     }
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
     for (std::size_t q = 0; q < nl; ++q) {
       PairForce r;
       const std::uint32_t m = lb[q];
@@ -170,18 +179,18 @@ void World::Impl::step_once() {
       }
     }
     if (has_walls) {
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
       for (std::size_t i = 0; i < n; ++i) gather(i);
 #pragma omp single
       {
         wall_forces();
         update_walls();
       }
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
       for (std::size_t i = 0; i < n; ++i)
         maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
     } else {
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
       for (std::size_t i = 0; i < n; ++i) {
         gather(i);
         maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
