@@ -15,6 +15,9 @@ option(CHANFRAC_SANITIZE "Build with address and undefined-behaviour sanitizers"
 option(CHANFRAC_WITH_MPI "Build the MPI campaign runner" ON)
 option(CHANFRAC_BUILD_TESTS "Build the doctest unit tests" ON)
 option(CHANFRAC_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+# A named x86-64 micro-architecture level for every target (preset release-v3: x86-64-v3 = AVX2, FMA, BMI2;
+# Haswell and later, Zen and later). The binary then needs that level: never -march=native in a shipped build.
+set(CHANFRAC_ARCH "" CACHE STRING "x86-64 level to compile for (-march=LEVEL, e.g. x86-64-v3); empty = generic x86-64")
 
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)

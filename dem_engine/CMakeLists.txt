@@ -25,4 +25,6 @@ target_sources(dem_engine PRIVATE half_space.cpp rock_face.cpp)
 target_include_directories(dem_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dem_engine PUBLIC OpenMP::OpenMP_CXX PRIVATE chanfrac_warnings chanfrac_options PkgConfig::FFTW3)
 # sqrt without the errno branch (results unchanged; nothing here reads errno).
-target_compile_options(dem_engine PRIVATE -fno-math-errno)
+# No contraction of a·b + c into FMAs (an x86-64-v3 build would otherwise round differently from the
+# generic one, and a pair in a vector lane differently from the same pair alone; lanes.hpp).
+target_compile_options(dem_engine PRIVATE -fno-math-errno -ffp-contract=off)

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "dem_engine/lanes.hpp"
 #include "dem_engine/material.hpp"
 #include "dem_engine/pair_geometry.hpp"
 
@@ -27,13 +28,16 @@ struct ContactDamping {
 /// per wall contact each step. Meaning by model:
 ///   linear:        kn, ks [N/m];            damp_n = m* γ_n, damp_t = m* γ_t [kg/s]
 ///   Hertz–Mindlin: kn = (4/3) E* √R*, ks = 8 G* √R* [N/m^{3/2}];  damp_n = m* γ_n √R*, damp_t = m* γ_t √R*
-struct ContactCoefficients {
-  double kn = 0.0;
-  double ks = 0.0;
-  double mu = 0.0;  ///< Coulomb coefficient [-]
-  double damp_n = 0.0;
-  double damp_t = 0.0;
+/// R = double for one pair, lanes::Vd for several (lanes.hpp).
+template <class R>
+struct ContactCoefficientsT {
+  R kn{};
+  R ks{};
+  R mu{};  ///< Coulomb coefficient [-]
+  R damp_n{};
+  R damp_t{};
 };
+using ContactCoefficients = ContactCoefficientsT<double>;
 
 /// Coefficients of the linear contact of two particles (PFC 4): k = series(k_A, k_B) of each particle's
 /// own stiffness (material.hpp), μ = min(μ_A, μ_B) (DESIGN.md §5); no dashpots.
@@ -75,22 +79,26 @@ ContactSetup make_wall_contact(const Material& a, double radius_a, double wall_k
 
 /// Normal force magnitude of the linear contact, F_n = max(0, k_n δ − m* γ_n v_n) [N], δ the overlap
 /// (positive when overlapping), v_n the separation rate. No tension (DESIGN.md §5).
-[[gnu::always_inline]] inline double contact_normal_force(double kn, double overlap, double damp_n,
-                                                          double vn) {
-  const double f = kn * overlap - damp_n * vn;
-  return f > 0.0 ? f : 0.0;
+template <class R>
+[[gnu::always_inline]] inline R contact_normal_force(R kn, R overlap, R damp_n, R vn) {
+  const R f = kn * overlap - damp_n * vn;
+  return lanes::select(f > 0.0, f, lanes::splat<R>(0.0));
 }
 
 /// Coulomb limit of a shear force F_s = (fx, fy, fz): if |F_s| > μ F_n = mu_fn, F_s ← F_s μ F_n/|F_s| and
-/// true (sliding), else F_s unchanged and false.
-[[gnu::always_inline]] inline bool coulomb_cap(double& fx, double& fy, double& fz, double mu_fn) {
-  const double t2 = fx * fx + fy * fy + fz * fz;
-  if (!(t2 > mu_fn * mu_fn)) return false;
-  const double s = t2 > 0.0 ? mu_fn / std::sqrt(t2) : 0.0;
-  fx *= s;
-  fy *= s;
-  fz *= s;
-  return true;
+/// true (sliding), else F_s unchanged and false (per lane for a vector R: the lane mask).
+template <class R>
+[[gnu::always_inline]] inline auto coulomb_cap(R& fx, R& fy, R& fz, R mu_fn) {
+  const R t2 = fx * fx + fy * fy + fz * fz;
+  const auto slide = t2 > mu_fn * mu_fn;
+  if (lanes::none(slide)) return slide;
+  const R s = lanes::select_lazy(
+      slide, [&] { return lanes::select(t2 > 0.0, mu_fn / lanes::sqrt(t2), lanes::splat<R>(0.0)); },
+      lanes::splat<R>(1.0));
+  fx = lanes::select(slide, fx * s, fx);
+  fy = lanes::select(slide, fy * s, fy);
+  fz = lanes::select(slide, fz * s, fz);
+  return slide;
 }
 
 /// Linear frictional contact (PFC linear model; LAMMPS gran/hooke/history dashpots), one step:
@@ -98,23 +106,26 @@ ContactSetup make_wall_contact(const Material& a, double radius_a, double wall_k
 ///   h ← rotate_into_plane(h, spin Δt) − k_s v_t Δt                         (shear spring, force on B)
 ///   F_s = h − m* γ_t v_t; if |F_s| > μ F_n: F_s ← F_s μ F_n/|F_s|, h ← F_s + m* γ_t v_t   (Coulomb, LAMMPS)
 /// and the force acts at the contact point (contact_point_force). Requires δ > 0.
-[[gnu::always_inline]] inline void linear_contact(const PairGeom& g, const ContactCoefficients& c, Vec3& h,
-                                                  PairForce& out, double dt) {
-  const double fn = contact_normal_force(c.kn, g.overlap, c.damp_n, g.vn);
-  double hx = h.x, hy = h.y, hz = h.z;
+/// R = double (h a Vec3, out a PairForce) or lanes::Vd (one pair per lane; out any struct of {x, y, z} in R).
+template <class R, class Out>
+[[gnu::always_inline]] inline void linear_contact(const PairGeomT<R>& g, const ContactCoefficientsT<R>& c,
+                                                  R& hx, R& hy, R& hz, Out& out, double dt) {
+  const R fn = contact_normal_force(c.kn, g.overlap, c.damp_n, g.vn);
   rotate_into_plane(hx, hy, hz, g, g.spin * dt);
-  const double ksdt = c.ks * dt;
+  const R ksdt = c.ks * dt;
   hx -= ksdt * g.tx;
   hy -= ksdt * g.ty;
   hz -= ksdt * g.tz;
-  double fx = hx - c.damp_t * g.tx, fy = hy - c.damp_t * g.ty, fz = hz - c.damp_t * g.tz;
-  if (coulomb_cap(fx, fy, fz, c.mu * fn)) {
-    hx = fx + c.damp_t * g.tx;
-    hy = fy + c.damp_t * g.ty;
-    hz = fz + c.damp_t * g.tz;
-  }
-  h = {hx, hy, hz};
+  R fx = hx - c.damp_t * g.tx, fy = hy - c.damp_t * g.ty, fz = hz - c.damp_t * g.tz;
+  const auto slide = coulomb_cap(fx, fy, fz, c.mu * fn);
+  hx = lanes::select(slide, fx + c.damp_t * g.tx, hx);
+  hy = lanes::select(slide, fy + c.damp_t * g.ty, hy);
+  hz = lanes::select(slide, fz + c.damp_t * g.tz, hz);
   contact_point_force(g, fn, fx, fy, fz, out);
+}
+[[gnu::always_inline]] inline void linear_contact(const PairGeom& g, const ContactCoefficients& c, Vec3& h,
+                                                  PairForce& out, double dt) {
+  linear_contact(g, c, h.x, h.y, h.z, out, dt);
 }
 
 /// Hertz–Mindlin contact (LAMMPS gran/hertz/history, coefficients from E*, G*, R* as in its granular

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dem_engine/contact_law.hpp"
+#include "dem_engine/lanes.hpp"
 #include "dem_engine/pair_geometry.hpp"
 #include "dem_engine/parallel_bond.hpp"
 #include "dem_engine/world_impl.hpp"
@@ -103,6 +104,65 @@ template <bool kHertz>
   slot_contact<kHertz>(sphere_pair_geom(a, b, r2, dx, dy, dz), s, out, dt);
   return true;
 }
+
+#if defined(__AVX__)
+/// kLanes consecutive neighbour pairs s[0, kLanes) without bonds, with the linear law, one pair per lane
+/// (lanes.hpp): the kinematics and coefficients are gathered per pair, then sphere_pair_geom and
+/// linear_contact run once for all lanes, so every pair gets bitwise the result contact_kernel<false>
+/// gives it alone. Returns bit l set if pair l touches (out[l] its force, its history updated); a pair
+/// that does not touch has its history reset, as in contact_kernel.
+[[gnu::always_inline]] inline unsigned contact_lanes(const KinRec* kin, const Vec3* shift, PairSlot* s,
+                                                     PairForce* out, double dt) {
+  using lanes::Vd;
+  constexpr int kL = lanes::kLanes;
+  enum { kDx, kDy, kDz, kA, kB = kA + 7, kKn = kB + 7, kKs, kMu, kDampN, kDampT, kHx, kHy, kHz, kFields };
+  alignas(64) double in[kFields][kL];
+  for (int l = 0; l < kL; ++l) {
+    const PairSlot& q = s[l];
+    const KinRec& a = kin[q.i];
+    const KinRec& b = kin[q.j];
+    separation(a, b, shift, q.code, in[kDx][l], in[kDy][l], in[kDz][l]);
+    const double ka[7] = {a.r, a.vx, a.vy, a.vz, a.wx, a.wy, a.wz},
+                 kb[7] = {b.r, b.vx, b.vy, b.vz, b.wx, b.wy, b.wz};
+    for (int f = 0; f < 7; ++f) {
+      in[kA + f][l] = ka[f];
+      in[kB + f][l] = kb[f];
+    }
+    const double c[5] = {q.c.kn, q.c.ks, q.c.mu, q.c.damp_n, q.c.damp_t}, h[3] = {q.h.x, q.h.y, q.h.z};
+    for (int f = 0; f < 5; ++f) in[kKn + f][l] = c[f];
+    for (int f = 0; f < 3; ++f) in[kHx + f][l] = h[f];
+  }
+  const auto v = [&](int f) { return lanes::load(in[f]); };
+  const Vd dx = v(kDx), dy = v(kDy), dz = v(kDz);
+  const SphereKinT<Vd> ka{v(kA), v(kA + 1), v(kA + 2), v(kA + 3), v(kA + 4), v(kA + 5), v(kA + 6)};
+  const SphereKinT<Vd> kb{v(kB), v(kB + 1), v(kB + 2), v(kB + 3), v(kB + 4), v(kB + 5), v(kB + 6)};
+  const Vd r2 = dx * dx + dy * dy + dz * dz;
+  const Vd rs = ka.r + kb.r;
+  const auto apart = r2 >= rs * rs;
+  const ContactCoefficientsT<Vd> c{v(kKn), v(kKs), v(kMu), v(kDampN), v(kDampT)};
+  Vd hx = v(kHx), hy = v(kHy), hz = v(kHz);
+  struct V3 {
+    Vd x, y, z;
+  };
+  struct {
+    V3 f, ti, tj;
+  } o;
+  linear_contact(sphere_pair_geom(ka, kb, r2, dx, dy, dz), c, hx, hy, hz, o, dt);
+  unsigned bits = 0;
+  for (int l = 0; l < kL; ++l) {
+    if (apart[l]) {
+      reset_history(s[l]);
+      continue;
+    }
+    bits |= 1U << l;
+    s[l].h = {hx[l], hy[l], hz[l]};
+    out[l].f = {o.f.x[l], o.f.y[l], o.f.z[l]};
+    out[l].ti = {o.ti.x[l], o.ti.y[l], o.ti.z[l]};
+    out[l].tj = {o.tj.x[l], o.tj.y[l], o.tj.z[l]};
+  }
+  return bits;
+}
+#endif
 
 /// Raw pointers to the bond arrays (so that stores into one array do not force reloads of the others'
 /// vector bookkeeping).

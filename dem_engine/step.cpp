@@ -41,8 +41,36 @@ template <bool kBonds, bool kHertz>
     const KinRec* kn, const Vec3* sh, PairSlot* ps, const std::uint32_t* pb, std::size_t k0, std::size_t k1,
     std::uint32_t hi, std::uint8_t* tc, Vec3* pf, PairOut* po, Acc* ac, const BondPtrs bp, Vec3* bf,
     double dt, std::vector<std::uint32_t>& failed) {
+  const auto add = [&](std::size_t k, const PairForce& f) {
+    if (ps[k].j < hi) {
+      accumulate(ac, ps[k].i, ps[k].j, f);
+    } else {
+      store(po[k], f);
+    }
+  };
+  std::size_t k0v = k0;
+#if defined(__AVX__)
+  // AVX builds: kLanes pairs at once (contact_lanes), their forces added in pair order as below.
+  if constexpr (!kBonds && !kHertz) {
+    constexpr auto kL = static_cast<std::size_t>(lanes::kLanes);
+    PairForce rl[kL];
+    for (; k0v + kL <= k1; k0v += kL) {
+      const unsigned touched = contact_lanes(kn, sh, ps + k0v, rl, dt);
+      for (std::size_t l = 0; l < kL; ++l) {
+        const std::size_t k = k0v + l;
+        if (!((touched >> l) & 1U)) {
+          tc[k] = 0;
+          continue;
+        }
+        tc[k] = kTouchContact;
+        pf[k] = rl[l].f;
+        add(k, rl[l]);
+      }
+    }
+  }
+#endif
   PairForce r;
-  for (std::size_t k = k0; k < k1; ++k) {
+  for (std::size_t k = k0v; k < k1; ++k) {
     std::uint8_t bits = 0;
     if constexpr (kBonds) {
       bits = pair_kernel<kHertz>(kn, sh, ps[k], bp, pb[k], r, pf + k, bf, dt, failed);
@@ -53,12 +81,7 @@ template <bool kBonds, bool kHertz>
       }
     }
     tc[k] = bits;
-    if (!bits) continue;
-    if (ps[k].j < hi) {
-      accumulate(ac, ps[k].i, ps[k].j, r);
-    } else {
-      store(po[k], r);
-    }
+    if (bits) add(k, r);
   }
 }
 

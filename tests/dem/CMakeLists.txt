@@ -1,6 +1,7 @@
 # tests for dem_engine: one executable, closed-form physics checks (each test case well under a second).
 chanfrac_add_test(test_dem
   SOURCES test_contact.cpp test_bond.cpp test_servo.cpp test_hertz.cpp test_kernel_laws.cpp test_material_file.cpp
+          test_lanes.cpp
   LIBS dem_engine
   LABELS dem)
 chanfrac_add_test(test_dem_specimen SOURCES test_specimen.cpp test_measure.cpp LIBS dem_engine LABELS dem)
