@@ -4,6 +4,8 @@
 # machine load, and prints every run and then the median per engine/case/threads.
 #
 # Usage: tools/bench/side_by_side.sh [BENCH_DEM] [STEPS] [ROUNDS] [PEER_DIR]
+#        CONTACT=hertz tools/bench/side_by_side.sh ...   (Hertz–Mindlin: bench_dem --contact hertz against
+#        LAMMPS gran/hertz/history, tools/bench/lammps-hertz.in; unbonded only, no LIGGGHTS)
 #   BENCH_DEM  path of the bench_dem binary (default build/engine-rel/tools/bench_dem; build it with
 #              cmake --preset release -B build/engine-rel && cmake --build build/engine-rel --target bench_dem)
 #   STEPS      time steps per run (default 5000, as in the issue)
@@ -25,7 +27,9 @@ for f in lammps-frict.in liggghts-frict.in xyzr_to_lammps.py pack.xyzr.gz; do
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cp "$peers"/lammps-frict.in "$peers"/liggghts-frict.in "$work"/
+cp "$peers"/lammps-frict.in "$peers"/liggghts-frict.in "$root"/tools/bench/lammps-hertz.in "$work"/
+contact=${CONTACT:-linear}
+[ "$contact" = linear ] || [ "$contact" = hertz ] || { echo "side_by_side.sh: CONTACT=$contact: use linear or hertz" >&2; exit 2; }
 (cd "$work" && python3 "$peers"/xyzr_to_lammps.py "$peers"/pack.xyzr.gz >/dev/null)
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
 n=20000
@@ -39,7 +43,7 @@ peer() {  # executable input np -> "rate cpu%"
   echo "$out" | awk -v n=$n -v s="$steps" '/^Loop time of/ {r = n*s/$4} /% CPU use with/ {c = $1} END {printf "%.4g %s\n", r, c}'
 }
 ours() {  # case threads -> "rate cpu%"
-  "$bench" --steps "$steps" --runs 1 --threads "$2" --case "$1" |
+  "$bench" --steps "$steps" --runs 1 --threads "$2" --case "$1" --contact "$contact" |
     awk -v t="$2" '$1 == "chanfrac" && $3 == t {gsub(/;/, "", $7); printf "%.4g %.1f%%\n", $4, 100*$4/$7/t}'
 }
 echo "# machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'); load before: $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -47,6 +51,11 @@ echo "# $("$bench" --steps 1 --runs 1 --threads 1 --case unbonded | head -1)"
 echo "# round engine case threads rate[particle-steps/s] cpu%"
 for r in $(seq "$rounds"); do
   for t in 1 2; do
+    if [ "$contact" = hertz ]; then
+      echo "$r chanfrac hertz $t $(ours unbonded $t)"
+      echo "$r lammps hertz $t $(peer lmp lammps-hertz.in $t)"
+      continue
+    fi
     echo "$r chanfrac unbonded $t $(ours unbonded $t)"
     echo "$r chanfrac bonded $t $(ours bonded $t)"
     echo "$r lammps unbonded $t $(peer lmp lammps-frict.in $t)"

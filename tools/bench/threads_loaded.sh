@@ -18,7 +18,11 @@ case_=${4:-unbonded}
 blocks=${5:-0}
 [ -x "$bench" ] || { echo "threads_loaded.sh: bench_dem not found: $bench" >&2; exit 2; }
 busy=""
-cleanup() { if [ -n "$busy" ]; then kill "$busy" 2>/dev/null || true; fi; }
+out=$(mktemp)
+cleanup() {
+  if [ -n "$busy" ]; then kill "$busy" 2>/dev/null || true; fi
+  rm -f "$out"
+}
 trap cleanup EXIT
 rate() {  # threads -> particle-steps/s (wall)
   local extra=()
@@ -48,7 +52,10 @@ for r in $(seq "$rounds"); do
       wait "$busy" 2>/dev/null || true
       busy=""
     fi
-    echo "$r $load $mode $r1 $r2 $(awk -v a="$r1" -v b="$r2" 'BEGIN {printf "%.3f", b / a}')"
+    echo "$r $load $mode $r1 $r2 $(awk -v a="$r1" -v b="$r2" 'BEGIN {printf "%.3f", b / a}')" | tee -a "$out"
   done
-done | tee /dev/stderr | awk '{k = $3; v[k] = v[k] " " $6; c[k]++}
-  END {for (k in v) {n = split(substr(v[k], 2), a, " "); asort(a); print "# median 2/1 ratio, " k ": " a[int((n + 1) / 2)] " (" n " rounds)"}}'
+done
+for mode in quiet busy; do
+  awk -v m=$mode '$3 == m {print $6}' "$out" | sort -g |
+    awk -v m=$mode '{a[NR] = $1} END {print "# median 2/1 ratio, " m ": " a[int((NR + 1) / 2)] " (" NR " rounds)"}'
+done
