@@ -8,9 +8,11 @@
 //     the others by one block or chunk at most);
 //  3. wall contacts and servo (serial, fixed order; walls.cpp);
 //  4. leapfrog update with local damping (parallel; integrate.hpp).
+// The thread count of a step is step_threads(): threads() or one, whichever ran faster in the last trial.
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -107,14 +109,35 @@ inline void run_block(bool bonds, bool hertz, const KinRec* kn, const Vec3* sh, 
 
 int World::Impl::threads() const { return settings.threads > 0 ? settings.threads : omp_get_max_threads(); }
 
+int World::Impl::step_threads() const {
+  const int want = threads();
+  if (want <= 1) return want;
+  const std::uint64_t phase = steps % kThreadWindow;
+  if (phase < kThreadTrial) return 1;
+  if (phase < 2 * kThreadTrial) return want;
+  return use_many ? want : 1;
+}
+
+void World::Impl::time_step_threads(double seconds) {
+  const std::uint64_t phase = steps % kThreadWindow;
+  if (phase == 0) trial_one = trial_many = 0.0;
+  if (phase < kThreadTrial) {
+    trial_one += seconds;
+  } else if (phase < 2 * kThreadTrial) {
+    trial_many += seconds;
+    if (phase + 1 == 2 * kThreadTrial) use_many = trial_many < trial_one;
+  }
+}
+
 void World::Impl::step_once() {
   const double dt = settings.timestep;
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     throw std::invalid_argument("World::step: timestep = " + std::to_string(dt) + " s must be in (0, inf)");
   }
   if (need_rebuild) rebuild();
+  const auto t_start = std::chrono::steady_clock::now();
   const std::size_t n = p.size();
-  const int nt = threads();
+  const int nt = step_threads();
   const std::uint32_t* const pb = pair_bond.data();
   const std::uint32_t* const lb = loose_bonds.data();
   const std::size_t nl = loose_bonds.size();
@@ -257,6 +280,9 @@ void World::Impl::step_once() {
     if (dot(moved, moved) > half_skin2) need_rebuild = true;
   }
   if (maxd2 > half_skin2) need_rebuild = true;
+  if (threads() > 1) {
+    time_step_threads(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+  }
   time += dt;
   ++steps;
 }

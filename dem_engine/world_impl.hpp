@@ -112,6 +112,15 @@ struct World::Impl {
   bool any_hertz = false;  ///< a pair may be Hertz–Mindlin (the pair loop then checks each slot's model)
 
   int threads() const;
+  /// Threads that never slow a loaded machine: results do not depend on the thread count, so a step may
+  /// run on fewer threads than asked. In every window of kThreadWindow steps the first kThreadTrial run on
+  /// one thread and the next kThreadTrial on threads(); the rest of the window uses whichever was faster
+  /// by wall time (a thread that waits for a core at every barrier makes two threads slower than one).
+  static constexpr std::uint64_t kThreadWindow = 1024, kThreadTrial = 8;
+  int step_threads() const;
+  void time_step_threads(double seconds);
+  double trial_one = 0.0, trial_many = 0.0;  ///< wall time of the trial steps of this window [s]
+  bool use_many = true;                      ///< the faster of the last window's trials
   void rebuild();
   void update_shifts();
   void wrap_positions();
