@@ -3,12 +3,16 @@
 //  2. contact + bond kernels per pair (pair_kernels.hpp), block by block (WorldSettings::parallel_blocks):
 //     pairs inside a block add straight into the accumulators, pairs across blocks and loose bonds write
 //     per-pair slots that each particle gathers afterwards in index order; the summation order is fixed
-//     by the blocks, not by the threads, so the trajectories are bitwise identical for any thread count;
+//     by the blocks, not by the threads, so the trajectories are bitwise identical for any thread count
+//     (blocks and particle chunks are assigned to threads dynamically, so a thread without a core stalls
+//     the others by one block or chunk at most);
 //  3. wall contacts and servo (serial, fixed order; walls.cpp);
 //  4. leapfrog update with local damping (parallel; integrate.hpp).
+// The thread count of a step is step_threads(): threads() or one, whichever ran faster in the last trial.
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -22,6 +26,12 @@ namespace {
 
 using namespace kernel;
 
+/// Particles (or loose bonds) per dynamically assigned chunk of the per-particle loops: large enough that
+/// taking a chunk (one atomic increment) is noise next to its work, small enough that a thread descheduled
+/// by another process delays the loop's barrier by little. Per-particle work has no summation across
+/// particles, so the chunking never changes a result.
+constexpr int kChunk = 512;
+
 /// Forces of block b's pairs [k0, k1): a pair whose j is inside the block (j < hi) adds its force straight
 /// into the accumulators, in pair order; a pair that crosses into a later block stores it in po[k] for the
 /// gather. A separate function with everything passed by value, so that the array bases live in registers
@@ -33,8 +43,36 @@ template <bool kBonds, bool kHertz>
     const KinRec* kn, const Vec3* sh, PairSlot* ps, const std::uint32_t* pb, std::size_t k0, std::size_t k1,
     std::uint32_t hi, std::uint8_t* tc, Vec3* pf, PairOut* po, Acc* ac, const BondPtrs bp, Vec3* bf,
     double dt, std::vector<std::uint32_t>& failed) {
+  const auto add = [&](std::size_t k, const PairForce& f) {
+    if (ps[k].j < hi) {
+      accumulate(ac, ps[k].i, ps[k].j, f);
+    } else {
+      store(po[k], f);
+    }
+  };
+  std::size_t k0v = k0;
+#if defined(__AVX__)
+  // AVX builds: kLanes pairs at once (contact_lanes), their forces added in pair order as below.
+  if constexpr (!kBonds && !kHertz) {
+    constexpr auto kL = static_cast<std::size_t>(lanes::kLanes);
+    PairForce rl[kL];
+    for (; k0v + kL <= k1; k0v += kL) {
+      const unsigned touched = contact_lanes(kn, sh, ps + k0v, rl, dt);
+      for (std::size_t l = 0; l < kL; ++l) {
+        const std::size_t k = k0v + l;
+        if (!((touched >> l) & 1U)) {
+          tc[k] = 0;
+          continue;
+        }
+        tc[k] = kTouchContact;
+        pf[k] = rl[l].f;
+        add(k, rl[l]);
+      }
+    }
+  }
+#endif
   PairForce r;
-  for (std::size_t k = k0; k < k1; ++k) {
+  for (std::size_t k = k0v; k < k1; ++k) {
     std::uint8_t bits = 0;
     if constexpr (kBonds) {
       bits = pair_kernel<kHertz>(kn, sh, ps[k], bp, pb[k], r, pf + k, bf, dt, failed);
@@ -45,12 +83,7 @@ template <bool kBonds, bool kHertz>
       }
     }
     tc[k] = bits;
-    if (!bits) continue;
-    if (ps[k].j < hi) {
-      accumulate(ac, ps[k].i, ps[k].j, r);
-    } else {
-      store(po[k], r);
-    }
+    if (bits) add(k, r);
   }
 }
 
@@ -76,14 +109,35 @@ inline void run_block(bool bonds, bool hertz, const KinRec* kn, const Vec3* sh, 
 
 int World::Impl::threads() const { return settings.threads > 0 ? settings.threads : omp_get_max_threads(); }
 
+int World::Impl::step_threads() const {
+  const int want = threads();
+  if (want <= 1) return want;
+  const std::uint64_t phase = steps % kThreadWindow;
+  if (phase < kThreadTrial) return 1;
+  if (phase < 2 * kThreadTrial) return want;
+  return use_many ? want : 1;
+}
+
+void World::Impl::time_step_threads(double seconds) {
+  const std::uint64_t phase = steps % kThreadWindow;
+  if (phase == 0) trial_one = trial_many = 0.0;
+  if (phase < kThreadTrial) {
+    trial_one += seconds;
+  } else if (phase < 2 * kThreadTrial) {
+    trial_many += seconds;
+    if (phase + 1 == 2 * kThreadTrial) use_many = trial_many < trial_one;
+  }
+}
+
 void World::Impl::step_once() {
   const double dt = settings.timestep;
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     throw std::invalid_argument("World::step: timestep = " + std::to_string(dt) + " s must be in (0, inf)");
   }
   if (need_rebuild) rebuild();
+  const auto t_start = std::chrono::steady_clock::now();
   const std::size_t n = p.size();
-  const int nt = threads();
+  const int nt = step_threads();
   const std::uint32_t* const pb = pair_bond.data();
   const std::uint32_t* const lb = loose_bonds.data();
   const std::size_t nl = loose_bonds.size();
@@ -140,7 +194,7 @@ void World::Impl::step_once() {
       }
       ac[i] = a;
     };
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
     for (std::size_t i = 0; i < n; ++i) {
       kn[i] = KinRec{Pl.x[i],  Pl.y[i], Pl.z[i],  Pl.radius[i], Pl.vx[i], Pl.vy[i],
                      Pl.vz[i], 0.0,     Pl.wx[i], Pl.wy[i],     Pl.wz[i], 0.0};
@@ -150,14 +204,15 @@ void World::Impl::step_once() {
     }
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];
-    // A block's direct adds touch only its own particles, so blocks may go to any thread in any order;
-    // static, so that a thread's blocks are the particle range its static loops below also own (cache).
-#pragma omp for schedule(static) nowait
+    // A block's direct adds touch only its own particles, so blocks may go to any thread in any order:
+    // dynamic, so that a thread that lost its core to another process holds up at most the block it is
+    // in, while the others take the rest (the summation order is the blocks', not the threads').
+#pragma omp for schedule(dynamic, 1) nowait
     for (std::size_t b = 0; b < nblk; ++b) {
       run_block(block_bonds[b] != 0, hertz, kn, sh, ps, pb, block_pair[b], block_pair[b + 1], block_lo[b + 1],
                 tc, pf, po, ac, bp, bf, dt, failed);
     }
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
     for (std::size_t q = 0; q < nl; ++q) {
       PairForce r;
       const std::uint32_t m = lb[q];
@@ -170,18 +225,18 @@ void World::Impl::step_once() {
       }
     }
     if (has_walls) {
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
       for (std::size_t i = 0; i < n; ++i) gather(i);
 #pragma omp single
       {
         wall_forces();
         update_walls();
       }
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
       for (std::size_t i = 0; i < n; ++i)
         maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
     } else {
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, kChunk)
       for (std::size_t i = 0; i < n; ++i) {
         gather(i);
         maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
@@ -225,6 +280,9 @@ void World::Impl::step_once() {
     if (dot(moved, moved) > half_skin2) need_rebuild = true;
   }
   if (maxd2 > half_skin2) need_rebuild = true;
+  if (threads() > 1) {
+    time_step_threads(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+  }
   time += dt;
   ++steps;
 }
