@@ -42,7 +42,8 @@ wells::Well well(const std::string& id) {
 
 TEST_CASE("design JSON: versioned header, the design's numbers, rejected rows; valid for any bytes") {
   const wells::Well w = well("A1");
-  design::DesignRun run{"t.h5", 0.9, {designed(w)}, {{5, "B\xFF", "w.csv:5: bad \xC3", "mesh", "2\xB0/40"}}, "rule"};
+  design::DesignRun run{
+      "t.h5", 0.9, {designed(w)}, {{5, "B\xFF", "w.csv:5: bad \xC3", "mesh", "2\xB0/40"}}, "rule"};
   const nlohmann::json doc = nlohmann::json::parse(design::design_json(run));
   CHECK(doc.at("schema_version") == design::design_json_schema_version);
   CHECK(doc.at("chanfrac_version").is_string());
