@@ -37,6 +37,7 @@ void run_template(const TemplateOptions& o) {
 
 void setup_wells(CLI::App& app) {
   auto* wells = app.add_subcommand("wells", "well files: a starter template");
+  wells->footer("Example:\n  chanfrac wells template --units field > wells.csv");
   wells->require_subcommand(1);
   auto opt = std::make_shared<TemplateOptions>();
   auto* t =

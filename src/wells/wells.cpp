@@ -311,6 +311,7 @@ void unit_checks(RowParser& p, Well& w, const std::vector<const Column*>& header
     if (!q || cells[i].empty()) continue;
     const auto v = to_number(cells[i]);
     if (!v || !header[i]->range.contains(*v)) continue;  // reported by the cell's own check
+    if (!std::isfinite(*v * header[i]->field_to_si_column * header[i]->to_si)) continue;  // likewise
     if (const std::string why = plausibility_problem(*q, is_field, *v); !why.empty()) {
       p.error(std::string(header[i]->spec.name), cells[i], why);
     } else if (is_field) {

@@ -14,6 +14,7 @@
 #include "design/design.hpp"
 #include "model/conductivity.hpp"
 #include "model/mesh.hpp"
+#include "report/figure.hpp"
 #include "report/plot.hpp"
 #include "report/report.hpp"
 #include "report_checks.hpp"
@@ -209,10 +210,12 @@ TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
   }
   CHECK(designs >= 3 * 5);
 
-  // Tornado: K* and τ* at each perturbed point are design::optimum's there.
+  // Tornado: K* and τ* at each perturbed point are design::optimum's there, with the sensitivity
+  // figures' (coarser) optimiser settings.
+  const design::Options sopt = report::detail::Context::coarse(dopt);
   for (const auto& r : read_csv(dir / "sensitivity_tornado.csv")) {
     if (r.at("quantity") != "K_star_um2_cm" && r.at("quantity") != "tau_star") continue;
-    const auto opt = design::optimum(s, row_query(ax, r));
+    const auto opt = design::optimum(s, row_query(ax, r), sopt);
     const double want = r.at("quantity") == "tau_star" ? opt.tau_star : opt.K_star_m3 / 1e-14;
     CHECK(std::stod(r.at("value")) == doctest::Approx(want).epsilon(1e-9));
   }

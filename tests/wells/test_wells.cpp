@@ -227,18 +227,29 @@ TEST_CASE("every documented column is accepted in a header") {
   // (stress and modulus in the system's unit), every optional one empty.
   for (const bool field : {false, true}) {
     std::string h;
-    std::size_t n = 0;
+    std::string row;
     for (const auto& c : wells::well_columns()) {
       bool is_field = false;
       const auto* q = wells::unit_quantity_of(c.name, is_field);
       if (q && is_field != field) continue;
-      if (!h.empty()) h += ',';
-      h += c.name;
-      ++n;
+      const std::string name(c.name);
+      const std::string cell = name == "id"                          ? "W"
+                               : name == "type"                      ? "channel"
+                               : name == "mesh"                      ? "30/50"
+                               : name == "min_horizontal_stress_MPa" ? "50"
+                               : name == "min_horizontal_stress_psi" ? "7250"
+                               : name == "modulus_GPa"               ? "34"
+                               : name == "modulus_Mpsi"              ? "4.93"
+                                                                     : "";
+      if (!h.empty()) {
+        h += ',';
+        row += ',';
+      }
+      h += name;
+      row += cell;
     }
     CAPTURE(h);
-    const std::string required = field ? "W,channel,7250,4.93,30/50" : "W,channel,50,34,30/50";
-    const auto f = parse_wells(h + "\n" + required + std::string(n - 5, ',') + "\n", "w.csv");
+    const auto f = parse_wells(h + "\n" + row + "\n", "w.csv");
     CHECK(f.wells.size() == 1);
     CHECK(f.errors.empty());
   }
