@@ -108,9 +108,9 @@ int checked_stdout(int code, const std::string& program) {
   return code >= exit_bad_input ? code : exit_internal;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// The program proper; main() only adds a last-resort handler for what throws before the command
+/// line's own handlers are in place (building the command tree, writing the error message itself).
+int run(int argc, char** argv) {
   CLI::App app;
   setup_program(app);
   add_exit_codes(app);
@@ -123,4 +123,17 @@ int main(int argc, char** argv) {
     code = exit_code_of(std::current_exception(), app.get_name());
   }
   return checked_stdout(code, app.get_name());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    std::fputs(
+        "error: internal error outside any command (building the command line or reporting an error)\n",
+        stderr);
+    return exit_internal;
+  }
 }
