@@ -67,14 +67,6 @@ surrogate::Axes axes_with_tau(std::vector<double> tau) {
   return a;
 }
 
-// --- saturating (nonlinear) response ---------------------------------------------------------------
-double sat_response(Field f, const Mesh& m, double c, double E, double tau, double sigma) {
-  if (f == Field::channel_aperture) {
-    return 2.0e-3 * tau / (tau + 0.35) * (1.0 - sigma / 150e6) * std::sqrt(E / 32e9);
-  }
-  return testing::plausible_response(f, m, c, E, tau, sigma);
-}
-
 // --- independent truth -----------------------------------------------------------------------------
 struct Truth {
   double tau_star, K_star, lo, hi;
@@ -229,7 +221,8 @@ TEST_CASE("stability indicators along the band equal the closed forms of the lin
 }
 
 TEST_CASE("nonlinear (saturating) table: optimiser and root finder agree with scan + bisection") {
-  const surrogate::Surrogate s(testing::make_synthetic_table(testing::small_axes(), sat_response));
+  const surrogate::Surrogate s(
+      testing::make_synthetic_table(testing::small_axes(), testing::saturating_response));
   for (const design::Conditions& c :
        {design::Conditions{"20/40", 8.0, 32e9, 40e6}, design::Conditions{"30/50", 9.0, 34e9, 52e6},
         design::Conditions{"40/70", 6.5, 29e9, 12.5e6}}) {
@@ -280,7 +273,7 @@ TEST_CASE("optimum on the table's tau edge is warned about") {
 TEST_CASE("lambda screen: lambda < 275 is a warning, never a refusal") {
   surrogate::Axes a = testing::tiny_axes();
   a.modulus_Pa = {10e9, 20e9};
-  const surrogate::Surrogate s(testing::make_synthetic_table(a, sat_response));
+  const surrogate::Surrogate s(testing::make_synthetic_table(a, testing::saturating_response));
   const auto low = design::design(s, {"30/50", 8.0, 10e9, 40e6}, {});  // λ = 250
   CHECK(low.lambda == doctest::Approx(250.0));
   CHECK(contains(low.warnings, "< 275"));
@@ -329,7 +322,8 @@ TEST_CASE("Shengli wells: default concentration, pumped tau vs band, Eq. 4 split
   const auto file =
       wells::read_wells(std::filesystem::path(CHANFRAC_SOURCE_DIR) / "data/wells/shengli-a11.csv");
   REQUIRE(file.wells.size() == 7);
-  const surrogate::Surrogate s(testing::make_synthetic_table(testing::small_axes(), sat_response));
+  const surrogate::Surrogate s(
+      testing::make_synthetic_table(testing::small_axes(), testing::saturating_response));
   for (const auto& w : file.wells) {
     CAPTURE(w.id);
     const auto r = design::design_well(s, w, {});
@@ -436,7 +430,8 @@ TEST_CASE("analytic d_ave: the catalogue's sieve d_ave, whatever grain size the 
 }
 
 TEST_CASE("design::optimum is design::design's tau* and K*, also when the mesh is given as a coordinate") {
-  const surrogate::Surrogate s(testing::make_synthetic_table(testing::small_axes(), sat_response));
+  const surrogate::Surrogate s(
+      testing::make_synthetic_table(testing::small_axes(), testing::saturating_response));
   for (const double sigma : {12.5e6, 40e6, 55e6}) {
     const auto d = design::design(s, design::Conditions{"30/50", 8.0, 32e9, sigma}, {});
     surrogate::Query q{std::string("30/50"), 8.0, 32e9, std::nullopt, 1.0, sigma};

@@ -20,15 +20,9 @@ using surrogate::Mesh;
 
 namespace {
 
-double sat_response(Field f, const Mesh& m, double c, double E, double tau, double sigma) {
-  if (f == Field::channel_aperture) {
-    return 2.0e-3 * tau / (tau + 0.35) * (1.0 - sigma / 150e6) * std::sqrt(E / 32e9);
-  }
-  return testing::plausible_response(f, m, c, E, tau, sigma);
-}
-
 const surrogate::Surrogate& table() {
-  static const surrogate::Surrogate s(testing::make_synthetic_table(testing::small_axes(), sat_response));
+  static const surrogate::Surrogate s(
+      testing::make_synthetic_table(testing::small_axes(), testing::saturating_response));
   return s;
 }
 

@@ -18,17 +18,10 @@ using surrogate::Mesh;
 
 namespace {
 
-double sat_response(Field f, const Mesh& m, double c, double E, double tau, double sigma) {
-  if (f == Field::channel_aperture) {
-    return 2.0e-3 * tau / (tau + 0.35) * (1.0 - sigma / 150e6) * std::sqrt(E / 32e9);
-  }
-  return testing::plausible_response(f, m, c, E, tau, sigma);
-}
-
 /// The saturating table with a relative spread `rel` of porosity and aperture at every node, `seeds`
 /// seeds per node.
 surrogate::Surrogate with_spread(double rel, int seeds) {
-  surrogate::Table t = testing::make_synthetic_table(testing::small_axes(), sat_response);
+  surrogate::Table t = testing::make_synthetic_table(testing::small_axes(), testing::saturating_response);
   for (const Field f : {Field::porosity, Field::channel_aperture}) {
     const auto k = static_cast<int>(f);
     for (std::size_t i = 0; i < t.values[k].size(); ++i) t.spread[k][i] = rel * t.values[k][i];

@@ -148,4 +148,14 @@ inline double plausible_response(surrogate::Field f, const surrogate::Mesh& m, d
   return 0.0;
 }
 
+/// `plausible_response` with a channel aperture that saturates in τ, 2 mm · τ/(τ + 0.35) · (1 − σ/150 MPa)
+/// · √(E/32 GPa): K(τ) then has an interior maximum, so τ* and its band are away from the τ axis ends.
+inline double saturating_response(surrogate::Field f, const surrogate::Mesh& m, double c, double E,
+                                  double tau, double sigma) {
+  if (f == surrogate::Field::channel_aperture) {
+    return 2.0e-3 * tau / (tau + 0.35) * (1.0 - sigma / 150e6) * std::sqrt(E / 32e9);
+  }
+  return plausible_response(f, m, c, E, tau, sigma);
+}
+
 }  // namespace chanfrac::testing
