@@ -7,8 +7,9 @@ target_include_directories(model PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_include_directories(model PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(model PRIVATE chanfrac_warnings chanfrac_options GSL::gsl)
 
-# text: "did you mean" suggestions (edit distance) for the CLI and for library messages.
-add_library(text STATIC text/suggest.cpp)
+# text: "did you mean" suggestions (edit distance) and the prose number formatter, for the CLI and for
+# library messages.
+add_library(text STATIC text/suggest.cpp text/number.cpp)
 target_include_directories(text PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(text PRIVATE chanfrac_warnings chanfrac_options)
 
@@ -26,7 +27,7 @@ add_library(design STATIC design/design.cpp design/nlopt.cpp design/production.c
             design/design_text.cpp design/recommend.cpp design/cycles.cpp design/design_well.cpp design/well_production.cpp)
 target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES}
-                      chanfrac_json fmt::fmt)
+                      text chanfrac_json fmt::fmt)
 
 add_subdirectory(campaign)
 add_subdirectory(report)

@@ -16,6 +16,7 @@
 #include "model/gsl.hpp"
 #include "model/mesh.hpp"
 #include "model/units.hpp"
+#include "text/number.hpp"
 
 namespace chanfrac::design {
 
@@ -120,12 +121,7 @@ void check_conditions(const Conditions& c) {
   if (c.mesh.empty()) throw std::invalid_argument("proppant mesh is empty");
 }
 
-std::string fmt_num(double v, int precision = 4) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
+std::string fmt_num(double v, int precision = 4) { return text::significant(v, precision); }
 
 /// The table's τ axis [τ_0, τ_n], checked to lie inside Eq. 5's domain.
 std::pair<double, double> tau_range(const surrogate::Surrogate& s) {

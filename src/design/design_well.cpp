@@ -3,7 +3,6 @@
 // with their proppant, the Eqs. 2–4 schedule.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,17 +12,13 @@
 #include "design/well_production.hpp"
 #include "model/pulse.hpp"
 #include "model/units.hpp"
+#include "text/number.hpp"
 
 namespace chanfrac::design {
 
 namespace {
 
-std::string fmt_num(double v, int precision = 4) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
+std::string fmt_num(double v, int precision = 4) { return text::significant(v, precision); }
 
 /// Pumped τ against the band, its K and stability, and τ_rec's split of the pumped period.
 void pumped_part(const surrogate::Surrogate& s, const wells::Well& w, const Conditions& c, const Options& o,

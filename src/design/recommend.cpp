@@ -4,27 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "model/gsl.hpp"
+#include "text/number.hpp"
 
 namespace chanfrac::design {
 
 namespace {
 
-std::string pct(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << 100.0 * v << " %";
-  return s.str();
-}
+std::string pct(double v) { return text::significant(100.0 * v, 3) + " %"; }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return text::significant(v, 3); }
 
 /// Which indicators fail at p, in words.
 std::string failing(const CurvePoint& p, double d_ave_m, const StabilityThresholds& t) {

@@ -6,17 +6,13 @@
 
 #include "model/conductivity.hpp"
 #include "model/require.hpp"
+#include "text/number.hpp"
 
 namespace chanfrac::design {
 
 namespace {
 
-std::string fmt_num(double v, int precision = 3) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
+std::string fmt_num(double v, int precision = 3) { return text::significant(v, precision); }
 
 ProductionPoint point(const std::string& label, double tau, double K, double k, double xf,
                       const DrainageAssumptions& d) {

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -17,6 +16,7 @@
 #include "model/conductivity.hpp"
 #include "model/mesh.hpp"
 #include "model/units.hpp"
+#include "text/number.hpp"
 #include "text/suggest.hpp"
 #include "wells/field_units.hpp"
 
@@ -39,11 +39,7 @@ struct Range {
     return above && below;
   }
   std::string text() const {
-    auto num = [](double v) {
-      std::ostringstream s;
-      s << v;
-      return s.str();
-    };
+    auto num = [](double v) { return text::significant(v, 6); };
     if (hi == inf) return std::string(lo_closed ? ">= " : "> ") + num(lo);
     return std::string(lo_closed ? "[" : "(") + num(lo) + ", " + num(hi) + (hi_closed ? "]" : ")");
   }
@@ -52,13 +48,6 @@ struct Range {
 constexpr Range positive{0.0, inf, false, false};
 constexpr Range non_negative{0.0, inf, true, false};
 constexpr Range unit_open{0.0, 1.0, false, false};
-
-std::string fmt_g(double v) {
-  std::ostringstream s;
-  s.precision(7);
-  s << v;
-  return s.str();
-}
 
 enum class Kind { id, type, mesh, required_number, number };
 
@@ -110,7 +99,7 @@ const std::vector<Column>& with_field_units(const std::vector<Column>& si) {
       f.range.lo /= q.field_to_si;
       if (f.range.hi != inf) f.range.hi /= q.field_to_si;
       meanings.push_back(std::string(q.si_column) + " in " + std::string(q.field_unit) + " (1 " +
-                         std::string(q.field_unit) + " = " + fmt_g(q.field_to_si) + " " +
+                         std::string(q.field_unit) + " = " + text::significant(q.field_to_si, 7) + " " +
                          std::string(q.si_unit) + "); one of the two per file");
       f.spec.meaning = meanings.back();
       out.push_back(f);
@@ -325,9 +314,8 @@ void check_row(RowParser& p, const Well& w) {
   auto pair_order = [&](const std::optional<double>& lo, const std::optional<double>& hi, const char* lo_col,
                         const char* hi_col, double to_si) {
     if (lo && hi && *hi < *lo) {
-      std::ostringstream v;
-      v << *hi / to_si;
-      p.error(hi_col, v.str(), std::string("must be >= ") + lo_col + " (allowed: >= the low end)");
+      p.error(hi_col, text::significant(*hi / to_si, 6),
+              std::string("must be >= ") + lo_col + " (allowed: >= the low end)");
     }
   };
   pair_order(w.depth_top_m, w.depth_bottom_m, "depth_top_m", "depth_bottom_m", 1.0);
@@ -341,9 +329,7 @@ void check_row(RowParser& p, const Well& w) {
   } else if (w.t_p_s && w.t_f_s) {
     const double tau = *w.t_p_s / *w.t_f_s;
     if (!(tau > 0.0 && tau < model::tau_max)) {
-      std::ostringstream v;
-      v << tau;
-      p.error("t_p_min/t_f_min", v.str(),
+      p.error("t_p_min/t_f_min", text::significant(tau, 6),
               "pumped tau = t_p/t_f outside the allowed range (0, " + std::to_string(model::tau_max) + ")");
     }
   }
