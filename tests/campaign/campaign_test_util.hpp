@@ -67,6 +67,24 @@ inline std::string small_plan(const fs::path& dir, const std::string& extra_reso
          extra_resolution;
 }
 
+/// The small plan written into a fresh scratch directory `name`, storing and writing there; returns the plan
+/// file (its directory is the test's work directory).
+inline fs::path small_plan_file(const std::string& name) {
+  const fs::path dir = scratch(name);
+  const fs::path file = dir / "small.toml";
+  write_file(file, small_plan(dir));
+  return file;
+}
+
+/// Environment for `mpirun -np 2 --oversubscribe` in a test: root allowed (CI containers), more ranks than
+/// cores allowed.
+inline const std::map<std::string, std::string>& mpirun_env() {
+  static const std::map<std::string, std::string> env{{"OMPI_ALLOW_RUN_AS_ROOT", "1"},
+                                                      {"OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1"},
+                                                      {"OMPI_MCA_rmaps_base_oversubscribe", "1"}};
+  return env;
+}
+
 inline bool same_double(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
 /// Empty if the tables hold the same axes, values, spread, mask, seeds and provenance (creation time

@@ -21,14 +21,6 @@ namespace {
 
 const std::string driver = CAMPAIGN_DRIVER;
 
-/// Write the small plan into a fresh directory; returns the plan file.
-fs::path make_plan(const std::string& name) {
-  const auto dir = testing::scratch(name);
-  const fs::path file = dir / "small.toml";
-  testing::write_file(file, testing::small_plan(dir));
-  return file;
-}
-
 surrogate::Table table_of(const fs::path& plan_file) {
   const Plan p = load_plan(plan_file);
   surrogate::Table t = surrogate::read_table(p.output);
@@ -39,11 +31,11 @@ surrogate::Table table_of(const fs::path& plan_file) {
 }  // namespace
 
 TEST_CASE("a campaign killed mid-run resumes without recomputing finished points and gives the same table") {
-  const fs::path ref_plan = make_plan("resume-reference");
+  const fs::path ref_plan = testing::small_plan_file("resume-reference");
   REQUIRE(testing::run_child({driver, ref_plan.string(), "--jobs", "2"},
                              ref_plan.parent_path() / "out.txt") == 0);
 
-  const fs::path plan = make_plan("resume");
+  const fs::path plan = testing::small_plan_file("resume");
   const fs::path dir = plan.parent_path();
   const Plan p = load_plan(plan);
   const pid_t pid = testing::spawn(
@@ -87,15 +79,13 @@ TEST_CASE("two MPI ranks produce the one-rank table") {
     MESSAGE("mpirun not found: skipped");
     return;
   }
-  const fs::path ref_plan = make_plan("mpi-reference");
+  const fs::path ref_plan = testing::small_plan_file("mpi-reference");
   REQUIRE(testing::run_child({driver, ref_plan.string(), "--jobs", "1"},
                              ref_plan.parent_path() / "out.txt") == 0);
 
-  const fs::path plan = make_plan("mpi");
+  const fs::path plan = testing::small_plan_file("mpi");
   const fs::path dir = plan.parent_path();
-  const std::map<std::string, std::string> env{{"OMPI_ALLOW_RUN_AS_ROOT", "1"},
-                                               {"OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1"},
-                                               {"OMPI_MCA_rmaps_base_oversubscribe", "1"}};
+  const auto& env = testing::mpirun_env();
   const int rc = testing::run_child(
       {mpirun, "-np", "2", "--oversubscribe", driver, plan.string(), "--log", (dir / "log").string()},
       dir / "out.txt", env);

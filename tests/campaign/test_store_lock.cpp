@@ -29,13 +29,6 @@ namespace {
 
 const std::string driver = CAMPAIGN_DRIVER;
 
-fs::path make_plan(const std::string& name) {
-  const auto dir = testing::scratch(name);
-  const fs::path file = dir / "small.toml";
-  testing::write_file(file, testing::small_plan(dir));
-  return file;
-}
-
 /// Wait (safety net: 120 s) until `ready()` holds or the child `pid` exits.
 template <class F>
 bool wait_for(F&& ready, pid_t pid) {
@@ -67,7 +60,7 @@ long dead_pid() {
 }  // namespace
 
 TEST_CASE("a second run on a store in use is refused, naming the holder; no point computed twice or lost") {
-  const fs::path plan = make_plan("lock-two-runs");
+  const fs::path plan = testing::small_plan_file("lock-two-runs");
   const fs::path dir = plan.parent_path();
   const Plan p = load_plan(plan);
   const pid_t a = testing::spawn(
@@ -105,7 +98,7 @@ TEST_CASE("StoreLock: exclusive, names its holder, released on destruction") {
 }
 
 TEST_CASE("start-up removes only the temporaries whose writer is gone") {
-  const fs::path plan = make_plan("lock-temporaries");
+  const fs::path plan = testing::small_plan_file("lock-temporaries");
   const Plan p = load_plan(plan);
   const Store store(p.store);
   store.create();
@@ -216,13 +209,11 @@ TEST_CASE("an MPI set-up failure says why before every rank is aborted") {
     MESSAGE("mpirun not found: skipped");
     return;
   }
-  const fs::path plan = make_plan("mpi-abort");
+  const fs::path plan = testing::small_plan_file("mpi-abort");
   const fs::path dir = plan.parent_path();
   const Plan p = load_plan(plan);
   const StoreLock held(p.store);  // this test process holds the store: rank 0 cannot take it
-  const std::map<std::string, std::string> env{{"OMPI_ALLOW_RUN_AS_ROOT", "1"},
-                                               {"OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1"},
-                                               {"OMPI_MCA_rmaps_base_oversubscribe", "1"}};
+  const auto& env = testing::mpirun_env();
   const int rc = testing::run_child({mpirun, "-np", "2", "--oversubscribe", driver, plan.string()},
                                     dir / "out.txt", env);
   const std::string out = testing::read_file(dir / "out.txt");
