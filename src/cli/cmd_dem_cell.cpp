@@ -25,6 +25,7 @@
 #include "dem_engine/resource_estimate.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/vtk.hpp"
+#include "dem_output.hpp"
 #include "json/document.hpp"
 
 namespace chanfrac::cli {
@@ -45,9 +46,6 @@ dem::ChannelCellSpec read_config(const std::string& path) {
     throw UserError{e.what()};
   }
 }
-
-double mm(double m) { return m * 1e3; }
-double mpa(double pa) { return pa * 1e-6; }
 
 void print_stage(const dem::ChannelCellStage& st) {
   fmt::print(
@@ -119,15 +117,12 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
   doc["plate_thickness_mm"] = number(mm(r.plate_thickness));
   doc["rock_contact_modulus_GPa"] = number(r.rock_contact_modulus * 1e-9);
   doc["rock_bond_modulus_GPa"] = number(r.rock_bond_modulus * 1e-9);
-  doc["target_solid_fraction"] = number(r.target_solid_fraction);
-  doc["pack_solid_fraction"] = number(r.pack_solid_fraction);
-  doc["pack_converged"] = r.pack_converged;
+  put_pack(doc, r.target_solid_fraction, r.pack_solid_fraction, r.pack_converged);
   doc["rock_particles"] = r.rock_particles;
   doc["proppant_particles"] = r.proppant_particles;
   doc["initial_bonds"] = r.initial_bonds;
   doc["rock_bonds"] = r.rock_bonds;
-  doc["timestep_s"] = number(r.timestep);
-  doc["max_density_scale"] = number(r.max_density_scale);
+  put_timestep(doc, r.timestep, r.max_density_scale);
   doc["platen_speed_limit_m_s"] = number(r.platen_speed_limit);
   doc["density_scaling"] = s.density_scaling;
   doc["damping"] = number(s.damping);
@@ -135,8 +130,7 @@ void write_outputs(const std::filesystem::path& dir, const dem::ChannelCellSpec&
   doc["total_steps"] = r.total_steps;
   doc["setup_seconds"] = number(r.setup_seconds);
   doc["wall_seconds"] = number(r.wall_seconds);
-  auto f = fmt::output_file((dir / "cell.json").string());
-  f.print("{}", json::dump(doc));
+  write_json_file(dir / "cell.json", doc);
 }
 
 void run_dem_cell(const DemCellOptions& o) {
@@ -165,8 +159,7 @@ void run_dem_cell(const DemCellOptions& o) {
     }
     print_stage(*p.done_stage);
     if (o.vtk) {
-      dem::write_vtk_particles(*p.world, (dir / fmt::format("particles_{:03d}.vtk", snapshot)).string());
-      dem::write_vtk_bonds(*p.world, (dir / fmt::format("bonds_{:03d}.vtk", snapshot)).string());
+      write_vtk_snapshot(*p.world, dir, snapshot);
       if (p.faces != nullptr) {
         dem::write_vtk_faces(*p.faces, (dir / fmt::format("faces_{:03d}.vtk", snapshot)).string());
       }

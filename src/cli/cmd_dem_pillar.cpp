@@ -22,6 +22,7 @@
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_pillar.hpp"
 #include "dem_engine/vtk.hpp"
+#include "dem_output.hpp"
 #include "json/document.hpp"
 #include "model/mesh.hpp"
 #include "toml_reader.hpp"
@@ -143,9 +144,6 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   return s;
 }
 
-double mpa(double pa) { return pa * 1e-6; }
-double mm(double m) { return m * 1e3; }
-
 void run_dem_pillar(const PillarOptions& o) {
   const dem::PillarSpec s = read_config(o.config, o);
   fmt::print(
@@ -160,10 +158,7 @@ void run_dem_pillar(const PillarOptions& o) {
   const auto progress = [&](const dem::PillarProgress& p) {
     if (p.state == nullptr) return;
     if (o.vtk) {
-      const std::filesystem::path dir = o.out;
-      dem::write_vtk_particles(*p.world, (dir / fmt::format("particles_{:03d}.vtk", snapshot)).string());
-      dem::write_vtk_bonds(*p.world, (dir / fmt::format("bonds_{:03d}.vtk", snapshot)).string());
-      ++snapshot;
+      write_vtk_snapshot(*p.world, o.out, snapshot++);
     }
     if (o.quiet) return;
     const auto& st = *p.state;
@@ -221,15 +216,12 @@ void run_dem_pillar(const PillarOptions& o) {
   doc["radius_min_mm"] = number(mm(s.r_min));
   doc["radius_max_mm"] = number(mm(s.r_max));
   doc["concentration_kg_m2"] = number(s.concentration);
-  doc["target_solid_fraction"] = number(r.target_solid_fraction);
-  doc["pack_solid_fraction"] = number(r.pack_solid_fraction);
-  doc["pack_converged"] = r.pack_converged;
+  put_pack(doc, r.target_solid_fraction, r.pack_solid_fraction, r.pack_converged);
   doc["particles"] = r.particles;
   doc["bonds"] = r.bonds;
   doc["bond_coordination"] = number(r.bond_coordination);
   doc["strain_rate_per_s"] = number(s.strain_rate);
-  doc["timestep_s"] = number(r.timestep);
-  doc["max_density_scale"] = number(r.max_density_scale);
+  put_timestep(doc, r.timestep, r.max_density_scale);
   doc["final_stress_MPa"] = number(mpa(last.stress));
   doc["final_strain"] = number(last.strain);
   doc["tensile_failures"] = last.tensile_failures;
@@ -243,8 +235,7 @@ void run_dem_pillar(const PillarOptions& o) {
   doc["final_max_bond_tau_MPa"] = number(mpa(r.states.back().max_bond_tau));
   doc["steps"] = r.steps;
   doc["wall_seconds"] = number(r.wall_seconds);
-  auto f = fmt::output_file((dir / "pillar.json").string());
-  f.print("{}", json::dump(doc));
+  write_json_file(dir / "pillar.json", doc);
   fmt::print("wrote {}/curve.csv, states.csv, pillar.json\n", dir.string());
 }
 

@@ -23,6 +23,7 @@
 #include "commands.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_triaxial.hpp"
+#include "dem_output.hpp"
 #include "json/document.hpp"
 #include "toml_reader.hpp"
 
@@ -105,9 +106,6 @@ LoadedTriaxial read_triaxial_config(const std::string& path) {
   }
   return out;
 }
-
-double mpa(double pa) { return pa * 1e-6; }
-double gpa(double pa) { return pa * 1e-9; }
 
 void write_curve(const std::filesystem::path& file, const dem::TriaxialResult& r) {
   auto f = fmt::output_file(file.string());
@@ -212,8 +210,7 @@ void run_dem_triaxial(const TriaxialOptions& o) {
     // triaxial.json (json/document.hpp); schema 1 = 2026-12-17, the first versioned form.
     nlohmann::ordered_json doc = json::document(1);
     doc.update(result_json(s, r));
-    auto f = fmt::output_file((dir / "triaxial.json").string());
-    f.print("{}", json::dump(doc));
+    write_json_file(dir / "triaxial.json", doc);
     fmt::print("wrote {}/curve.csv, triaxial.json\n", dir.string());
   }
 }
@@ -312,8 +309,7 @@ void run_dem_calibrate(const CalibrateOptions& o) {
       doc["iterates"].push_back(result_json(t, res.iterates[i].result));
       write_curve(dir / fmt::format("curve_{}.csv", i), res.iterates[i].result);
     }
-    auto f = fmt::output_file((dir / "calibration.json").string());
-    f.print("{}", json::dump(doc));
+    write_json_file(dir / "calibration.json", doc);
     fmt::print("wrote {}/calibration.json, curve_*.csv\n", dir.string());
   }
   if (!res.converged)

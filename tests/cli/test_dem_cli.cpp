@@ -153,12 +153,23 @@ TEST_CASE("dem pillar: a tiny pillar is squeezed and writes pillar.json, curve.c
       "[proppant]\nmesh = \"20/40\"\nconcentration_kg_m2 = 4\nbond_gap_ratio = 0.1\n"
       "[loading]\nmax_stress_MPa = 5\nmax_strain = 0.5\nstrain_rate_per_s = 50\nsample_interval = 100\n"
       "porosity_every_MPa = 2.5\n[pack]\ngrowth_stages = 3\nrelax_ratio = 1e-2\n";
-  const Run r = dem("pillar " + config("pillar.toml", tiny_pillar) + " --out " + dir("pillar"));
+  const Run r = dem("pillar " + config("pillar.toml", tiny_pillar) + " --out " + dir("pillar") + " --vtk");
   INFO(r.output);
   REQUIRE(r.code == 0);
   const nlohmann::json j = read_json(work_dir() / "pillar" / "pillar.json");
   CHECK(j.at("schema_version") == 1);
   CHECK(j.at("particles").get<int>() > 5);
+  // The fields every dem summary shares (dem_output.hpp).
+  const double reached = j.at("pack_solid_fraction").get<double>();
+  CHECK((reached > 0.0 && reached < 1.0));
+  CHECK(j.at("target_solid_fraction").get<double>() > 0.0);
+  CHECK(j.at("pack_converged").is_boolean());
+  CHECK(j.at("timestep_s").get<double>() > 0.0);
+  CHECK(j.at("max_density_scale").get<double>() >= 1.0);
+  // --vtk: one particles/bonds pair per porosity milestone, numbered from 000.
+  CHECK(slurp(work_dir() / "pillar" / "particles_000.vtk").rfind("# vtk DataFile", 0) == 0);
+  CHECK(slurp(work_dir() / "pillar" / "bonds_000.vtk").rfind("# vtk DataFile", 0) == 0);
+  CHECK(fs::exists(work_dir() / "pillar" / "particles_001.vtk"));
   const double phi = j.at("initial_porosity").get<double>();
   CHECK((phi > 0.0 && phi < 1.0));
   CHECK(lines(work_dir() / "pillar" / "curve.csv") > 2);
