@@ -259,9 +259,15 @@ struct RowParser {
   }
 };
 
+/// A numeric cell that passed its checks: the value as written (in the column's unit) and in SI.
+struct CheckedNumber {
+  double file_value;
+  double si;
+};
+
 /// A numeric cell converted to SI, or an error naming the column: not a number, out of range, not a
 /// whole number for a count, or too large to convert (1e303 MPa is infinite in Pa).
-std::optional<double> checked_number(RowParser& p, const Column& c, const std::string& cell) {
+std::optional<CheckedNumber> checked_number(RowParser& p, const Column& c, const std::string& cell) {
   const std::string col(c.spec.name);
   const auto v = to_number(cell);
   if (!v) {
@@ -274,7 +280,7 @@ std::optional<double> checked_number(RowParser& p, const Column& c, const std::s
              !std::isfinite(si) || (si == 0.0 && *v != 0.0)) {
     p.error(col, cell, "too large or too small to convert to SI units (allowed: " + c.range.text() + ")");
   } else {
-    return si;
+    return CheckedNumber{*v, si};
   }
   return std::nullopt;
 }
@@ -291,20 +297,20 @@ void check_units_once(const std::map<std::string, int>& seen, const std::string&
 }
 
 /// Plausible limits of every quantity with a field unit (a refusal names the unit the value would be
-/// plausible in), and the echo of each field-unit value converted ("7250 psi = 49.99 MPa").
+/// plausible in), and the echo of each field-unit value converted ("7250 psi = 49.99 MPa"). `accepted`
+/// holds, per column, the value as written of a cell that passed checked_number; a cell that did not has
+/// its error already and is not judged again.
 void unit_checks(RowParser& p, Well& w, const std::vector<const Column*>& header,
-                 const std::vector<std::string>& cells) {
+                 const std::vector<std::optional<double>>& accepted, const std::vector<std::string>& cells) {
   for (std::size_t i = 0; i < header.size(); ++i) {
     bool is_field = false;
     const UnitQuantity* q = unit_quantity_of(header[i]->spec.name, is_field);
-    if (!q || cells[i].empty()) continue;
-    const auto v = to_number(cells[i]);
-    if (!v || !header[i]->range.contains(*v)) continue;  // reported by the cell's own check
-    if (!std::isfinite(*v * header[i]->field_to_si_column * header[i]->to_si)) continue;  // likewise
-    if (const std::string why = plausibility_problem(*q, is_field, *v); !why.empty()) {
+    if (!q || !accepted[i]) continue;
+    const double v = *accepted[i];
+    if (const std::string why = plausibility_problem(*q, is_field, v); !why.empty()) {
       p.error(std::string(header[i]->spec.name), cells[i], why);
     } else if (is_field) {
-      w.unit_echoes.push_back(std::string(q->field_column) + " " + conversion_echo(*q, *v));
+      w.unit_echoes.push_back(std::string(q->field_column) + " " + conversion_echo(*q, v));
     }
   }
 }
@@ -482,6 +488,7 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
     }
     Well w{};
     w.line = line_no;
+    std::vector<std::optional<double>> accepted(header.size());
     for (std::size_t i = 0; i < header.size(); ++i) {
       const Column& c = *header[i];
       const std::string col(c.spec.name);
@@ -513,16 +520,18 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
         case Kind::required_number:
         case Kind::number: {
           const auto v = checked_number(p, c, cell);
-          if (v && c.kind == Kind::required_number) {
-            w.*(c.required) = *v;
-          } else if (v) {
-            w.*(c.optional) = *v;
+          if (!v) break;
+          accepted[i] = v->file_value;
+          if (c.kind == Kind::required_number) {
+            w.*(c.required) = v->si;
+          } else {
+            w.*(c.optional) = v->si;
           }
           break;
         }
       }
     }
-    unit_checks(p, w, header, cells);
+    unit_checks(p, w, header, accepted, cells);
     check_row(p, w);
     if (p.errors.empty()) {
       out.wells.push_back(std::move(w));

@@ -324,6 +324,15 @@ TEST_CASE("a value too large for SI names its column") {
   CHECK(e.message.find("too large") != std::string::npos);
 }
 
+TEST_CASE("a field value that underflows in SI gets the conversion error only, not also a plausibility one") {
+  // 5e-324 psi is 0 in MPa: refused once by the cell's own check, and the plausibility pass reuses that
+  // verdict instead of judging the value again.
+  const auto e =
+      only_error("id,type,min_horizontal_stress_psi,modulus_GPa,mesh\nA,channel,5e-324,34,30/50\n");
+  CHECK(e.column == "min_horizontal_stress_psi");
+  CHECK(e.message.find("too large or too small") != std::string::npos);
+}
+
 TEST_CASE("doubled signs, fractional counts and duplicate ids are refused") {
   const auto sign = only_error(header + ",poisson_ratio\nA,channel,50,34,30/50,+-0.2\n");
   CHECK(sign.column == "poisson_ratio");
