@@ -17,7 +17,7 @@ add_library(dem_engine STATIC
 target_sources(dem_engine PRIVATE specimen.cpp specimen_pack.cpp)
 target_sources(dem_engine PRIVATE measure.cpp)
 target_sources(dem_engine PRIVATE scenario_channel_cell.cpp channel_cell_build.cpp channel_cell_measure.cpp)
-target_sources(dem_engine PRIVATE channel_cell_config.cpp)
+target_sources(dem_engine PRIVATE channel_cell_config.cpp config_keys.cpp scenario_config.cpp)
 target_sources(dem_engine PRIVATE scenario_triaxial.cpp)
 target_sources(dem_engine PRIVATE scenario_pillar.cpp)
 target_sources(dem_engine PRIVATE resource_estimate.cpp)

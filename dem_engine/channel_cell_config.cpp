@@ -2,7 +2,6 @@
 #include "dem_engine/channel_cell_config.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -52,8 +51,6 @@ Setter to_config(std::optional<double> Config::*field, double scale) {
 Setter to_config(std::string Config::*field) {
   return [field](Config& c, const CellValue& v) { c.*field = std::get<std::string>(v); };
 }
-
-[[noreturn]] void fail(std::string_view name, const CellValue& v, const std::string& problem);
 
 /// A field of the half-space rock (spec.half_space), a number or a whole number.
 template <class T>
@@ -111,7 +108,7 @@ Setter cell_layout() {
 Setter face_grid() {
   return [](Config& c, const CellValue& v) {
     const double n = std::get<double>(v);
-    if (std::fmod(n, 2.0) != 0.0) fail("rock.face_grid", v, "must be an even whole number");
+    if (std::fmod(n, 2.0) != 0.0) fail_key("rock.face_grid", v, "must be an even whole number");
     c.spec.half_space.grid = static_cast<std::size_t>(n);
   };
 }
@@ -168,76 +165,7 @@ const std::vector<CellKey>& table() {
 }
 // clang-format on
 
-std::string number_text(double v) {
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : std::string("?");
-}
-
-std::string_view kind_text(CellKeyKind k) {
-  switch (k) {
-    case CellKeyKind::number:
-      return "a number";
-    case CellKeyKind::whole:
-      return "a whole number";
-    case CellKeyKind::flag:
-      return "true or false";
-    case CellKeyKind::text:
-      return "a string";
-    case CellKeyKind::numbers:
-      return "a list of numbers";
-  }
-  return "?";
-}
-
-bool kind_matches(CellKeyKind k, const CellValue& v) {
-  switch (k) {
-    case CellKeyKind::number:
-    case CellKeyKind::whole:
-      return std::holds_alternative<double>(v);
-    case CellKeyKind::flag:
-      return std::holds_alternative<bool>(v);
-    case CellKeyKind::text:
-      return std::holds_alternative<std::string>(v);
-    case CellKeyKind::numbers:
-      return std::holds_alternative<std::vector<double>>(v);
-  }
-  return false;
-}
-
-[[noreturn]] void fail(std::string_view name, const CellValue& v, const std::string& problem) {
-  throw std::invalid_argument(std::string(name) + " = " + cell_value_text(v) + " " + problem);
-}
-
-void check_range(const CellKey& k, const CellValue& v) {
-  std::vector<double> values;
-  if (const auto* x = std::get_if<double>(&v)) values.push_back(*x);
-  if (const auto* xs = std::get_if<std::vector<double>>(&v)) values = *xs;
-  if (k.kind == CellKeyKind::numbers && values.empty()) fail(k.name, v, "must not be empty");
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const double x = values[i];
-    std::string where = values.size() > 1 || k.kind == CellKeyKind::numbers
-                            ? " (entry " + std::to_string(i + 1) + ")"
-                            : std::string();
-    if (!std::isfinite(x) || !k.range.contains(x)) {
-      fail(k.name, v,
-           "is outside the allowed range " + k.range.text() + (k.unit.empty() ? "" : " ") +
-               std::string(k.unit) + where);
-    }
-    if (k.kind == CellKeyKind::whole && x != std::round(x)) fail(k.name, v, "must be a whole number");
-    if (k.kind == CellKeyKind::numbers && i > 0 && !(x > values[i - 1])) {
-      fail(k.name, v, "must be strictly increasing" + where);
-    }
-  }
-}
-
 }  // namespace
-
-std::string CellKeyRange::text() const {
-  std::string out(lo_open ? "(" : "[");
-  out.append(number_text(lo)).append(", ").append(number_text(hi)).append("]");
-  return out;
-}
 
 const std::vector<CellKey>& channel_cell_keys() { return table(); }
 
@@ -270,8 +198,7 @@ void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, co
     throw std::invalid_argument(std::string(name) + " is set by " + std::string(k->campaign_source) +
                                 " in a campaign, not by a resolution key");
   }
-  if (!kind_matches(k->kind, value)) fail(name, value, "must be " + std::string(kind_text(k->kind)));
-  check_range(*k, value);
+  check_key_value(name, k->kind, k->range, k->unit, value);
   k->set(config, value);
   config.given.emplace_back(k->name);
 }
@@ -338,15 +265,6 @@ ChannelCellSpec finish_channel_cell(const ChannelCellConfig& config) {
   if (config.rock_contact_modulus) s.rock_contact_modulus = *config.rock_contact_modulus;
   if (e) s.rock_contact_modulus = *config.rock_modulus / *config.rock_E_per_Ec;
   return s;
-}
-
-std::string cell_value_text(const CellValue& value) {
-  if (const auto* x = std::get_if<double>(&value)) return number_text(*x);
-  if (const auto* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
-  if (const auto* s = std::get_if<std::string>(&value)) return "\"" + *s + "\"";
-  std::string out = "[";
-  for (double x : std::get<std::vector<double>>(value)) out += (out.size() > 1 ? ", " : "") + number_text(x);
-  return out + "]";
 }
 
 }  // namespace chanfrac::dem

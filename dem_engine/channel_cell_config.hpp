@@ -18,12 +18,13 @@
 #include <variant>
 #include <vector>
 
+#include "dem_engine/config_keys.hpp"
 #include "dem_engine/scenario_channel_cell.hpp"
 
 namespace chanfrac::dem {
 
-/// A config value as read: a number, a true/false flag, a text or a list of numbers.
-using CellValue = std::variant<double, bool, std::string, std::vector<double>>;
+/// A config value as read (config_keys.hpp).
+using CellValue = ConfigValue;
 
 /// What a config sets: the spec itself plus inputs resolved after every key is read.
 struct ChannelCellConfig {
@@ -37,7 +38,7 @@ struct ChannelCellConfig {
   std::vector<std::string> given;  ///< names of the keys set, in order (cross-key rules)
 };
 
-enum class CellKeyKind { number, whole, flag, text, numbers };
+using CellKeyKind = KeyKind;
 
 /// Which reader may set a key: any, or only `dem cell` (a campaign sets it from its plan's axes, seeds
 /// or material file; CellKey::campaign_source says which).
@@ -51,13 +52,7 @@ enum class CellReader { dem_cell, campaign };
 enum class CellKeyRock { any, bonded_plates };
 
 /// Allowed range of a number (each entry of a list): [lo, hi], or (lo, hi] when lo_open.
-struct CellKeyRange {
-  double lo = 0.0;
-  double hi = 0.0;
-  bool lo_open = false;
-  [[nodiscard]] bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
-  [[nodiscard]] std::string text() const;  ///< "(0, 100]" or "[2, 100]"
-};
+using CellKeyRange = KeyRange;
 
 struct CellKey {
   std::string_view name;  ///< "section.key" with the unit in the key ("rock.radius_mm")
@@ -104,6 +99,6 @@ void check_channel_cell_keys(const ChannelCellConfig& config);
 ChannelCellSpec finish_channel_cell(const ChannelCellConfig& config);
 
 /// A value as text for messages and the spec hash ("0.5", "true", "\"half-space\"", "[5, 10]").
-std::string cell_value_text(const CellValue& value);
+inline std::string cell_value_text(const CellValue& value) { return config_value_text(value); }
 
 }  // namespace chanfrac::dem

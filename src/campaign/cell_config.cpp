@@ -1,5 +1,5 @@
-// The channel-cell config file and the TOML flattening shared with the plan reader (cell_config.hpp,
-// cell_toml.hpp).
+// The DEM config files (channel cell, triaxial, pillar) and the TOML flattening shared with the plan
+// reader (cell_config.hpp, cell_toml.hpp).
 #include "campaign/cell_config.hpp"
 
 #include <fmt/format.h>
@@ -56,6 +56,42 @@ dem::CellValue value_of(const toml::node& n, const std::string& source, const st
   fail_at(source, n, name + " must be a number, true/false, a string or a list of numbers");
 }
 
+/// The file's text: TOML syntax errors as "<source>:<line>: ...".
+toml::table parse_toml(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(fmt::format("{}:{}: {}", source, e.source().begin.line, e.description()));
+  }
+}
+
+/// Every flattened entry of `root` handed to `apply(config, name, value)`; its error gets file and line.
+template <class Config, class Apply>
+void apply_entries(const toml::table& root, const std::string& source, Config& config, Apply&& apply) {
+  for (const CellEntry& e : flatten_cell_toml(root, source)) {
+    try {
+      apply(config, e.name, e.value);
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(fmt::format("{}:{}: {}", source, e.line, err.what()));
+    }
+  }
+}
+
+/// A material file named in a config, relative to the config file's folder.
+std::string material_path(const std::string& source, const std::string& materials) {
+  std::filesystem::path mat = materials;
+  if (mat.is_relative()) mat = std::filesystem::path(source).parent_path() / mat;
+  return mat.string();
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::invalid_argument(fmt::format("cannot read config file {}", file.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace
 
 std::vector<CellEntry> flatten_cell_toml(const toml::table& t, const std::string& source,
@@ -77,27 +113,17 @@ std::vector<CellEntry> flatten_cell_toml(const toml::table& t, const std::string
 }
 
 dem::ChannelCellSpec parse_cell_config(std::string_view text, const std::string& source) {
-  toml::table root;
-  try {
-    root = toml::parse(text, std::string_view(source));
-  } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(fmt::format("{}:{}: {}", source, e.source().begin.line, e.description()));
-  }
+  const toml::table root = parse_toml(text, source);
   dem::ChannelCellConfig config;
-  for (const CellEntry& e : flatten_cell_toml(root, source)) {
-    try {
-      dem::apply_channel_cell_key(config, e.name, e.value, dem::CellReader::dem_cell);
-    } catch (const std::invalid_argument& err) {
-      throw std::invalid_argument(fmt::format("{}:{}: {}", source, e.line, err.what()));
-    }
-  }
+  apply_entries(root, source, config,
+                [](dem::ChannelCellConfig& c, const std::string& name, const dem::CellValue& v) {
+                  dem::apply_channel_cell_key(c, name, v, dem::CellReader::dem_cell);
+                });
   if (config.spec.stages.empty()) {
     throw std::invalid_argument(fmt::format("{}: required key loading.stress_MPa is missing", source));
   }
-  std::filesystem::path mat = config.materials;
-  if (mat.is_relative()) mat = std::filesystem::path(source).parent_path() / mat;
   try {
-    const auto set = dem::load_materials(mat.string());
+    const auto set = dem::load_materials(material_path(source, config.materials));
     config.spec.rock = dem::find_material(set, config.rock_material);
     config.spec.proppant = dem::find_material(set, config.proppant_material);
     return dem::finish_channel_cell(config);
@@ -107,11 +133,29 @@ dem::ChannelCellSpec parse_cell_config(std::string_view text, const std::string&
 }
 
 dem::ChannelCellSpec load_cell_config(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::invalid_argument(fmt::format("cannot read config file {}", file.string()));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_cell_config(text.str(), file.string());
+  return parse_cell_config(read_text(file), file.string());
+}
+
+dem::TriaxialConfig parse_triaxial_config(std::string_view text, const std::string& source) {
+  dem::TriaxialConfig config;
+  apply_entries(parse_toml(text, source), source, config, dem::apply_triaxial_key);
+  config.materials = material_path(source, config.materials);
+  return config;
+}
+
+dem::TriaxialConfig load_triaxial_config(const std::filesystem::path& file) {
+  return parse_triaxial_config(read_text(file), file.string());
+}
+
+dem::PillarConfig parse_pillar_config(std::string_view text, const std::string& source) {
+  dem::PillarConfig config;
+  apply_entries(parse_toml(text, source), source, config, dem::apply_pillar_key);
+  config.materials = material_path(source, config.materials);
+  return config;
+}
+
+dem::PillarConfig load_pillar_config(const std::filesystem::path& file) {
+  return parse_pillar_config(read_text(file), file.string());
 }
 
 }  // namespace chanfrac::campaign

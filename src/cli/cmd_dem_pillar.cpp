@@ -4,7 +4,6 @@
 // Config keys: data/dem/pillar-ci.toml documents them.
 #include <fmt/core.h>
 #include <fmt/os.h>
-#include <toml++/toml.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -18,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "campaign/cell_config.hpp"
 #include "commands.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_pillar.hpp"
@@ -25,7 +25,6 @@
 #include "dem_output.hpp"
 #include "json/document.hpp"
 #include "model/mesh.hpp"
-#include "toml_reader.hpp"
 
 namespace chanfrac::cli {
 namespace {
@@ -42,43 +41,20 @@ struct PillarOptions {
   bool vtk = false;
 };
 
+/// The config's spec with the command line's overrides (--mesh, --grain-size, --concentration,
+/// --rate-factor, --threads): radii from the mesh catalogue under the grain-size reading, then explicit
+/// proppant radii over them.
 dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
-  toml::table root;
+  dem::PillarConfig config;
   try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
+    config = campaign::load_pillar_config(path);
+  } catch (const std::invalid_argument& e) {
+    throw UserError{e.what()};
   }
-  const TomlReader r(root, path);
-  r.only_keys(root, "",
-              {"seed", "threads", "materials", "proppant_material", "pillar", "proppant", "loading", "pack"});
-  dem::PillarSpec s;
-  const toml::table* top = &root;
-  if (const auto v = r.whole_number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
-  if (const auto v = r.whole_number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
-  const auto set = dem::load_materials(r.material_file());
-  s.proppant = dem::find_material(set, r.string(top, "proppant_material").value_or("proppant"));
-
-  const toml::table* pil = r.section("pillar");
-  if (pil != nullptr) r.only_keys(*pil, "pillar.", {"radius_mm", "height_mm"});
-  if (const auto v = r.number(pil, "pillar.", "radius_mm", 1e-3, 1e3)) s.pillar_radius = *v * 1e-3;
-  if (const auto v = r.number(pil, "pillar.", "height_mm", 1e-3, 1e3)) s.pillar_height = *v * 1e-3;
-
-  const toml::table* prop = r.section("proppant");
-  if (prop != nullptr) {
-    r.only_keys(
-        *prop, "proppant.",
-        {"mesh", "grain_size", "radius_min_mm", "radius_max_mm", "concentration_kg_m2", "bond_gap_ratio"});
-  }
-  std::string mesh = o.mesh;
-  if (mesh.empty() && prop != nullptr) {
-    if (const toml::node* n = prop->get("mesh")) {
-      if (!n->is_string()) r.fail(*n, "proppant.mesh", "must be a string (40/70, 30/50 or 20/40)");
-      mesh = *n->value<std::string>();
-    }
-  }
-  std::string grain = o.grain_size;
-  if (grain.empty() && prop != nullptr) grain = r.string(prop, "proppant.grain_size").value_or("");
+  dem::PillarSpec s = config.spec;
+  s.proppant = dem::find_material(dem::load_materials(config.materials), config.proppant_material);
+  const std::string mesh = o.mesh.empty() ? config.mesh : o.mesh;
+  const std::string grain = o.grain_size.empty() ? config.grain_size : o.grain_size;
   if (!mesh.empty()) {  // DEM grain sizes from the catalogue under the reading (model/mesh.hpp)
     // Each message names the key (or option) that carried the bad value.
     const auto named = [&path](const std::string& key, const auto& f) {
@@ -95,45 +71,10 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
     s.r_min = 0.5 * d.d_min_m;
     s.r_max = 0.5 * d.d_max_m;
   }
-  if (const auto v = r.number(prop, "proppant.", "radius_min_mm", 1e-4, 100.0)) s.r_min = *v * 1e-3;
-  if (const auto v = r.number(prop, "proppant.", "radius_max_mm", 1e-4, 100.0)) s.r_max = *v * 1e-3;
-  if (const auto v = r.number(prop, "proppant.", "concentration_kg_m2", 1e-3, 1e3)) s.concentration = *v;
+  if (config.r_min) s.r_min = *config.r_min;
+  if (config.r_max) s.r_max = *config.r_max;
   if (o.concentration > 0.0) s.concentration = o.concentration;
-  if (const auto v = r.number(prop, "proppant.", "bond_gap_ratio", 0.0, 1.0)) s.bond_gap_ratio = *v;
-
-  const toml::table* load = r.section("loading");
-  if (load != nullptr) {
-    r.only_keys(*load, "loading.",
-                {"max_stress_MPa", "max_strain", "strain_rate_per_s", "platen_friction", "sample_interval",
-                 "damping", "timestep_safety", "porosity_every_MPa"});
-  }
-  if (const auto v = r.number(load, "loading.", "max_stress_MPa", 1e-3, 1e4)) s.max_stress = *v * 1e6;
-  if (const auto v = r.number(load, "loading.", "max_strain", 1e-4, 0.94)) s.max_strain = *v;
-  if (const auto v = r.number(load, "loading.", "strain_rate_per_s", 1e-6, 1e6)) s.strain_rate = *v;
-  if (const auto v = r.number(load, "loading.", "platen_friction", 0.0, 10.0)) s.platen_friction = *v;
-  if (const auto v = r.whole_number(load, "loading.", "sample_interval", 1.0, 1e9)) {
-    s.sample_interval = static_cast<std::size_t>(*v);
-  }
-  if (const auto v = r.number(load, "loading.", "damping", 0.0, 0.99)) s.damping = *v;
-  if (const auto v = r.number(load, "loading.", "timestep_safety", 1e-3, 1.0)) s.timestep_safety = *v;
-  double every = 5.0;
-  if (const auto v = r.number(load, "loading.", "porosity_every_MPa", 1e-3, 1e4)) every = *v;
-  s.porosity_stresses.clear();
-  for (int k = 1; k * every <= s.max_stress * 1e-6 * (1.0 + 1e-12); ++k)
-    s.porosity_stresses.push_back(k * every * 1e6);
-
-  const toml::table* pack = r.section("pack");
-  if (pack != nullptr)
-    r.only_keys(*pack, "pack.", {"growth_stages", "relax_ratio", "max_steps_per_stage", "max_final_steps"});
-  if (const auto v = r.whole_number(pack, "pack.", "growth_stages", 1.0, 1e4))
-    s.pack_growth_stages = static_cast<int>(*v);
-  if (const auto v = r.number(pack, "pack.", "relax_ratio", 1e-12, 1.0)) s.pack_relax_ratio = *v;
-  if (const auto v = r.whole_number(pack, "pack.", "max_steps_per_stage", 1.0, 1e12)) {
-    s.pack_max_steps_per_stage = static_cast<std::size_t>(*v);
-  }
-  if (const auto v = r.whole_number(pack, "pack.", "max_final_steps", 1.0, 1e12)) {
-    s.pack_max_final_steps = static_cast<std::size_t>(*v);
-  }
+  s.porosity_stresses = dem::porosity_milestones(config.porosity_every_MPa, s.max_stress);
   s.strain_rate *= o.rate_factor;
   if (o.threads >= 0) s.threads = o.threads;
   try {

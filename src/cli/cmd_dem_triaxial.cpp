@@ -4,7 +4,6 @@
 // Config keys: data/dem/triaxial-ci.toml documents them.
 #include <fmt/core.h>
 #include <fmt/os.h>
-#include <toml++/toml.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -20,17 +19,15 @@
 #include <string_view>
 #include <vector>
 
+#include "campaign/cell_config.hpp"
 #include "commands.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_triaxial.hpp"
 #include "dem_output.hpp"
 #include "json/document.hpp"
-#include "toml_reader.hpp"
 
 namespace chanfrac::cli {
 namespace {
-
-// Typed, range-checked reads: TomlReader (toml_reader.hpp), ranges [lo, hi].
 
 struct LoadedTriaxial {
   dem::TriaxialSpec spec;
@@ -40,67 +37,20 @@ struct LoadedTriaxial {
 };
 
 LoadedTriaxial read_triaxial_config(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw UserError{fmt::format("{}:{}: {}", path, e.source().begin.line, e.description())};
-  }
-  const TomlReader c(root, path);
-  c.only_keys(root, "",
-              {"seed", "threads", "materials", "rock_material", "sample", "rock", "loading", "fit"});
   LoadedTriaxial out;
-  dem::TriaxialSpec& s = out.spec;
-  const toml::table* top = &root;
-  if (const auto v = c.whole_number(top, "", "seed", 0.0, 1.8e19)) s.seed = static_cast<std::uint64_t>(*v);
-  if (const auto v = c.whole_number(top, "", "threads", 0.0, 256.0)) s.threads = static_cast<int>(*v);
-  out.material_path = c.material_file();
-  out.materials = dem::load_materials(out.material_path);
-  out.rock_name = c.string(top, "rock_material").value_or("rock");
-  s.rock = dem::find_material(out.materials, out.rock_name);
-
-  const toml::table* sample = c.section("sample");
-  if (sample != nullptr) {
-    c.only_keys(*sample, "sample.", {"radius_mm", "diameter_mm", "height_mm", "radius_jitter"});
-  }
-  if (const auto v = c.number(sample, "sample.", "radius_mm", 1e-3, 100.0)) s.particle_radius = *v * 1e-3;
-  if (const auto v = c.number(sample, "sample.", "diameter_mm", 1e-3, 1e4)) s.diameter = *v * 1e-3;
-  if (const auto v = c.number(sample, "sample.", "height_mm", 1e-3, 1e4)) s.height = *v * 1e-3;
-  if (const auto v = c.number(sample, "sample.", "radius_jitter", 0.0, 0.49)) s.radius_jitter = *v;
-
-  const toml::table* rock = c.section("rock");
-  if (rock != nullptr) c.only_keys(*rock, "rock.", {"contact_modulus_GPa"});
-  if (const auto v = c.number(rock, "rock.", "contact_modulus_GPa", 1e-6, 1e4)) s.contact_modulus = *v * 1e9;
-
-  const toml::table* load = c.section("loading");
-  if (load != nullptr) {
-    c.only_keys(
-        *load, "loading.",
-        {"confining_MPa", "strain_rate_per_s", "max_strain", "stop_fraction", "platen_friction",
-         "lateral_walls", "sample_interval", "max_consolidation_steps", "damping", "timestep_safety"});
-  }
-  if (const auto v = c.number(load, "loading.", "confining_MPa", 0.0, 1e4)) s.confining_stress = *v * 1e6;
-  if (const auto v = c.number(load, "loading.", "strain_rate_per_s", 1e-9, 1e6)) s.strain_rate = *v;
-  if (const auto v = c.number(load, "loading.", "max_strain", 1e-6, 0.49)) s.max_strain = *v;
-  if (const auto v = c.number(load, "loading.", "stop_fraction", 0.01, 0.99)) s.stop_fraction = *v;
-  if (const auto v = c.number(load, "loading.", "platen_friction", 0.0, 10.0)) s.platen_friction = *v;
-  if (const auto v = c.whole_number(load, "loading.", "lateral_walls", 8.0, 360.0))
-    s.lateral_walls = static_cast<int>(*v);
-  if (const auto v = c.whole_number(load, "loading.", "sample_interval", 1.0, 1e9)) {
-    s.sample_interval = static_cast<std::size_t>(*v);
-  }
-  if (const auto v = c.whole_number(load, "loading.", "max_consolidation_steps", 1.0, 1e12)) {
-    s.max_consolidation_steps = static_cast<std::size_t>(*v);
-  }
-  if (const auto v = c.number(load, "loading.", "damping", 0.0, 0.99)) s.damping = *v;
-  if (const auto v = c.number(load, "loading.", "timestep_safety", 1e-3, 1.0)) s.timestep_safety = *v;
-
-  const toml::table* fit = c.section("fit");
-  if (fit != nullptr) c.only_keys(*fit, "fit.", {"window_lo", "window_hi"});
-  if (const auto v = c.number(fit, "fit.", "window_lo", 0.0, 1.0)) s.e_window_lo = *v;
-  if (const auto v = c.number(fit, "fit.", "window_hi", 0.0, 1.0)) s.e_window_hi = *v;
+  dem::TriaxialConfig config;
   try {
-    dem::validate(s);
+    config = campaign::load_triaxial_config(path);
+  } catch (const std::invalid_argument& e) {
+    throw UserError{e.what()};
+  }
+  out.spec = config.spec;
+  out.material_path = config.materials;
+  out.materials = dem::load_materials(out.material_path);
+  out.rock_name = config.rock_material;
+  out.spec.rock = dem::find_material(out.materials, out.rock_name);
+  try {
+    dem::validate(out.spec);
   } catch (const std::invalid_argument& e) {
     throw UserError{fmt::format("{}: {}", path, e.what())};
   }

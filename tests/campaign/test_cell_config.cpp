@@ -114,3 +114,48 @@ TEST_CASE("the default plan under the one naming finds all 648 stored points (sp
   CHECK(points == 648);
   CHECK(found == 648);
 }
+
+TEST_CASE("every shipped triaxial and pillar config reads through its key table") {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dem_dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".toml") continue;
+    if (name.starts_with("triaxial")) {
+      const dem::TriaxialConfig c = campaign::load_triaxial_config(e.path());
+      CHECK_MESSAGE(fs::exists(c.materials), name);  // resolved against the config's folder
+      ++n;
+    } else if (name.starts_with("pillar")) {
+      const dem::PillarConfig c = campaign::load_pillar_config(e.path());
+      CHECK_MESSAGE(fs::exists(c.materials), name);
+      ++n;
+    }
+  }
+  CHECK(n >= 3);
+}
+
+TEST_CASE("triaxial and pillar config errors name the file, the line, the key, the value and the range") {
+  const auto error = [](auto&& parse, const std::string& text) {
+    try {
+      (void)parse(text, dem_dir + "t.toml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const auto tri = [](std::string_view t, const std::string& s) {
+    return campaign::parse_triaxial_config(t, s);
+  };
+  const auto pil = [](std::string_view t, const std::string& s) {
+    return campaign::parse_pillar_config(t, s);
+  };
+  CHECK(error(tri, "seed = 1\n[sample]\nradius_mm = 500\n") ==
+        dem_dir + "t.toml:3: sample.radius_mm = 500 is outside the allowed range [0.001, 100] mm");
+  CHECK(error(pil, "[pillar]\nradius_mm = 2\n[loading]\nsample_interval = 2.5\n") ==
+        dem_dir + "t.toml:4: loading.sample_interval = 2.5 must be a whole number");
+  CHECK(
+      error(pil, "[pillar]\nradius = 2\n").rfind(dem_dir + "t.toml:2: pillar.radius is not a known key", 0) ==
+      0);
+  CHECK(error(tri, "[sample\n").rfind(dem_dir + "t.toml:1: ", 0) == 0);  // TOML syntax, with its line
+  const dem::PillarConfig c = campaign::parse_pillar_config("materials = \"m.mat\"\n", dem_dir + "t.toml");
+  CHECK(fs::path(c.materials) == fs::path(dem_dir) / "m.mat");
+}
