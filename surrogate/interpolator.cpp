@@ -149,19 +149,117 @@ double Surrogate::d_ave_m(const Query& q) const {
   return std::get<double>(q.mesh);
 }
 
-Value Surrogate::evaluate(Field f, const Query& q, bool allow_extrapolation) const {
-  const Axes& ax = table_.axes;
+namespace {
+
+/// The grid an evaluation runs on: the main table or its conventional reference.
+struct Grid {
+  const Axes& axes;
+  const std::vector<unsigned char>& valid;
+  const std::vector<unsigned char>& closed;  ///< may be empty (nothing closed)
+  const std::vector<double>& mesh_d_ave;
+  bool is_closed(std::size_t flat) const { return !closed.empty() && closed[flat] != 0; }
+};
+
+using Stencil = std::array<AxisStencil, n_axes>;
+
+/// Per axis the node indices of the query's cell: [lo, hi] (lo = hi when the query sits on a node).
+std::array<std::array<std::size_t, 2>, n_axes> cell_of(const Stencil& st) {
+  std::array<std::array<std::size_t, 2>, n_axes> c{};
+  for (std::size_t a = 0; a < n_axes; ++a) {
+    const std::size_t lo = st[a].first + (st[a].count == 1 ? 0 : st[a].interval);
+    c[a] = {lo, st[a].count == 1 ? lo : lo + 1};
+  }
+  return c;
+}
+
+/// Calls fn(flat, idx) for every node of the stencil in row-major order.
+template <class Fn>
+void for_stencil(const Axes& ax, const Stencil& st, Fn&& fn) {
+  std::array<std::size_t, n_axes> i{};
+  for (std::size_t a0 = 0; a0 < st[0].count; ++a0)
+    for (std::size_t a1 = 0; a1 < st[1].count; ++a1)
+      for (std::size_t a2 = 0; a2 < st[2].count; ++a2)
+        for (std::size_t a3 = 0; a3 < st[3].count; ++a3)
+          for (std::size_t a4 = 0; a4 < st[4].count; ++a4) {
+            i = {st[0].first + a0, st[1].first + a1, st[2].first + a2, st[3].first + a3, st[4].first + a4};
+            fn(ax.index(i[0], i[1], i[2], i[3], i[4]), i);
+          }
+}
+
+bool cell_has_closed(const Grid& g, const Stencil& st) {
+  const auto c = cell_of(st);
+  bool closed = false;
+  for_stencil(g.axes, st, [&](std::size_t flat, const std::array<std::size_t, n_axes>& i) {
+    for (std::size_t a = 0; a < n_axes; ++a)
+      if (i[a] < c[a][0] || i[a] > c[a][1]) return;
+    closed = closed || g.is_closed(flat);
+  });
+  return closed;
+}
+
+/// Shorten the windows so no closed node outside an all-open cell is read (docs/formats.md "Node
+/// states"): a closed neighbour's axis loses that end of its window (Steffen's end-secant rule there).
+void drop_closed_neighbours(const Grid& g, Stencil& st) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    const auto c = cell_of(st);
+    std::array<std::size_t, n_axes> hit{};
+    bool found = false;
+    for_stencil(g.axes, st, [&](std::size_t flat, const std::array<std::size_t, n_axes>& i) {
+      if (!found && g.is_closed(flat)) {
+        hit = i;
+        found = true;
+      }
+    });
+    if (!found) return;
+    for (std::size_t a = 0; a < n_axes && !changed; ++a) {
+      if (hit[a] < c[a][0]) {  // the window's first node
+        ++st[a].first;
+        --st[a].count;
+        --st[a].interval;
+        changed = true;
+      } else if (hit[a] > c[a][1]) {  // the window's last node
+        --st[a].count;
+        changed = true;
+      }
+    }
+  }
+}
+
+[[noreturn]] void hole(const Axes& ax, const std::array<std::size_t, n_axes>& i) {
+  throw OutOfTable("the interpolation stencil needs table node (mesh " + ax.mesh[i[0]].label + ", c " +
+                   shown(1, ax.concentration_kg_m2[i[1]]) + ", E " + shown(2, ax.modulus_Pa[i[2]]) +
+                   ", tau " + shown(3, ax.tau[i[3]]) + ", stress " + shown(4, ax.stress_Pa[i[4]]) +
+                   "), which holds no valid DEM result");
+}
+
+/// Steffen reduction of the gathered node values, axis by axis from σ outwards.
+double reduce(const Grid& g, const Stencil& st, std::array<double, max_stencil>& buf, std::size_t k) {
+  const std::array<const std::vector<double>*, n_axes> coords{
+      &g.mesh_d_ave, &g.axes.concentration_kg_m2, &g.axes.modulus_Pa, &g.axes.tau, &g.axes.stress_Pa};
+  std::size_t outer = k;
+  for (std::size_t axis = n_axes; axis-- > 0;) {
+    const AxisStencil& s = st[axis];
+    if (s.count == 1) continue;
+    outer /= s.count;
+    const double* x = coords[axis]->data() + s.first;
+    for (std::size_t o = 0; o < outer; ++o)
+      buf[o] = eval_window(x, &buf[o * s.count], s.count, s.interval, s.x);
+  }
+  return buf[0];
+}
+
+/// Where the query lies on every axis (clamped and noted, or OutOfTable).
+Stencil place_query(const Grid& g, const Query& q, bool allow_extrapolation, Value& out) {
+  const Axes& ax = g.axes;
   if (q.modulus_Pa.has_value() == q.lambda.has_value()) {
     throw std::invalid_argument("surrogate query: give exactly one of modulus_Pa and lambda (E/sigma)");
   }
-  Value out{.value = 0.0, .extrapolated = false, .note = {}};
-
-  std::array<AxisStencil, n_axes> st;
+  Stencil st;
   // Mesh: a label is a node; a number is a d_ave to interpolate at.
   if (const auto* label = std::get_if<std::string>(&q.mesh)) {
     const auto it =
         std::find_if(ax.mesh.begin(), ax.mesh.end(), [&](const Mesh& m) { return m.label == *label; });
-    if (it == ax.mesh.end()) (void)d_ave_m(q);  // throws OutOfTable listing the meshes
     st[0] = AxisStencil{
         .first = static_cast<std::size_t>(it - ax.mesh.begin()), .count = 1, .interval = 0, .x = 0};
   } else {
@@ -170,7 +268,7 @@ Value Surrogate::evaluate(Field f, const Query& q, bool allow_extrapolation) con
       throw std::invalid_argument("surrogate query: mesh d_ave must be a positive length in m, got " +
                                   num(d));
     }
-    st[0] = place(0, mesh_d_ave_, d, allow_extrapolation, "mesh d_ave", out);
+    st[0] = place(0, g.mesh_d_ave, d, allow_extrapolation, "mesh d_ave", out);
   }
   const auto finite = [](double v, const char* name) {
     if (!std::isfinite(v))
@@ -191,46 +289,81 @@ Value Surrogate::evaluate(Field f, const Query& q, bool allow_extrapolation) con
     st[2] =
         place(2, ax.modulus_Pa, *q.lambda * q.stress_Pa, allow_extrapolation, "modulus E", out, *q.lambda);
   }
+  return st;
+}
 
-  // Gather the stencil's node values (row-major over the five windows), checking the mask.
-  const std::vector<double>& data = table_.values[static_cast<std::size_t>(f)];
+/// A field on a grid (docs/formats.md "Node states"): NaN with closed_cell set when the cell has a closed
+/// corner, else Steffen over the stencil without closed neighbours; OutOfTable at a hole.
+Value field_on(const Grid& g, const std::vector<double>& data, const Query& q, bool allow_extrapolation) {
+  Value out{.value = 0.0, .extrapolated = false, .note = {}};
+  Stencil st = place_query(g, q, allow_extrapolation, out);
+  if (cell_has_closed(g, st)) {
+    out.closed_cell = true;
+    out.value = std::numeric_limits<double>::quiet_NaN();
+    return out;
+  }
+  drop_closed_neighbours(g, st);
   std::array<double, max_stencil> buf;
   std::size_t k = 0;
-  for (std::size_t a0 = 0; a0 < st[0].count; ++a0)
-    for (std::size_t a1 = 0; a1 < st[1].count; ++a1)
-      for (std::size_t a2 = 0; a2 < st[2].count; ++a2)
-        for (std::size_t a3 = 0; a3 < st[3].count; ++a3) {
-          const std::size_t base =
-              ax.index(st[0].first + a0, st[1].first + a1, st[2].first + a2, st[3].first + a3, 0);
-          for (std::size_t a4 = 0; a4 < st[4].count; ++a4) {
-            const std::size_t node = base + st[4].first + a4;
-            if (!table_.valid[node]) {
-              const std::size_t im = st[0].first + a0, ic = st[1].first + a1, ie = st[2].first + a2,
-                                it = st[3].first + a3, is = st[4].first + a4;
-              throw OutOfTable("the interpolation stencil needs table node (mesh " + ax.mesh[im].label +
-                               ", c " + shown(1, ax.concentration_kg_m2[ic]) + ", E " +
-                               shown(2, ax.modulus_Pa[ie]) + ", tau " + shown(3, ax.tau[it]) + ", stress " +
-                               shown(4, ax.stress_Pa[is]) + "), which holds no valid DEM result");
-            }
-            buf[k++] = data[node];
-          }
-        }
-
-  // Reduce axis by axis, innermost (σ) first; each step collapses the last window in place.
-  const std::array<const std::vector<double>*, n_axes> coords{&mesh_d_ave_, &ax.concentration_kg_m2,
-                                                              &ax.modulus_Pa, &ax.tau, &ax.stress_Pa};
-  std::size_t outer = k;
-  for (std::size_t axis = n_axes; axis-- > 0;) {
-    const AxisStencil& s = st[axis];
-    if (s.count == 1) continue;
-    outer /= s.count;
-    const double* x = coords[axis]->data() + s.first;
-    for (std::size_t o = 0; o < outer; ++o) {
-      buf[o] = eval_window(x, &buf[o * s.count], s.count, s.interval, s.x);
-    }
-  }
-  out.value = buf[0];
+  for_stencil(g.axes, st, [&](std::size_t flat, const std::array<std::size_t, n_axes>& i) {
+    if (!g.valid[flat]) hole(g.axes, i);
+    buf[k++] = data[flat];
+  });
+  out.value = reduce(g, st, buf, k);
   return out;
+}
+
+/// Node values from `fn` (closed nodes included) interpolated over the full stencil; OutOfTable at a hole.
+Value nodes_on(const Grid& g, const Query& q, const Surrogate::NodeValue& fn, bool allow_extrapolation) {
+  Value out{.value = 0.0, .extrapolated = false, .note = {}};
+  const Stencil st = place_query(g, q, allow_extrapolation, out);
+  out.closed_cell = cell_has_closed(g, st);
+  std::array<double, max_stencil> buf;
+  std::size_t k = 0;
+  for_stencil(g.axes, st, [&](std::size_t flat, const std::array<std::size_t, n_axes>& i) {
+    const bool closed = g.is_closed(flat);
+    if (!g.valid[flat] && !closed) hole(g.axes, i);
+    buf[k++] = fn(NodeRef{.index = i, .flat = flat, .closed = closed});
+  });
+  out.value = reduce(g, st, buf, k);
+  return out;
+}
+
+}  // namespace
+
+Value Surrogate::evaluate(Field f, const Query& q, bool allow_extrapolation) const {
+  check_mesh(q);
+  return field_on(Grid{table_.axes, table_.valid, table_.closed, mesh_d_ave_},
+                  table_.values[static_cast<std::size_t>(f)], q, allow_extrapolation);
+}
+
+Value Surrogate::evaluate_nodes(const Query& q, const NodeValue& value, bool allow_extrapolation) const {
+  check_mesh(q);
+  return nodes_on(Grid{table_.axes, table_.valid, table_.closed, mesh_d_ave_}, q, value, allow_extrapolation);
+}
+
+Value Surrogate::evaluate_conventional(ConventionalField f, const Query& q, bool allow_extrapolation) const {
+  const ConventionalGrid& c = conventional_grid();
+  check_mesh(q);
+  return field_on(Grid{c.axes, c.valid, c.closed, mesh_d_ave_},
+                  f == ConventionalField::porosity ? c.porosity : c.thickness, q, allow_extrapolation);
+}
+
+Value Surrogate::evaluate_conventional_nodes(const Query& q, const NodeValue& value,
+                                             bool allow_extrapolation) const {
+  const ConventionalGrid& c = conventional_grid();
+  check_mesh(q);
+  return nodes_on(Grid{c.axes, c.valid, c.closed, mesh_d_ave_}, q, value, allow_extrapolation);
+}
+
+const ConventionalGrid& Surrogate::conventional_grid() const {
+  if (!table_.conventional)
+    throw OutOfTable("the table holds no conventional reference (schema 3 /conventional)");
+  return *table_.conventional;
+}
+
+void Surrogate::check_mesh(const Query& q) const {
+  if (std::holds_alternative<std::string>(q.mesh)) (void)d_ave_m(q);  // throws OutOfTable listing the meshes
 }
 
 }  // namespace chanfrac::surrogate

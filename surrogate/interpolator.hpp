@@ -14,6 +14,9 @@
 // (1 node when the query is a node, within a relative 1e-12), which equals the full-axis spline.
 // The mesh axis' coordinate is d_ave; a mesh label selects its node exactly. With λ given,
 // E = λ·σ_query. Cost: ~5 µs per evaluate() for a [3, 3, 4, 10, 25] table (test_surrogate_interpolator).
+#include <array>
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -38,7 +41,21 @@ struct Value {
   double value;
   bool extrapolated;  ///< true if any coordinate lay outside its axis (clamped to the edge)
   std::string note;   ///< which axes were outside and by how much; empty otherwise
+  /// The query's cell (per axis the bracketing nodes, or the node it sits on) has a closed corner
+  /// (docs/formats.md "Node states"): a field is then NaN; evaluate_nodes interpolates anyway.
+  bool closed_cell = false;
 };
+
+/// A node handed to Surrogate::evaluate_nodes' callback: its indices [mesh, c, E, τ, σ], flat index and
+/// whether it is closed (else it is valid; a hole in the stencil throws before the callback).
+struct NodeRef {
+  std::array<std::size_t, 5> index;
+  std::size_t flat;
+  bool closed;
+};
+
+/// The conventional reference's stored fields (Table::conventional).
+enum class ConventionalField { porosity, thickness };
 
 class OutOfTable : public std::runtime_error {
  public:
@@ -53,13 +70,29 @@ class Surrogate {
   /// Interpolated field at q (const, no internal state: safe to call from many threads). Outside the table:
   /// throws OutOfTable naming the axis, value and range, unless allow_extrapolation, in which case the
   /// coordinate is clamped to the nearest edge and the Value says so. Throws OutOfTable too if a node the
-  /// stencil needs is invalid (mask).
+  /// stencil needs is a hole (neither valid nor closed). Closed nodes (docs/formats.md "Node states"):
+  /// if the query's cell has a closed corner the value is NaN and Value::closed_cell is set; a closed
+  /// node outside the cell shortens that axis' window so it is not read. Tables without closed nodes
+  /// interpolate exactly as before.
   Value evaluate(Field f, const Query& q, bool allow_extrapolation = false) const;
+
+  /// A value per node, `value(node)` (closed nodes included: the caller gives their value, e.g. K = 0),
+  /// interpolated by the same scheme over the full stencil. OutOfTable at a hole, as evaluate.
+  using NodeValue = std::function<double(const NodeRef&)>;
+  Value evaluate_nodes(const Query& q, const NodeValue& value, bool allow_extrapolation = false) const;
+
+  /// The same two on the conventional reference grid (its own τ axis); OutOfTable if the table has none.
+  bool has_conventional() const { return table_.conventional.has_value(); }
+  Value evaluate_conventional(ConventionalField f, const Query& q, bool allow_extrapolation = false) const;
+  Value evaluate_conventional_nodes(const Query& q, const NodeValue& value,
+                                    bool allow_extrapolation = false) const;
 
   /// d_ave [m] of the query's mesh (label looked up, or the number itself).
   double d_ave_m(const Query& q) const;
 
  private:
+  const ConventionalGrid& conventional_grid() const;
+  void check_mesh(const Query& q) const;
   Table table_;
   std::vector<double> mesh_d_ave_;  ///< d_ave of each mesh, the mesh axis's coordinate
 };

@@ -77,6 +77,57 @@ void check_node_value(const Axes& a, std::size_t k, const std::string& name, dou
 
 }  // namespace
 
+namespace {
+
+void check_size(const char* what, std::size_t have, std::size_t need) {
+  if (have != need) {
+    throw std::invalid_argument(std::string("table ") + what + " has " + std::to_string(have) +
+                                " entries, axes need " + std::to_string(need));
+  }
+}
+
+/// Sizes of the schema-3 parts: the closed mask (empty allowed), per-seed values, conventional grid.
+void check_schema3_sizes(const Table& t) {
+  const std::size_t n = t.axes.size(), ns = t.per_seed.count();
+  if (!t.closed.empty()) check_size("mask 'closed'", t.closed.size(), n);
+  if (ns > 0) {
+    for (std::size_t f = 0; f < field_count; ++f)
+      check_size((std::string("per-seed field ") + field_info[f].name).c_str(), t.per_seed.values[f].size(),
+                 n * ns);
+    check_size("per-seed 'state'", t.per_seed.state.size(), n * ns);
+  }
+  if (!t.conventional) return;
+  const ConventionalGrid& c = *t.conventional;
+  const Axes& a = t.axes;
+  const Axes& ca = c.axes;
+  const bool same = ca.concentration_kg_m2 == a.concentration_kg_m2 && ca.modulus_Pa == a.modulus_Pa &&
+                    ca.stress_Pa == a.stress_Pa && ca.mesh.size() == a.mesh.size();
+  if (!same)
+    throw std::invalid_argument(
+        "table conventional grid: its mesh, c, E and sigma axes differ from the table's");
+  for (std::size_t i = 0; i < a.mesh.size(); ++i) {
+    if (ca.mesh[i].label != a.mesh[i].label)
+      throw std::invalid_argument("table conventional grid: mesh '" + ca.mesh[i].label +
+                                  "' where the table has '" + a.mesh[i].label + "'");
+  }
+  if (ca.tau.empty()) throw std::invalid_argument("table axis conventional tau is empty");
+  check_increasing(ca.tau, "conventional tau");
+  const std::size_t m = ca.size();
+  for (const auto* v : {&c.porosity, &c.thickness, &c.porosity_spread, &c.thickness_spread})
+    check_size("conventional field", v->size(), m);
+  check_size("conventional 'valid'", c.valid.size(), m);
+  check_size("conventional 'closed'", c.closed.size(), m);
+  check_size("conventional 'seeds'", c.seeds.size(), m);
+  check_size("conventional per-seed porosity", c.seed_porosity.size(), m * ns);
+  check_size("conventional per-seed thickness", c.seed_thickness.size(), m * ns);
+  check_size("conventional per-seed state", c.seed_state.size(), m * ns);
+  for (std::size_t k = 0; k < m; ++k) {
+    if (c.valid[k] && c.closed[k]) check_node_value(ca, k, "conventional closed", 1, "not also valid", false);
+  }
+}
+
+}  // namespace
+
 const char* field_allowed(Field f) {
   switch (f) {
     case Field::porosity:
@@ -177,7 +228,12 @@ Table Table::allocate(Axes axes) {
   }
   t.valid.assign(n, 0);
   t.seeds.assign(n, 0);
+  t.closed.assign(n, 0);
   return t;
+}
+
+bool Table::has_closed() const {
+  return std::any_of(closed.begin(), closed.end(), [](unsigned char c) { return c != 0; });
 }
 
 void validate(const Table& t) {
@@ -222,7 +278,9 @@ void validate(const Table& t) {
           " values and " + std::to_string(t.spread[fi].size()) + " spreads, axes need " + std::to_string(n));
     }
   }
+  check_schema3_sizes(t);
   for (std::size_t k = 0; k < n; ++k) {
+    if (t.is_closed(k) && t.valid[k]) check_node_value(a, k, "closed", 1, "not also valid", false);
     if (!t.valid[k]) continue;
     for (std::size_t fi = 0; fi < field_count; ++fi) {
       check_node_value(a, k, field_info[fi].name, t.values[fi][k], "finite", true);
@@ -245,6 +303,16 @@ void validate_response(const Table& t) {
       check_node_value(a, k, std::string(field_info[fi].name) + "_spread", s, "[0, inf)", s >= 0.0);
     }
     if (t.seeds[k] < 1) check_node_value(a, k, "seeds", t.seeds[k], ">= 1", false);
+  }
+  if (!t.conventional) return;
+  const ConventionalGrid& c = *t.conventional;
+  for (std::size_t k = 0; k < c.valid.size(); ++k) {
+    if (!c.valid[k]) continue;
+    const double phi = c.porosity[k], w = c.thickness[k];
+    check_node_value(c.axes, k, "conventional porosity", phi, "(0, 1)", phi > 0.0 && phi < 1.0);
+    check_node_value(c.axes, k, "conventional thickness", w, "(0, inf)", w > 0.0 && std::isfinite(w));
+    for (const double sp : {c.porosity_spread[k], c.thickness_spread[k]})
+      check_node_value(c.axes, k, "conventional spread", sp, "[0, inf)", sp >= 0.0 && std::isfinite(sp));
   }
 }
 

@@ -3,16 +3,19 @@
 // In memory everything is SI; HDF5 I/O is in table_io.hpp (the only place that includes HDF5).
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace chanfrac::surrogate {
 
-/// Schema written by this chanfrac. Version 2 adds a Fletcher-32 checksum to every dataset (checked by
-/// HDF5 on every read) and checksummed metadata; version 1 files (no checksums) are still read, without
-/// the integrity check, and say so (Provenance::checksummed).
-inline constexpr int schema_version = 2;
+/// Schema written by this chanfrac (layout: docs/formats.md "Response table (HDF5): schema 3"). Version 2
+/// adds a Fletcher-32 checksum to every dataset (checked by HDF5 on every read) and checksummed metadata;
+/// version 3 the closed mask, the per-seed values and the conventional reference. Versions 1 (no
+/// checksums, read without the integrity check; Provenance::checksummed) and 2 are still read.
+inline constexpr int schema_version = 3;
 inline constexpr int oldest_schema_version = 1;
 
 /// A proppant size class such as "20/40": diameters in m.
@@ -93,19 +96,56 @@ struct Provenance {
   std::string initial_pillar_height_source{};
 };
 
+/// A seed's state at a node, as stored in /seeds/state (campaign/node_state.hpp is the rule).
+enum class SeedCode : unsigned char { none = 0, open = 1, closed = 2, unsettled = 3 };
+
+/// Per-seed values of a grid (schema 3): seeds[s] is the packing seed of trailing index s; values[f]
+/// and state hold nodes × seeds.size() entries, [node · S + s]; a value is NaN where the seed is not
+/// open at the node. Empty `seeds`: none stored (schemas 1 and 2, hand-built tables).
+struct SeedValues {
+  std::vector<std::uint64_t> seeds;
+  std::array<std::vector<double>, field_count> values;
+  std::vector<unsigned char> state;  ///< SeedCode per node and seed
+  std::size_t count() const { return seeds.size(); }
+};
+
+/// The conventional reference (schema 3, DESIGN.md §10; docs/formats.md): uniform proppant layers on the
+/// main grid's mesh, c, E and σ axes and their own τ axis (axes.tau: the τ whose channel-cell mass
+/// c τ/(1 + τ) each layer holds). Fields as in Table (porosity; channel_aperture is the layer's aperture
+/// w, stored as /conventional/thickness); only porosity and channel_aperture are stored in the file.
+struct ConventionalGrid {
+  Axes axes;
+  std::vector<double> porosity, thickness;  ///< mean over the node's open seeds [-], [m]
+  std::vector<double> porosity_spread, thickness_spread;
+  std::vector<unsigned char> valid, closed;
+  std::vector<int> seeds;  ///< seeds averaged per node
+  /// Per seed, [node · S + s] with S the table's SeedValues::count() (empty when that is 0).
+  std::vector<double> seed_porosity, seed_thickness;
+  std::vector<unsigned char> seed_state;
+};
+
 struct Table {
   Axes axes;
   /// values[f] has axes.size() entries, row-major [mesh, conc, E, τ, σ]; mean over seeds.
   std::array<std::vector<double>, field_count> values;
   /// spread[f]: standard deviation over packing seeds (0 where one seed ran).
   std::array<std::vector<double>, field_count> spread;
-  /// 1 where the node holds a usable DEM result (campaign/assemble.hpp: every seed finished, its stage
-  /// converged and inside the conductivity model's domain, every value finite).
+  /// 1 where the node holds a usable DEM result (campaign/node_state.hpp: an open node, every value
+  /// finite).
   std::vector<unsigned char> valid;
   std::vector<int> seeds;  ///< number of seeds averaged per node
+  /// 1 where the fracture closed (schema 3; campaign/node_state.hpp): valid 0, values NaN, K = 0. Empty
+  /// or all 0 for tables without closed nodes (schemas 1 and 2).
+  std::vector<unsigned char> closed;
+  SeedValues per_seed;                           ///< schema 3; empty for older tables
+  std::optional<ConventionalGrid> conventional;  ///< schema 3 with a [conventional] plan section
   Provenance provenance;
 
-  /// Allocate every field for the given axes (NaN values, zero spread, invalid mask).
+  bool is_closed(std::size_t flat) const { return !closed.empty() && closed[flat] != 0; }
+  bool has_closed() const;
+
+  /// Allocate every field for the given axes (NaN values, zero spread, invalid mask, nothing closed, no
+  /// per-seed values, no conventional reference).
   static Table allocate(Axes axes);
   double& at(Field f, std::size_t flat) { return values[static_cast<int>(f)][flat]; }
   double at(Field f, std::size_t flat) const { return values[static_cast<int>(f)][flat]; }

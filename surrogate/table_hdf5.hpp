@@ -10,6 +10,7 @@
 namespace chanfrac::surrogate::detail {
 
 inline constexpr int rank5 = 5;
+inline constexpr int rank6 = 6;  ///< per-seed datasets: the grid and a trailing seed axis (schema 3)
 inline constexpr const char* units_attr = "units";
 
 /// One 1-D axis dataset: its name under /axes and its units.
@@ -25,6 +26,7 @@ inline constexpr AxisSpec ax_conc{"concentration", "kg/m^2"};
 inline constexpr AxisSpec ax_modulus{"modulus", "Pa"};
 inline constexpr AxisSpec ax_tau{"tau", "1"};
 inline constexpr AxisSpec ax_stress{"stress", "Pa"};
+inline constexpr AxisSpec ax_conventional_tau{"tau", "1"};  ///< /conventional/tau (schema 3)
 
 inline constexpr const char* root_string_attrs[] = {"generator_version", "git_commit", "created_utc", "plan",
                                                     "rock_model",        "geometry"};

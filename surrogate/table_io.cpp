@@ -86,25 +86,91 @@ void write_labels(H5::Group& g, const std::vector<Mesh>& mesh) {
 }
 
 /// Chunk: the trailing axes whole, leading axes cut to 1 until a chunk holds at most 32768 values.
-std::array<hsize_t, rank5> chunk_dims(const std::array<hsize_t, rank5>& dims) {
-  std::array<hsize_t, rank5> c = dims;
-  for (int i = 0; i < rank5 - 1; ++i) {
+std::vector<hsize_t> chunk_dims(const std::vector<hsize_t>& dims) {
+  std::vector<hsize_t> c = dims;
+  for (std::size_t i = 0; i + 1 < c.size(); ++i) {
     hsize_t prod = 1;
     for (hsize_t d : c) prod *= d;
     if (prod <= 32768) break;
-    c[static_cast<std::size_t>(i)] = 1;
+    c[i] = 1;
   }
   return c;
 }
 
 void write_field(H5::Group& g, const std::string& name, const H5::PredType& file_type,
-                 const H5::PredType& mem_type, const void* data, const std::array<hsize_t, rank5>& dims,
+                 const H5::PredType& mem_type, const void* data, const std::vector<hsize_t>& dims,
                  const char* units) {
   const auto chunk = chunk_dims(dims);
-  H5::DataSet ds = g.createDataSet(name, file_type, H5::DataSpace(rank5, dims.data()),
-                                   checksummed(rank5, chunk.data(), true));
+  const int rank = static_cast<int>(dims.size());
+  H5::DataSet ds = g.createDataSet(name, file_type, H5::DataSpace(rank, dims.data()),
+                                   checksummed(rank, chunk.data(), true));
   ds.write(data, mem_type);
   write_units(ds, units);
+}
+
+void write_f64(H5::Group& g, const std::string& name, const std::vector<double>& v,
+               const std::vector<hsize_t>& dims, const char* units) {
+  write_field(g, name, H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE, v.data(), dims, units);
+}
+
+void write_u8(H5::Group& g, const std::string& name, const std::vector<unsigned char>& v,
+              const std::vector<hsize_t>& dims) {
+  write_field(g, name, H5::PredType::STD_U8LE, H5::PredType::NATIVE_UINT8, v.data(), dims, "1");
+}
+
+void write_i32(H5::Group& g, const std::string& name, const std::vector<int>& v,
+               const std::vector<hsize_t>& dims) {
+  write_field(g, name, H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT, v.data(), dims, "1");
+}
+
+std::vector<hsize_t> grid_dims(const Axes& a) {
+  const auto s = a.shape();
+  return {s[0], s[1], s[2], s[3], s[4]};
+}
+
+std::vector<hsize_t> with_seeds(std::vector<hsize_t> dims, std::size_t seeds) {
+  dims.push_back(seeds);
+  return dims;
+}
+
+/// /seeds (schema 3): the seed list and each seed's fields and state (docs/formats.md).
+void write_per_seed(H5::H5File& f, const Table& t) {
+  const SeedValues& p = t.per_seed;
+  if (p.count() == 0) return;
+  H5::Group g = f.createGroup("/seeds");
+  const hsize_t n = p.count();
+  H5::DataSet ds =
+      g.createDataSet("seed", H5::PredType::STD_U64LE, H5::DataSpace(1, &n), checksummed(1, &n, false));
+  ds.write(p.seeds.data(), H5::PredType::NATIVE_UINT64);
+  write_units(ds, "1");
+  const auto dims = with_seeds(grid_dims(t.axes), p.count());
+  for (std::size_t i = 0; i < field_count; ++i) {
+    const auto fld = static_cast<Field>(i);
+    write_f64(g, field_name(fld), p.values[i], dims, field_units(fld));
+  }
+  write_u8(g, "state", p.state, dims);
+}
+
+/// /conventional and /conventional_seeds (schema 3, with a [conventional] plan section).
+void write_conventional(H5::H5File& f, const Table& t) {
+  if (!t.conventional) return;
+  const ConventionalGrid& c = *t.conventional;
+  H5::Group g = f.createGroup("/conventional");
+  write_axis(g, ax_conventional_tau, c.axes.tau);
+  const auto dims = grid_dims(c.axes);
+  write_f64(g, "porosity", c.porosity, dims, "1");
+  write_f64(g, "porosity_spread", c.porosity_spread, dims, "1");
+  write_f64(g, "thickness", c.thickness, dims, "m");
+  write_f64(g, "thickness_spread", c.thickness_spread, dims, "m");
+  write_u8(g, "valid", c.valid, dims);
+  write_u8(g, "closed", c.closed, dims);
+  write_i32(g, "seeds", c.seeds, dims);
+  if (t.per_seed.count() == 0) return;
+  H5::Group gs = f.createGroup("/conventional_seeds");
+  const auto sd = with_seeds(dims, t.per_seed.count());
+  write_f64(gs, "porosity", c.seed_porosity, sd, "1");
+  write_f64(gs, "thickness", c.seed_thickness, sd, "m");
+  write_u8(gs, "state", c.seed_state, sd);
 }
 
 /// The DEM-size provenance (grain-size reading, initial pillar height): see table_io.hpp.
@@ -149,19 +215,21 @@ void write_contents(H5::H5File& f, const Table& t) {
   write_axis(axes, ax_tau, a.tau);
   write_axis(axes, ax_stress, a.stress_Pa);
 
-  const auto s = a.shape();
-  const std::array<hsize_t, rank5> dims{s[0], s[1], s[2], s[3], s[4]};
+  const auto dims = grid_dims(a);
   H5::Group fields = f.createGroup("/fields");
   for (std::size_t i = 0; i < field_count; ++i) {
     const auto fld = static_cast<Field>(i);
     const std::string name = field_name(fld);
-    write_field(fields, name, H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE, t.values[i].data(), dims,
-                field_units(fld));
-    write_field(fields, name + "_spread", H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE,
-                t.spread[i].data(), dims, field_units(fld));
+    write_f64(fields, name, t.values[i], dims, field_units(fld));
+    write_f64(fields, name + "_spread", t.spread[i], dims, field_units(fld));
   }
-  write_field(fields, "valid", H5::PredType::STD_U8LE, H5::PredType::NATIVE_UINT8, t.valid.data(), dims, "1");
-  write_field(fields, "seeds", H5::PredType::STD_I32LE, H5::PredType::NATIVE_INT, t.seeds.data(), dims, "1");
+  write_u8(fields, "valid", t.valid, dims);
+  write_i32(fields, "seeds", t.seeds, dims);
+  std::vector<unsigned char> closed = t.closed;
+  closed.resize(a.size(), 0);  // a table built without a closed mask has no closed node
+  write_u8(fields, "closed", closed, dims);
+  write_per_seed(f, t);
+  write_conventional(f, t);
 }
 
 /// H5Ewalk2 callback: keep the most specific (first, walking upward) error description.

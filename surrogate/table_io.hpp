@@ -1,5 +1,8 @@
 #pragma once
-// HDF5 file format of the response table (DESIGN.md §6), schema_version 2. Layout:
+// HDF5 file format of the response table (DESIGN.md §6). The layout's home is docs/formats.md "Response
+// table (HDF5): schema 3"; in short (schema 3 adds /fields/closed, the optional /seeds group — /seeds/seed
+// [S] and /seeds/<field>, /seeds/state [.., S] — and the optional /conventional and /conventional_seeds
+// groups; schema 2 files have none of them and read as tables without closed nodes):
 //   /axes/mesh_label     fixed-length strings [n_mesh]                       units "label"
 //   /axes/mesh_d_min, mesh_d_max, mesh_d_ave   float64 [n_mesh]              units "m"
 //   /axes/concentration  float64 [n_c]   areal proppant mass                 units "kg/m^2"

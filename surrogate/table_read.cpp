@@ -88,7 +88,7 @@ class Reader {
   std::vector<hsize_t> dims(const H5::DataSet& ds) {
     const H5::DataSpace sp = ds.getSpace();
     const int r = sp.getSimpleExtentNdims();
-    if (r < 0 || r > rank5) fail("rank " + std::to_string(r) + " is not supported");
+    if (r < 0 || r > rank6) fail("rank " + std::to_string(r) + " is not supported");
     std::vector<hsize_t> d(static_cast<std::size_t>(r));
     if (r > 0) sp.getSimpleExtentDims(d.data());
     return d;
@@ -104,8 +104,9 @@ class Reader {
     return static_cast<std::size_t>(d[0]);
   }
 
-  std::vector<double> axis(const H5::Group& g, const AxisSpec& spec) {
-    H5::DataSet ds = open(g, "/axes", spec.name);
+  std::vector<double> axis(const H5::Group& g, const AxisSpec& spec,
+                           const std::string& group_path = "/axes") {
+    H5::DataSet ds = open(g, group_path, spec.name);
     const std::size_t n = length_1d(ds);
     if (n == 0) fail("axis is empty");
     const H5T_class_t cls = ds.getTypeClass();
@@ -146,18 +147,18 @@ class Reader {
     return out;
   }
 
+  /// A dataset of `shape` (the grid, or the grid and a seed axis) under `group_path`.
   template <class T>
-  std::vector<T> field(const H5::Group& g, const std::string& name, const H5::PredType& mem_type,
-                       const std::array<std::size_t, rank5>& shape, const char* units) {
-    H5::DataSet ds = open(g, "/fields", name);
+  std::vector<T> field(const H5::Group& g, const std::string& group_path, const std::string& name,
+                       const H5::PredType& mem_type, const std::vector<hsize_t>& want, const char* units) {
+    H5::DataSet ds = open(g, group_path, name);
     const auto d = dims(ds);
-    const std::vector<hsize_t> want(shape.begin(), shape.end());
     if (d != want) fail("shape " + shape_text(d) + " does not match the axes " + shape_text(want));
     const H5T_class_t cls = ds.getTypeClass();
     if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail("expected numbers");
     check_units(ds, units);
     std::size_t n = 1;
-    for (std::size_t s : shape) n *= s;  // bounded by max_table_nodes (read_contents)
+    for (hsize_t s : want) n *= static_cast<std::size_t>(s);  // bounded (read_axes, read_per_seed)
     std::vector<T> v(n);
     ds.read(v.data(), mem_type);
     return v;
@@ -285,6 +286,78 @@ Axes read_axes(Reader& r, const H5::H5File& f) {
   return a;
 }
 
+std::vector<hsize_t> grid_dims(const Axes& a) {
+  const auto s = a.shape();
+  return {s[0], s[1], s[2], s[3], s[4]};
+}
+
+/// The seed axis length of /seeds/seed, refused above max_axis_entries and when grid × seeds exceeds the
+/// node limit (before anything is allocated).
+std::size_t seed_axis(Reader& r, const H5::DataSet& ds, std::size_t nodes) {
+  const std::size_t n = r.length_1d(ds);
+  if (n == 0) r.fail("seed axis is empty");
+  if (nodes > max_table_nodes / n)
+    r.fail("the grid times the seeds make more than " + std::to_string(max_table_nodes) + " values");
+  return n;
+}
+
+/// /seeds (optional in schema 3): the seed list, each field per seed and the states.
+void read_per_seed(Reader& r, const H5::H5File& f, Table& t) {
+  if (!f.nameExists("/seeds")) return;
+  const H5::Group g = f.openGroup("/seeds");
+  H5::DataSet ds = r.open(g, "/seeds", "seed");
+  const std::size_t ns = seed_axis(r, ds, t.axes.size());
+  r.check_units(ds, "1");
+  t.per_seed.seeds.resize(ns);
+  ds.read(t.per_seed.seeds.data(), H5::PredType::NATIVE_UINT64);
+  auto shape = grid_dims(t.axes);
+  shape.push_back(ns);
+  for (std::size_t i = 0; i < field_count; ++i) {
+    const auto fld = static_cast<Field>(i);
+    t.per_seed.values[i] =
+        r.field<double>(g, "/seeds", field_name(fld), H5::PredType::NATIVE_DOUBLE, shape, field_units(fld));
+  }
+  t.per_seed.state = r.field<unsigned char>(g, "/seeds", "state", H5::PredType::NATIVE_UINT8, shape, "1");
+}
+
+/// /conventional and /conventional_seeds (optional in schema 3).
+void read_conventional(Reader& r, const H5::H5File& f, Table& t) {
+  if (!f.nameExists("/conventional")) return;
+  const H5::Group g = f.openGroup("/conventional");
+  ConventionalGrid c;
+  c.axes = t.axes;
+  c.axes.tau = r.axis(g, ax_conventional_tau, "/conventional");
+  const std::string gp = "/conventional";
+  const auto shape = grid_dims(c.axes);
+  if (c.axes.size() > max_table_nodes)
+    r.fail("the conventional grid has more than " + std::to_string(max_table_nodes) + " nodes");
+  const auto f64 = [&](const H5::Group& grp, const std::string& path, const char* name,
+                       const std::vector<hsize_t>& sh, const char* units) {
+    return r.field<double>(grp, path, name, H5::PredType::NATIVE_DOUBLE, sh, units);
+  };
+  c.porosity = f64(g, gp, "porosity", shape, "1");
+  c.porosity_spread = f64(g, gp, "porosity_spread", shape, "1");
+  c.thickness = f64(g, gp, "thickness", shape, "m");
+  c.thickness_spread = f64(g, gp, "thickness_spread", shape, "m");
+  c.valid = r.field<unsigned char>(g, gp, "valid", H5::PredType::NATIVE_UINT8, shape, "1");
+  c.closed = r.field<unsigned char>(g, gp, "closed", H5::PredType::NATIVE_UINT8, shape, "1");
+  c.seeds = r.field<int>(g, gp, "seeds", H5::PredType::NATIVE_INT, shape, "1");
+  const std::size_t ns = t.per_seed.count();
+  if (ns > 0) {
+    r.at("/conventional_seeds");
+    if (!f.nameExists("/conventional_seeds")) r.fail("group is missing (the table has /seeds)");
+    if (c.axes.size() > max_table_nodes / ns) r.fail("the conventional grid times the seeds is too large");
+    const H5::Group gs = f.openGroup("/conventional_seeds");
+    auto sd = shape;
+    sd.push_back(ns);
+    c.seed_porosity = f64(gs, "/conventional_seeds", "porosity", sd, "1");
+    c.seed_thickness = f64(gs, "/conventional_seeds", "thickness", sd, "m");
+    c.seed_state =
+        r.field<unsigned char>(gs, "/conventional_seeds", "state", H5::PredType::NATIVE_UINT8, sd, "1");
+  }
+  t.conventional = std::move(c);
+}
+
 Table read_contents(Reader& r, const H5::H5File& f) {
   Table t;
   const H5::Group root = f.openGroup("/");
@@ -298,16 +371,23 @@ Table read_contents(Reader& r, const H5::H5File& f) {
   r.at("/fields");
   if (!f.nameExists("/fields")) r.fail("group is missing");
   const H5::Group fields = f.openGroup("/fields");
-  const auto shape = t.axes.shape();
+  const auto shape = grid_dims(t.axes);
+  const std::string fp = "/fields";
   for (std::size_t i = 0; i < field_count; ++i) {
     const auto fld = static_cast<Field>(i);
     const std::string name = field_name(fld);
-    t.values[i] = r.field<double>(fields, name, H5::PredType::NATIVE_DOUBLE, shape, field_units(fld));
+    t.values[i] = r.field<double>(fields, fp, name, H5::PredType::NATIVE_DOUBLE, shape, field_units(fld));
     t.spread[i] =
-        r.field<double>(fields, name + "_spread", H5::PredType::NATIVE_DOUBLE, shape, field_units(fld));
+        r.field<double>(fields, fp, name + "_spread", H5::PredType::NATIVE_DOUBLE, shape, field_units(fld));
   }
-  t.valid = r.field<unsigned char>(fields, "valid", H5::PredType::NATIVE_UINT8, shape, "1");
-  t.seeds = r.field<int>(fields, "seeds", H5::PredType::NATIVE_INT, shape, "1");
+  t.valid = r.field<unsigned char>(fields, fp, "valid", H5::PredType::NATIVE_UINT8, shape, "1");
+  t.seeds = r.field<int>(fields, fp, "seeds", H5::PredType::NATIVE_INT, shape, "1");
+  t.closed.assign(t.axes.size(), 0);
+  if (version >= 3) {
+    t.closed = r.field<unsigned char>(fields, fp, "closed", H5::PredType::NATIVE_UINT8, shape, "1");
+    read_per_seed(r, f, t);
+    read_conventional(r, f, t);
+  }
   r.at("");
   return t;
 }

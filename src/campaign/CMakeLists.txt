@@ -1,7 +1,7 @@
 # campaign: plan expansion, per-point store, local thread-pool runner, table assembly (no MPI).
 find_package(Threads REQUIRED)
-add_library(campaign STATIC point.cpp plan.cpp store.cpp runner.cpp cost.cpp assemble.cpp channel_point.cpp
-                     store_lock.cpp table_check.cpp cell_config.cpp node_state.cpp stage_range.cpp)
+add_library(campaign STATIC point.cpp plan.cpp store.cpp runner.cpp cost.cpp assemble.cpp assemble_trim.cpp
+                     assemble_write.cpp channel_point.cpp store_lock.cpp table_check.cpp cell_config.cpp node_state.cpp stage_range.cpp)
 target_include_directories(campaign PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(campaign PUBLIC surrogate model dem_engine Threads::Threads
                       PRIVATE chanfrac_warnings chanfrac_options chanfrac_version fmt::fmt tomlplusplus::tomlplusplus)

@@ -3,14 +3,18 @@
 //
 // Axes: meshes, concentrations, moduli and stages from the plan; the τ axis holds the points' actual
 // cell τ (tau_actual), which must agree, within 1e-9 relative, among all finished points with the same
-// nominal τ (otherwise std::runtime_error; a τ with no finished point keeps its nominal value).
-// Node (mesh, c, E, τ, σ_k): every field is the mean over the seeds whose point finished and recorded
-// stage k (its stress must equal the plan's σ_k within 1e-9 relative), spread is the sample standard
-// deviation over those seeds (n − 1 in the denominator; 0 for one seed), seeds is their number. The
-// node is valid only if every seed of the plan finished, its stage k converged and lies inside the
-// conductivity model's domain (0 < porosity < 1, channel aperture > 0; see Assembly::outside_model), and all
-// means and spreads are finite. Nodes with no data
-// keep NaN values. Provenance: chanfrac version and git commit, UTC time, plan text, rock model, geometry.
+// nominal τ (otherwise std::runtime_error; a τ with no finished point keeps its nominal value). Every
+// recorded stage's stress must equal the plan's σ_k within 1e-9 relative.
+// Node (mesh, c, E, τ, σ_k), by the node-state rule (node_state.hpp, docs/formats.md "Node states"):
+// open (valid 1) when every planned seed finished, none is unsettled and open seeds are at least as many
+// as closed ones: every field is the mean over the open seeds, spread their sample standard deviation
+// (n − 1; 0 for one seed), seeds their number, and all of them finite (else a hole); closed (closed 1,
+// valid 0, NaN fields, seeds 0) when more seeds are closed than open; else a hole (valid 0), keeping the
+// mean over the seeds that recorded stage k for inspection (NaN where none did). Per seed (schema 3,
+// Table::per_seed): each seed's values where it is open (NaN elsewhere) and its state.
+// The [conventional] points fill Table::conventional the same way, on the plan's conventional τ axis
+// (a uniform layer's τ only sets its mass c τ/(1 + τ)). Provenance: chanfrac version and git commit, UTC
+// time, plan text, rock model, geometry.
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -31,6 +35,9 @@ struct Assembly {
   /// Counted in points_missing; `campaign run` recomputes them.
   std::vector<std::string> unreadable;
   std::size_t valid_nodes = 0, nodes = 0;
+  std::size_t closed_nodes = 0;  ///< nodes whose fracture closed (node_state.hpp): answers, K = 0
+  /// The conventional reference grid (plan section [conventional]; 0 without one).
+  std::size_t conventional_nodes = 0, conventional_valid_nodes = 0, conventional_closed_nodes = 0;
   /// Finished points whose rock plates lost bonds (a quality signal, not a validity rule: at small τ the
   /// pillar stress can break the rock physically), with the largest cumulative count and where it first
   /// happened. Points of store format 1 did not record it and are counted in rock_failures_unknown.
@@ -86,15 +93,16 @@ struct Assembly {
 /// Build the table from whatever the store holds (missing and failed points leave invalid nodes).
 Assembly assemble(const Plan& plan, const Store& store);
 
-/// The table restricted to a fully valid sub-grid (every node valid, so a surrogate on it never meets a
-/// hole): starting from the axis values that hold a valid node, the value (on any axis) whose slice has
-/// the largest share of invalid nodes is dropped until none is left (ties: interior values first, so
-/// axis ranges survive; then σ, τ, E, c, mesh). Greedy, so not always the largest such box. Throws
-/// std::runtime_error if no node is valid. The provenance plan text gets a trailing TOML comment listing
-/// the dropped values.
+/// The table restricted to a sub-grid without holes (every node valid or closed, so a surrogate on it never
+/// meets a hole; closed nodes are answers, K = 0): starting from the axis values that hold a valid node, the
+/// value (on any axis) whose slice has the largest share of holes is dropped until none is left (ties:
+/// interior values first, so axis ranges survive; then σ, τ, E, c, mesh). Greedy, so not always the
+/// largest such box. Throws std::runtime_error if no node is valid. The provenance plan text gets a trailing
+/// TOML comment listing the dropped values. The per-seed values and the conventional grid (on the kept
+/// mesh, c, E and σ values, all its τ, holes included) are sliced with it.
 /// With a `core` (assemble_and_write passes the plan's first [[priority]] group, the points run first):
 /// the box starts from the core's axis values, is shrunk as above, then every other axis value that
-/// keeps the box fully valid is added back. So the table always covers what the campaign ran first
+/// keeps the box free of holes is added back. So the table always covers what the campaign ran first
 /// (data/plans/default.toml: the Shengli wells' 30/50, 8 kg/m2, E 32-40 GPa) instead of whichever slice
 /// has the most nodes. Then exchanges: a value outside the box comes in if dropping edge values and
 /// growing again yields more nodes; repeated until none does. Only edge values are dropped (no new gap
@@ -102,7 +110,7 @@ Assembly assemble(const Plan& plan, const Store& store);
 /// always) only the two end values the box had before the exchanges: at most σ_min and σ_max are traded,
 /// so the stress range the core was run over survives (the default table trades σ 60 MPa, where a few
 /// τ 0.3 points closed or did not converge, for a whole concentration; A11-X6 at 56 MPa stays inside).
-/// Last, every value holding a valid node that keeps the box fully valid is added back.
+/// Last, every value holding a valid node that keeps the box free of holes is added back.
 surrogate::Table trim_to_valid(const surrogate::Table& t, const Plan::Priority* core = nullptr);
 
 /// assemble() and write the table to plan.output (atomically, via surrogate::write_table): the full

@@ -119,8 +119,13 @@ class ProgressView {
 };
 
 void print_assembly(const cp::Plan& plan, const cp::Assembly& a) {
-  fmt::print("table {}: {}/{} nodes valid; points ok {}, failed {}, missing {}\n", plan.output.string(),
-             a.valid_nodes, a.nodes, a.points_ok, a.points_failed, a.points_missing);
+  fmt::print("table {}: {}/{} nodes valid, {} closed; points ok {}, failed {}, missing {}\n",
+             plan.output.string(), a.valid_nodes, a.nodes, a.closed_nodes, a.points_ok, a.points_failed,
+             a.points_missing);
+  if (a.conventional_nodes > 0) {
+    fmt::print("  conventional reference: {}/{} nodes valid, {} closed\n", a.conventional_valid_nodes,
+               a.conventional_nodes, a.conventional_closed_nodes);
+  }
   for (const auto& k : a.failed_keys) fmt::print("  failed: {}\n", k);
   if (!a.rock_failures.empty()) {
     const auto& f = a.rock_failures.front();
@@ -275,7 +280,8 @@ void run_assemble(const CampaignOptions& o) {
   print_assembly(plan, a);
   if (a.points_failed > 0 || a.points_missing > 0) {
     std::fflush(stdout);
-    throw UserError{fmt::format("table written with {} invalid node(s)", a.nodes - a.valid_nodes), 1};
+    throw UserError{fmt::format("table written with {} hole(s)", a.nodes - a.valid_nodes - a.closed_nodes),
+                    1};
   }
 }
 
