@@ -12,6 +12,8 @@
 
 #include "campaign/table_check.hpp"
 #include "commands.hpp"
+#include "design/design_output.hpp"
+#include "exit_codes.hpp"
 #include "report/report.hpp"
 #include "surrogate/interpolator.hpp"
 #include "surrogate/table_io.hpp"
@@ -29,6 +31,9 @@ struct ReportOptions {
   std::size_t sobol_samples = 256;
   double sobol_tolerance = 0.05;
   std::string gnuplot = "gnuplot";
+  int replicates = 100;
+  bool clamp = false;
+  std::string units = "si";
 };
 
 void run_report(const ReportOptions& o) {
@@ -40,6 +45,12 @@ void run_report(const ReportOptions& o) {
   }
   if (!(o.sobol_tolerance > 0.0)) {
     throw UserError{fmt::format("--sobol-tolerance {} must be > 0", o.sobol_tolerance)};
+  }
+  if (o.replicates != 0 && o.replicates < 10) {
+    throw UserError{fmt::format("--replicates {} must be 0 (no intervals) or >= 10", o.replicates)};
+  }
+  if (o.units != "si" && o.units != "field") {
+    throw UserError{fmt::format("--units {} is not one of: si, field", o.units)};
   }
   const auto t0 = std::chrono::steady_clock::now();
   surrogate::Table table;
@@ -65,6 +76,9 @@ void run_report(const ReportOptions& o) {
   ro.sobol_samples = o.sobol_samples;
   ro.sobol_tolerance = o.sobol_tolerance;
   ro.gnuplot = o.gnuplot;
+  ro.replicates = o.replicates;
+  ro.clamp = o.clamp;
+  ro.units = design::OutUnits{o.units == "field"};
   const report::Summary sum = report::write_report(s, wells, o.out, ro);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -91,7 +105,24 @@ void run_report(const ReportOptions& o) {
     fmt::print("  max |index(2N) - index(N)| = {:.4f} {} tolerance {:g}: {}\n", r.max_change,
                r.converged ? "<" : "≥", r.tolerance, r.converged ? "converged" : "NOT converged");
   }
+  std::size_t designed = 0, clamped = 0;
+  for (const auto& w : sum.wells) {
+    designed += w.result ? 1 : 0;
+    clamped += w.result && w.result->extrapolated ? 1 : 0;
+  }
+  if (!sum.wells.empty()) {
+    fmt::print("Wells designed: {} of {}{}\n", designed, sum.wells.size(),
+               clamped ? fmt::format(" ({} read at the table's edge, --clamp)", clamped) : "");
+  }
+  fmt::print("Compared with the paper: {} rows computed, {} not possible with this table\n", sum.paper.size(),
+             sum.paper_skipped.size());
   fmt::print("Report: {}/index.html ({:.1f} s)\n", o.out, seconds);
+  if (clamped > 0) {
+    throw UserError{fmt::format("{} of {} wells answered with caveats: read at the table's edge (--clamp); "
+                                "the report marks them",
+                                clamped, designed),
+                    exit_caveats};
+  }
 }
 
 }  // namespace
@@ -100,8 +131,9 @@ void setup_report(CLI::App& app) {
   auto opt = std::make_shared<ReportOptions>();
   auto* sub = app.add_subcommand(
       "report",
-      "Sensitivity report of a response table: the paper's parametric figures, per-well K(τ), "
-      "tornado and Sobol indices, as PNG/SVG + CSV and one HTML page");
+      "Design report of a response table: per-well design summary, comparison with the paper, per-well "
+      "K(τ), K at the API stress steps, the paper's parametric figures, tornado and Sobol indices, as "
+      "PNG/SVG + CSV and one HTML page");
   sub->add_option("--table", opt->table, "Response table (HDF5)")->required()->check(CLI::ExistingFile);
   sub->add_option("--wells", opt->wells, "Well CSV: adds one K(τ) panel per well")->check(CLI::ExistingFile);
   sub->add_option("--out", opt->out, "Output directory (created; files of the same names replaced)")
@@ -114,9 +146,23 @@ void setup_report(CLI::App& app) {
                   "Convergence tolerance on max |index(2N) - index(N)|")
       ->capture_default_str();
   sub->add_option("--gnuplot", opt->gnuplot, "gnuplot executable")->capture_default_str();
+  sub->add_option("--replicates", opt->replicates,
+                  "bootstrap replicates of the per-well intervals on tau*, the band and K* (0: none, >= 10 "
+                  "otherwise)")
+      ->capture_default_str();
+  sub->add_flag("--clamp", opt->clamp,
+                "wells outside the table: read at its nearest edge, marked in the summary, exit 4 (as design "
+                "--clamp)");
+  sub->add_option(
+         "--units", opt->units,
+         "units of the page and figures: si (MPa, GPa, kg/m^2, mm, K in um2.cm) or field (psi, Mpsi, "
+         "lb/ft^2, in, K in mD.ft); the summary gives K in both")
+      ->capture_default_str();
   sub->footer(
-      "Example:\n  chanfrac report --table data/tables/default.h5 --wells data/wells/shengli-a11.csv --out "
-      "/tmp/report");
+      "Examples:\n  chanfrac report --table data/tables/default.h5 --wells data/wells/shengli-a11.csv --out "
+      "/tmp/report\n  chanfrac report --table data/tables/default.h5 --wells data/wells/shengli-a11.csv "
+      "--units field "
+      "--out /tmp/report-field\nThe page opens on the per-well design summary; docs/report.md describes it.");
   sub->callback([opt] { run_report(*opt); });
 }
 

@@ -4,12 +4,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <utility>
 
+#include "model/conductivity.hpp"
 #include "model/units.hpp"
 #include "report/sobol.hpp"
 
@@ -66,7 +68,7 @@ void emit(Context& cx, FigureData f) {
   write_csv(cx.dir / (f.id + ".csv"), cx.s, f.rows);
   f.plot.title = f.title;
   render(f.plot, cx.dir, f.id, cx.o.gnuplot);
-  cx.summary.figures.push_back({f.id, f.title, f.caption, f.rows.size()});
+  cx.summary.figures.push_back({f.id, f.title, f.caption, f.rows.size(), f.html});
 }
 
 void skip(Context& cx, const std::string& id, const std::string& title, const std::string& reason) {
@@ -113,28 +115,36 @@ Query query(const At& a) {
   return q;
 }
 
-const char* csv_name(Quantity q) {
+const char* K_unit(const design::OutUnits& u) { return u.field ? "mD·ft" : "µm²·cm"; }
+std::string K_key(const design::OutUnits& u) { return u.field ? "mD_ft" : "um2_cm"; }
+double K_shown(const design::OutUnits& u, double K_m3) {
+  return u.field ? units::mD_ft_from_m3(K_m3) : units::um2_cm_from_m3(K_m3);
+}
+const char* stress_unit(const design::OutUnits& u) { return u.field ? "psi" : "MPa"; }
+const char* small_unit(const design::OutUnits& u) { return u.field ? "in" : "mm"; }
+
+std::string csv_name(Quantity q, const design::OutUnits& u) {
   switch (q) {
     case Quantity::porosity:
       return "porosity";
     case Quantity::aperture:
-      return "aperture_mm";
+      return u.small_key("aperture");
     case Quantity::conductivity:
-      return "conductivity_um2_cm";
+      return "conductivity_" + K_key(u);
     case Quantity::failures:
       return "bond_failures";
   }
   return "";
 }
 
-const char* axis_label(Quantity q) {
+std::string axis_label(Quantity q, const design::OutUnits& u) {
   switch (q) {
     case Quantity::porosity:
       return "Pillar porosity φ [-]";
     case Quantity::aperture:
-      return "Channel aperture w_f [mm]";
+      return fmt::format("Channel aperture w_f [{}]", small_unit(u));
     case Quantity::conductivity:
-      return "Conductivity K [µm²·cm]";
+      return fmt::format("Conductivity K [{}]", K_unit(u));
     case Quantity::failures:
       return "Cumulative bond failures (tensile + shear) [-]";
   }
@@ -155,19 +165,101 @@ const char* short_name(Quantity q) {
   return "";
 }
 
-double evaluate(const Surrogate& s, const At& a, Quantity q) {
+double evaluate(const Surrogate& s, const At& a, Quantity q, const design::OutUnits& u) {
   const Query qq = query(a);
   switch (q) {
     case Quantity::porosity:
       return s.evaluate(Field::porosity, qq).value;
     case Quantity::aperture:
-      return units::mm_from_m(s.evaluate(Field::channel_aperture, qq).value);
+      return u.small(s.evaluate(Field::channel_aperture, qq).value);
     case Quantity::conductivity:
-      return units::um2_cm_from_m3(design::conductivity_m3(s, qq));
+      return K_shown(u, design::conductivity_m3(s, qq));
     case Quantity::failures:
       return s.evaluate(Field::tensile_failures, qq).value + s.evaluate(Field::shear_failures, qq).value;
   }
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+namespace {
+
+/// The flat index of the table node at `a` (every coordinate a node value, the mesh by label or by its
+/// coordinate), or std::nullopt.
+std::optional<std::size_t> node_at(const surrogate::Table& t, const At& a) {
+  const auto& ax = t.axes;
+  std::optional<std::size_t> im;
+  for (std::size_t i = 0; i < ax.mesh.size(); ++i) {
+    if (a.mesh.empty() ? ax.mesh[i].d_ave_m == a.d_ave_m : ax.mesh[i].label == a.mesh) im = i;
+  }
+  const Pick c = nearest(ax.concentration_kg_m2, a.c), e = nearest(ax.modulus_Pa, a.E),
+             ta = nearest(ax.tau, a.tau), st = nearest(ax.stress_Pa, a.sigma);
+  if (!im || !c.exact || !e.exact || !ta.exact || !st.exact) return std::nullopt;
+  const std::size_t flat = ax.index(*im, c.index, e.index, ta.index, st.index);
+  if (!t.valid[flat] || t.seeds[flat] < 2) return std::nullopt;
+  return flat;
+}
+
+}  // namespace
+
+std::optional<std::pair<double, double>> seed_range(const Surrogate& s, const At& a, Quantity q,
+                                                    const design::OutUnits& u) {
+  const surrogate::Table& t = s.table();
+  const auto flat = node_at(t, a);
+  if (!flat) return std::nullopt;
+  const auto mean = [&](Field f) { return t.values[static_cast<int>(f)][*flat]; };
+  const auto sd = [&](Field f) { return t.spread[static_cast<int>(f)][*flat]; };
+  switch (q) {
+    case Quantity::porosity:
+      return std::pair{mean(Field::porosity) - sd(Field::porosity),
+                       mean(Field::porosity) + sd(Field::porosity)};
+    case Quantity::aperture:
+      return std::pair{u.small(mean(Field::channel_aperture) - sd(Field::channel_aperture)),
+                       u.small(mean(Field::channel_aperture) + sd(Field::channel_aperture))};
+    case Quantity::failures: {
+      const double m = mean(Field::tensile_failures) + mean(Field::shear_failures);
+      const double d = sd(Field::tensile_failures) + sd(Field::shear_failures);
+      return std::pair{m - d, m + d};
+    }
+    case Quantity::conductivity: {
+      const double d = sieve_d_ave_m(s, a), rl = model::r_over_l_from_tau(a.tau);
+      const auto K = [&](double sign) {
+        const double phi = std::clamp(mean(Field::porosity) + sign * sd(Field::porosity), 1e-6, 1.0 - 1e-6);
+        const double w = std::max(mean(Field::channel_aperture) + sign * sd(Field::channel_aperture), 0.0);
+        return K_shown(u, model::evaluate(phi, w, d, rl).K);
+      };
+      return std::pair{K(-1.0), K(1.0)};
+    }
+  }
+  return std::nullopt;
+}
+
+bool add_quantity(Context& cx, FigureData& f, Series& ser, const std::string& panel, const At& a, double x,
+                  Quantity q) {
+  add_point(f, ser, panel, a, x, csv_name(q, cx.u), evaluate(cx.s, a, q, cx.u));
+  const auto r = seed_range(cx.s, a, q, cx.u);
+  // Error bars for every point of the series or none (plot.hpp): a point without a range gets a
+  // zero-length bar, and the first point with one fills the earlier points' bars.
+  const std::size_t n = ser.x.size();
+  if (r && ser.y_lo.size() + 1 < n) {
+    ser.y_lo.assign(ser.y.begin(), ser.y.end() - 1);
+    ser.y_hi.assign(ser.y.begin(), ser.y.end() - 1);
+  }
+  if (r || !ser.y_lo.empty()) {
+    ser.y_lo.push_back(r ? r->first : ser.y.back());
+    ser.y_hi.push_back(r ? r->second : ser.y.back());
+    if (r) {
+      f.rows.push_back({panel, ser.title, a, csv_name(q, cx.u) + "_seed_lo", r->first});
+      f.rows.push_back({panel, ser.title, a, csv_name(q, cx.u) + "_seed_hi", r->second});
+    }
+  }
+  return r.has_value();
+}
+
+std::string log_K_axis(Panel& p) {
+  if (!spans_decades(p)) return "";
+  p.log_y = true;
+  return has_non_positive(p)
+             ? " K axis logarithmic (K spans a decade or more); K = 0 (closed fracture) is not drawn on it."
+             : " K axis logarithmic (K spans a decade or more).";
 }
 
 void add_point(FigureData& f, Series& ser, const std::string& panel, const At& at, double x,
@@ -205,10 +297,16 @@ std::string needs(const char* axis, std::size_t have) {
 // Captions.
 
 std::string mesh_text(const BaseCase& b) { return fmt::format("{} mesh", b.mesh); }
-std::string conc_text(double c) { return fmt::format("c = {} kg/m²", g(c)); }
-std::string mod_text(double E) { return fmt::format("E = {} GPa", g(GPa(E))); }
+std::string conc_text(const design::OutUnits& u, double c) {
+  return fmt::format("c = {} {}", g(u.conc(c)), u.field ? "lb/ft²" : "kg/m²");
+}
+std::string mod_text(const design::OutUnits& u, double E) {
+  return fmt::format("E = {} {}", g(u.modulus(E)), u.field ? "Mpsi" : "GPa");
+}
 std::string tau_text(double t) { return fmt::format("τ = {}", g(t)); }
-std::string stress_text(double s) { return fmt::format("σ = {} MPa", g(MPa(s))); }
+std::string stress_text(const design::OutUnits& u, double s) {
+  return fmt::format("σ = {} {}", g(u.stress(s)), stress_unit(u));
+}
 
 std::string notes_text(const Context& cx, std::initializer_list<Axis> fixed) {
   std::string out;

@@ -12,6 +12,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "design/design.hpp"
@@ -59,13 +60,28 @@ struct At {
 
 surrogate::Query query(const At& a);
 
+// Display units (Options::units, design's OutUnits): K in µm²·cm (SI) or mD·ft (field), stress in MPa or
+// psi, modulus in GPa or Mpsi, concentration in kg/m² or lb/ft², aperture in mm or in.
+const char* K_unit(const design::OutUnits& u);  ///< "µm²·cm" or "mD·ft"
+std::string K_key(const design::OutUnits& u);   ///< "um2_cm" or "mD_ft" (CSV quantity names)
+double K_shown(const design::OutUnits& u, double K_m3);
+const char* stress_unit(const design::OutUnits& u);  ///< "MPa" or "psi"
+const char* small_unit(const design::OutUnits& u);   ///< "mm" or "in"
+
 enum class Quantity { porosity, aperture, conductivity, failures };
-const char* csv_name(Quantity q);
-const char* axis_label(Quantity q);
+std::string csv_name(Quantity q, const design::OutUnits& u);
+std::string axis_label(Quantity q, const design::OutUnits& u);
 const char* short_name(Quantity q);
 
 /// The quantity at a point, in display units (K by design::conductivity_m3).
-double evaluate(const surrogate::Surrogate& s, const At& a, Quantity q);
+double evaluate(const surrogate::Surrogate& s, const At& a, Quantity q, const design::OutUnits& u);
+
+/// ± one standard deviation over the packing seeds of the quantity at a point that is a table node with
+/// more than one seed (display units), as [lo, hi]; std::nullopt off the nodes or with one seed. K's range
+/// is K at (φ − s_φ, w_f − s_w) and (φ + s_φ, w_f + s_w) through the model (K rises with both), bond
+/// failures' the sum of the tensile and shear spreads.
+std::optional<std::pair<double, double>> seed_range(const surrogate::Surrogate& s, const At& a, Quantity q,
+                                                    const design::OutUnits& u);
 
 struct Row {
   std::string panel;
@@ -75,16 +91,28 @@ struct Row {
   double value;
 };
 
+struct Context;
+
 struct FigureData {
   std::string id;
   std::string title;
   std::string caption;
   Plot plot;
   std::vector<Row> rows;
+  std::string html;  ///< an HTML table of the figure's key values shown under it (may be empty)
 };
 
 void add_point(FigureData& f, Series& ser, const std::string& panel, const At& at, double x,
                const std::string& q, double value);
+
+/// add_point of the quantity at `a` with its seed range as an error bar where the table stores one
+/// (seed_range); returns whether it had one.
+bool add_quantity(Context& cx, FigureData& f, Series& ser, const std::string& panel, const At& a, double x,
+                  Quantity q);
+
+/// A K panel on a log axis when its values span a decade or more (plot.hpp spans_decades); returns the
+/// caption sentence that says so (empty for a linear axis).
+std::string log_K_axis(Panel& p);
 
 enum class Axis : int { mesh, concentration, modulus, tau, stress };
 
@@ -95,6 +123,7 @@ struct Context {
   const surrogate::Surrogate& s;
   const surrogate::Axes& ax;
   const Options& o;
+  const design::OutUnits& u;
   std::filesystem::path dir;
   Summary& summary;
   design::Options design_options;
@@ -119,10 +148,10 @@ std::string needs(const char* axis, std::size_t have);
 
 // Captions.
 std::string mesh_text(const BaseCase& b);
-std::string conc_text(double c);
-std::string mod_text(double E);
+std::string conc_text(const design::OutUnits& u, double c);
+std::string mod_text(const design::OutUnits& u, double E);
 std::string tau_text(double t);
-std::string stress_text(double s);
+std::string stress_text(const design::OutUnits& u, double s);
 /// The table-nearest notes of the axes a figure holds fixed, as a caption sentence (empty if none).
 std::string notes_text(const Context& cx, std::initializer_list<Axis> fixed);
 
@@ -133,10 +162,17 @@ void figures_vs_stress(Context& cx);                                 ///< Figs. 
 void figures_lambda(Context& cx);                                    ///< Figs. 17–20
 void figure_16(Context& cx);                                         ///< K(τ) by σ with τ* and band
 void figure_23(Context& cx);                                         ///< K(τ) for several λ
-void figure_wells(Context& cx, std::span<const wells::Well> wells);  ///< per-well K(τ)
+void design_wells(Context& cx, std::span<const wells::Well> wells);  ///< Summary::wells (design_well)
+void figure_wells(Context& cx);                                      ///< per-well K(τ) from Summary::wells
+void figure_api_steps(Context& cx);                                  ///< K at the API 2,000-psi steps
+void paper_comparison(Context& cx);                                  ///< Summary::paper
 void sensitivity_tornado(Context& cx);
 void sensitivity_sobol(Context& cx);
 void write_html(const std::filesystem::path& file, const surrogate::Surrogate& s, const Summary& sum,
                 const Options& o);
+
+// Sections of the page (html.cpp puts them in order).
+std::string wells_summary_html(const Summary& sum, const Options& o);  ///< wells_summary.cpp
+std::string paper_html(const Summary& sum);                            ///< paper_diff.cpp
 
 }  // namespace chanfrac::report::detail

@@ -21,26 +21,36 @@ struct Group {
   At at;  ///< σ is replaced by each stress node
 };
 
+/// Error bars: ± one standard deviation over the packing seeds at the table's nodes.
+constexpr const char* seed_bars_text =
+    " Error bars: ± one standard deviation over the table's packing seeds at each node (K: at φ ± s_φ and "
+    "w_f ± s_w together).";
+
 std::optional<std::string> vs_stress(Context& cx, FigureData& f, const std::vector<Group>& groups,
                                      const std::vector<Quantity>& quantities) {
   const auto& sig = cx.ax.stress_Pa;
+  bool bars = false;
+  std::string log;
   for (const Quantity q : quantities) {
     Panel p;
     p.title = fmt::format("{} vs closure stress", short_name(q));
-    p.x_label = "Closure stress σ [MPa]";
-    p.y_label = axis_label(q);
+    p.x_label = fmt::format("Closure stress σ [{}]", stress_unit(cx.u));
+    p.y_label = axis_label(q, cx.u);
     for (const auto& gr : groups) {
       Series ser;
       ser.title = gr.title;
       for (const double sigma : sig) {
         At a = gr.at;
         a.sigma = sigma;
-        add_point(f, ser, p.title, a, MPa(sigma), csv_name(q), evaluate(cx.s, a, q));
+        bars = add_quantity(cx, f, ser, p.title, a, cx.u.stress(sigma), q) || bars;
       }
       p.series.push_back(std::move(ser));
     }
+    if (q == Quantity::conductivity) log = log_K_axis(p);
     f.plot.panels.push_back(std::move(p));
   }
+  f.caption += log;
+  if (bars) f.caption += seed_bars_text;
   return std::nullopt;
 }
 
@@ -50,7 +60,8 @@ void figures_vs_stress(Context& cx) {
   const auto& ax = cx.ax;
   const BaseCase& b = cx.summary.base;
   const At base = base_at(b);
-  const std::string fixed_tau = fmt::format("{}, {} (10 mm pillar)", mod_text(b.modulus_Pa), tau_text(b.tau));
+  const std::string fixed_tau =
+      fmt::format("{}, {} (10 mm pillar)", mod_text(cx.u, b.modulus_Pa), tau_text(b.tau));
 
   // By mesh (Figs. 10, 11).
   std::vector<Group> by_mesh;
@@ -61,7 +72,7 @@ void figures_vs_stress(Context& cx) {
     const double sieve = design::analytic_d_ave_m(cx.s, m.label);
     by_mesh.push_back({fmt::format("{} (d_ave {} mm)", m.label, g(units::mm_from_m(sieve))), a});
   }
-  const std::string mesh_cond = fmt::format("{}, {}.", conc_text(b.concentration_kg_m2), fixed_tau);
+  const std::string mesh_cond = fmt::format("{}, {}.", conc_text(cx.u, b.concentration_kg_m2), fixed_tau);
   for (const bool conductivity : {false, true}) {
     const std::string id = conductivity ? "fig11_conductivity_by_mesh" : "fig10_porosity_aperture_by_mesh";
     const std::string title = conductivity
@@ -70,12 +81,19 @@ void figures_vs_stress(Context& cx) {
     build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
       if (ax.mesh.size() < 2) return needs("mesh", ax.mesh.size());
       if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      f.caption = fmt::format("One curve per proppant mesh; {}{}", mesh_cond,
-                              notes_text(cx, {Axis::concentration, Axis::modulus, Axis::tau}));
-      f.caption +=
+      f.caption = fmt::format(
+          "{} One curve per proppant mesh; {}{}",
           conductivity
-              ? " K = k_0 w_f (Eqs. 6–12) in µm²·cm; stress in MPa."
-              : " Porosity [-] and channel aperture w_f (midway between pillars) in mm; stress in MPa.";
+              ? "Read: how much more conductivity the coarser mesh keeps at each closure stress (the "
+                "paper: K rises with mesh size)."
+              : "Read: porosity and channel opening of each mesh as the fracture closes.",
+          mesh_cond, notes_text(cx, {Axis::concentration, Axis::modulus, Axis::tau}));
+      f.caption += conductivity ? fmt::format(" K = k_0 w_f (Eqs. 6–12) in {}; stress in {}.", K_unit(cx.u),
+                                              stress_unit(cx.u))
+                                : fmt::format(
+                                      " Porosity [-] and channel aperture w_f (midway between pillars) "
+                                      "in {}; stress in {}.",
+                                      small_unit(cx.u), stress_unit(cx.u));
       return vs_stress(cx, f, by_mesh,
                        conductivity ? std::vector{Quantity::conductivity}
                                     : std::vector{Quantity::porosity, Quantity::aperture});
@@ -87,7 +105,7 @@ void figures_vs_stress(Context& cx) {
   for (const auto ic : spread(ax.concentration_kg_m2.size(), max_series)) {
     At a = base;
     a.c = ax.concentration_kg_m2[ic];
-    by_conc.push_back({conc_text(a.c), a});
+    by_conc.push_back({conc_text(cx.u, a.c), a});
   }
   const std::string conc_cond = fmt::format("{}, {}.", mesh_text(b), fixed_tau);
   for (const bool conductivity : {false, true}) {
@@ -99,10 +117,16 @@ void figures_vs_stress(Context& cx) {
     build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
       if (ax.concentration_kg_m2.size() < 2) return needs("concentration", ax.concentration_kg_m2.size());
       if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      f.caption =
-          fmt::format("One curve per areal proppant concentration (kg/m² over the pillar footprint); {}{}",
-                      conc_cond, notes_text(cx, {Axis::mesh, Axis::modulus, Axis::tau}));
-      f.caption += conductivity ? " K in µm²·cm; stress in MPa." : " Aperture in mm; stress in MPa.";
+      f.caption = fmt::format(
+          "{} One curve per areal proppant concentration (over the pillar footprint); {}{}",
+          conductivity ? "Read: the conductivity gained per unit of concentration and the fast drop at low "
+                         "stress (the paper: 52–54 % from 5 to 10 MPa; see the comparison section)."
+                       : "Read: the denser initial pack of a higher concentration and how the aperture gap "
+                         "between concentrations closes with stress.",
+          conc_cond, notes_text(cx, {Axis::mesh, Axis::modulus, Axis::tau}));
+      f.caption += conductivity
+                       ? fmt::format(" K in {}; stress in {}.", K_unit(cx.u), stress_unit(cx.u))
+                       : fmt::format(" Aperture in {}; stress in {}.", small_unit(cx.u), stress_unit(cx.u));
       return vs_stress(cx, f, by_conc,
                        conductivity ? std::vector{Quantity::conductivity}
                                     : std::vector{Quantity::porosity, Quantity::aperture});
@@ -116,8 +140,8 @@ void figures_vs_stress(Context& cx) {
     a.tau = ax.tau[it];
     by_tau.push_back({tau_text(a.tau), a});
   }
-  const std::string tau_cond =
-      fmt::format("{}, {}, {}.", mesh_text(b), conc_text(b.concentration_kg_m2), mod_text(b.modulus_Pa));
+  const std::string tau_cond = fmt::format(
+      "{}, {}, {}.", mesh_text(b), conc_text(cx.u, b.concentration_kg_m2), mod_text(cx.u, b.modulus_Pa));
   for (const bool aperture : {false, true}) {
     const std::string id = aperture ? "fig15_aperture_by_tau" : "fig14_porosity_failures_by_tau";
     const std::string title = aperture ? "Fig. 15: channel aperture vs closure stress by time ratio τ"
@@ -126,11 +150,19 @@ void figures_vs_stress(Context& cx) {
     build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
       if (ax.tau.size() < 2) return needs("τ", ax.tau.size());
       if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      f.caption = fmt::format("One curve per table τ (pillar radius 5 mm, cell side from Eq. 5); {}{}",
-                              tau_cond, notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus}));
-      f.caption +=
-          aperture ? " Aperture in mm; stress in MPa."
-                   : " Bond failures are tensile + shear parallel-bond breaks in the pillar; stress in MPa.";
+      f.caption = fmt::format(
+          "{} One curve per table τ (pillar radius 5 mm, cell side from Eq. 5); {}{}",
+          aperture
+              ? "Read: a larger τ (wider pillars) keeps more of the fracture open."
+              : "Read: whether porosity turns up at high stress (pillar breakdown in the paper) and how bond "
+                "failures fall as τ grows.",
+          tau_cond, notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus}));
+      f.caption += aperture
+                       ? fmt::format(" Aperture in {}; stress in {}.", small_unit(cx.u), stress_unit(cx.u))
+                       : fmt::format(
+                             " Bond failures are tensile + shear parallel-bond breaks in the "
+                             "pillar; stress in {}.",
+                             stress_unit(cx.u));
       return vs_stress(
           cx, f, by_tau,
           aperture ? std::vector{Quantity::aperture} : std::vector{Quantity::porosity, Quantity::failures});
@@ -145,7 +177,7 @@ void figures_lambda(Context& cx) {
   const auto& ax = cx.ax;
   const BaseCase& b = cx.summary.base;
   const std::string cond = fmt::format("{}, {}, {} (table value nearest the paper's 0.75).", mesh_text(b),
-                                       conc_text(b.concentration_kg_m2), tau_text(b.tau));
+                                       conc_text(cx.u, b.concentration_kg_m2), tau_text(b.tau));
   for (const Quantity q : {Quantity::aperture, Quantity::conductivity}) {
     const bool ap = q == Quantity::aperture;
     const std::string id =
@@ -158,26 +190,29 @@ void figures_lambda(Context& cx) {
       Panel p;
       p.title = fmt::format("{} vs λ by E", short_name(q));
       p.x_label = "λ = E/σ [-]";
-      p.y_label = axis_label(q);
+      p.y_label = axis_label(q, cx.u);
+      bool bars = false;
       for (const auto ie : spread(ax.modulus_Pa.size(), max_series)) {
         Series ser;
-        ser.title = mod_text(ax.modulus_Pa[ie]);
+        ser.title = mod_text(cx.u, ax.modulus_Pa[ie]);
         for (std::size_t k = ax.stress_Pa.size(); k-- > 0;) {  // increasing λ
           At a = base_at(b);
           a.E = ax.modulus_Pa[ie];
           a.sigma = ax.stress_Pa[k];
-          add_point(f, ser, p.title, a, a.E / a.sigma, csv_name(q), evaluate(cx.s, a, q));
+          bars = add_quantity(cx, f, ser, p.title, a, a.E / a.sigma, q) || bars;
         }
         p.series.push_back(std::move(ser));
       }
+      const std::string log = ap ? "" : log_K_axis(p);
       f.plot.panels.push_back(std::move(p));
       f.plot.columns = 1;
       f.caption = fmt::format(
-          "Each curve keeps E fixed and runs over the table's closure stresses "
-          "({}–{} MPa), so λ = E/σ rises as σ falls (the paper quotes σ = 41.4 MPa for this figure, which "
-          "cannot vary λ at fixed E). {} {}{}",
-          g(MPa(ax.stress_Pa.front())), g(MPa(ax.stress_Pa.back())), cond,
-          ap ? "Aperture in mm." : "K in µm²·cm.",
+          "Read: whether curves of different E collapse onto one λ curve (then λ alone predicts the "
+          "channel). Each curve keeps E fixed and runs over the table's closure stresses "
+          "({}–{} {}), so λ = E/σ rises as σ falls (the paper quotes σ = 41.4 MPa for this figure, which "
+          "cannot vary λ at fixed E). {} {} in {}.{}{}{}",
+          g(cx.u.stress(ax.stress_Pa.front())), g(cx.u.stress(ax.stress_Pa.back())), stress_unit(cx.u), cond,
+          ap ? "Aperture" : "K", ap ? small_unit(cx.u) : K_unit(cx.u), log, bars ? seed_bars_text : "",
           notes_text(cx, {Axis::mesh, Axis::concentration, Axis::tau}));
       return std::nullopt;
     });
@@ -194,25 +229,28 @@ void figures_lambda(Context& cx) {
       Panel p;
       p.title = fmt::format("{} vs λ by σ", short_name(q));
       p.x_label = "λ = E/σ [-]";
-      p.y_label = axis_label(q);
+      p.y_label = axis_label(q, cx.u);
+      bool bars = false;
       for (const auto is : spread(ax.stress_Pa.size(), 5)) {
         Series ser;
-        ser.title = stress_text(ax.stress_Pa[is]);
+        ser.title = stress_text(cx.u, ax.stress_Pa[is]);
         for (const double E : ax.modulus_Pa) {
           At a = base_at(b);
           a.E = E;
           a.sigma = ax.stress_Pa[is];
-          add_point(f, ser, p.title, a, a.E / a.sigma, csv_name(q), evaluate(cx.s, a, q));
+          bars = add_quantity(cx, f, ser, p.title, a, a.E / a.sigma, q) || bars;
         }
         p.series.push_back(std::move(ser));
       }
+      const std::string log = ap ? "" : log_K_axis(p);
       f.plot.panels.push_back(std::move(p));
       f.plot.columns = 1;
-      f.caption =
-          fmt::format("Each curve keeps σ fixed and runs over the table's rock moduli ({}–{} GPa). {} {}{}",
-                      g(GPa(ax.modulus_Pa.front())), g(GPa(ax.modulus_Pa.back())), cond,
-                      ap ? "Aperture in mm." : "K in µm²·cm.",
-                      notes_text(cx, {Axis::mesh, Axis::concentration, Axis::tau}));
+      f.caption = fmt::format(
+          "Read: how much a stiffer rock (larger E at the same σ) helps the channel. Each curve "
+          "keeps σ fixed and runs over the table's rock moduli ({}–{} {}). {} {} in {}.{}{}{}",
+          g(cx.u.modulus(ax.modulus_Pa.front())), g(cx.u.modulus(ax.modulus_Pa.back())),
+          cx.u.field ? "Mpsi" : "GPa", cond, ap ? "Aperture" : "K", ap ? small_unit(cx.u) : K_unit(cx.u), log,
+          bars ? seed_bars_text : "", notes_text(cx, {Axis::mesh, Axis::concentration, Axis::tau}));
       return std::nullopt;
     });
   }

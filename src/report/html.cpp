@@ -9,6 +9,7 @@
 
 #include "model/units.hpp"
 #include "report/figure.hpp"
+#include "report/html_text.hpp"
 
 namespace chanfrac::report::detail {
 
@@ -20,40 +21,17 @@ using surrogate::Surrogate;
 
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string out;
-  for (const char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
-
 std::string axis_values(const std::vector<double>& v, double scale) {
   std::string out;
   for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + g(v[i] * scale);
   return out;
 }
 
-std::string table_and_base_html(const Surrogate& s, const Summary& sum) {
+std::string table_and_base_html(const Surrogate& s, const Summary& sum, const design::OutUnits& u) {
   std::string h;
   const auto& t = s.table();
   const auto& ax = t.axes;
-  h += "<h2>Table</h2>\n<ul>\n";
+  h += "<h2>Table (provenance)</h2>\n<ul>\n";
   const auto& p = t.provenance;
   h += fmt::format("<li>generator {}, commit {}, created {}</li>\n", esc(p.generator_version),
                    esc(p.git_commit), esc(p.created_utc));
@@ -78,8 +56,8 @@ std::string table_and_base_html(const Surrogate& s, const Summary& sum) {
                       "E = 32 GPa and (for Figs. 17–18) σ = 41.4 MPa; it does not state τ for its stress and "
                       "λ figures, so the base τ is the table value nearest its optimum τ = 0.75, with the "
                       "channel cell's 10 mm pillar.",
-                      b.mesh, g(b.d_ave_m * 1e3), conc_text(b.concentration_kg_m2), mod_text(b.modulus_Pa),
-                      tau_text(b.tau), stress_text(b.stress_Pa)));
+                      b.mesh, g(b.d_ave_m * 1e3), conc_text(u, b.concentration_kg_m2),
+                      mod_text(u, b.modulus_Pa), tau_text(b.tau), stress_text(u, b.stress_Pa)));
   for (const auto& n : b.notes) {
     h += ' ';
     h += esc(n);
@@ -91,18 +69,18 @@ std::string table_and_base_html(const Surrogate& s, const Summary& sum) {
 std::string figures_html(const Summary& sum) {
   std::string h;
   if (!sum.notes.empty()) {
-    h += "<h2>Notes</h2>\n<ul>\n";
+    h += "<h2 id=\"notes\">Notes</h2>\n<ul>\n";
     for (const auto& n : sum.notes) h += "<li>" + esc(n) + "</li>\n";
     h += "</ul>\n";
   }
-  h += "<h2>Figures</h2>\n";
+  h += "<h2 id=\"figures\">Figures</h2>\n";
   for (const auto& f : sum.figures) {
     h += fmt::format(
         "<figure id=\"{0}\">\n<h3>{1}</h3>\n<a href=\"{0}.svg\"><img src=\"{0}.png\" alt=\"{1}\"></a>\n"
-        "<figcaption>{2}</figcaption>\n<p class=\"files\">Files: <a href=\"{0}.png\">PNG</a> · "
+        "<figcaption>{2}</figcaption>\n{4}<p class=\"files\">Files: <a href=\"{0}.png\">PNG</a> · "
         "<a href=\"{0}.svg\">SVG</a> · <a href=\"{0}.csv\">data (CSV, {3} rows)</a> · "
         "<a href=\"{0}.gp\">gnuplot script</a></p>\n</figure>\n",
-        f.id, esc(f.title), esc(f.caption), f.rows);
+        f.id, esc(f.title), esc(f.caption), f.rows, f.html);
   }
   return h;
 }
@@ -110,7 +88,8 @@ std::string figures_html(const Summary& sum) {
 std::string tornado_html(const Summary& sum) {
   std::string h;
   if (!sum.tornado.empty()) {
-    h += "<h2>Tornado values</h2>\n<table><tr><th>factor</th><th>step</th><th>low</th><th>high</th>"
+    h += "<h2 id=\"tornado-values\">Tornado values (sorted by the change of K*, largest first)</h2>\n"
+         "<table><tr><th>factor</th><th>step</th><th>low</th><th>high</th>"
          "<th>K* low [µm²·cm]</th><th>K* high [µm²·cm]</th><th>τ* low</th><th>τ* "
          "high</th><th>note</th></tr>\n";
     for (const auto& r : sum.tornado) {
@@ -136,11 +115,12 @@ std::string tornado_html(const Summary& sum) {
   return h;
 }
 
-std::string sobol_html(const Summary& sum) {
+std::string sobol_html(const Summary& sum, const design::OutUnits& u) {
   std::string h;
   for (const auto& sr : sum.sobol) {
     const auto& r = sr.result;
-    h += fmt::format("<h2>Sobol indices of {}</h2>\n", esc(sr.output));
+    h += fmt::format("<h2{}>Sobol indices of {}</h2>\n",
+                     &sr == &sum.sobol.front() ? " id=\"sobol-values\"" : "", esc(sr.output));
     h += fmt::format(
         "<p>N = {} and 2N = {} rows of the sample matrices, {} model runs in all; rows dropped for table "
         "holes: "
@@ -154,33 +134,60 @@ std::string sobol_html(const Summary& sum) {
                        esc(sr.inputs[i]), r.at_n.first_order[i], r.at_2n.first_order[i], r.at_n.total[i],
                        r.at_2n.total[i]);
     }
-    h += fmt::format(
-        "</table>\n<p>Mean {} = {:.4g} µm²·cm, variance {:.4g} (µm²·cm)² over the 2N sample.</p>\n",
-        esc(sr.output), r.at_2n.mean, r.at_2n.variance);
+    h += fmt::format("</table>\n<p>Mean {} = {:.4g} {}, variance {:.4g} ({})² over the 2N sample.</p>\n",
+                     esc(sr.output), r.at_2n.mean, K_unit(u), r.at_2n.variance, K_unit(u));
   }
   return h;
+}
+
+std::string toc_html(const Summary& sum) {
+  std::string h =
+      "<nav><h2>Contents</h2><ol>\n<li><a href=\"#summary\">Design summary per well</a></li>\n"
+      "<li><a href=\"#paper\">Where this model differs from the paper</a></li>\n";
+  if (!sum.notes.empty()) h += "<li><a href=\"#notes\">Notes</a></li>\n";
+  h += "<li><a href=\"#figures\">Figures</a><ol>\n";
+  for (const auto& f : sum.figures) h += fmt::format("<li><a href=\"#{}\">{}</a></li>\n", f.id, esc(f.title));
+  h += "</ol></li>\n";
+  if (!sum.tornado.empty()) h += "<li><a href=\"#tornado-values\">Tornado values</a></li>\n";
+  if (!sum.sobol.empty()) h += "<li><a href=\"#sobol-values\">Sobol indices</a></li>\n";
+  h += "<li><a href=\"#skipped\">Skipped figures</a></li>\n<li><a href=\"#method\">Method</a></li>\n"
+       "<li><a href=\"#provenance\">Table and base case (provenance)</a></li>\n</ol></nav>\n";
+  return h;
+}
+
+std::string units_text(const design::OutUnits& u) {
+  return u.field
+             ? "field units (stress psi, modulus Mpsi, concentration lb/ft², aperture in; K in mD·ft in the "
+               "figures, both units in the tables)"
+             : "SI with the paper's units (stress MPa, modulus GPa, concentration kg/m², aperture mm; K in "
+               "µm²·cm in the figures, both units in the tables)";
 }
 
 }  // namespace
 
 void write_html(const fs::path& file, const Surrogate& s, const Summary& sum, const Options& o) {
   std::string h = R"(<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>chanfrac sensitivity report</title>
-<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.4}img{max-width:100%;border:1px solid #ccc}
-table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 8px;text-align:right}th{background:#eee}
-figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-size:0.9em}</style></head><body>
-<h1>Channel-fracturing sensitivity report</h1>
+<html lang="en"><head><meta charset="utf-8"><title>chanfrac design report</title>
+<style>body{font-family:sans-serif;max-width:1300px;margin:1.5em auto;line-height:1.4;padding:0 1em}img{max-width:100%;border:1px solid #ccc}
+table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;text-align:right;vertical-align:top}th{background:#eee}
+table.summary td:first-child,table.paper td{text-align:left}table.summary{font-size:0.9em}table.summary td{white-space:nowrap}
+td.flags{text-align:left;color:#8a4b00;font-size:0.9em;white-space:normal!important;min-width:11em}
+small{color:#555}figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-size:0.9em}.warn{color:#8a4b00}
+nav ol{columns:2;font-size:0.92em}.rule,.reasons{font-size:0.92em}</style></head><body>
+<h1>Channel-fracturing design report</h1>
 )";
-  h += "<p>Generated by <code>chanfrac report</code> from a DEM response table through the surrogate "
-       "(monotone interpolation of pillar porosity φ and channel aperture w_f) and the analytical model: "
-       "k_p = d_ave² φ³ / (180 (1 − φ)²) (Eq. 6), k_f = w_f²/12 (Eq. 7), r/l = √(τ/(π(1+τ))) (Eq. 5), "
-       "k_0 from Eq. 11, K = k_0 w_f (Eq. 12), λ = E/σ (Eq. 13). Conductivity in µm²·cm "
-       "(1 µm²·cm = 33.24 mD·ft).</p>\n";
-  h += table_and_base_html(s, sum);
+  h += fmt::format(
+      "<p>From the DEM response table through the surrogate and the paper's analytical model "
+      "(<code>chanfrac report</code>; the method and the table's provenance are at the end). Units: "
+      "{}.</p>\n",
+      units_text(o.units));
+  h += "<h2 id=\"summary\">Design summary per well</h2>\n" + wells_summary_html(sum, o);
+  h += toc_html(sum);
+  h += "<h2 id=\"paper\">Where this model differs from the paper</h2>\n" + paper_html(sum);
   h += figures_html(sum);
   h += tornado_html(sum);
-  h += sobol_html(sum);
-  h += "<h2>Skipped figures</h2>\n";
+  h += sobol_html(sum, o.units);
+  h += "<h2 id=\"skipped\">Skipped figures</h2>\n";
   if (sum.skipped.empty()) {
     h += "<p>None: the table has every axis each figure needs.</p>\n";
   } else {
@@ -190,6 +197,14 @@ figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-size:0.9em}</style><
     }
     h += "</ul>\n";
   }
+  h += "<h2 id=\"method\">Method</h2>\n<p>The surrogate interpolates (monotone) the pillar porosity φ and "
+       "channel aperture w_f of the table; the analytical model gives k_p = d_ave² φ³ / (180 (1 − φ)²) (Eq. "
+       "6), "
+       "k_f = w_f²/12 (Eq. 7), r/l = √(τ/(π(1+τ))) (Eq. 5), k_0 from Eq. 11, K = k_0 w_f (Eq. 12), λ = E/σ "
+       "(Eq. 13); τ*, the band, τ_rec, intervals and production are the design's (<code>chanfrac "
+       "design</code>, "
+       "docs/design.md). 1 µm²·cm = 33.24 mD·ft.</p>\n";
+  h += "<div id=\"provenance\">" + table_and_base_html(s, sum, o.units) + "</div>\n";
   h += fmt::format("<p>Band fraction f = {}. Figures drawn by gnuplot (pngcairo, svg).</p>\n</body></html>\n",
                    g(o.band_fraction));
   std::ofstream f(file, std::ios::binary);

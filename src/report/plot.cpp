@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -48,6 +49,20 @@ void check_finite(double v, const std::string& what) {
   if (!std::isfinite(v)) throw std::invalid_argument(fmt::format("plot: {} is not finite ({})", what, v));
 }
 
+void check_errors(const Plot& plot, const Series& s, const std::vector<double>& lo,
+                  const std::vector<double>& hi, const char* axis) {
+  if (lo.empty() && hi.empty()) return;
+  if (lo.size() != s.x.size() || hi.size() != s.x.size()) {
+    throw std::invalid_argument(fmt::format("plot '{}': series '{}' has {} points but {} {}_lo and {} {}_hi",
+                                            plot.title, s.title, s.x.size(), lo.size(), axis, hi.size(),
+                                            axis));
+  }
+  for (std::size_t i = 0; i < lo.size(); ++i) {
+    check_finite(lo[i], fmt::format("series '{}' {}_lo[{}]", s.title, axis, i));
+    check_finite(hi[i], fmt::format("series '{}' {}_hi[{}]", s.title, axis, i));
+  }
+}
+
 void check(const Plot& plot) {
   if (plot.panels.empty()) throw std::invalid_argument(fmt::format("plot '{}': no panels", plot.title));
   if (plot.columns < 1)
@@ -65,6 +80,8 @@ void check(const Plot& plot) {
         check_finite(s.x[i], fmt::format("series '{}' x[{}]", s.title, i));
         check_finite(s.y[i], fmt::format("series '{}' y[{}]", s.title, i));
       }
+      check_errors(plot, s, s.y_lo, s.y_hi, "y");
+      check_errors(plot, s, s.x_lo, s.x_hi, "x");
     }
     for (const auto& r : p.bars) {
       if (r.values.size() != p.bar_titles.size()) {
@@ -107,9 +124,21 @@ void write_data(std::string& out, const Plot& plot) {
       continue;
     }
     for (std::size_t is = 0; is < p.series.size(); ++is) {
+      const Series& s = p.series[is];
+      // On a log axis a value ≤ 0 cannot be drawn: NaN leaves the point out (and breaks the line there).
+      const auto y = [&p](double v) { return p.log_y && !(v > 0.0) ? std::string("NaN") : num(v); };
       out += block_name(ip, is) + " << EOD\n";
-      for (std::size_t i = 0; i < p.series[is].x.size(); ++i) {
-        out += fmt::format("{} {}\n", num(p.series[is].x[i]), num(p.series[is].y[i]));
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (!s.has_x_errors() && !s.has_y_errors()) {
+          out += fmt::format("{} {}\n", num(s.x[i]), y(s.y[i]));
+          continue;
+        }
+        // x y xlow xhigh ylow yhigh; a missing error is the value itself, a lower bar ≤ 0 on a log axis too.
+        const double ylo = s.has_y_errors() ? s.y_lo[i] : s.y[i];
+        out += fmt::format(
+            "{} {} {} {} {} {}\n", num(s.x[i]), y(s.y[i]), num(s.has_x_errors() ? s.x_lo[i] : s.x[i]),
+            num(s.has_x_errors() ? s.x_hi[i] : s.x[i]), p.log_y && !(ylo > 0.0) ? y(s.y[i]) : num(ylo),
+            y(s.has_y_errors() ? s.y_hi[i] : s.y[i]));
       }
       out += "EOD\n";
     }
@@ -118,6 +147,7 @@ void write_data(std::string& out, const Plot& plot) {
 
 void write_panel(std::string& out, const Panel& p, std::size_t ip) {
   out += "unset object\nunset arrow\nunset label\nset autoscale\nset xtics autofreq\nset ytics autofreq\n";
+  out += "unset logscale\nset format y\n";
   out += "set grid\nset key below horizontal samplen 2 height 1.5\n";
   out += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", quote(p.title), quote(p.x_label),
                      quote(p.y_label));
@@ -161,6 +191,7 @@ void write_panel(std::string& out, const Panel& p, std::size_t ip) {
     out += "\nset yrange [*:*]\n";
     return;
   }
+  if (p.log_y) out += "set logscale y\nset format y '%g'\n";
   out += "plot ";
   for (std::size_t is = 0; is < p.series.size(); ++is) {
     const auto& s = p.series[is];
@@ -168,6 +199,13 @@ void write_panel(std::string& out, const Panel& p, std::size_t ip) {
     const char* symbols = !s.line ? " pt 7 ps 1.2" : s.points ? " pt 7 ps 0.6" : "";
     out += fmt::format("{}{} using 1:2 with {} lw 2 lc {}{}{} title {}", is ? ", \\\n     " : "",
                        block_name(ip, is), style, is + 1, symbols, s.dashed ? " dt 2" : "", quote(s.title));
+    if (s.has_x_errors() || s.has_y_errors()) {
+      const char* bars = s.has_x_errors() && s.has_y_errors() ? "1:2:3:4:5:6 with xyerrorbars"
+                         : s.has_x_errors()                   ? "1:2:3:4 with xerrorbars"
+                                                              : "1:2:5:6 with yerrorbars";
+      out +=
+          fmt::format(", \\\n     {} using {} lw 1.2 lc {} pt 0 notitle", block_name(ip, is), bars, is + 1);
+    }
   }
   out += "\n";
 }
@@ -182,6 +220,29 @@ void write_body(std::string& out, const Plot& plot) {
 }
 
 }  // namespace
+
+bool spans_decades(const Panel& p, double factor) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  const auto take = [&](const std::vector<double>& v) {
+    for (const double y : v) {
+      if (y > 0.0 && std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+    }
+  };
+  for (const auto& s : p.series) {
+    take(s.y);
+    take(s.y_lo);
+    take(s.y_hi);
+  }
+  return hi > 0.0 && hi >= factor * lo;
+}
+
+bool has_non_positive(const Panel& p) {
+  for (const auto& s : p.series) {
+    for (const double y : s.y)
+      if (!(y > 0.0)) return true;
+  }
+  return false;
+}
 
 std::string gnuplot_script(const Plot& plot, const std::string& stem) {
   check(plot);

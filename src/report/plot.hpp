@@ -19,6 +19,11 @@ struct Series {
   bool points = true;   ///< draw point symbols
   bool dashed = false;  ///< dashed line (used to single out a reference line, e.g. λ = 275)
   bool line = true;     ///< false: symbols only (e.g. the τ* of each curve)
+  /// Error bars (each empty, or of the length of x): y_lo/y_hi vertical, x_lo/x_hi horizontal, drawn in
+  /// the series' colour without a legend entry (e.g. the seed spread of a node, an interval on τ*).
+  std::vector<double> y_lo, y_hi, x_lo, x_hi;
+  bool has_y_errors() const { return !y_lo.empty(); }
+  bool has_x_errors() const { return !x_lo.empty(); }
 };
 
 /// A shaded interval x ∈ [lo, hi] across the whole panel height (e.g. a τ band).
@@ -49,7 +54,17 @@ struct Panel {
   std::vector<Marker> markers;
   std::vector<std::string> bar_titles;  ///< legend of the bars within a row (size = values per row)
   std::vector<BarRow> bars;             ///< horizontal bar chart, rows top to bottom
+  /// Logarithmic y axis: non-positive values (e.g. K = 0 of a closed fracture) are left out of the
+  /// drawing (written as NaN), and so is a lower error bar ≤ 0; the caller says so in the caption.
+  bool log_y = false;
 };
+
+/// True if the panel's positive y values (error bars included) span a factor ≥ `factor`: the rule the
+/// report uses for a log K axis (a decade or more).
+bool spans_decades(const Panel& p, double factor = 10.0);
+
+/// True if the panel has a y value ≤ 0 (which a log axis leaves out).
+bool has_non_positive(const Panel& p);
 
 struct Plot {
   std::string title;
@@ -67,7 +82,8 @@ class PlotError : public std::runtime_error {
 
 /// The gnuplot script that draws `plot` to <stem>.png and <stem>.svg (file names relative to the
 /// script's folder, so the script can be re-run from there). Throws std::invalid_argument for an empty
-/// plot, a panel without data or series with mismatched x/y lengths or non-finite values.
+/// plot, a panel without data or series with mismatched x/y lengths (or error-bar lengths) or non-finite
+/// values.
 std::string gnuplot_script(const Plot& plot, const std::string& stem);
 
 /// Write <dir>/<stem>.gp and run `gnuplot_exe` on it in `dir`, producing <dir>/<stem>.png and .svg.

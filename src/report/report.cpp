@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <span>
@@ -65,6 +66,11 @@ BaseCase choose_base(const Surrogate& s, AxisNotes& notes) {
 
 }  // namespace
 
+double tornado_effect(const TornadoRow& r) {
+  return std::max(std::abs(r.K_star_high_m3 - r.K_star_base_m3),
+                  std::abs(r.K_star_low_m3 - r.K_star_base_m3));
+}
+
 Summary write_report(const Surrogate& s, std::span<const wells::Well> wells, const fs::path& dir,
                      const Options& options) {
   if (!(options.band_fraction > 0.0 && options.band_fraction < 1.0)) {
@@ -73,6 +79,9 @@ Summary write_report(const Surrogate& s, std::span<const wells::Well> wells, con
   }
   if (options.sobol_samples < 8) {
     throw std::invalid_argument(fmt::format("report: sobol_samples = {} must be ≥ 8", options.sobol_samples));
+  }
+  if (options.replicates != 0 && options.replicates < 10) {
+    throw std::invalid_argument(fmt::format("report: replicates = {} must be 0 or ≥ 10", options.replicates));
   }
   if (!(options.sobol_tolerance > 0.0)) {
     throw std::invalid_argument(
@@ -85,12 +94,18 @@ Summary write_report(const Surrogate& s, std::span<const wells::Well> wells, con
   summary.base = choose_base(s, notes);
   design::Options dopt;
   dopt.band_fraction = options.band_fraction;
-  Context cx{s, ax, options, dir, summary, dopt, notes};
+  dopt.allow_extrapolation = options.clamp;
+  Context cx{s, ax, options, options.units, dir, summary, dopt, notes};
+  // The answer first (the page's order): the wells' designs, the comparison with the paper, then the
+  // figures.
+  design_wells(cx, wells);
+  paper_comparison(cx);
+  figure_wells(cx);
+  figure_api_steps(cx);
   figures_vs_stress(cx);
   figure_16(cx);
   figures_lambda(cx);
   figure_23(cx);
-  figure_wells(cx, wells);
   sensitivity_tornado(cx);
   sensitivity_sobol(cx);
   write_html(dir / "index.html", s, summary, options);

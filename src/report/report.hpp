@@ -1,7 +1,12 @@
 #pragma once
-// The sensitivity report (DESIGN.md §9): from a response table (and optionally wells), the paper's
-// parametric figures (Figs. 10–20, 23), per-well K(τ) panels, a tornado chart and Sobol indices, written
-// to a directory the caller gives as
+// The sensitivity report (DESIGN.md §9; docs/report.md): from a response table (and optionally wells), a
+// design deliverable. The page opens on the answer — one row per well from the design's own Result
+// (design::design_well: τ* and band with bootstrap intervals, τ_rec and its reason, K*, effective closure
+// stress, F_CD, folds of increase, channel/conventional ratio, caveats) — then a table of contents, "where
+// this model differs from the paper" (computed from the table at the paper's conditions), the per-well
+// K(τ) panels, conductivity at the API 2,000-psi closure steps, the paper's parametric figures
+// (Figs. 10–20, 23), a tornado chart sorted by effect and Sobol indices, and the table's provenance last.
+// Written to a directory the caller gives as
 //   index.html                      one page referencing every figure, with captions and skip reasons
 //   <figure>.png / .svg              drawn by gnuplot (report/plot.hpp)
 //   <figure>.csv                     the data of the figure, one row per plotted value with its full
@@ -30,6 +35,8 @@
 #include <string>
 #include <vector>
 
+#include "design/design.hpp"
+#include "design/design_output.hpp"
 #include "report/sobol.hpp"
 #include "surrogate/interpolator.hpp"
 #include "wells/wells.hpp"
@@ -41,6 +48,12 @@ struct Options {
   std::size_t sobol_samples = 256;  ///< N of the Sobol analysis (indices are computed at N and 2N)
   double sobol_tolerance = 0.05;    ///< convergence: max |index(2N) − index(N)| must stay below this
   std::string gnuplot = "gnuplot";  ///< the gnuplot executable
+  /// Bootstrap replicates of the per-well intervals (design/uncertainty.hpp); 0: no intervals.
+  int replicates = 100;
+  bool clamp = false;  ///< wells outside the table read at its edge and flagged (design --clamp)
+  /// Display units of the page and the figures (`--units si|field`): design's output units. The CSV
+  /// beside each figure keeps its SI condition columns; its quantity names carry the unit used.
+  design::OutUnits units{};
 };
 
 /// The base point of the report: requested (paper) values mapped to table values.
@@ -59,8 +72,9 @@ struct BaseCase {
 struct FigureRecord {
   std::string id;  ///< file stem, e.g. "fig10_porosity_aperture_by_mesh"
   std::string title;
-  std::string caption;   ///< conditions, units, table-nearest notes
+  std::string caption;   ///< what to read from it, conditions, units, table-nearest notes
   std::size_t rows = 0;  ///< data rows in the CSV
+  std::string html;      ///< a table of its key values shown under it (may be empty)
 };
 
 struct SkippedFigure {
@@ -76,8 +90,13 @@ struct TornadoRow {
   double low_value, high_value;          ///< the factor's values (SI) at the low and high end
   double K_star_low_m3, K_star_high_m3;  ///< design::optimum at the low and high end
   double tau_star_low, tau_star_high;
-  std::string note;  ///< clamping to the table edge, if any
+  std::string note;             ///< clamping to the table edge, if any
+  double K_star_base_m3 = 0.0;  ///< K* at the base point
 };
+
+/// A tornado row's effect, its sort key (Summary::tornado is sorted by it, largest first): the larger
+/// |K*(end) − K*(base)| of its two ends.
+double tornado_effect(const TornadoRow& r);
 
 /// Sobol analysis of one output over the table's domain.
 struct SobolReport {
@@ -86,8 +105,31 @@ struct SobolReport {
   SobolResult result;
 };
 
+/// One well of the well file as the report's first table shows it: the design's own Result
+/// (design::design_well with intervals and production), or why there is none.
+struct WellRow {
+  std::string id;
+  std::string type;
+  std::optional<design::Result> result;
+  std::string error;  ///< the reason the well has no design (outside the table, bad value)
+};
+
+/// One row of "where this model differs from the paper": the model's value computed now from the table
+/// at the stated conditions, beside the paper's number quoted as the paper's.
+struct PaperRow {
+  std::string id;          ///< stable key, e.g. "tau_star", "K_drop_5_10_c8"
+  std::string finding;     ///< what is compared
+  std::string conditions;  ///< where the model was evaluated (table-nearest values)
+  std::string model;       ///< the computed value, as text
+  std::string paper;       ///< the paper's value, as text, with its place in the paper
+  double model_value;      ///< the computed number (NaN when the row is a trend in words)
+};
+
 struct Summary {
   BaseCase base;
+  std::vector<WellRow> wells;              ///< every well of the well file, in file order
+  std::vector<PaperRow> paper;             ///< where this model differs from the paper
+  std::vector<std::string> paper_skipped;  ///< comparisons the table cannot make, with the reason
   std::vector<FigureRecord> figures;
   std::vector<SkippedFigure> skipped;
   std::vector<TornadoRow> tornado;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -43,6 +44,19 @@ std::vector<Factor> factors(const surrogate::Axes& ax, const BaseCase& b) {
   };
 }
 
+/// A bar row's effect: its largest |change|.
+double bar_effect(const BarRow& r) {
+  double e = 0.0;
+  for (const double v : r.values) e = std::max(e, std::abs(v));
+  return e;
+}
+
+/// Tornado order: largest effect on top (rows are drawn top to bottom in order).
+void sort_by_effect(std::vector<BarRow>& rows) {
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const BarRow& x, const BarRow& y) { return bar_effect(x) > bar_effect(y); });
+}
+
 }  // namespace
 
 void sensitivity_tornado(Context& cx) {
@@ -53,13 +67,14 @@ void sensitivity_tornado(Context& cx) {
     At base = base_at(b);
     base.mesh.clear();  // the mesh moves through d_ave
     const design::Optimum o0 = design::optimum(cx.s, query(base), cx.sensitivity_options);
-    f.rows.push_back({"base", "base", base, "K_star_um2_cm", units::um2_cm_from_m3(o0.K_star_m3)});
+    const std::string Kq = "K_star_" + K_key(cx.u);
+    f.rows.push_back({"base", "base", base, Kq, K_shown(cx.u, o0.K_star_m3)});
     f.rows.push_back({"base", "base", base, "tau_star", o0.tau_star});
     Panel pk, pt;
-    pk.title = "K* change";
+    pk.title = "K* change (largest effect on top)";
     pk.x_label = "Change of K* from the base point [%]";
     pk.y_label = "";
-    pt.title = "τ* change";
+    pt.title = "τ* change (largest effect on top)";
     pt.x_label = "Change of τ* from the base point [%]";
     pt.y_label = "";
     pk.bar_titles = pt.bar_titles = {"factor low", "factor high"};
@@ -101,14 +116,14 @@ void sensitivity_tornado(Context& cx) {
           return fac.name == "d_ave" ? design::analytic_d_ave_m(cx.s, v) : v;
         };
         TornadoRow tr{fac.name,     st.label,    shown(st.lo), shown(st.hi), ol.K_star_m3,
-                      oh.K_star_m3, ol.tau_star, oh.tau_star,  st.note};
+                      oh.K_star_m3, ol.tau_star, oh.tau_star,  st.note,      o0.K_star_m3};
         cx.summary.tornado.push_back(tr);
         const auto pct = [](double v, double v0) { return 100.0 * (v - v0) / v0; };
         pk.bars.push_back({row, {pct(ol.K_star_m3, o0.K_star_m3), pct(oh.K_star_m3, o0.K_star_m3)}});
         pt.bars.push_back({row, {pct(ol.tau_star, o0.tau_star), pct(oh.tau_star, o0.tau_star)}});
         for (const auto& [at, o, side] : {std::tuple{lo, ol, "low"}, std::tuple{hi, oh, "high"}}) {
           const std::string series = fmt::format("{} {}", row, side);
-          f.rows.push_back({"K* change", series, at, "K_star_um2_cm", units::um2_cm_from_m3(o.K_star_m3)});
+          f.rows.push_back({"K* change", series, at, Kq, K_shown(cx.u, o.K_star_m3)});
           f.rows.push_back({"K* change", series, at, "K_star_change_pct", pct(o.K_star_m3, o0.K_star_m3)});
           f.rows.push_back({"τ* change", series, at, "tau_star", o.tau_star});
           f.rows.push_back({"τ* change", series, at, "tau_star_change_pct", pct(o.tau_star, o0.tau_star)});
@@ -116,17 +131,25 @@ void sensitivity_tornado(Context& cx) {
       }
     }
     if (pk.bars.empty()) return std::string("no factor has ≥ 2 table values");
+    sort_by_effect(pk.bars);
+    sort_by_effect(pt.bars);
+    std::stable_sort(
+        cx.summary.tornado.begin(), cx.summary.tornado.end(),
+        [](const TornadoRow& x, const TornadoRow& y) { return tornado_effect(x) > tornado_effect(y); });
     f.plot.panels.push_back(std::move(pk));
     f.plot.panels.push_back(std::move(pt));
     f.plot.panel_height_px = 480;
     f.caption = fmt::format(
-        "Base point: d_ave = {} mm ({}), {}, {}, {}: K* = {} µm²·cm at τ* = {}. Each factor is moved "
+        "Read: the top bar is the factor that moves the answer most; a factor near zero can be left at a "
+        "rough estimate. Rows are sorted by their largest change, each panel by its own quantity. "
+        "Base point: d_ave = {} mm ({}), {}, {}, {}: K* = {} {} at τ* = {}. Each factor is moved "
         "down and up by 10 % (clamped to the table's range) and by one table step, the others held; bars "
         "are the change of K* and τ* in % of the base value; K* = max over the table's τ range of K(τ), "
         "τ* its argmax (design::optimum, the design's own search). The mesh is moved through d_ave, "
         "interpolated between the table's meshes.{}{}",
-        g(units::mm_from_m(b.d_ave_m)), b.mesh, conc_text(b.concentration_kg_m2), mod_text(b.modulus_Pa),
-        stress_text(b.stress_Pa), g(units::um2_cm_from_m3(o0.K_star_m3)), g(o0.tau_star), skipped,
+        g(units::mm_from_m(b.d_ave_m)), b.mesh, conc_text(cx.u, b.concentration_kg_m2),
+        mod_text(cx.u, b.modulus_Pa), stress_text(cx.u, b.stress_Pa), g(K_shown(cx.u, o0.K_star_m3)),
+        K_unit(cx.u), g(o0.tau_star), skipped,
         notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus, Axis::stress}));
     return std::nullopt;
   });
@@ -136,6 +159,8 @@ void sensitivity_sobol(Context& cx) {
   const auto& ax = cx.ax;
   const BaseCase& b = cx.summary.base;
   const std::string title = "Sensitivity: Sobol first-order and total indices";
+  // Read: the share of K's variance over the whole table each input explains (alone: S_i; with its
+  // interactions: ST_i).
   build(cx, "sensitivity_sobol", title, [&](FigureData& f) -> std::optional<std::string> {
     if (ax.tau.size() < 2) return needs("τ", ax.tau.size());
     // Inputs: the table axes with ≥ 2 values, uniform over their range; the mesh is a discrete input
@@ -181,12 +206,11 @@ void sensitivity_sobol(Context& cx) {
     };
     const UnitModel k_star = [&](std::span<const double> u) {
       return guarded([&] {
-        return units::um2_cm_from_m3(
-            design::optimum(cx.s, query(point(u)), cx.sensitivity_options).K_star_m3);
+        return K_shown(cx.u, design::optimum(cx.s, query(point(u)), cx.sensitivity_options).K_star_m3);
       });
     };
     const UnitModel k_fixed = [&](std::span<const double> u) {
-      return guarded([&] { return units::um2_cm_from_m3(design::conductivity_m3(cx.s, query(point(u)))); });
+      return guarded([&] { return K_shown(cx.u, design::conductivity_m3(cx.s, query(point(u)))); });
     };
     const std::string fixed_name = fmt::format("K at τ = {}", g(b.tau));
     const std::vector<std::pair<std::string, const UnitModel*>> outputs{{"K*", &k_star},
@@ -217,8 +241,8 @@ void sensitivity_sobol(Context& cx) {
         "and held at the base τ = {} for K at fixed τ. Saltelli (2010) first-order and Jansen total "
         "estimators on GSL Sobol quasi-random sample matrices A, B (N = {} and 2N = {} rows, N(d + 2) "
         "model runs each); bars show the 2N estimate. Convergence: max |index(2N) − index(N)| compared "
-        "with the tolerance {} (see the tables below). K in µm²·cm.{}",
-        g(b.tau), cx.o.sobol_samples, 2 * cx.o.sobol_samples, g(cx.o.sobol_tolerance),
+        "with the tolerance {} (see the tables below). K in {}.{}",
+        g(b.tau), cx.o.sobol_samples, 2 * cx.o.sobol_samples, g(cx.o.sobol_tolerance), K_unit(cx.u),
         notes_text(cx, {Axis::tau}));
     return std::nullopt;
   });

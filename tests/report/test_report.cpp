@@ -126,6 +126,7 @@ TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
 
   report::Options o;
   o.sobol_samples = 32;
+  o.replicates = 10;
   const fs::path dir = fresh_dir("full");
   const report::Summary sum = report::write_report(s, wells, dir, o);
 
@@ -142,6 +143,7 @@ TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
                                      "fig20_conductivity_vs_lambda_by_stress",
                                      "fig23_conductivity_vs_tau_by_lambda",
                                      "wells_conductivity_vs_tau",
+                                     "api_conductivity_vs_closure_stress",
                                      "sensitivity_tornado",
                                      "sensitivity_sobol"};
   std::set<std::string> written;
@@ -247,6 +249,7 @@ TEST_CASE("report figures hold design's K(τ), τ* and band: Fig. 16 and the wel
   wells[0].concentration_kg_m2 = 8.0;
   report::Options o;
   o.sobol_samples = 8;
+  o.replicates = 0;
   const fs::path dir = fresh_dir("design_values");
   report::write_report(s, wells, dir, o);
   // Every K(τ) curve point of Fig. 16 is design::conductivity_m3 there; τ* rows are design::optimum's.
@@ -323,7 +326,7 @@ TEST_CASE("a table with one mesh and one concentration: figures needing two are 
   CHECK(skipped == std::set<std::string>{"fig10_porosity_aperture_by_mesh", "fig11_conductivity_by_mesh",
                                          "fig12_porosity_aperture_by_concentration",
                                          "fig13_conductivity_by_concentration"});
-  CHECK(sum.figures.size() == 10);  // 14–20, 23, tornado, Sobol (no wells)
+  CHECK(sum.figures.size() == 11);  // 14–20, 23, API steps, tornado, Sobol (no wells)
   const std::string html = slurp(dir / "index.html");
   for (const auto& sk : sum.skipped) {
     CHECK(html.find("id=\"" + sk.id + "\"") != std::string::npos);
@@ -347,7 +350,11 @@ TEST_CASE("plot: script quoting, datablocks, and input checks") {
   report::Panel pan;
   pan.title = "a 'quoted' title";
   pan.x_label = "σ [MPa]";
-  pan.series.push_back({"s1", {1.0, 2.0}, {3.0, 4.0}, true, false});
+  report::Series s1;
+  s1.title = "s1";
+  s1.x = {1.0, 2.0};
+  s1.y = {3.0, 4.0};
+  pan.series.push_back(s1);
   pan.bands.push_back({0.5, 1.5, "band"});
   pan.markers.push_back({1.2, "τ*"});
   p.panels.push_back(pan);

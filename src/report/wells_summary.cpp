@@ -1,0 +1,166 @@
+// The report's first screen: one row per well from the design's own Result (design::design_well with the
+// bootstrap intervals and the production estimate), and the reasons and caveats under it. Nothing here
+// computes a design quantity; numbers are printed with the digits their interval allows
+// (design::with_interval).
+#include <fmt/format.h>
+
+#include <exception>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "design/design_text.hpp"
+#include "design/uncertainty.hpp"
+#include "model/units.hpp"
+#include "report/figure.hpp"
+#include "report/html_text.hpp"
+
+namespace chanfrac::report::detail {
+
+void design_wells(Context& cx, std::span<const wells::Well> wells) {
+  design::Options o = cx.design_options;
+  if (cx.o.replicates > 0) o.uncertainty = design::UncertaintyOptions{.replicates = cx.o.replicates};
+  for (const auto& w : wells) {
+    WellRow row{w.id, w.fracturing_type, std::nullopt, ""};
+    try {
+      row.result = design::design_well(cx.s, w, o);
+    } catch (const surrogate::OutOfTable& e) {
+      row.error = fmt::format("outside the response table: {}", e.what());
+    } catch (const std::exception& e) {  // a bad value of the well: the report goes on without it
+      row.error = e.what();
+    }
+    if (!row.error.empty())
+      cx.summary.notes.push_back(fmt::format("Well {}: no design: {}", w.id, row.error));
+    cx.summary.wells.push_back(std::move(row));
+  }
+}
+
+namespace {
+
+/// The production point of the channel design at the reference τ (the one the ratio uses).
+const design::ProductionPoint* reference_point(const design::ProductionEstimate& e) {
+  for (const auto& p : e.channel) {
+    if (p.tau == e.reference_tau) return &p;
+  }
+  return e.channel.empty() ? nullptr : &e.channel.front();
+}
+
+/// Short caveat flags of a design (the design's own flags; exit-4 style for a clamped read).
+std::vector<std::string> flags(const design::Result& r) {
+  std::vector<std::string> f;
+  if (r.extrapolated) f.push_back("CLAMPED at the table's edge (caveat: exit 4)");
+  if (r.band_lo_at_table_edge || r.band_hi_at_table_edge) f.push_back("band clipped at the table's τ edge");
+  if (r.default_concentration) f.push_back("default c = 8 kg/m²");
+  if (r.lambda < design::lambda_screen) f.push_back("λ below the 275 screen");
+  if (r.pumped_in_band && !*r.pumped_in_band) f.push_back("pumped τ OUTSIDE the band");
+  if (r.uncertainty && !r.uncertainty->spread_available) f.push_back("no seed spread: no intervals");
+  if (r.production && !r.production->conventional.from_table) f.push_back("conventional pack analytical");
+  if (!r.warnings.empty())
+    f.push_back(fmt::format("{} warning{}", r.warnings.size(), r.warnings.size() > 1 ? "s" : ""));
+  return f;
+}
+
+std::string interval_cell(double v, const design::Interval* i, int fallback = 3) {
+  return esc(design::with_interval(v, i, fallback));
+}
+
+std::string well_row_html(const WellRow& w, const design::OutUnits& u) {
+  if (!w.result) {
+    return fmt::format(
+        "<tr class=\"nodesign\"><td>{}</td><td>{}</td><td colspan=\"12\">no design: {}</td></tr>\n",
+        esc(w.id), esc(w.type), esc(w.error));
+  }
+  const design::Result& r = *w.result;
+  const design::Uncertainty* un =
+      r.uncertainty && r.uncertainty->spread_available ? &*r.uncertainty : nullptr;
+  std::string h = fmt::format("<tr id=\"well-{}\"><td>{}</td><td>{}</td>", esc(w.id), esc(w.id), esc(w.type));
+  h += fmt::format("<td>{} {}<br><small>{}</small></td>", g(u.stress(r.conditions.stress_Pa)), stress_unit(u),
+                   r.flowing_pressure_Pa ? "σ_hmin − p_wf" : "σ_hmin, no p_wf");
+  h += r.conventional ? "<td>n/a (conventional)</td>"
+       : r.tau_pumped ? fmt::format("<td>{:.3f}{}</td>", *r.tau_pumped,
+                                    r.pumped_in_band.value_or(false) ? " (in band)" : " (<b>outside</b>)")
+                      : "<td>not given</td>";
+  h += "<td>" + interval_cell(r.tau_star, un ? &un->tau_star : nullptr) + "</td>";
+  h += "<td>" + interval_cell(r.band_lo, un ? &un->band_lo : nullptr) + " –<br>" +
+       interval_cell(r.band_hi, un ? &un->band_hi : nullptr) + "</td>";
+  const int rec_digits = un ? design::decimals_for_width(un->tau_star.width(), 3) : 3;
+  h += fmt::format("<td><b>{:.{}f}</b></td>", r.tau_recommended, std::max(rec_digits, 0));
+  h += r.at_pumped_period ? fmt::format("<td>{:.2f} / {:.2f}</td>", r.at_pumped_period->t_p_s / units::minute,
+                                        r.at_pumped_period->t_f_s / units::minute)
+                          : "<td>–</td>";
+  const auto K = [&](double m3, bool field) {
+    return field ? units::mD_ft_from_m3(m3) : units::um2_cm_from_m3(m3);
+  };
+  for (const bool field : {false, true}) {
+    design::Interval ki{};
+    if (un) ki = {K(un->K_star_m3.lo, field), K(un->K_star_m3.hi, field)};
+    h += "<td>" + interval_cell(K(r.K_star_m3, field), un ? &ki : nullptr, 0) + "</td>";
+  }
+  if (r.production) {
+    const design::ProductionEstimate& e = *r.production;
+    const design::ProductionPoint* ch = reference_point(e);
+    h += fmt::format("<td>{}<br>{}</td><td>{}<br>{}</td>", ch ? fmt::format("{:.3g}", ch->fcd) : "–",
+                     fmt::format("{:.3g}", e.conventional_point.fcd),
+                     ch ? fmt::format("{:.3g}", ch->folds) : "–",
+                     fmt::format("{:.3g}", e.conventional_point.folds));
+    h += fmt::format("<td><b>{:.3g}</b><br><small>conventional_source:<br>{}</small></td>", e.ratio,
+                     e.conventional.from_table ? "table" : "analytical fallback");
+  } else {
+    h += "<td colspan=\"3\">no production estimate (see notes)</td>";
+  }
+  std::string fl;
+  for (const auto& f : flags(r)) fl += (fl.empty() ? "" : "<br>") + esc(f);
+  h += "<td class=\"flags\">" + (fl.empty() ? std::string("–") : fl) + "</td></tr>\n";
+  return h;
+}
+
+}  // namespace
+
+std::string wells_summary_html(const Summary& sum, const Options& o) {
+  const design::OutUnits& u = o.units;
+  if (sum.wells.empty()) {
+    return "<p>No well file given (<code>--wells</code>): the report shows the table's parametric figures "
+           "only. Give a well file for the per-well design.</p>\n";
+  }
+  std::string h = fmt::format(
+      "<table class=\"summary\"><tr><th>well</th><th>type</th><th>closure<br>stress read</th><th>pumped "
+      "τ</th>"
+      "<th>τ* [interval]</th><th>band, K ≥ {} K*<br>[intervals]</th><th>τ_rec</th>"
+      "<th>t_p / t_f<br>at τ_rec [min]</th><th>K* [µm²·cm]</th><th>K* [mD·ft]</th><th>F_CD<br>channel<br>"
+      "conventional</th><th>folds J/J0<br>channel<br>conventional</th><th>production ratio<br>channel / "
+      "conventional</th><th>caveats</th></tr>\n",
+      g(o.band_fraction));
+  for (const auto& w : sum.wells) h += well_row_html(w, u);
+  h += "</table>\n";
+  const auto* first = [&]() -> const design::Result* {
+    for (const auto& w : sum.wells)
+      if (w.result) return &*w.result;
+    return nullptr;
+  }();
+  if (first) {
+    h += fmt::format("<p class=\"rule\"><b>τ_rec rule</b>: {}.", esc(first->recommendation_rule));
+    if (first->uncertainty) {
+      h += fmt::format(" <b>Intervals</b>: {:.0f} % of {} replicates, {}; digits no finer than the interval.",
+                       100.0 * first->uncertainty->coverage, first->uncertainty->replicates,
+                       esc(design::uncertainty_method_text));
+    }
+    h +=
+        " t_p / t_f: τ_rec split over the well's pumped period t_p + t_f. Production: Cinco-Ley F_CD = "
+        "K/(k x_f), folds of increase at pseudo-steady state (DESIGN §10); the field's Shengli channel wells "
+        "produced 2.6–2.9× the conventional wells' oil (the paper's Fig. 24, quoted).</p>\n";
+  }
+  h += "<details open><summary>Why τ_rec, and each well's caveats</summary><ul class=\"reasons\">\n";
+  for (const auto& w : sum.wells) {
+    if (!w.result) continue;
+    const design::Result& r = *w.result;
+    h += fmt::format("<li><b>{}</b>: τ_rec {:.3g} — {}. Table read at {}.", esc(w.id), r.tau_recommended,
+                     esc(r.recommendation_reason), esc(r.stress_basis));
+    for (const auto& m : r.warnings) h += " <span class=\"warn\">Warning: " + esc(m) + "</span>";
+    h += "</li>\n";
+  }
+  h += "</ul></details>\n";
+  return h;
+}
+
+}  // namespace chanfrac::report::detail
