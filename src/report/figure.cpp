@@ -257,9 +257,9 @@ bool add_quantity(Context& cx, FigureData& f, Series& ser, const std::string& pa
 std::string log_K_axis(Panel& p) {
   if (!spans_decades(p)) return "";
   p.log_y = true;
-  return has_non_positive(p)
-             ? " K axis logarithmic (K spans a decade or more); K = 0 (closed fracture) is not drawn on it."
-             : " K axis logarithmic (K spans a decade or more).";
+  return has_non_positive(p) ? " K axis logarithmic (K spans two decades or more); K = 0 (closed fracture) "
+                               "is not drawn on it."
+                             : " K axis logarithmic (K spans two decades or more).";
 }
 
 void add_point(FigureData& f, Series& ser, const std::string& panel, const At& at, double x,

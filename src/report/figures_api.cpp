@@ -4,6 +4,7 @@
 // table under the figure. K from design::conductivity_m3 (surrogate + model) at the base τ.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,17 @@ namespace chanfrac::report::detail {
 namespace {
 
 constexpr double api_step_psi = 2000.0;
+
+/// v to three significant figures without an exponent (a data-sheet number: 2900000, not 2.9e+06).
+std::string three_figures(double v) {
+  if (!(v > 0.0)) return fmt::format("{:g}", v);
+  const int digits = static_cast<int>(std::floor(std::log10(v))) + 1;
+  if (digits >= 3) {
+    const double step = std::pow(10.0, digits - 3);
+    return fmt::format("{:.0f}", std::round(v / step) * step);
+  }
+  return fmt::format("{:.{}f}", v, 3 - digits);
+}
 
 /// The 2,000-psi multiples inside the table's stress range [Pa].
 std::vector<double> api_steps_Pa(const surrogate::Axes& ax) {
@@ -71,8 +83,8 @@ void figure_api_steps(Context& cx) {
       f.html +=
           fmt::format("<tr><td>{:.0f}</td><td>{:.1f}</td>", units::psi_from_Pa(steps[i]), MPa(steps[i]));
       for (const double k : K[i]) {
-        f.html +=
-            fmt::format("<td>{:.4g}</td><td>{:.4g}</td>", units::mD_ft_from_m3(k), units::um2_cm_from_m3(k));
+        f.html += fmt::format("<td>{}</td><td>{}</td>", three_figures(units::mD_ft_from_m3(k)),
+                              three_figures(units::um2_cm_from_m3(k)));
       }
       f.html += "</tr>\n";
     }

@@ -171,7 +171,7 @@ void figure_23(Context& cx) {
         "lies. σ = E/λ for each curve; {}, {}. The λ = 275 line is Schlumberger's (2012) screen below which "
         "channel fracturing is deemed unsuitable (paper §5.2).{} K in {}.{}{}",
         mesh_text(b), conc_text(cx.u, b.concentration_kg_m2), screen, K_unit(cx.u),
-        log_panels ? " K axes logarithmic where a panel's K spans a decade or more." : "",
+        log_panels ? " K axes logarithmic where a panel's K spans two decades or more." : "",
         notes_text(cx, {Axis::mesh, Axis::concentration}));
     return std::nullopt;
   });
@@ -203,8 +203,12 @@ Panel well_panel(Context& cx, FigureData& f, const WellRow& w, const design::Res
   }
   p.series.push_back(std::move(ser));
   p.bands.push_back({r.band_lo, r.band_hi, fmt::format("K ≥ {} K*", g(cx.o.band_fraction))});
-  p.markers.push_back({r.tau_star, fmt::format("τ* = {}", g(r.tau_star))});
-  p.markers.push_back({r.tau_recommended, fmt::format("τ_rec = {}", g(r.tau_recommended))});
+  if (r.tau_recommended == r.tau_star) {
+    p.markers.push_back({r.tau_star, fmt::format("τ* = τ_rec = {}", g(r.tau_star))});
+  } else {
+    p.markers.push_back({r.tau_star, fmt::format("τ* = {}", g(r.tau_star))});
+    p.markers.push_back({r.tau_recommended, fmt::format("τ_rec = {}", g(r.tau_recommended))});
+  }
   const At a{c.mesh, d_ave, c.concentration_kg_m2, c.modulus_Pa, r.tau_star, c.stress_Pa};
   f.rows.push_back({p.title, w.id, a, "tau_star", r.tau_star});
   f.rows.push_back({p.title, w.id, a, "K_star_" + K_key(cx.u), K_shown(cx.u, r.K_star_m3)});
@@ -252,7 +256,7 @@ void figure_wells(Context& cx) {
   const std::string title = "Wells: conductivity vs τ per well with band, τ*, τ_rec and pumped τ";
   build(cx, "wells_conductivity_vs_tau", title, [&](FigureData& f) -> std::optional<std::string> {
     if (cx.ax.tau.size() < 2) return needs("τ", cx.ax.tau.size());
-    bool intervals = false, log = false;
+    bool intervals = false;
     double coverage = 0.0;
     std::string left_out;
     for (const auto& w : cx.summary.wells) {
@@ -262,7 +266,6 @@ void figure_wells(Context& cx) {
       }
       Panel p = well_panel(cx, f, w, *w.result);
       if (p.series.size() > 1) intervals = true, coverage = w.result->uncertainty->coverage;
-      log = !log_K_axis(p).empty() || log;
       f.plot.panels.push_back(std::move(p));
     }
     if (f.plot.panels.empty()) return "no well has a design:" + left_out;
@@ -277,8 +280,7 @@ void figure_wells(Context& cx) {
                                 "over the table's seed spread ({}).",
                                 100.0 * coverage, design::uncertainty_method_text)
                   : " No intervals (none requested, or the table has one seed per node).",
-        K_unit(cx.u), log ? " K axis logarithmic where a panel's K spans a decade or more." : "",
-        left_out.empty() ? "" : " Wells without a panel:" + left_out);
+        K_unit(cx.u), "", left_out.empty() ? "" : " Wells without a panel:" + left_out);
     return std::nullopt;
   });
 }

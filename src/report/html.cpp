@@ -170,7 +170,7 @@ void write_html(const fs::path& file, const Surrogate& s, const Summary& sum, co
 <html lang="en"><head><meta charset="utf-8"><title>chanfrac design report</title>
 <style>body{font-family:sans-serif;max-width:1300px;margin:1.5em auto;line-height:1.4;padding:0 1em}img{max-width:100%;border:1px solid #ccc}
 table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;text-align:right;vertical-align:top}th{background:#eee}
-table.summary td:first-child,table.paper td{text-align:left}table.summary{font-size:0.9em}table.summary td{white-space:nowrap}
+table.summary td:first-child,table.paper td,table.paper th{text-align:left}table.summary{font-size:0.9em}table.summary td{white-space:nowrap}
 td.flags{text-align:left;color:#8a4b00;font-size:0.9em;white-space:normal!important;min-width:11em}
 small{color:#555}figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-size:0.9em}.warn{color:#8a4b00}
 nav ol{columns:2;font-size:0.92em}.rule,.reasons{font-size:0.92em}</style></head><body>

@@ -51,7 +51,7 @@ void optimum_rows(Context& cx) {
   cx.summary.paper.push_back(
       {"band", fmt::format("τ band where K ≥ {} K*", g(cx.o.band_fraction)), base_conditions(cx),
        fmt::format(
-           "[{}, {}]{}", iv(r.band_lo, &design::Uncertainty::band_lo),
+           "{} – {}{}", iv(r.band_lo, &design::Uncertainty::band_lo),
            iv(r.band_hi, &design::Uncertainty::band_hi),
            r.band_lo_at_table_edge || r.band_hi_at_table_edge ? " (clipped at the table's τ edge)" : ""),
        "about [0.5, 1.2] (§4.3; the paper does not state its f)", r.band_hi - r.band_lo});

@@ -43,6 +43,15 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
+double min_positive_y(const Panel& p) {
+  double lo = std::numeric_limits<double>::infinity();
+  for (const auto& s : p.series) {
+    for (const double y : s.y)
+      if (y > 0.0) lo = std::min(lo, y);
+  }
+  return lo;
+}
+
 std::string num(double v) { return fmt::format("{:.12g}", v); }
 
 void check_finite(double v, const std::string& what) {
@@ -191,7 +200,8 @@ void write_panel(std::string& out, const Panel& p, std::size_t ip) {
     out += "\nset yrange [*:*]\n";
     return;
   }
-  if (p.log_y) out += "set logscale y\nset format y '%g'\n";
+  if (p.log_y)
+    out += fmt::format("set logscale y\nset format y '{}'\n", min_positive_y(p) >= 1.0 ? "%.0f" : "%g");
   out += "plot ";
   for (std::size_t is = 0; is < p.series.size(); ++is) {
     const auto& s = p.series[is];
@@ -203,8 +213,8 @@ void write_panel(std::string& out, const Panel& p, std::size_t ip) {
       const char* bars = s.has_x_errors() && s.has_y_errors() ? "1:2:3:4:5:6 with xyerrorbars"
                          : s.has_x_errors()                   ? "1:2:3:4 with xerrorbars"
                                                               : "1:2:5:6 with yerrorbars";
-      out +=
-          fmt::format(", \\\n     {} using {} lw 1.2 lc {} pt 0 notitle", block_name(ip, is), bars, is + 1);
+      out += fmt::format(", \\\n     {} using {} lw 1.2 lc {} pt 7 ps 0.3 notitle", block_name(ip, is), bars,
+                         is + 1);
     }
   }
   out += "\n";

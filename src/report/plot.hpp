@@ -60,8 +60,8 @@ struct Panel {
 };
 
 /// True if the panel's positive y values (error bars included) span a factor ≥ `factor`: the rule the
-/// report uses for a log K axis (a decade or more).
-bool spans_decades(const Panel& p, double factor = 10.0);
+/// report uses for a log K axis (two decades or more by default).
+bool spans_decades(const Panel& p, double factor = 100.0);
 
 /// True if the panel has a y value ≤ 0 (which a log axis leaves out).
 bool has_non_positive(const Panel& p);

@@ -2,3 +2,4 @@
 chanfrac_add_test(test_report_sobol SOURCES test_sobol.cpp LIBS report)
 chanfrac_add_test(test_report SOURCES test_report.cpp LIBS report design surrogate model)
 chanfrac_add_test(test_report_timing SOURCES test_report_timing.cpp LIBS report surrogate)
+chanfrac_add_test(test_report_design SOURCES test_report_design.cpp LIBS report design surrogate model wells fmt::fmt)

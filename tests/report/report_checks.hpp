@@ -1,5 +1,6 @@
 #pragma once
 // Helpers for the report tests: read files, check PNG and SVG structure, parse the figure CSVs.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -9,7 +10,32 @@
 #include <system_error>
 #include <vector>
 
+#include "support/synthetic_table.hpp"
+
 namespace report_checks {
+
+/// The report tests' synthetic axes: 3 meshes × 3 concentrations × 3 moduli × 6 τ × 5 stresses.
+inline chanfrac::surrogate::Axes report_axes() {
+  chanfrac::surrogate::Axes a;
+  a.mesh = chanfrac::testing::paper_meshes();
+  a.concentration_kg_m2 = {6.0, 8.0, 10.0};
+  a.modulus_Pa = {24e9, 32e9, 40e9};
+  a.tau = {0.2, 0.5, 0.8, 1.2, 2.0, 3.0};
+  a.stress_Pa = {5e6, 15e6, 25e6, 41.4e6, 55e6};
+  return a;
+}
+
+/// plausible_response with a channel that sags more at small τ (wide cells) so that K(τ) peaks inside the
+/// τ range at moderate and high stress: w_f = pillar aperture × (1 − 0.2 s / ((E/32 GPa)(0.1 + τ))),
+/// s = σ / 50 MPa. Invented numbers, for exercising the optimum search only.
+inline double peaked_response(chanfrac::surrogate::Field f, const chanfrac::surrogate::Mesh& m, double c,
+                              double E, double tau, double sigma) {
+  using chanfrac::surrogate::Field;
+  if (f != Field::channel_aperture) return chanfrac::testing::plausible_response(f, m, c, E, tau, sigma);
+  const double pillar = chanfrac::testing::plausible_response(Field::pillar_aperture, m, c, E, tau, sigma);
+  const double sag = 0.2 * (sigma / 50e6) / ((E / 32e9) * (0.1 + tau));
+  return pillar * (1.0 - std::min(sag, 0.9));
+}
 
 inline std::string slurp(const std::filesystem::path& p) {
   std::error_code ec;

@@ -23,31 +23,12 @@
 
 namespace fs = std::filesystem;
 using namespace chanfrac;
+using report_checks::peaked_response;
 using report_checks::read_csv;
+using report_checks::report_axes;
 using report_checks::slurp;
 
 namespace {
-
-surrogate::Axes report_axes() {
-  surrogate::Axes a;
-  a.mesh = testing::paper_meshes();
-  a.concentration_kg_m2 = {6.0, 8.0, 10.0};
-  a.modulus_Pa = {24e9, 32e9, 40e9};
-  a.tau = {0.2, 0.5, 0.8, 1.2, 2.0, 3.0};
-  a.stress_Pa = {5e6, 15e6, 25e6, 41.4e6, 55e6};
-  return a;
-}
-
-/// plausible_response with a channel that sags more at small τ (wide cells) so that K(τ) peaks inside the
-/// τ range at moderate and high stress: w_f = pillar aperture × (1 − 0.2 s / ((E/32 GPa)(0.1 + τ))),
-/// s = σ / 50 MPa. Invented numbers, for exercising the optimum search only.
-double peaked_response(surrogate::Field f, const surrogate::Mesh& m, double c, double E, double tau,
-                       double sigma) {
-  if (f != surrogate::Field::channel_aperture) return testing::plausible_response(f, m, c, E, tau, sigma);
-  const double pillar = testing::plausible_response(surrogate::Field::pillar_aperture, m, c, E, tau, sigma);
-  const double sag = 0.2 * (sigma / 50e6) / ((E / 32e9) * (0.1 + tau));
-  return pillar * (1.0 - std::min(sag, 0.9));
-}
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::path(CHANFRAC_BINARY_DIR) / "tests" / "report_out" / name;
