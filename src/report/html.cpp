@@ -168,12 +168,12 @@ std::string units_text(const design::OutUnits& u) {
 void write_html(const fs::path& file, const Surrogate& s, const Summary& sum, const Options& o) {
   std::string h = R"(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>chanfrac design report</title>
-<style>body{font-family:sans-serif;max-width:1300px;margin:1.5em auto;line-height:1.4;padding:0 1em}img{max-width:100%;border:1px solid #ccc}
+<style>body{font-family:sans-serif;max-width:1500px;margin:1.5em auto;line-height:1.4;padding:0 1em}img{max-width:100%;border:1px solid #ccc}
 table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;text-align:right;vertical-align:top}th{background:#eee}
 table.summary td:first-child,table.paper td,table.paper th{text-align:left}table.summary{font-size:0.9em}table.summary td{white-space:nowrap}
 td.flags{text-align:left;color:#8a4b00;font-size:0.9em;white-space:normal!important;min-width:11em}
 small{color:#555}figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-size:0.9em}.warn{color:#8a4b00}
-nav ol{columns:2;font-size:0.92em}.rule,.reasons{font-size:0.92em}</style></head><body>
+.wide{overflow-x:auto}nav ol{columns:2;font-size:0.92em}.rule,.reasons{font-size:0.92em}</style></head><body>
 <h1>Channel-fracturing design report</h1>
 )";
   h += fmt::format(
@@ -181,7 +181,8 @@ nav ol{columns:2;font-size:0.92em}.rule,.reasons{font-size:0.92em}</style></head
       "(<code>chanfrac report</code>; the method and the table's provenance are at the end). Units: "
       "{}.</p>\n",
       units_text(o.units));
-  h += "<h2 id=\"summary\">Design summary per well</h2>\n" + wells_summary_html(sum, o);
+  h += "<h2 id=\"summary\">Design summary per well</h2>\n<div class=\"wide\">" + wells_summary_html(sum, o) +
+       "</div>\n";
   h += toc_html(sum);
   h += "<h2 id=\"paper\">Where this model differs from the paper</h2>\n" + paper_html(sum);
   h += figures_html(sum);

@@ -61,28 +61,33 @@ std::vector<std::string> flags(const design::Result& r) {
   return f;
 }
 
+/// "v [lo, hi]" of design::with_interval with the interval on its own line, smaller.
 std::string interval_cell(double v, const design::Interval* i, int fallback = 3) {
-  return esc(design::with_interval(v, i, fallback));
+  const std::string s = esc(design::with_interval(v, i, fallback));
+  const auto at = s.find(" [");
+  return at == std::string::npos ? s : s.substr(0, at) + "<br><small>" + s.substr(at + 1) + "</small>";
 }
 
 std::string well_row_html(const WellRow& w, const design::OutUnits& u) {
   if (!w.result) {
     return fmt::format(
-        "<tr class=\"nodesign\"><td>{}</td><td>{}</td><td colspan=\"12\">no design: {}</td></tr>\n",
+        "<tr class=\"nodesign\"><td>{}<br><small>{}</small></td><td colspan=\"13\">no design: {}</td></tr>\n",
         esc(w.id), esc(w.type), esc(w.error));
   }
   const design::Result& r = *w.result;
   const design::Uncertainty* un =
       r.uncertainty && r.uncertainty->spread_available ? &*r.uncertainty : nullptr;
-  std::string h = fmt::format("<tr id=\"well-{}\"><td>{}</td><td>{}</td>", esc(w.id), esc(w.id), esc(w.type));
+  std::string h =
+      fmt::format("<tr id=\"well-{}\"><td>{}<br><small>{}</small></td>", esc(w.id), esc(w.id), esc(w.type));
   h += fmt::format("<td>{} {}<br><small>{}</small></td>", g(u.stress(r.conditions.stress_Pa)), stress_unit(u),
                    r.flowing_pressure_Pa ? "σ_hmin − p_wf" : "σ_hmin, no p_wf");
-  h += r.conventional ? "<td>n/a (conventional)</td>"
+  h += r.conventional ? "<td>n/a</td>"
        : r.tau_pumped ? fmt::format("<td>{:.3f}{}</td>", *r.tau_pumped,
-                                    r.pumped_in_band.value_or(false) ? " (in band)" : " (<b>outside</b>)")
-                      : "<td>not given</td>";
+                                    r.pumped_in_band.value_or(false) ? "<br><small>in band</small>"
+                                                                     : "<br><b>outside band</b>")
+                      : "<td>–</td>";
   h += "<td>" + interval_cell(r.tau_star, un ? &un->tau_star : nullptr) + "</td>";
-  h += "<td>" + interval_cell(r.band_lo, un ? &un->band_lo : nullptr) + " –<br>" +
+  h += "<td>" + interval_cell(r.band_lo, un ? &un->band_lo : nullptr) + " –</td><td>" +
        interval_cell(r.band_hi, un ? &un->band_hi : nullptr) + "</td>";
   const int rec_digits = un ? design::decimals_for_width(un->tau_star.width(), 3) : 3;
   h += fmt::format("<td><b>{:.{}f}</b></td>", r.tau_recommended, std::max(rec_digits, 0));
@@ -124,9 +129,9 @@ std::string wells_summary_html(const Summary& sum, const Options& o) {
            "only. Give a well file for the per-well design.</p>\n";
   }
   std::string h = fmt::format(
-      "<table class=\"summary\"><tr><th>well</th><th>type</th><th>closure<br>stress read</th><th>pumped "
+      "<table class=\"summary\"><tr><th>well<br>type</th><th>closure<br>stress read</th><th>pumped "
       "τ</th>"
-      "<th>τ* [interval]</th><th>band, K ≥ {} K*<br>[intervals]</th><th>τ_rec</th>"
+      "<th>τ* [interval]</th><th colspan=\"2\">band, K ≥ {} K*<br>lo – hi [intervals]</th><th>τ_rec</th>"
       "<th>t_p / t_f<br>at τ_rec [min]</th><th>K* [µm²·cm]</th><th>K* [mD·ft]</th><th>F_CD<br>channel<br>"
       "conventional</th><th>folds J/J0<br>channel<br>conventional</th><th>production ratio<br>channel / "
       "conventional</th><th>caveats</th></tr>\n",

@@ -39,11 +39,18 @@ fs::path fresh_dir(const std::string& name) {
   return d;
 }
 
-/// The synthetic table with two seeds per node and a seed spread: 0.01 on porosity, 3 % on the channel
+/// peaked_response with the channel aperture falling as (5 MPa/σ)² more: K then spans more than two
+/// decades over 5–55 MPa (the log-axis case). Invented numbers.
+double steep_response(surrogate::Field f, const surrogate::Mesh& m, double c, double E, double tau,
+                      double sigma) {
+  const double v = report_checks::peaked_response(f, m, c, E, tau, sigma);
+  return f == surrogate::Field::channel_aperture ? v * std::pow(5e6 / sigma, 2.0) : v;
+}
+
+/// The steep table with two seeds per node and a seed spread: 0.01 on porosity, 3 % on the channel
 /// aperture (invented, for the intervals and error bars).
 surrogate::Table spread_table() {
-  surrogate::Table t =
-      testing::make_synthetic_table(report_checks::report_axes(), report_checks::peaked_response);
+  surrogate::Table t = testing::make_synthetic_table(report_checks::report_axes(), steep_response);
   const auto phi = static_cast<int>(surrogate::Field::porosity);
   const auto w = static_cast<int>(surrogate::Field::channel_aperture);
   for (std::size_t k = 0; k < t.seeds.size(); ++k) {
@@ -129,8 +136,10 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
     CHECK(r.uncertainty->tau_star.hi == d.uncertainty->tau_star.hi);
     const std::string row = row_of(html, wells[i].id);
     REQUIRE(!row.empty());
-    CHECK(row.find(design::with_interval(r.tau_star, &r.uncertainty->tau_star)) != std::string::npos);
-    CHECK(row.find(design::with_interval(r.band_hi, &r.uncertainty->band_hi)) != std::string::npos);
+    // "v [lo, hi]" with the interval on its own line.
+    const auto cell = [](std::string text) { return text.replace(text.find(" ["), 2, "<br><small>["); };
+    CHECK(row.find(cell(design::with_interval(r.tau_star, &r.uncertainty->tau_star))) != std::string::npos);
+    CHECK(row.find(cell(design::with_interval(r.band_hi, &r.uncertainty->band_hi))) != std::string::npos);
     const int digits = std::max(design::decimals_for_width(r.uncertainty->tau_star.width(), 3), 0);
     CHECK(row.find(fmt::format("<b>{:.{}f}</b>", r.tau_recommended, digits)) != std::string::npos);
     CHECK(row.find("conventional_source") != std::string::npos);
@@ -182,6 +191,7 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
   CHECK(bars == 3 * 5);  // every mesh at every stress node
 
   // Log K axis exactly where the panel's K spans two decades.
+  std::size_t logs = 0;
   for (const char* id : {"fig11_conductivity_by_mesh", "fig13_conductivity_by_concentration",
                          "api_conductivity_vs_closure_stress"}) {
     CAPTURE(id);
@@ -193,7 +203,9 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
     }
     const bool log = slurp(dir / (std::string(id) + ".gp")).find("set logscale y") != std::string::npos;
     CHECK(log == (hi >= 100.0 * lo));
+    logs += log ? 1 : 0;
   }
+  CHECK(logs >= 1);  // the steep table's K vs σ spans more than two decades
   // The comparison rows are on the page.
   for (const auto& r : sum.paper) CHECK(html.find("id=\"paper-" + r.id + "\"") != std::string::npos);
 }
