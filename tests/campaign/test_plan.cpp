@@ -196,7 +196,14 @@ TEST_CASE("the shipped plans are valid and cover what the table needs") {
   CHECK(v2.stages_Pa.back() == 160e6);
   for (std::size_t k = 1; k < v2.stages_Pa.size(); ++k) CHECK(v2.stages_Pa[k] - v2.stages_Pa[k - 1] <= 5e6);
   CHECK(std::get<std::string>(v2.resolution.at("rock.model")) == "half-space");
-  CHECK(std::get<std::string>(v2.resolution.at("cell.geometry")) == "fixed-side");
+  // The identified model (docs/model-identification.md §8): reading d, the fixed-radius tau geometry
+  // (§8.5), closed points end early, conventional reference points, and the face relaxation inside
+  // the stability bound w (1 + k C) < 2 at E 10 GPa (docs/campaign.md "Table v2").
+  CHECK(v2.materials.filename() == "identified.mat");
+  CHECK(std::get<std::string>(v2.resolution.at("cell.geometry")) == "fixed-radius");
+  CHECK(std::get<bool>(v2.resolution.at("loading.stop_when_closed")));
+  CHECK(!v2.conventional_tau.empty());
+  CHECK(std::get<double>(v2.resolution.at("rock.face_relaxation")) <= 0.05);
 
   // The throughput plan and the platen-speed study measure the production settings: same resolution as
   // the default plan except, in the study, the platen speed it varies.
