@@ -69,7 +69,7 @@ TEST_CASE("pillar keys: radii kept apart from the mesh, milestones every porosit
   CHECK(porosity_milestones(c.porosity_every_MPa, c.spec.max_stress) == std::vector<double>{7.5e6, 15e6});
   CHECK(porosity_milestones(5.0, 20e6) == std::vector<double>{5e6, 10e6, 15e6, 20e6});  // the end kept
   CHECK(message_of([&] { apply_pillar_key(c, "loading.max_strain", 0.95); }) ==
-        "loading.max_strain = 0.95 is outside the allowed range [0.0001, 0.94]");
+        "loading.max_strain = 0.95 is outside the allowed range [1e-04, 0.94]");
   CHECK(message_of([&] { apply_pillar_key(c, "pack.growth_stages", 0.0); }) ==
         "pack.growth_stages = 0 is outside the allowed range [1, 10000]");
 }
