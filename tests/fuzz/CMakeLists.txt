@@ -7,12 +7,13 @@
 set(CHANFRAC_FUZZ_TARGETS wells table plan)
 set(fuzz_libs_wells wells)
 set(fuzz_libs_table surrogate)
-# The plan parser (plan.cpp, point.cpp, cell_config.cpp) without the rest of the campaign library
+# The plan parser (plan.cpp, plan_parse.cpp, point.cpp, cell_config.cpp) without the rest of the campaign library
 # (runner, store, MPI); its [resolution] keys are the channel cell's one key table
 # (dem_engine/channel_cell_config.cpp), so it links dem_engine: the static link pulls only that table and
 # what it calls.
 set(fuzz_libs_plan surrogate model dem_engine fmt::fmt tomlplusplus::tomlplusplus)
-set(fuzz_sources_plan ${PROJECT_SOURCE_DIR}/src/campaign/plan.cpp ${PROJECT_SOURCE_DIR}/src/campaign/point.cpp
+set(fuzz_sources_plan ${PROJECT_SOURCE_DIR}/src/campaign/plan.cpp ${PROJECT_SOURCE_DIR}/src/campaign/plan_parse.cpp
+                      ${PROJECT_SOURCE_DIR}/src/campaign/point.cpp
                       ${PROJECT_SOURCE_DIR}/src/campaign/cell_config.cpp ${PROJECT_SOURCE_DIR}/src/campaign/stage_range.cpp)
 foreach(t IN LISTS CHANFRAC_FUZZ_TARGETS)
   if(CHANFRAC_FUZZ)
