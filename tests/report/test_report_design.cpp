@@ -206,6 +206,21 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
     logs += log ? 1 : 0;
   }
   CHECK(logs >= 1);  // the steep table's K vs σ spans more than two decades
+  // No broken link or image: every src/href names a file of the report or an id of the page.
+  std::size_t links = 0;
+  for (const std::string attr : {"src=\"", "href=\""}) {
+    for (auto at = html.find(attr); at != std::string::npos; at = html.find(attr, at + 1)) {
+      const auto start = at + attr.size();
+      const std::string target = html.substr(start, html.find('"', start) - start);
+      CAPTURE(target);
+      if (target.front() == '#')
+        CHECK(html.find("id=\"" + target.substr(1) + "\"") != std::string::npos);
+      else
+        CHECK(fs::exists(dir / target));
+      ++links;
+    }
+  }
+  CHECK(links > 5 * sum.figures.size());
   // The comparison rows are on the page.
   for (const auto& r : sum.paper) CHECK(html.find("id=\"paper-" + r.id + "\"") != std::string::npos);
 }
