@@ -1,18 +1,28 @@
 #pragma once
-// Helpers for the report tests: read files, check PNG and SVG structure, parse the figure CSVs.
+// Helpers for the report tests: the synthetic axes and response, output folders, read files, check PNG and
+// SVG structure, parse the figure CSVs and their conditions.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "support/synthetic_table.hpp"
+#include "surrogate/interpolator.hpp"
 
 namespace report_checks {
+
+/// An empty output directory of a report test under the build tree.
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::path(CHANFRAC_BINARY_DIR) / "tests" / "report_out" / name;
+  std::filesystem::remove_all(d);
+  return d;
+}
 
 /// The report tests' synthetic axes: 3 meshes × 3 concentrations × 3 moduli × 6 τ × 5 stresses.
 inline chanfrac::surrogate::Axes report_axes() {
@@ -109,6 +119,16 @@ inline bool svg_well_formed(const std::string& s, std::string& why) {
   if (!stack.empty()) return why = "unclosed <" + stack.back() + ">", false;
   if (root != "svg") return why = "root element is <" + root + ">", false;
   return true;
+}
+
+/// The query of a figure CSV row's condition columns, mesh by label, coordinates as written.
+inline chanfrac::surrogate::Query exact_query(const std::map<std::string, std::string>& r) {
+  return {r.at("mesh"),
+          std::stod(r.at("concentration_kg_m2")),
+          std::stod(r.at("modulus_GPa")) * 1e9,
+          std::nullopt,
+          std::stod(r.at("tau")),
+          std::stod(r.at("closure_stress_MPa")) * 1e6};
 }
 
 /// CSV with a header row; fields may be double-quoted. Each row maps column name → text.

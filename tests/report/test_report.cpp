@@ -23,18 +23,14 @@
 
 namespace fs = std::filesystem;
 using namespace chanfrac;
+using report_checks::exact_query;
+using report_checks::fresh_dir;
 using report_checks::peaked_response;
 using report_checks::read_csv;
 using report_checks::report_axes;
 using report_checks::slurp;
 
 namespace {
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(CHANFRAC_BINARY_DIR) / "tests" / "report_out" / name;
-  fs::remove_all(d);
-  return d;
-}
 
 double clamp_to(const std::vector<double>& axis, double v) {
   return std::clamp(v, axis.front(), axis.back());
@@ -236,12 +232,7 @@ TEST_CASE("report figures hold design's K(τ), τ* and band: Fig. 16 and the wel
   // Every K(τ) curve point of Fig. 16 is design::conductivity_m3 there; τ* rows are design::optimum's.
   std::size_t curve = 0, stars = 0;
   for (const auto& r : read_csv(dir / "fig16_conductivity_vs_tau_by_stress.csv")) {
-    surrogate::Query q{r.at("mesh"),
-                       std::stod(r.at("concentration_kg_m2")),
-                       std::stod(r.at("modulus_GPa")) * 1e9,
-                       std::nullopt,
-                       std::stod(r.at("tau")),
-                       std::stod(r.at("closure_stress_MPa")) * 1e6};
+    const surrogate::Query q = exact_query(r);
     const double v = std::stod(r.at("value"));
     if (r.at("quantity") == "conductivity_um2_cm") {
       CHECK(v == doctest::Approx(design::conductivity_m3(s, q) / 1e-14).epsilon(1e-12));

@@ -28,16 +28,12 @@
 
 namespace fs = std::filesystem;
 using namespace chanfrac;
+using report_checks::exact_query;
+using report_checks::fresh_dir;
 using report_checks::read_csv;
 using report_checks::slurp;
 
 namespace {
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(CHANFRAC_BINARY_DIR) / "tests" / "report_out" / name;
-  fs::remove_all(d);
-  return d;
-}
 
 /// peaked_response with the channel aperture falling as (5 MPa/σ)² more: K then spans more than two
 /// decades over 5–55 MPa (the log-axis case). Invented numbers.
@@ -175,12 +171,7 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
   std::size_t bars = 0;
   for (const auto& r : read_csv(dir / "fig11_conductivity_by_mesh.csv")) {
     if (r.at("quantity") != "conductivity_um2_cm_seed_hi") continue;
-    const surrogate::Query q{r.at("mesh"),
-                             std::stod(r.at("concentration_kg_m2")),
-                             std::stod(r.at("modulus_GPa")) * 1e9,
-                             std::nullopt,
-                             std::stod(r.at("tau")),
-                             std::stod(r.at("closure_stress_MPa")) * 1e6};
+    const surrogate::Query q = exact_query(r);
     const double phi = s.evaluate(surrogate::Field::porosity, q).value + 0.01;
     const double w = 1.03 * s.evaluate(surrogate::Field::channel_aperture, q).value;
     const double K =
@@ -266,12 +257,7 @@ TEST_CASE("--units field: the page, the axes and the CSV quantities in field uni
   for (const auto& r : read_csv(dir / "fig11_conductivity_by_mesh.csv")) {
     CHECK(r.at("quantity").find("um2_cm") == std::string::npos);
     if (r.at("quantity") != "conductivity_mD_ft") continue;
-    const surrogate::Query q{r.at("mesh"),
-                             std::stod(r.at("concentration_kg_m2")),
-                             std::stod(r.at("modulus_GPa")) * 1e9,
-                             std::nullopt,
-                             std::stod(r.at("tau")),
-                             std::stod(r.at("closure_stress_MPa")) * 1e6};
+    const surrogate::Query q = exact_query(r);
     CHECK(std::stod(r.at("value")) ==
           doctest::Approx(units::mD_ft_from_m3(design::conductivity_m3(s, q))).epsilon(1e-9));
     ++checked;
