@@ -64,15 +64,35 @@ void write_csv(const fs::path& file, const Surrogate& s, const std::vector<Row>&
   if (!f) throw std::runtime_error(fmt::format("report: cannot write {}", file.string()));
 }
 
+void skip(Context& cx, const std::string& id, const std::string& title, const std::string& reason) {
+  cx.summary.skipped.push_back({id, title, reason});
+}
+
+/// Leave out the series left empty by closed cells, then the panels left empty; false if none is left.
+bool drop_empty(Plot& plot) {
+  for (auto& p : plot.panels) {
+    std::erase_if(p.series, [](const Series& s) { return s.x.empty(); });
+  }
+  std::erase_if(plot.panels, [](const Panel& p) { return p.series.empty() && p.bars.empty(); });
+  return !plot.panels.empty();
+}
+
 void emit(Context& cx, FigureData f) {
   write_csv(cx.dir / (f.id + ".csv"), cx.s, f.rows);
   f.plot.title = f.title;
+  if (!drop_empty(f.plot)) {
+    skip(cx, f.id, f.title,
+         "every value of this figure lies in a closed cell of the table (no open channel)");
+    return;
+  }
+  if (f.not_drawn > 0) {
+    f.caption += fmt::format(
+        " {} value{} in closed cells of the table (the fracture closed: φ and w_f undefined) not drawn; the "
+        "CSV lists them as NaN.",
+        f.not_drawn, f.not_drawn > 1 ? "s" : "");
+  }
   render(f.plot, cx.dir, f.id, cx.o.gnuplot);
   cx.summary.figures.push_back({f.id, f.title, f.caption, f.rows.size(), f.html});
-}
-
-void skip(Context& cx, const std::string& id, const std::string& title, const std::string& reason) {
-  cx.summary.skipped.push_back({id, title, reason});
 }
 
 }  // namespace
@@ -234,8 +254,11 @@ std::optional<std::pair<double, double>> seed_range(const Surrogate& s, const At
 
 bool add_quantity(Context& cx, FigureData& f, Series& ser, const std::string& panel, const At& a, double x,
                   Quantity q) {
-  add_point(f, ser, panel, a, x, csv_name(q, cx.u), evaluate(cx.s, a, q, cx.u));
-  const auto r = seed_range(cx.s, a, q, cx.u);
+  const double v = evaluate(cx.s, a, q, cx.u);
+  add_point(f, ser, panel, a, x, csv_name(q, cx.u), v);
+  if (!std::isfinite(v)) return false;
+  auto r = seed_range(cx.s, a, q, cx.u);
+  if (r && !(std::isfinite(r->first) && std::isfinite(r->second))) r.reset();
   // Error bars for every point of the series or none (plot.hpp): a point without a range gets a
   // zero-length bar, and the first point with one fills the earlier points' bars.
   const std::size_t n = ser.x.size();
@@ -264,9 +287,13 @@ std::string log_K_axis(Panel& p) {
 
 void add_point(FigureData& f, Series& ser, const std::string& panel, const At& at, double x,
                const std::string& q, double value) {
+  f.rows.push_back({panel, ser.title, at, q, value});
+  if (!std::isfinite(value)) {  // a closed cell (NaN φ, w_f): in the CSV, not drawn
+    ++f.not_drawn;
+    return;
+  }
   ser.x.push_back(x);
   ser.y.push_back(value);
-  f.rows.push_back({panel, ser.title, at, q, value});
 }
 
 void build(Context& cx, const std::string& id, const std::string& title,
@@ -284,6 +311,9 @@ void build(Context& cx, const std::string& id, const std::string& title,
     return;
   } catch (const TooFewFiniteRows& e) {
     skip(cx, id, title, fmt::format("the table's valid nodes are too few for this estimate: {}", e.what()));
+    return;
+  } catch (const std::invalid_argument& e) {  // the model refused a value (e.g. φ of a closed cell)
+    skip(cx, id, title, fmt::format("the model cannot evaluate a point of this figure: {}", e.what()));
     return;
   }
   emit(cx, std::move(f));

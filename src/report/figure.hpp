@@ -99,9 +99,12 @@ struct FigureData {
   std::string caption;
   Plot plot;
   std::vector<Row> rows;
-  std::string html;  ///< an HTML table of the figure's key values shown under it (may be empty)
+  std::string html;           ///< an HTML table of the figure's key values shown under it (may be empty)
+  std::size_t not_drawn = 0;  ///< CSV rows with a non-finite value (closed cells), left out of the plot
 };
 
+/// One plotted value and its CSV row; a non-finite value (a closed cell's φ or w_f) gets its row but is
+/// not drawn (FigureData::not_drawn; the caption says so).
 void add_point(FigureData& f, Series& ser, const std::string& panel, const At& at, double x,
                const std::string& q, double value);
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -113,24 +114,29 @@ void aperture_gap_row(Context& cx) {
 
 void porosity_row(Context& cx) {
   const BaseCase& b = cx.summary.base;
-  std::vector<double> phi;
+  std::vector<double> phi, sig;  // the open (finite) values along σ; closed cells have none
   for (const double sigma : cx.ax.stress_Pa) {
-    phi.push_back(
+    const double v =
         cx.s.evaluate(surrogate::Field::porosity,
                       query({b.mesh, b.mesh_coordinate_m, b.concentration_kg_m2, b.modulus_Pa, b.tau, sigma}))
-            .value);
+            .value;
+    if (std::isfinite(v)) phi.push_back(v), sig.push_back(sigma);
   }
-  if (phi.empty()) return;
+  if (phi.size() < 2) throw std::invalid_argument("fewer than two open stresses at the base case");
   const auto imin = static_cast<std::size_t>(std::min_element(phi.begin(), phi.end()) - phi.begin());
   const double rise = phi.back() - phi[imin];
-  const std::string model =
-      imin + 1 < phi.size() && rise > 0.0
-          ? fmt::format("decreases to {:.3f} at {}, then rises by {:.3f} to {}", phi[imin],
-                        stress_text(cx.u, cx.ax.stress_Pa[imin]), rise,
-                        stress_text(cx.u, cx.ax.stress_Pa.back()))
-          : fmt::format("decreases monotonically, {:.3f} → {:.3f} over {} … {} (no turn-up)", phi.front(),
-                        phi.back(), stress_text(cx.u, cx.ax.stress_Pa.front()),
-                        stress_text(cx.u, cx.ax.stress_Pa.back()));
+  std::string model;
+  if (imin > 0 && imin + 1 < phi.size() && rise > 0.0) {
+    model = fmt::format("decreases to {:.3f} at {}, then rises by {:.3f} to {}", phi[imin],
+                        stress_text(cx.u, sig[imin]), rise, stress_text(cx.u, sig.back()));
+  } else if (imin + 1 == phi.size()) {
+    model = fmt::format("decreases monotonically, {:.3f} → {:.3f} over {} … {} (no turn-up)", phi.front(),
+                        phi.back(), stress_text(cx.u, sig.front()), stress_text(cx.u, sig.back()));
+  } else {
+    model =
+        fmt::format("rises from its value at the smallest stress, {:.3f} → {:.3f} over {} … {}", phi.front(),
+                    phi.back(), stress_text(cx.u, sig.front()), stress_text(cx.u, sig.back()));
+  }
   cx.summary.paper.push_back(
       {"porosity_trend", "pillar porosity as the fracture closes",
        fmt::format("{}, {}, {}, {}", mesh_text(b), conc_text(cx.u, b.concentration_kg_m2),

@@ -336,3 +336,36 @@ TEST_CASE("the report on the shipped default-grid.h5 with the Shengli wells does
   CHECK(!sum.figures.empty());
   CHECK(slurp(dir / "index.html").find("id=\"summary\"") != std::string::npos);
 }
+
+TEST_CASE("a table with closed nodes (schema 3): open values drawn, closed ones named, the report goes on") {
+  surrogate::Table t = spread_table();
+  const auto& ax = t.axes;
+  t.closed.assign(ax.size(), 0);
+  std::size_t closed = 0;
+  for (std::size_t flat = 0; flat < ax.size(); ++flat) {
+    const std::size_t is = flat % ax.stress_Pa.size(), it = (flat / ax.stress_Pa.size()) % ax.tau.size();
+    if (is + 1 != ax.stress_Pa.size() || it != 0) continue;  // τ = 0.2 closed at 55 MPa
+    t.valid[flat] = 0;
+    t.closed[flat] = 1;
+    t.seeds[flat] = 0;
+    for (std::size_t f = 0; f < surrogate::field_count; ++f) {
+      t.values[f][flat] = std::nan("");
+      t.spread[f][flat] = 0.0;
+    }
+    ++closed;
+  }
+  REQUIRE(closed == 27);
+  const surrogate::Surrogate s(std::move(t));
+  report::Options o;
+  o.sobol_samples = 8;
+  o.replicates = 0;
+  const fs::path dir = fresh_dir("closed_nodes");
+  report::Summary sum;
+  REQUIRE_NOTHROW(sum = report::write_report(s, {}, dir, o));
+  const auto named = std::count_if(sum.figures.begin(), sum.figures.end(), [](const report::FigureRecord& f) {
+    return f.caption.find("in closed cells of the table") != std::string::npos;
+  });
+  CHECK(named >= 1);  // Fig. 14 by τ reaches the closed τ = 0.2 at 55 MPa
+  for (const auto& sk : sum.skipped) CHECK(!sk.reason.empty());
+  CHECK(fs::exists(dir / "index.html"));
+}
