@@ -28,16 +28,12 @@
 
 namespace fs = std::filesystem;
 using namespace chanfrac;
+using report_checks::exact_query;
+using report_checks::fresh_dir;
 using report_checks::read_csv;
 using report_checks::slurp;
 
 namespace {
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(CHANFRAC_BINARY_DIR) / "tests" / "report_out" / name;
-  fs::remove_all(d);
-  return d;
-}
 
 /// peaked_response with the channel aperture falling as (5 MPa/σ)² more: K then spans more than two
 /// decades over 5–55 MPa (the log-axis case). Invented numbers.
@@ -175,12 +171,7 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
   std::size_t bars = 0;
   for (const auto& r : read_csv(dir / "fig11_conductivity_by_mesh.csv")) {
     if (r.at("quantity") != "conductivity_um2_cm_seed_hi") continue;
-    const surrogate::Query q{r.at("mesh"),
-                             std::stod(r.at("concentration_kg_m2")),
-                             std::stod(r.at("modulus_GPa")) * 1e9,
-                             std::nullopt,
-                             std::stod(r.at("tau")),
-                             std::stod(r.at("closure_stress_MPa")) * 1e6};
+    const surrogate::Query q = exact_query(r);
     const double phi = s.evaluate(surrogate::Field::porosity, q).value + 0.01;
     const double w = 1.03 * s.evaluate(surrogate::Field::channel_aperture, q).value;
     const double K =
@@ -206,6 +197,21 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
     logs += log ? 1 : 0;
   }
   CHECK(logs >= 1);  // the steep table's K vs σ spans more than two decades
+  // No broken link or image: every src/href names a file of the report or an id of the page.
+  std::size_t links = 0;
+  for (const std::string attr : {"src=\"", "href=\""}) {
+    for (auto at = html.find(attr); at != std::string::npos; at = html.find(attr, at + 1)) {
+      const auto start = at + attr.size();
+      const std::string target = html.substr(start, html.find('"', start) - start);
+      CAPTURE(target);
+      if (target.front() == '#')
+        CHECK(html.find("id=\"" + target.substr(1) + "\"") != std::string::npos);
+      else
+        CHECK(fs::exists(dir / target));
+      ++links;
+    }
+  }
+  CHECK(links > 5 * sum.figures.size());
   // The comparison rows are on the page.
   for (const auto& r : sum.paper) CHECK(html.find("id=\"paper-" + r.id + "\"") != std::string::npos);
 }
@@ -251,12 +257,7 @@ TEST_CASE("--units field: the page, the axes and the CSV quantities in field uni
   for (const auto& r : read_csv(dir / "fig11_conductivity_by_mesh.csv")) {
     CHECK(r.at("quantity").find("um2_cm") == std::string::npos);
     if (r.at("quantity") != "conductivity_mD_ft") continue;
-    const surrogate::Query q{r.at("mesh"),
-                             std::stod(r.at("concentration_kg_m2")),
-                             std::stod(r.at("modulus_GPa")) * 1e9,
-                             std::nullopt,
-                             std::stod(r.at("tau")),
-                             std::stod(r.at("closure_stress_MPa")) * 1e6};
+    const surrogate::Query q = exact_query(r);
     CHECK(std::stod(r.at("value")) ==
           doctest::Approx(units::mD_ft_from_m3(design::conductivity_m3(s, q))).epsilon(1e-9));
     ++checked;
@@ -334,4 +335,37 @@ TEST_CASE("the report on the shipped default-grid.h5 with the Shengli wells does
   for (const auto& sk : sum.skipped) CHECK(!sk.reason.empty());
   CHECK(!sum.figures.empty());
   CHECK(slurp(dir / "index.html").find("id=\"summary\"") != std::string::npos);
+}
+
+TEST_CASE("a table with closed nodes (schema 3): open values drawn, closed ones named, the report goes on") {
+  surrogate::Table t = spread_table();
+  const auto& ax = t.axes;
+  t.closed.assign(ax.size(), 0);
+  std::size_t closed = 0;
+  for (std::size_t flat = 0; flat < ax.size(); ++flat) {
+    const std::size_t is = flat % ax.stress_Pa.size(), it = (flat / ax.stress_Pa.size()) % ax.tau.size();
+    if (is + 1 != ax.stress_Pa.size() || it != 0) continue;  // τ = 0.2 closed at 55 MPa
+    t.valid[flat] = 0;
+    t.closed[flat] = 1;
+    t.seeds[flat] = 0;
+    for (std::size_t f = 0; f < surrogate::field_count; ++f) {
+      t.values[f][flat] = std::nan("");
+      t.spread[f][flat] = 0.0;
+    }
+    ++closed;
+  }
+  REQUIRE(closed == 27);
+  const surrogate::Surrogate s(std::move(t));
+  report::Options o;
+  o.sobol_samples = 8;
+  o.replicates = 0;
+  const fs::path dir = fresh_dir("closed_nodes");
+  report::Summary sum;
+  REQUIRE_NOTHROW(sum = report::write_report(s, {}, dir, o));
+  const auto named = std::count_if(sum.figures.begin(), sum.figures.end(), [](const report::FigureRecord& f) {
+    return f.caption.find("in closed cells of the table") != std::string::npos;
+  });
+  CHECK(named >= 1);  // Fig. 14 by τ reaches the closed τ = 0.2 at 55 MPa
+  for (const auto& sk : sum.skipped) CHECK(!sk.reason.empty());
+  CHECK(fs::exists(dir / "index.html"));
 }
