@@ -30,6 +30,15 @@ Summary summarise(const Table& t) {
     s.seeds_total += t.seeds[k];
   }
   if (s.valid == 0) s.seeds_min = s.seeds_max = 0;
+  for (std::size_t k = 0; k < s.nodes; ++k) s.closed += t.is_closed(k) ? 1 : 0;
+  s.seeds_stored = t.per_seed.count();
+  if (t.conventional) {
+    s.conventional_nodes = t.conventional->axes.size();
+    for (std::size_t k = 0; k < s.conventional_nodes; ++k) {
+      s.conventional_valid += t.conventional->valid[k];
+      s.conventional_closed += t.conventional->closed[k];
+    }
+  }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 0; i < field_count; ++i) {
     const auto f = static_cast<Field>(i);
@@ -67,7 +76,7 @@ std::string table_info_json(const std::string& file, const Table& t, const Summa
   const Provenance& p = t.provenance;
   json doc = chanfrac::json::document(table_info_schema_version);
   doc["file"] = file;
-  doc["table_schema_version"] = schema_version;
+  doc["table_schema_version"] = p.schema_version;
   doc["generator_version"] = p.generator_version;
   doc["git_commit"] = p.git_commit;
   doc["created_utc"] = p.created_utc;
@@ -96,7 +105,21 @@ std::string table_info_json(const std::string& file, const Table& t, const Summa
   doc["nodes"] = s.nodes;
   doc["valid_nodes"] = s.valid;
   doc["valid_fraction"] = number(s.nodes ? static_cast<double>(s.valid) / static_cast<double>(s.nodes) : 0.0);
-  doc["seeds"] = {{"min", s.seeds_min}, {"max", s.seeds_max}, {"total", s.seeds_total}};
+  doc["closed_nodes"] = s.closed;
+  doc["seeds"] = {{"min", s.seeds_min},
+                  {"max", s.seeds_max},
+                  {"total", s.seeds_total},
+                  {"stored_per_seed", s.seeds_stored}};
+  if (t.conventional) {
+    json tau = json::array();
+    for (double x : t.conventional->axes.tau) tau.push_back(number(x));
+    doc["conventional"] = {{"tau", std::move(tau)},
+                           {"nodes", s.conventional_nodes},
+                           {"valid_nodes", s.conventional_valid},
+                           {"closed_nodes", s.conventional_closed}};
+  } else {
+    doc["conventional"] = nullptr;
+  }
   json fields = json::array();
   for (const FieldStats& f : s.fields) {
     fields.push_back({{"name", field_name(f.field)},

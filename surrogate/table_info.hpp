@@ -33,6 +33,10 @@ struct Summary {
   int seeds_min = 0, seeds_max = 0;
   long long seeds_total = 0;  ///< DEM runs behind the valid nodes
   std::vector<FieldStats> fields;
+  std::size_t closed = 0;        ///< closed nodes (schema 3; 0 for older tables)
+  std::size_t seeds_stored = 0;  ///< length of the per-seed axis (schema 3; 0 when none stored)
+  /// The conventional reference grid (schema 3): nodes, valid, closed; all 0 without one.
+  std::size_t conventional_nodes = 0, conventional_valid = 0, conventional_closed = 0;
 };
 
 Summary summarise(const Table& t);

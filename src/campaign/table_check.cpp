@@ -88,6 +88,11 @@ void check_plan(const surrogate::Table& t, const std::filesystem::path& file) {
   check_values(file, "/axes/modulus", t.axes.modulus_Pa, plan.modulus_Pa, 1e-9, same);
   check_values(file, "/axes/stress", t.axes.stress_Pa, plan.stages_Pa, 1e-9, same);
   check_values(file, "/axes/tau", t.axes.tau, plan.tau, 0.1, same);
+  if (!t.conventional) return;
+  if (plan.conventional_tau.empty())
+    refuse(file, "/conventional", "the provenance plan has no [conventional] section");
+  // A uniform layer's τ is the plan's (it only sets the layer's mass).
+  check_values(file, "/conventional/tau", t.conventional->axes.tau, plan.conventional_tau, 1e-9, same);
 }
 
 }  // namespace

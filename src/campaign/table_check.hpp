@@ -30,8 +30,9 @@ bool catalogue_readings(const std::string& label, MeshReading& paper_radius, Mes
 ///  - the provenance plan text is a campaign plan (parse_plan accepts it) and a mesh row is not one of the
 ///    plan's meshes with its diameters, or a concentration, modulus or stress value is not one of the
 ///    plan's (relative 1e-9), or a τ value is not within 10 % of one of the plan's nominal τ (the table
-///    holds the cells' actual τ). A provenance that is not a plan (hand-made or synthetic tables) is not
-///    checked against one.
+///    holds the cells' actual τ), or the table has a conventional grid (schema 3) and the plan no
+///    [conventional] section or a /conventional/tau value not among its tau (relative 1e-9). A provenance
+///    that is not a plan (hand-made or synthetic tables) is not checked against one.
 void check_table_content(const surrogate::Table& table, const std::filesystem::path& file);
 
 /// surrogate::read_table followed by check_table_content: what every command that uses a table calls.

@@ -84,6 +84,14 @@ void print_text(const TableInfoOptions& o, const sg::Table& t, const Summary& s)
   row("valid nodes",
       fmt::format("{} of {} ({:.4g} %)", s.valid, s.nodes,
                   s.nodes ? 100.0 * static_cast<double>(s.valid) / static_cast<double>(s.nodes) : 0.0));
+  if (p.schema_version >= 3) {
+    row("closed nodes", fmt::format("{} (fracture closed: K = 0)", s.closed));
+    row("per-seed values", s.seeds_stored ? fmt::format("{} seeds", s.seeds_stored) : std::string("none"));
+    row("conventional", t.conventional ? fmt::format("{} nodes, {} valid, {} closed (tau {})",
+                                                     s.conventional_nodes, s.conventional_valid,
+                                                     s.conventional_closed, join(t.conventional->axes.tau))
+                                       : std::string("none"));
+  }
   row("seeds per node",
       s.valid ? fmt::format("{} to {} ({} DEM runs in all)", s.seeds_min, s.seeds_max, s.seeds_total)
               : std::string("none (no valid node)"));

@@ -34,6 +34,17 @@ Query query_at(const Conditions& c, double tau) {
   return q;
 }
 
+/// K at a table node: 0 where the fracture closed, else the model at the node's φ, w_f, the sieve d_ave of
+/// its mesh and its τ.
+double node_K(const surrogate::Table& t, const surrogate::NodeRef& n) {
+  if (n.closed) return 0.0;
+  using surrogate::Field;
+  return model::evaluate(t.at(Field::porosity, n.flat), t.at(Field::channel_aperture, n.flat),
+                         model::d_ave_m(t.axes.mesh[n.index[0]].label),
+                         model::r_over_l_from_tau(t.axes.tau[n.index[3]]))
+      .K;
+}
+
 /// K(τ) and the curve points at a fixed (mesh, c, E, σ); collects extrapolation notes (each once).
 struct Evaluator {
   const surrogate::Surrogate& s;
@@ -56,12 +67,29 @@ struct Evaluator {
     return q;
   }
 
-  double field(surrogate::Field f, const Query& q, bool& extrapolated) {
+  surrogate::Value value(surrogate::Field f, const Query& q, bool& extrapolated) {
     const surrogate::Value v = s.evaluate(f, q, allow_extrapolation);
-    if (v.extrapolated) {
-      extrapolated = true;
-      if (std::find(notes.begin(), notes.end(), v.note) == notes.end()) notes.push_back(v.note);
-    }
+    note(v, extrapolated);
+    return v;
+  }
+
+  double field(surrogate::Field f, const Query& q, bool& extrapolated) {
+    return value(f, q, extrapolated).value;
+  }
+
+  void note(const surrogate::Value& v, bool& extrapolated) {
+    if (!v.extrapolated) return;
+    extrapolated = true;
+    if (std::find(notes.begin(), notes.end(), v.note) == notes.end()) notes.push_back(v.note);
+  }
+
+  /// K where the query's cell has a closed corner (docs/formats.md "Node states"): K itself
+  /// interpolated over the stencil, node_K at each node (0 where closed).
+  double closed_cell_K(const Query& q, bool& extrapolated) {
+    const surrogate::Table& t = s.table();
+    const surrogate::Value v = s.evaluate_nodes(
+        q, [&t](const surrogate::NodeRef& n) { return node_K(t, n); }, allow_extrapolation);
+    note(v, extrapolated);
     return v.value;
   }
 
@@ -69,9 +97,10 @@ struct Evaluator {
   double K(double tau) {
     const Query q = at(tau);
     bool ex = false;
-    const double phi = field(surrogate::Field::porosity, q, ex);
+    const surrogate::Value phi = value(surrogate::Field::porosity, q, ex);
+    if (phi.closed_cell) return closed_cell_K(q, ex);
     const double w = field(surrogate::Field::channel_aperture, q, ex);
-    return model::evaluate(phi, w, d_ave_m, model::r_over_l_from_tau(tau)).K;
+    return model::evaluate(phi.value, w, d_ave_m, model::r_over_l_from_tau(tau)).K;
   }
 
   CurvePoint point(double tau) {
@@ -79,8 +108,18 @@ struct Evaluator {
     const Query q = at(tau);
     CurvePoint p{};
     p.tau = tau;
-    p.porosity = field(Field::porosity, q, p.extrapolated);
+    const surrogate::Value phi = value(Field::porosity, q, p.extrapolated);
+    p.porosity = phi.value;
     p.aperture_m = field(Field::channel_aperture, q, p.extrapolated);
+    if (phi.closed_cell) {
+      // No fields at a closed corner: K from the closed-cell rule, the indicators undefined (NaN).
+      const double nan = std::nan("");
+      p.closed = true;
+      p.k = model::Conductivity{.k_p = nan, .k_f = nan, .k_0 = nan, .K = closed_cell_K(q, p.extrapolated)};
+      p.bond_failure_fraction = nan;
+      p.height_retention = nan;
+      return p;
+    }
     p.k = model::evaluate(p.porosity, p.aperture_m, d_ave_m, model::r_over_l_from_tau(tau));
     const double tensile = field(Field::tensile_failures, q, p.extrapolated);
     const double shear = field(Field::shear_failures, q, p.extrapolated);

@@ -60,6 +60,7 @@ struct Uncertainty {
   int replicates = 0;
   double coverage = 0.0;
   bool spread_available = false;  ///< some node of the table has more than one seed and spread > 0
+  std::string method;             ///< which bootstrap ran, in words (design/uncertainty.hpp)
 };
 
 struct Options {
@@ -89,6 +90,9 @@ struct CurvePoint {
   double bond_failure_fraction;  ///< (tensile + shear) / initial bonds
   double height_retention;       ///< pillar height / the table's initial pillar height
   bool extrapolated = false;     ///< the surrogate clamped a coordinate (only with allow_extrapolation)
+  /// The query's table cell has a closed node (docs/formats.md "Node states"): K interpolated with K = 0
+  /// there; porosity, aperture, k_p, k_f, k_0 and the stability indicators are NaN (undefined).
+  bool closed = false;
 };
 
 /// Pulse times of Eq. 4 at a given period: t_p = τ t_tot / (1 + τ), t_f = t_tot / (1 + τ).
@@ -143,7 +147,9 @@ struct Result {
 double analytic_d_ave_m(const surrogate::Surrogate& s, const std::variant<std::string, double>& mesh);
 
 /// K(τ) [m³] at q: the surrogate's φ and w_f at q through model::evaluate with analytic_d_ave_m and
-/// r/l from q.tau. Throws surrogate::OutOfTable outside the table unless extrapolating.
+/// r/l from q.tau; where q's table cell has a closed corner, K itself interpolated with K = 0 at the
+/// closed nodes (docs/formats.md "Node states"). Throws surrogate::OutOfTable outside the table unless
+/// extrapolating.
 double conductivity_m3(const surrogate::Surrogate& s, const surrogate::Query& q,
                        bool allow_extrapolation = false);
 

@@ -55,6 +55,7 @@ json production_json(const ProductionEstimate& e, const OutUnits& u) {
           {"channel", std::move(channel)},
           {"conventional", production_point_json(e.conventional_point, u)},
           {"conventional_source", e.conventional.from_table ? "table" : "analytical fallback"},
+          {"conventional_note", e.conventional.note},
           {"conventional_areal_mass_kg_m2", number(e.conventional.areal_mass_kg_m2)},
           {"conventional_porosity", number(e.conventional.porosity)},
           {u.small_key("conventional_thickness"), number(u.small(e.conventional.thickness_m))}};
@@ -90,7 +91,7 @@ json well_json(const wells::Well& w, const Result& r, const OutUnits& u) {
     j["band_hi_interval"] = pair(unc->band_hi);
     j["K_star_interval_um2_cm"] = pair(unc->K_star_m3, um2cm(1.0));
     j["K_star_interval_mD_ft"] = pair(unc->K_star_m3, mdft(1.0));
-    j["uncertainty"] = {{"method", uncertainty_method_text},
+    j["uncertainty"] = {{"method", unc->method},
                         {"replicates", unc->replicates},
                         {"coverage", number(unc->coverage)},
                         {"seed_spread_available", unc->spread_available}};

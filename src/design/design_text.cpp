@@ -150,7 +150,8 @@ std::string production_rows(const Result& r, const OutUnits& u) {
       "     conventional: {} - a uniform layer of the same proppant mass {:.3g} {} (c tau/(1+tau) at tau "
       "{:.3f}), porosity {:.3f}, thickness {:.3g} {}, K = k_p(phi) w (Eq. 6)\n",
       c.from_table ? "the table's conventional reference"
-                   : "ANALYTICAL FALLBACK (the table has no conventional reference)",
+                   : "ANALYTICAL FALLBACK (" +
+                         (c.note.empty() ? "the table has no conventional reference" : c.note) + ")",
       u.conc(c.areal_mass_kg_m2), u.field ? "lb/ft^2" : "kg/m^2", e.reference_tau, c.porosity,
       u.small(c.thickness_m), u.field ? "in" : "mm");
   out += fmt::format("     production ratio channel / conventional (J/J0 at tau {:.3f}): {:.2f}{}\n",
@@ -217,9 +218,11 @@ std::string design_text(const DesignRun& run, const std::string& table_line) {
   out += fmt::format("table: {}\n", table_line);
   out += fmt::format("band: K >= {} K(tau*); recommended tau rule: {}\n", run.band_fraction,
                      run.recommendation_rule);
-  if (std::any_of(run.designed.begin(), run.designed.end(),
-                  [](const DesignedWell& d) { return d.result.uncertainty.has_value(); })) {
-    out += fmt::format("intervals: {}\n", uncertainty_method_text);
+  const auto with_intervals =
+      std::find_if(run.designed.begin(), run.designed.end(),
+                   [](const DesignedWell& d) { return d.result.uncertainty.has_value(); });
+  if (with_intervals != run.designed.end()) {
+    out += fmt::format("intervals: {}\n", with_intervals->result.uncertainty->method);
   }
   out += "\n";
   if (!run.designed.empty()) out += summary(run.designed, run.units);

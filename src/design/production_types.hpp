@@ -26,6 +26,9 @@ struct ConventionalPack {
   double thickness_m = 0.0;
   double K_m3 = 0.0;
   bool from_table = false;  ///< false: the analytical fallback (header)
+  /// Why the fallback was used (the table has no conventional reference, the query lies outside it, ...),
+  /// or, from the table, an extrapolation or closed-layer note; empty otherwise.
+  std::string note;
 };
 
 struct ProductionEstimate {

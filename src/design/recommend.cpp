@@ -30,6 +30,7 @@ std::string num(double v) {
 std::string failing(const CurvePoint& p, double d_ave_m, const StabilityThresholds& t) {
   std::string out;
   auto add = [&out](const std::string& s) { out += (out.empty() ? "" : ", ") + s; };
+  if (p.closed) add("the fracture closes at a table node next to this tau");
   if (std::isfinite(p.bond_failure_fraction) && p.bond_failure_fraction > t.max_bond_failure_fraction) {
     add("bond failures " + pct(p.bond_failure_fraction) + " > " + pct(t.max_bond_failure_fraction));
   }
@@ -54,6 +55,7 @@ std::string recommendation_rule(const StabilityThresholds& t) {
 }
 
 double stability_margin(const CurvePoint& p, double d_ave_m, const StabilityThresholds& t) {
+  if (p.closed) return -1.0;  // a closed node in the cell: not stable (docs/formats.md "Node states")
   double m = std::numeric_limits<double>::infinity();
   if (std::isfinite(p.bond_failure_fraction))
     m = std::min(m, t.max_bond_failure_fraction - p.bond_failure_fraction);

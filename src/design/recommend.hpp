@@ -6,7 +6,8 @@
 // diameters; below one grain the channel is closed for flow of the pack's size).
 // Thresholds (StabilityThresholds, user-settable, defaults below; the paper gives none, these are the
 // tool's stated engineering choices): b ≤ 5 %, h ≥ 50 %, g ≥ 1. A τ is *stable* when every available
-// indicator meets its threshold (a NaN indicator, e.g. no bonds in the table, is not used).
+// indicator meets its threshold (a NaN indicator, e.g. no bonds in the table, is not used) and its table
+// cell has no closed node (CurvePoint::closed: the fracture closes there; margin −1).
 // Rule:
 //   1. τ* stable ⇒ τ_rec = τ* (no move to a lower K: the indicators show nothing to gain).
 //   2. else τ_rec = the smallest τ in (τ*, band_hi] that is stable: the first stable grid point of the

@@ -40,9 +40,53 @@ bool has_spread(const Table& t) {
   return false;
 }
 
+/// Per-seed values of φ and w_f at some valid node with two or more open seeds (schema 3).
+bool has_seed_values(const Table& t) {
+  const std::size_t ns = t.per_seed.count();
+  if (ns < 2) return false;
+  const auto& phi = t.per_seed.values[static_cast<int>(Field::porosity)];
+  for (std::size_t i = 0; i < t.valid.size(); ++i) {
+    if (!t.valid[i]) continue;
+    std::size_t open = 0;
+    for (std::size_t s = 0; s < ns; ++s) open += std::isfinite(phi[i * ns + s]) ? 1 : 0;
+    if (open >= 2) return true;
+  }
+  return false;
+}
+
+/// One replicate by seed resampling: at every valid node the open seeds (finite per-seed φ) drawn with
+/// replacement; φ and w_f the means of the same draws.
+Table resample_seeds(const Table& base, std::mt19937_64& rng) {
+  Table t = base;
+  t.per_seed = {};  // the replicate's surrogate needs only the node values
+  const std::size_t ns = base.per_seed.count();
+  const auto& phi = base.per_seed.values[static_cast<int>(Field::porosity)];
+  const auto& w = base.per_seed.values[static_cast<int>(Field::channel_aperture)];
+  std::vector<std::size_t> open;
+  for (std::size_t i = 0; i < t.valid.size(); ++i) {
+    if (!base.valid[i]) continue;
+    open.clear();
+    for (std::size_t s = 0; s < ns; ++s)
+      if (std::isfinite(phi[i * ns + s]) && std::isfinite(w[i * ns + s])) open.push_back(i * ns + s);
+    if (open.size() < 2) continue;
+    std::uniform_int_distribution<std::size_t> pick(0, open.size() - 1);
+    double sum_phi = 0.0, sum_w = 0.0;
+    for (std::size_t k = 0; k < open.size(); ++k) {
+      const std::size_t j = open[pick(rng)];
+      sum_phi += phi[j];
+      sum_w += w[j];
+    }
+    const auto n = static_cast<double>(open.size());
+    t.values[static_cast<int>(Field::porosity)][i] = sum_phi / n;
+    t.values[static_cast<int>(Field::channel_aperture)][i] = sum_w / n;
+  }
+  return t;
+}
+
 /// One replicate: φ and w_f redrawn at every valid node from N(mean, s/√n).
 Table replicate(const Table& base, std::mt19937_64& rng) {
   Table t = base;
+  t.per_seed = {};
   std::normal_distribution<double> normal(0.0, 1.0);
   for (const Field f : {Field::porosity, Field::channel_aperture}) {
     auto& v = t.values[static_cast<int>(f)];
@@ -71,7 +115,9 @@ Uncertainty seed_uncertainty(const surrogate::Surrogate& s, const Conditions& c,
   Uncertainty out;
   out.replicates = u.replicates;
   out.coverage = u.coverage;
-  out.spread_available = has_spread(s.table());
+  const bool by_seed = has_seed_values(s.table());
+  out.spread_available = by_seed || has_spread(s.table());
+  out.method = by_seed ? uncertainty_seed_method_text : uncertainty_method_text;
   if (!out.spread_available) {
     const Band b = tau_band(s, c, o);
     out.tau_star = {b.tau_star, b.tau_star};
@@ -89,7 +135,7 @@ Uncertainty seed_uncertainty(const surrogate::Surrogate& s, const Conditions& c,
   std::mt19937_64 rng(u.seed);
   std::vector<double> ts, los, his, Ks;
   for (int k = 0; k < u.replicates; ++k) {
-    const surrogate::Surrogate rep(replicate(s.table(), rng));
+    const surrogate::Surrogate rep(by_seed ? resample_seeds(s.table(), rng) : replicate(s.table(), rng));
     const Band b = tau_band(rep, c, coarse);
     ts.push_back(b.tau_star);
     los.push_back(b.band_lo);

@@ -1,10 +1,12 @@
 // Production estimate of a designed well (well_production.hpp).
 #include "design/well_production.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "model/conductivity.hpp"
+#include "model/mesh.hpp"
 #include "model/require.hpp"
 
 namespace chanfrac::design {
@@ -65,6 +67,53 @@ ConventionalPack conventional_pack_analytical(double areal_mass_kg_m2, double po
   return c;
 }
 
+std::optional<ConventionalPack> conventional_pack_from_table(const surrogate::Surrogate& s,
+                                                             const Conditions& c, double tau,
+                                                             bool allow_extrapolation, std::string& why_not) {
+  if (!s.has_conventional()) {
+    why_not = "the table has no conventional reference";
+    return std::nullopt;
+  }
+  const surrogate::Query q{.mesh = c.mesh,
+                           .concentration_kg_m2 = c.concentration_kg_m2,
+                           .modulus_Pa = c.modulus_Pa,
+                           .lambda = std::nullopt,
+                           .tau = tau,
+                           .stress_Pa = c.stress_Pa};
+  const surrogate::Table& t = s.table();
+  const auto node_K = [&t](const surrogate::NodeRef& n) {
+    if (n.closed) return 0.0;  // a crushed layer: K_conv = 0, as a closed channel node
+    const surrogate::ConventionalGrid& g = *t.conventional;
+    return model::conventional_conductivity(g.porosity[n.flat], g.thickness[n.flat],
+                                            model::d_ave_m(g.axes.mesh[n.index[0]].label));
+  };
+  try {
+    ConventionalPack p;
+    p.areal_mass_kg_m2 = c.concentration_kg_m2 * tau / (1.0 + tau);
+    p.from_table = true;
+    const surrogate::Value phi =
+        s.evaluate_conventional(surrogate::ConventionalField::porosity, q, allow_extrapolation);
+    if (phi.closed_cell) {
+      const surrogate::Value K = s.evaluate_conventional_nodes(q, node_K, allow_extrapolation);
+      p.porosity = p.thickness_m = std::nan("");
+      p.K_m3 = K.value;
+      p.note = "a conventional layer node next to this point is crushed (K_conv = 0 there)";
+    } else {
+      const surrogate::Value w =
+          s.evaluate_conventional(surrogate::ConventionalField::thickness, q, allow_extrapolation);
+      p.porosity = phi.value;
+      p.thickness_m = w.value;
+      p.K_m3 = model::conventional_conductivity(p.porosity, p.thickness_m, analytic_d_ave_m(s, c.mesh));
+      if (phi.extrapolated || w.extrapolated)
+        p.note = "extrapolated: " + (phi.note.empty() ? w.note : phi.note);
+    }
+    return p;
+  } catch (const surrogate::OutOfTable& e) {
+    why_not = std::string("the table's conventional reference does not hold this point: ") + e.what();
+    return std::nullopt;
+  }
+}
+
 std::optional<ProductionEstimate> estimate_production(const surrogate::Surrogate& s, const wells::Well& w,
                                                       const Result& r, const Options& o,
                                                       const DrainageAssumptions& d, std::string& why_not) {
@@ -91,10 +140,17 @@ std::optional<ProductionEstimate> estimate_production(const surrogate::Surrogate
       e.channel.push_back(point("pumped", r.at_pumped->tau, r.at_pumped->k.K, k, e.half_length_m, d));
     e.channel.push_back(point("recommended", r.tau_recommended, r.at_recommended.k.K, k, e.half_length_m, d));
     e.channel.push_back(point("tau*", r.tau_star, r.K_star_m3, k, e.half_length_m, d));
-    const CurvePoint at_ref = evaluate_at(s, r.conditions, e.reference_tau, o);
-    const double d_ave = analytic_d_ave_m(s, r.conditions.mesh);
-    e.conventional =
-        conventional_pack_analytical(c * e.reference_tau / (1.0 + e.reference_tau), at_ref.porosity, d_ave);
+    std::string why;
+    if (auto from_table =
+            conventional_pack_from_table(s, r.conditions, e.reference_tau, o.allow_extrapolation, why)) {
+      e.conventional = *from_table;
+    } else {
+      const CurvePoint at_ref = evaluate_at(s, r.conditions, e.reference_tau, o);
+      const double d_ave = analytic_d_ave_m(s, r.conditions.mesh);
+      e.conventional =
+          conventional_pack_analytical(c * e.reference_tau / (1.0 + e.reference_tau), at_ref.porosity, d_ave);
+      e.conventional.note = why;
+    }
     e.conventional_point = point("conventional", e.reference_tau, e.conventional.K_m3, k, e.half_length_m, d);
     e.ratio =
         point("reference", e.reference_tau, ref_K, k, e.half_length_m, d).folds / e.conventional_point.folds;
