@@ -69,6 +69,36 @@ inline std::string small_plan(const fs::path& dir, const std::string& extra_reso
 
 inline bool same_double(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
+inline bool same_doubles(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!same_double(a[i], b[i])) return false;
+  return true;
+}
+
+/// The schema-3 parts (closed mask, per-seed values, conventional grid): nullptr if equal.
+inline const char* schema3_difference(const surrogate::Table& a, const surrogate::Table& b) {
+  for (std::size_t i = 0; i < a.valid.size(); ++i)
+    if (a.is_closed(i) != b.is_closed(i)) return "closed mask differs";
+  if (a.per_seed.seeds != b.per_seed.seeds || a.per_seed.state != b.per_seed.state)
+    return "per-seed states differ";
+  for (std::size_t f = 0; f < surrogate::field_count; ++f)
+    if (!same_doubles(a.per_seed.values[f], b.per_seed.values[f])) return "per-seed values differ";
+  if (a.conventional.has_value() != b.conventional.has_value()) return "one table has a conventional grid";
+  if (!a.conventional) return nullptr;
+  const surrogate::ConventionalGrid &x = *a.conventional, &y = *b.conventional;
+  if (x.axes.tau != y.axes.tau) return "conventional tau differs";
+  if (!same_doubles(x.porosity, y.porosity) || !same_doubles(x.thickness, y.thickness) ||
+      !same_doubles(x.porosity_spread, y.porosity_spread) ||
+      !same_doubles(x.thickness_spread, y.thickness_spread))
+    return "conventional values differ";
+  if (x.valid != y.valid || x.closed != y.closed || x.seeds != y.seeds || x.seed_state != y.seed_state)
+    return "conventional masks differ";
+  if (!same_doubles(x.seed_porosity, y.seed_porosity) || !same_doubles(x.seed_thickness, y.seed_thickness))
+    return "conventional per-seed values differ";
+  return nullptr;
+}
+
 /// Empty if the tables hold the same axes, values, spread, mask, seeds and provenance (creation time
 /// excepted), compared exactly; otherwise the first difference.
 inline std::string table_difference(const surrogate::Table& a, const surrogate::Table& b) {
@@ -93,6 +123,7 @@ inline std::string table_difference(const surrogate::Table& a, const surrogate::
   }
   if (a.valid != b.valid) return "valid mask differs";
   if (a.seeds != b.seeds) return "seed counts differ";
+  if (schema3_difference(a, b) != nullptr) return schema3_difference(a, b);
   if (a.provenance.plan_text != b.provenance.plan_text ||
       a.provenance.rock_model != b.provenance.rock_model || a.provenance.geometry != b.provenance.geometry ||
       a.provenance.git_commit != b.provenance.git_commit ||

@@ -8,3 +8,4 @@ chanfrac_add_test(test_recommend SOURCES test_recommend.cpp LIBS design model su
 chanfrac_add_test(test_cycles SOURCES test_cycles.cpp LIBS design model)
 chanfrac_add_test(test_well_production SOURCES test_well_production.cpp LIBS design model surrogate wells)
 chanfrac_add_test(test_field_units SOURCES test_field_units.cpp LIBS design model surrogate wells fmt::fmt)
+chanfrac_add_test(test_closed_nodes SOURCES test_closed_nodes.cpp LIBS design model surrogate wells)
