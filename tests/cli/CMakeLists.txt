@@ -20,6 +20,10 @@ if(CHANFRAC_WITH_MPI)
   target_compile_definitions(test_campaign_ci PRIVATE CHANFRAC_HAVE_MPI=1)
 endif()
 
+# Table schema 3 on the real DEM: closed, per-seed and conventional datasets = the store; design reads them.
+chanfrac_add_test(test_campaign_schema3 SOURCES test_campaign_schema3.cpp
+                  LIBS campaign surrogate model nlohmann_json::nlohmann_json CLI LABELS "campaign;dem")
+
 # Shell tests of the command-line conventions (issue 19/20): install, exit codes, typos, stdout checks.
 add_test(NAME test_install
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
