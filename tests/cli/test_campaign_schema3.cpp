@@ -145,7 +145,10 @@ TEST_CASE(
   const auto* phi = find_key(j, "conventional_porosity");
   REQUIRE(phi != nullptr);
   CHECK(phi->get<double>() == doctest::Approx(c.porosity[n30]).epsilon(1e-12));
+  // K_conv with the sieve d_ave of 20/40 (0.63 mm), not the DEM grains' (the table's mesh axis): µm²·cm.
   const double K =
       model::conventional_conductivity(c.porosity[n30], c.thickness[n30], model::d_ave_m("20/40"));
-  CHECK(K > 0.0);
+  const auto* conv = find_key(j, "conventional");
+  REQUIRE(conv != nullptr);
+  CHECK(conv->at("K_um2_cm").get<double>() == doctest::Approx(K * 1e14).epsilon(1e-9));
 }
