@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "dem_engine/cell_geometry.hpp"
@@ -37,7 +38,9 @@ void add_plate(World& world, const ChannelCellSpec& spec, Cell& c, double z_lo, 
     const auto layer = static_cast<int>(std::lround((p.z[i] - z_first) / (0.5 * c.a)));
     const int back = face_up ? 0 : last;
     const int face = face_up ? last : 0;
-    if (layer == back) {
+    if (layer == back && !face_up && spec.backing == PlateBacking::kPressure) {
+      c.top_back.push_back(i);  // loaded by load_stage, not glued
+    } else if (layer == back) {
       p.flags[i] = static_cast<std::uint8_t>(p.flags[i] | kFlagDriven);
       p.driver[i] = static_cast<std::int32_t>(wall);
     } else if (layer == face) {
@@ -121,6 +124,10 @@ void validate(const ChannelCellSpec& s) {
   }
   if (!(s.rock_radius > 0.0)) bad("rock_radius", s.rock_radius, "> 0 m");
   if (s.plate_layers < 2 || s.plate_layers > 100) bad("plate_layers", s.plate_layers, "in [2, 100]");
+  if (s.backing == PlateBacking::kPressure && s.rock_model == RockModel::kHalfSpace) {
+    throw std::invalid_argument(
+        "channel cell: backing = pressure needs the bonded-particles rock (the half-space has no plate)");
+  }
   if (s.stages.empty()) bad("stages (count)", 0.0, "at least one stage");
   for (std::size_t k = 0; k < s.stages.size(); ++k) {
     if (!(s.stages[k] > 0.0) || !std::isfinite(s.stages[k]))

@@ -93,6 +93,21 @@ Setter cell_geometry() {
   };
 }
 
+/// rock.backing: "platen" or "pressure".
+Setter plate_backing() {
+  return [](Config& c, const CellValue& v) {
+    const std::string& b = std::get<std::string>(v);
+    if (b == "platen") {
+      c.spec.backing = PlateBacking::kPlaten;
+    } else if (b == "pressure") {
+      c.spec.backing = PlateBacking::kPressure;
+    } else {
+      throw std::invalid_argument("rock.backing = \"" + b +
+                                  "\" is not a backing (allowed: platen, pressure)");
+    }
+  };
+}
+
 /// cell.layout: "pillar" or "uniform".
 Setter cell_layout() {
   return [](Config& c, const CellValue& v) {
@@ -139,6 +154,7 @@ const std::vector<CellKey>& table() {
     {"rock.radius_mm", number, {0, 100, open}, "mm", "rock grain radius R_rock", to(&Spec::rock_radius, 1e-3), any, "", "rock_radius_mm", bonded},
     {"rock.plate_layers", whole, {2, 100, closed}, "", "BCC layers per rock plate", to(&Spec::plate_layers), any, "", "plate_layers", bonded},
     {"rock.fit_to_cell", flag, {}, "", "fit the rock radius to the exact cell side of tau", to(&Spec::fit_rock_to_cell), any, "", "fit_rock_to_cell", bonded},
+    {"rock.backing", text, {}, "", "bonded plates: \"platen\" (the top plate's back layer glued to the servo platen) or \"pressure\" (a uniform force sigma l^2 / n on each of its n back-layer particles)", plate_backing(), any, "", "", bonded},
     {"rock.contact_modulus_GPa", number, {0, 1e4, open}, "GPa", "rock contact modulus E_c (instead of modulus_GPa + E_per_Ec)", to_config(&Config::rock_contact_modulus, 1e9), cell_only, "axes.modulus_GPa with rock.E_per_Ec", "", bonded},
     {"rock.modulus_GPa", number, {0, 1e4, open}, "GPa", "macroscopic rock E (with E_per_Ec: E_c = E / E_per_Ec)", to_config(&Config::rock_modulus, 1e9), cell_only, "axes.modulus_GPa", ""},
     {"rock.E_per_Ec", number, {0, 1e3, open}, "", "E over E_c from the triaxial calibration", to_config(&Config::rock_E_per_Ec, 1.0), any, "", "E_per_Ec", bonded},

@@ -30,12 +30,20 @@ struct Cell {
   std::size_t proppant_first = 0, proppant_count = 0;
   std::vector<std::size_t> top_surface, bottom_surface;  ///< tracked plate faces
   std::size_t top_plate_first = 0, top_plate_count = 0;
+  std::vector<std::size_t> top_back;  ///< PlateBacking::kPressure: the top plate's loaded back layer
   double requested_sphere_radius = 0.0;
   const FractureFaces* faces = nullptr;  ///< half-space rock (then no plates, walls or surfaces)
 
-  /// Top / bottom platen stress over l² (half-space: the faces' normal force), compression positive.
+  /// Top / bottom platen stress over l² (half-space: the faces' normal force; pressure backing: the
+  /// applied force on the top back layer), compression positive.
   [[nodiscard]] double top_stress(const World& w) const {
-    return faces != nullptr ? faces->top().totals().force / (l * l) : w.wall_state(top_wall).stress;
+    if (faces != nullptr) return faces->top().totals().force / (l * l);
+    if (!top_back.empty()) {
+      double f = 0.0;
+      for (std::size_t i : top_back) f -= w.particles().ext_fz[i];
+      return f / (l * l);
+    }
+    return w.wall_state(top_wall).stress;
   }
   [[nodiscard]] double bottom_stress(const World& w) const {
     return faces != nullptr ? faces->bottom().totals().force / (l * l) : w.wall_state(bottom_wall).stress;
@@ -57,7 +65,8 @@ class PlatesTouch : public std::runtime_error {
 [[noreturn]] void bad(const std::string& field, double value, const std::string& range);
 
 /// Adds one plate (a bonded BCC slab of L layers) with its back layer glued to `wall` and its face
-/// (the layer towards the pillar) tracked. `face_up`: the face is the top layer (bottom plate).
+/// (the layer towards the pillar) tracked. `face_up`: the face is the top layer (bottom plate). The top
+/// plate under PlateBacking::kPressure keeps its back layer free and lists it in c.top_back.
 void add_plate(World& world, const ChannelCellSpec& spec, Cell& c, double z_lo, double z_hi, bool face_up,
                std::size_t wall);
 

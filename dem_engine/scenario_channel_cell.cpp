@@ -82,6 +82,32 @@ struct Reporter {
   }
 };
 
+/// Loads stage k under PlateBacking::kPressure: each back-layer particle of the top plate carries
+/// σ_k l² / n towards the cell; no servo. Converged when the bottom platen carries σ_k within
+/// servo_tolerance and the unbalanced ratio is below the threshold at a check.
+void load_stage_pressure(World& world, const Cell& c, const ChannelCellSpec& spec, std::size_t k,
+                         const Reporter& report, ChannelCellStage& st) {
+  const double target = spec.stages[k];
+  const double f = target * c.l * c.l / static_cast<double>(c.top_back.size());
+  ParticleState& p = world.particles();
+  for (std::size_t i : c.top_back) p.set_applied_force(i, {0.0, 0.0, -f});
+  std::size_t steps = 0;
+  while (steps < spec.max_steps_per_stage) {
+    world.step();
+    ++steps;
+    if (steps % spec.check_interval != 0) continue;
+    const double ratio = world.unbalanced_force_ratio();
+    report(k, target, ratio, steps, nullptr);
+    if (std::abs(c.bottom_stress(world) - target) < spec.servo_tolerance * target &&
+        ratio < spec.unbalanced_threshold) {
+      st.converged = true;
+      break;
+    }
+  }
+  st.steps = steps;
+  st.unbalanced_ratio = world.unbalanced_force_ratio();
+}
+
 /// Loads stage k: the servo drives the top platen towards σ_k l² until both equilibrium criteria hold
 /// at a check or max_steps_per_stage is reached. Fills st.converged, st.steps, st.unbalanced_ratio.
 void load_stage(World& world, const Cell& c, FractureFaces* faces, const ChannelCellSpec& spec,
@@ -190,6 +216,7 @@ void add_plates(World& world, const ChannelCellSpec& spec, Cell& c, ChannelCellR
   Wall top = bottom;
   top.point = {0.0, 0.0, h0 + T};
   top.normal = {0.0, 0.0, -1.0};
+  if (spec.backing == PlateBacking::kPressure) top.point.z += 0.5 * c.l;  // no platen: out of reach
   c.bottom_wall = world.add_wall(bottom);
   c.top_wall = world.add_wall(top);
   const double eps = 1e-6 * c.a;  // keeps the last layer inside the box against round-off
@@ -343,7 +370,11 @@ ChannelCellResult run_channel_cell(const ChannelCellSpec& spec_in, const Channel
     if (k > 0) restep(world, spec, fp, res);
     ChannelCellStage st;
     st.target_stress = spec.stages[k];
-    load_stage(world, c, fp, spec, top_plate, k, report, st);
+    if (c.top_back.empty()) {
+      load_stage(world, c, fp, spec, top_plate, k, report, st);
+    } else {
+      load_stage_pressure(world, c, spec, k, report, st);
+    }
     try {
       measure(world, c, st);
     } catch (const PlatesTouch&) {

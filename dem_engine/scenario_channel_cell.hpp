@@ -20,6 +20,12 @@
 //     driver = the wall), so the platen moves the back layer rigidly and the force on that layer is the
 //     platen force. The bottom platen is fixed; the top platen is servo-controlled (below). Both report
 //     their stress over the cell area l² (compression positive); in equilibrium they agree.
+//     With `backing = kPressure` (issue 14) the top plate has no platen: each of its n back-layer
+//     particles carries the applied force σ_k l² / n towards the cell (ParticleState::ext_fz), so the
+//     load is a uniform pressure on the plate's back and the plate can sag over the pillar (the paper's
+//     Fig. 9). There is no servo: a stage is in equilibrium when the fixed bottom platen carries σ_k
+//     within servo_tolerance and the unbalanced-force ratio is below the threshold; the top stress
+//     reported is the applied one. The bottom plate stays on its fixed platen.
 //   - pillar: a radius-expansion pack (pack_by_radius_expansion, cylinder mould of radius r and height
 //     h0 on z ∈ [0, h0]) of radii uniform in [r_min, r_max] at the solid fraction φ0 = c / (ρ_s h0)
 //     (c the areal proppant mass over the pillar footprint, DESIGN.md §5), bonded where the gap is
@@ -117,6 +123,10 @@ enum class CellGeometry { kFixedRadius, kFixedSide };
 /// of DESIGN.md §10, a uniform layer over the whole (periodic) cell with the same faces and stages.
 enum class CellLayout { kPillar, kUniform };
 
+/// How the bonded top plate is loaded (key `rock.backing`; bonded-particles rock only): its back layer
+/// glued to the servo platen, or a uniform force on the back layer (a pressure, issue 14).
+enum class PlateBacking { kPlaten, kPressure };
+
 /// A channel aperture at or below this fraction of the mean grain diameter closes the fracture (DESIGN.md
 /// §10; docs/formats.md "Node states"): the faces are within a tenth of a grain across the channel [-].
 inline constexpr double kClosedApertureFraction = 0.1;
@@ -164,6 +174,9 @@ struct ChannelCellSpec {
   /// side is rounded to whole lattice constants, which at R_rock = 1 mm maps every τ in [1, 2] onto
   /// the same cell. The fitted radius differs from rock_radius by at most a/(2l) relative.
   bool fit_rock_to_cell = false;
+  /// kPressure: the top plate's back layer carries σ l² / n per particle instead of a platen (file
+  /// comment); bonded-particles rock only.
+  PlateBacking backing = PlateBacking::kPlaten;
 
   // ---- rock model (the settings above are the bonded plates'; these the half-space's) -------------
   RockModel rock_model = RockModel::kBondedParticles;

@@ -56,6 +56,7 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
                   {"rock.radius_mm", 0.75},
                   {"rock.plate_layers", 4.0},
                   {"rock.fit_to_cell", true},
+                  {"rock.backing", std::string("pressure")},
                   {"proppant.bond_gap_ratio", 0.05},
                   {"loading.damping", 0.2},
                   {"loading.servo_tolerance", 0.01},
@@ -93,6 +94,7 @@ TEST_CASE("every [resolution] key maps onto the channel-cell spec by name") {
   CHECK(s.rock_radius == doctest::Approx(0.75e-3));
   CHECK(s.plate_layers == 4);
   CHECK(s.fit_rock_to_cell);
+  CHECK(s.backing == dem::PlateBacking::kPressure);
   CHECK(s.bond_gap_ratio == 0.05);
   CHECK(s.damping == 0.2);
   CHECK(s.servo_tolerance == 0.01);

@@ -282,3 +282,46 @@ TEST_CASE("channel cell: same seed gives identical results, also with 2 threads;
   CHECK(d.stages[0].platen_stress != a.stages[0].platen_stress);
   CHECK(d.initial.porosity != a.initial.porosity);
 }
+
+TEST_CASE(
+    "channel cell: pressure backing loads the top back layer uniformly and the bottom platen carries it") {
+  ChannelCellSpec s = ci_spec();
+  s.backing = PlateBacking::kPressure;
+  // Per stage: the applied forces on the rock particles (the top plate's back layer only).
+  std::vector<std::vector<double>> applied;
+  const ChannelCellResult r = run_channel_cell(s, [&](const ChannelCellProgress& p) {
+    if (!p.stage_done || p.done_stage->target_stress == 0.0) return;
+    const ParticleState& q = p.world->particles();
+    std::vector<double> f;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (q.ext_fx[i] != 0.0 || q.ext_fy[i] != 0.0) f.push_back(std::nan(""));  // only normal loads
+      if (q.ext_fz[i] != 0.0) f.push_back(q.ext_fz[i]);
+      if (q.ext_fz[i] != 0.0) CHECK(q.material[i] == 0);
+    }
+    applied.push_back(f);
+  });
+  REQUIRE(r.stages.size() == s.stages.size());
+  REQUIRE(applied.size() == s.stages.size());
+  const double area = r.cell_side * r.cell_side;
+  // The back layer is one of 2 L layers of n² sites: n² particles, each σ l² / n² towards the cell.
+  const std::size_t back = r.rock_particles / (2 * static_cast<std::size_t>(s.plate_layers));
+  for (std::size_t k = 0; k < r.stages.size(); ++k) {
+    const ChannelCellStage& st = r.stages[k];
+    CAPTURE(k);
+    REQUIRE(applied[k].size() == back);
+    double sum = 0.0;
+    for (double f : applied[k]) {
+      CHECK(f == doctest::Approx(-s.stages[k] * area / static_cast<double>(back)).epsilon(1e-12));
+      sum += f;
+    }
+    CHECK(-sum / area == doctest::Approx(s.stages[k]).epsilon(1e-12));
+    CHECK(st.platen_stress == doctest::Approx(s.stages[k]).epsilon(1e-12));  // the applied stress
+    CHECK(st.converged);
+    // Force balance: the fixed bottom platen carries the applied load in equilibrium.
+    CHECK(std::abs(st.bottom_platen_stress - s.stages[k]) < s.servo_tolerance * s.stages[k]);
+  }
+  CHECK(r.stages[1].channel_aperture < r.stages[0].channel_aperture);
+  // The half-space faces have no plate to back.
+  s.rock_model = RockModel::kHalfSpace;
+  CHECK_THROWS_AS(run_channel_cell(s), std::invalid_argument);
+}

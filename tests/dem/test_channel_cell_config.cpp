@@ -196,6 +196,19 @@ TEST_CASE("rock.model = half-space refuses the bonded plates' keys, naming them"
   }
 }
 
+TEST_CASE("rock.backing: platen (default) or pressure, a bonded-plates key") {
+  ChannelCellConfig c;
+  CHECK(c.spec.backing == PlateBacking::kPlaten);
+  apply_channel_cell_key(c, "rock.backing", std::string("pressure"), CellReader::campaign);
+  CHECK(c.spec.backing == PlateBacking::kPressure);
+  apply_channel_cell_key(c, "rock.backing", std::string("platen"), CellReader::campaign);
+  CHECK(c.spec.backing == PlateBacking::kPlaten);
+  CHECK(error_of("rock.backing", std::string("spring")) ==
+        "rock.backing = \"spring\" is not a backing (allowed: platen, pressure)");
+  CHECK(cross_error({{"rock.model", std::string("half-space")}, {"rock.backing", std::string("pressure")}})
+            .find("rock.backing is a bonded-particles key") == 0);
+}
+
 TEST_CASE("cell.layout: pillar (default) or uniform; proppant.areal_mass_kg_m2 only for the layer") {
   ChannelCellConfig c;
   CHECK(c.spec.layout == CellLayout::kPillar);
