@@ -22,12 +22,13 @@ function(chanfrac_add_test name)
   endif()
 endfunction()
 
-# chanfrac_mpirun_test(NAME): the test starts ranks under mpirun. In sanitizer builds their leak reports
+# chanfrac_whole_stack_test(NAME): the test starts ranks under mpirun, or reads through HDF5 paths that keep
+# library blocks (fuzz_replay_table: H5O__chunk_deserialize on a corrupt header). In sanitizer builds their leak reports
 # need whole allocation stacks: Debian's OpenMPI libraries have no frame pointers, so ASan's fast unwinder
 # stops inside them (or in an MCA component already dlclose'd, "<unknown module>") before reaching a frame
 # that tools/sanitizers/lsan-openmpi.supp can name, and OpenMPI's own start-up allocations are then
 # reported as leaks. The slower DWARF unwinder keeps the whole stack (docs/robustness.md).
-function(chanfrac_mpirun_test name)
+function(chanfrac_whole_stack_test name)
   if(CHANFRAC_SANITIZE)
     set_tests_properties(${name} PROPERTIES
       ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")

@@ -17,7 +17,7 @@ chanfrac_add_test(test_campaign SOURCES test_plan.cpp test_store.cpp test_runner
 target_compile_definitions(test_campaign PRIVATE CAMPAIGN_DRIVER="$<TARGET_FILE:campaign_driver>"
                            CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_campaign campaign_driver)
-chanfrac_mpirun_test(test_campaign)
+chanfrac_whole_stack_test(test_campaign)
 if(CHANFRAC_WITH_MPI)
   target_compile_definitions(test_campaign PRIVATE CHANFRAC_HAVE_MPI=1)
 endif()

@@ -16,7 +16,7 @@ add_dependencies(test_campaign_cli campaign_driver)
 # resume) and chanfrac design on the table (~30-40 s of CPU).
 chanfrac_add_test(test_campaign_ci SOURCES test_campaign_ci.cpp LIBS surrogate CLI LABELS "campaign;dem")
 target_compile_definitions(test_campaign_ci PRIVATE CAMPAIGN_MPIRUN="${MPIEXEC_EXECUTABLE}")
-chanfrac_mpirun_test(test_campaign_ci)
+chanfrac_whole_stack_test(test_campaign_ci)
 if(CHANFRAC_WITH_MPI)
   target_compile_definitions(test_campaign_ci PRIVATE CHANFRAC_HAVE_MPI=1)
 endif()

@@ -23,6 +23,7 @@ foreach(t IN LISTS CHANFRAC_FUZZ_TARGETS)
     add_executable(fuzz_${t} fuzz_${t}.cpp replay_main.cpp ${fuzz_sources_${t}})
     add_test(NAME fuzz_replay_${t} COMMAND fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
     set_tests_properties(fuzz_replay_${t} PROPERTIES LABELS "fuzz")
+    chanfrac_whole_stack_test(fuzz_replay_${t})  # HDF5 and toml++ frames need whole stacks to be named
   endif()
   target_link_libraries(fuzz_${t} PRIVATE ${fuzz_libs_${t}} chanfrac_warnings chanfrac_options)
   target_include_directories(fuzz_${t} PRIVATE ${PROJECT_SOURCE_DIR}/src)
