@@ -85,6 +85,27 @@ inline const std::map<std::string, std::string>& mpirun_env() {
   return env;
 }
 
+/// The `mpirun` the tests start ranks with (CAMPAIGN_MPIRUN, set by CMake to MPIEXEC_EXECUTABLE), and the
+/// one guard of every test that starts ranks: empty when the ranks can be started, otherwise why not (this
+/// build has no MPI, or the machine no mpirun), for the test to report and return.
+inline std::string mpirun_path() {
+#ifdef CAMPAIGN_MPIRUN
+  return CAMPAIGN_MPIRUN;
+#else
+  return {};
+#endif
+}
+
+inline std::string mpi_skip_reason() {
+#ifndef CHANFRAC_HAVE_MPI
+  return "built without MPI (CHANFRAC_WITH_MPI=OFF)";
+#else
+  const std::string mpirun = mpirun_path();
+  if (mpirun.empty() || !fs::exists(mpirun)) return "mpirun not found";
+  return {};
+#endif
+}
+
 inline bool same_double(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
 inline bool same_doubles(const std::vector<double>& a, const std::vector<double>& b) {

@@ -71,14 +71,11 @@ TEST_CASE("a campaign killed mid-run resumes without recomputing finished points
 }
 
 TEST_CASE("two MPI ranks produce the one-rank table") {
-#ifndef CHANFRAC_HAVE_MPI
-  MESSAGE("built without MPI (CHANFRAC_WITH_MPI=OFF): skipped");
-#else
-  const std::string mpirun = CAMPAIGN_MPIRUN;
-  if (mpirun.empty() || !fs::exists(mpirun)) {
-    MESSAGE("mpirun not found: skipped");
+  if (const std::string why = testing::mpi_skip_reason(); !why.empty()) {
+    MESSAGE(why << ": skipped");
     return;
   }
+  const std::string mpirun = testing::mpirun_path();
   const fs::path ref_plan = testing::small_plan_file("mpi-reference");
   REQUIRE(testing::run_child({driver, ref_plan.string(), "--jobs", "1"},
                              ref_plan.parent_path() / "out.txt") == 0);
@@ -104,5 +101,4 @@ TEST_CASE("two MPI ranks produce the one-rank table") {
   CHECK(keys.size() == 24);
   CHECK(testing::read_file(dir / "out.txt").find("ranks 2") != std::string::npos);
   CHECK(testing::table_difference(table_of(plan), table_of(ref_plan)).empty());
-#endif
 }

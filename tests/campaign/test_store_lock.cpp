@@ -201,14 +201,11 @@ TEST_CASE("a full disk (a small tmpfs) stops the run with an environment error; 
 
 // Issue 19 item 7: rank 0's set-up failure reached the user only as "MPI_ABORT was invoked ... errorcode 3".
 TEST_CASE("an MPI set-up failure says why before every rank is aborted") {
-#ifndef CHANFRAC_HAVE_MPI
-  MESSAGE("built without MPI (CHANFRAC_WITH_MPI=OFF): skipped");
-#else
-  const std::string mpirun = CAMPAIGN_MPIRUN;
-  if (mpirun.empty() || !fs::exists(mpirun)) {
-    MESSAGE("mpirun not found: skipped");
+  if (const std::string why = testing::mpi_skip_reason(); !why.empty()) {
+    MESSAGE(why << ": skipped");
     return;
   }
+  const std::string mpirun = testing::mpirun_path();
   const fs::path plan = testing::small_plan_file("mpi-abort");
   const fs::path dir = plan.parent_path();
   const Plan p = load_plan(plan);
@@ -238,5 +235,4 @@ TEST_CASE("an MPI set-up failure says why before every rank is aborted") {
   CHECK(rc2 != 0);
   CHECK(out2.find("aborting:") != std::string::npos);
   CHECK(out2.find("Not a directory") != std::string::npos);
-#endif
 }

@@ -21,7 +21,7 @@ using testing::run_child;
 namespace {
 
 const std::string exe = CHANFRAC_EXE;
-const std::string mpirun = CAMPAIGN_MPIRUN;
+const std::string mpirun = testing::mpirun_path();
 const std::string ci_plan = std::string(CHANFRAC_SOURCE_DIR) + "/data/plans/ci.toml";
 
 struct Run {
@@ -95,26 +95,19 @@ TEST_CASE("ci plan: campaign -> table -> design, 2 MPI ranks = 1 rank, SIGKILL +
   }
 
   // 3. Two MPI ranks: the same table, bit for bit (creation time aside).
-#ifdef CHANFRAC_HAVE_MPI
-  if (!mpirun.empty() && fs::exists(mpirun)) {
+  if (const std::string why = testing::mpi_skip_reason(); why.empty()) {
     const fs::path log = dir / "mpi.txt";
-    const std::map<std::string, std::string> env{{"OMPI_ALLOW_RUN_AS_ROOT", "1"},
-                                                 {"OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1"},
-                                                 {"OMPI_MCA_rmaps_base_oversubscribe", "1"}};
     const int rc = run_child({mpirun, "-np", "2", "--oversubscribe", exe, "campaign", "run", ci_plan,
                               "--store", (dir / "store-mpi").string(), "--out", (dir / "mpi.h5").string()},
-                             log, env);
+                             log, testing::mpirun_env());
     const std::string out = read_file(log);
     INFO(out);
     REQUIRE(rc == 0);
     CHECK(out.find("(2 MPI ranks)") != std::string::npos);
     CHECK(testing::table_difference(table(dir / "mpi.h5"), t_ref).empty());
   } else {
-    MESSAGE("mpirun not found: the 2-rank comparison was skipped");
+    MESSAGE(why << ": the 2-rank comparison was skipped");
   }
-#else
-  MESSAGE("built without MPI: the 2-rank comparison was skipped");
-#endif
 
   // 4. SIGKILL after the first point is stored (one worker, so the second point is in flight), resume.
   {
