@@ -12,15 +12,15 @@ namespace {
 
 using Spec = ChannelCellSpec;
 using Config = ChannelCellConfig;
-using Setter = std::function<void(Config&, const CellValue&)>;
+using Setter = std::function<void(Config&, const ConfigValue&)>;
 
 constexpr bool open = true;
 constexpr bool closed = false;
-constexpr CellKeyKind number = CellKeyKind::number;
-constexpr CellKeyKind whole = CellKeyKind::whole;
-constexpr CellKeyKind flag = CellKeyKind::flag;
-constexpr CellKeyKind text = CellKeyKind::text;
-constexpr CellKeyKind numbers = CellKeyKind::numbers;
+constexpr KeyKind number = KeyKind::number;
+constexpr KeyKind whole = KeyKind::whole;
+constexpr KeyKind flag = KeyKind::flag;
+constexpr KeyKind text = KeyKind::text;
+constexpr KeyKind numbers = KeyKind::numbers;
 constexpr CellKeyScope any = CellKeyScope::any;
 constexpr CellKeyScope cell_only = CellKeyScope::cell_only;
 constexpr CellKeyRock bonded = CellKeyRock::bonded_plates;
@@ -28,7 +28,7 @@ constexpr CellKeyRock bonded = CellKeyRock::bonded_plates;
 /// A spec field set from a number times `scale` (edge unit → SI), a whole number, or a list.
 template <class T>
 Setter to(T Spec::*field, double scale = 1.0) {
-  return [field, scale](Config& c, const CellValue& v) {
+  return [field, scale](Config& c, const ConfigValue& v) {
     if constexpr (std::is_same_v<T, std::vector<double>>) {
       std::vector<double> out;
       for (double x : std::get<std::vector<double>>(v)) out.push_back(x * scale);
@@ -41,28 +41,28 @@ Setter to(T Spec::*field, double scale = 1.0) {
 
 /// A spec flag.
 Setter to(bool Spec::*field) {
-  return [field](Config& c, const CellValue& v) { c.spec.*field = std::get<bool>(v); };
+  return [field](Config& c, const ConfigValue& v) { c.spec.*field = std::get<bool>(v); };
 }
 
 /// A field of the config outside the spec (resolved by finish_channel_cell or by the reader).
 Setter to_config(std::optional<double> Config::*field, double scale) {
-  return [field, scale](Config& c, const CellValue& v) { c.*field = std::get<double>(v) * scale; };
+  return [field, scale](Config& c, const ConfigValue& v) { c.*field = std::get<double>(v) * scale; };
 }
 Setter to_config(std::string Config::*field) {
-  return [field](Config& c, const CellValue& v) { c.*field = std::get<std::string>(v); };
+  return [field](Config& c, const ConfigValue& v) { c.*field = std::get<std::string>(v); };
 }
 
 /// A field of the half-space rock (spec.half_space), a number or a whole number.
 template <class T>
 Setter to_half_space(T HalfSpaceRock::*field) {
-  return [field](Config& c, const CellValue& v) {
+  return [field](Config& c, const ConfigValue& v) {
     c.spec.half_space.*field = static_cast<T>(std::get<double>(v));
   };
 }
 
 /// rock.model: "bonded-particles" or "half-space".
 Setter rock_model() {
-  return [](Config& c, const CellValue& v) {
+  return [](Config& c, const ConfigValue& v) {
     const std::string& m = std::get<std::string>(v);
     if (m == "bonded-particles") {
       c.spec.rock_model = RockModel::kBondedParticles;
@@ -77,7 +77,7 @@ Setter rock_model() {
 
 /// cell.geometry: "fixed-radius" or "fixed-side".
 Setter cell_geometry() {
-  return [](Config& c, const CellValue& v) {
+  return [](Config& c, const ConfigValue& v) {
     const std::string& g = std::get<std::string>(v);
     if (g == "fixed-radius") {
       c.spec.geometry = CellGeometry::kFixedRadius;
@@ -92,7 +92,7 @@ Setter cell_geometry() {
 
 /// rock.backing: "platen" or "pressure".
 Setter plate_backing() {
-  return [](Config& c, const CellValue& v) {
+  return [](Config& c, const ConfigValue& v) {
     const std::string& b = std::get<std::string>(v);
     if (b == "platen") {
       c.spec.backing = PlateBacking::kPlaten;
@@ -107,7 +107,7 @@ Setter plate_backing() {
 
 /// cell.layout: "pillar" or "uniform".
 Setter cell_layout() {
-  return [](Config& c, const CellValue& v) {
+  return [](Config& c, const ConfigValue& v) {
     const std::string& g = std::get<std::string>(v);
     if (g == "pillar") {
       c.spec.layout = CellLayout::kPillar;
@@ -121,7 +121,7 @@ Setter cell_layout() {
 
 /// rock.face_grid: an even number of nodes per side.
 Setter face_grid() {
-  return [](Config& c, const CellValue& v) {
+  return [](Config& c, const ConfigValue& v) {
     const double n = std::get<double>(v);
     if (std::fmod(n, 2.0) != 0.0) fail_key("rock.face_grid", v, "must be an even whole number");
     c.spec.half_space.grid = static_cast<std::size_t>(n);
@@ -199,7 +199,7 @@ const CellKey* find_renamed_channel_cell_key(std::string_view old_name) {
   return nullptr;
 }
 
-void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, const CellValue& value,
+void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, const ConfigValue& value,
                             CellReader reader) {
   const CellKey* k = find_channel_cell_key(name);
   if (k == nullptr) {

@@ -4,7 +4,8 @@
 // (channel_cell_keys()): its name with the unit, its kind, its allowed range, a doc string, the spec
 // field it sets with the conversion to SI, who may set it, and the name it had in plans before the
 // one naming (kept for the campaign's spec hash, so stored points stay valid). Readers flatten their
-// TOML into "section.key" names and hand each value to apply_channel_cell_key().
+// TOML into "section.key" names and hand each value (a ConfigValue, config_keys.hpp) to
+// apply_channel_cell_key().
 //
 // Adding a key is one entry in channel_cell_config.cpp; a key with a cross-key rule (rock E from E and
 // E/E_c) is finished by finish_channel_cell().
@@ -23,9 +24,6 @@
 
 namespace chanfrac::dem {
 
-/// A config value as read (config_keys.hpp).
-using CellValue = ConfigValue;
-
 /// What a config sets: the spec itself plus inputs resolved after every key is read.
 struct ChannelCellConfig {
   ChannelCellSpec spec;
@@ -38,8 +36,6 @@ struct ChannelCellConfig {
   std::vector<std::string> given;  ///< names of the keys set, in order (cross-key rules)
 };
 
-using CellKeyKind = KeyKind;
-
 /// Which reader may set a key: any, or only `dem cell` (a campaign sets it from its plan's axes, seeds
 /// or material file; CellKey::campaign_source says which).
 enum class CellKeyScope { any, cell_only };
@@ -51,17 +47,14 @@ enum class CellReader { dem_cell, campaign };
 /// "half-space", which has no rock particles).
 enum class CellKeyRock { any, bonded_plates };
 
-/// Allowed range of a number (each entry of a list): [lo, hi], or (lo, hi] when lo_open.
-using CellKeyRange = KeyRange;
-
 struct CellKey {
   std::string_view name;  ///< "section.key" with the unit in the key ("rock.radius_mm")
-  CellKeyKind kind;
-  CellKeyRange range;     ///< numbers only
+  KeyKind kind;
+  KeyRange range;         ///< numbers only
   std::string_view unit;  ///< edge unit of the value ("mm"; "" if none)
   std::string_view doc;   ///< one line for the docs and messages
   /// Sets the target field from a value of the key's kind, converted to SI.
-  std::function<void(ChannelCellConfig&, const CellValue&)> set;
+  std::function<void(ChannelCellConfig&, const ConfigValue&)> set;
   CellKeyScope scope = CellKeyScope::any;
   std::string_view campaign_source;  ///< cell_only: what sets it in a campaign ("axes.tau")
   /// Name in plans before the one naming ("rock_radius_mm"); the campaign's spec hash uses it, and a
@@ -83,7 +76,7 @@ const CellKey* find_renamed_channel_cell_key(std::string_view old_name);
 /// whole when it must be) and sets it on `config`. Throws std::invalid_argument with a message that
 /// starts with the key name, e.g. "rock.radius_mm = 500 is outside the allowed range (0, 100] mm" or
 /// "rock_radius_mm was renamed: use rock.radius_mm"; callers prefix the file (and line).
-void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, const CellValue& value,
+void apply_channel_cell_key(ChannelCellConfig& config, std::string_view name, const ConfigValue& value,
                             CellReader reader);
 
 /// The cross-key rules that need no point coordinates (ChannelCellConfig::given): the τ geometry's keys
@@ -97,8 +90,5 @@ void check_channel_cell_keys(const ChannelCellConfig& config);
 /// rock.modulus_GPa / rock.E_per_Ec (they go together; either form, not both). Throws
 /// std::invalid_argument naming the keys.
 ChannelCellSpec finish_channel_cell(const ChannelCellConfig& config);
-
-/// A value as text for messages and the spec hash ("0.5", "true", "\"half-space\"", "[5, 10]").
-inline std::string cell_value_text(const CellValue& value) { return config_value_text(value); }
 
 }  // namespace chanfrac::dem

@@ -41,7 +41,7 @@ std::vector<double> range_list(const toml::table& r, const std::string& source, 
   }
 }
 
-dem::CellValue value_of(const toml::node& n, const std::string& source, const std::string& name) {
+dem::ConfigValue value_of(const toml::node& n, const std::string& source, const std::string& name) {
   if (n.is_number()) return *n.value<double>();
   if (n.is_boolean()) return *n.value<bool>();
   if (n.is_string()) return *n.value<std::string>();
@@ -101,7 +101,7 @@ std::vector<CellEntry> flatten_cell_toml(const toml::table& t, const std::string
     const std::string name = prefix + std::string(k.str());
     const dem::CellKey* key = dem::find_channel_cell_key(name);
     const std::int64_t line = v.source().begin.line;
-    if (v.is_table() && key != nullptr && key->kind == dem::CellKeyKind::numbers) {
+    if (v.is_table() && key != nullptr && key->kind == dem::KeyKind::numbers) {
       out.push_back({name, range_list(*v.as_table(), source, name), line});
     } else if (v.is_table()) {
       for (CellEntry& e : flatten_cell_toml(*v.as_table(), source, name + ".")) out.push_back(std::move(e));
@@ -116,7 +116,7 @@ dem::ChannelCellSpec parse_cell_config(std::string_view text, const std::string&
   const toml::table root = parse_toml(text, source);
   dem::ChannelCellConfig config;
   apply_entries(root, source, config,
-                [](dem::ChannelCellConfig& c, const std::string& name, const dem::CellValue& v) {
+                [](dem::ChannelCellConfig& c, const std::string& name, const dem::ConfigValue& v) {
                   dem::apply_channel_cell_key(c, name, v, dem::CellReader::dem_cell);
                 });
   if (config.spec.stages.empty()) {

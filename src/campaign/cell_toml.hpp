@@ -15,12 +15,12 @@ namespace chanfrac::campaign {
 /// One value of a config, by its flattened name ("rock.radius_mm") and the line it is on.
 struct CellEntry {
   std::string name;
-  dem::CellValue value;
+  dem::ConfigValue value;
   std::int64_t line = 0;
 };
 
 /// Flattens `t`: a sub-table is a section (its keys become "section.key", recursively), except at a
-/// list key (dem::CellKeyKind::numbers), where a table {start, step, max} is the list start, start +
+/// list key (dem::KeyKind::numbers), where a table {start, step, max} is the list start, start +
 /// step, ... up to max. Numbers, booleans, strings and arrays of numbers become values. Throws
 /// std::invalid_argument "<source>:<line>: <name> ..." for any other value.
 std::vector<CellEntry> flatten_cell_toml(const toml::table& t, const std::string& source,

@@ -31,7 +31,7 @@ void check_point_resources(const Plan& plan, const dem::Material& rock, const de
 
 }  // namespace
 
-void check_resolution(const std::map<std::string, dem::CellValue>& resolution, const std::string& source) {
+void check_resolution(const std::map<std::string, dem::ConfigValue>& resolution, const std::string& source) {
   dem::ChannelCellConfig scratch;
   for (const auto& [name, v] : resolution) {
     try {
@@ -55,7 +55,7 @@ void check_resolution(const std::map<std::string, dem::CellValue>& resolution, c
   }
 }
 
-double initial_pillar_height_m(const std::map<std::string, dem::CellValue>& resolution) {
+double initial_pillar_height_m(const std::map<std::string, dem::ConfigValue>& resolution) {
   dem::ChannelCellConfig c;
   for (const auto& [name, v] : resolution) {
     if (dem::find_channel_cell_key(name) != nullptr)

@@ -26,12 +26,12 @@ namespace chanfrac::campaign {
 
 /// Initial pillar height h0 [m] of the channel cells a plan's resolution settings build: the channel
 /// cell's default (dem_engine) unless resolution cell.pillar_height_mm sets it. Written into the table.
-double initial_pillar_height_m(const std::map<std::string, dem::CellValue>& resolution);
+double initial_pillar_height_m(const std::map<std::string, dem::ConfigValue>& resolution);
 
 /// Throws std::invalid_argument "<source>: resolution.<key> ..." for an unknown, renamed or axis key,
 /// a missing rock.E_per_Ec or a value outside its range (checked again by dem::validate when the
 /// point runs).
-void check_resolution(const std::map<std::string, dem::CellValue>& resolution, const std::string& source);
+void check_resolution(const std::map<std::string, dem::ConfigValue>& resolution, const std::string& source);
 
 /// The channel-cell spec of one point (rock E_c from the target E via E_per_Ec).
 dem::ChannelCellSpec channel_cell_spec(const PointSpec& point, const dem::Material& rock,

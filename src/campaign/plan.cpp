@@ -115,7 +115,7 @@ std::vector<PointSpec> expand(const Plan& plan) {
   std::vector<PointSpec> out;
   out.reserve(plan.point_count() + plan.conventional_point_count());
   std::set<std::string> keys;
-  std::map<std::string, dem::CellValue> uniform = plan.resolution;
+  std::map<std::string, dem::ConfigValue> uniform = plan.resolution;
   uniform["cell.layout"] = std::string("uniform");
   for (const bool conventional : {false, true}) {
     for (const auto& m : plan.meshes) {

@@ -90,9 +90,9 @@ struct Plan {
   /// [conventional] tau: the τ whose channel-cell proppant each conventional reference layer holds
   /// (empty: no conventional points), strictly increasing.
   std::vector<double> conventional_tau;
-  std::map<std::string, dem::CellValue> resolution;  ///< flattened names ("rock.radius_mm")
-  bool trim_table = false;                           ///< write output trimmed to the valid axis values
-  std::filesystem::path output_grid;                 ///< with trim_table: also the full plan grid (mask) here
+  std::map<std::string, dem::ConfigValue> resolution;  ///< flattened names ("rock.radius_mm")
+  bool trim_table = false;                             ///< write output trimmed to the valid axis values
+  std::filesystem::path output_grid;  ///< with trim_table: also the full plan grid (mask) here
   /// With trim_table: a pattern holding "{mesh}"; per mesh a fully valid sub-grid that holds it
   /// (per_mesh_file).
   std::string output_per_mesh;

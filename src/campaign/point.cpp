@@ -41,7 +41,7 @@ std::string PointSpec::key() const {
                      num(modulus_Pa / 1e9), num(tau), seed);
 }
 
-std::string resolution_hash_text(const std::map<std::string, dem::CellValue>& resolution) {
+std::string resolution_hash_text(const std::map<std::string, dem::ConfigValue>& resolution) {
   std::map<std::string, std::string> canon;
   for (const auto& [name, value] : resolution) {
     const dem::CellKey* k = dem::find_channel_cell_key(name);

@@ -29,7 +29,7 @@ struct PointSpec {
   std::vector<double> stages_Pa;  ///< closure stresses at which to record, increasing
   /// DEM resolution settings from the plan's [resolution], by flattened key name ("rock.radius_mm";
   /// dem_engine/channel_cell_config.hpp), values as read.
-  std::map<std::string, dem::CellValue> resolution;
+  std::map<std::string, dem::ConfigValue> resolution;
   /// Stable file-name-safe identity, e.g. "m20-40_c8_E32_t0.75_s1"; a conventional reference point (a
   /// uniform layer, conventional()) is prefixed "u": "um20-40_c8_E32_t1_s1".
   std::string key() const;
@@ -41,7 +41,7 @@ struct PointSpec {
 /// each key under its old plan name where it has one (dem::CellKey::old_name, so points stored before
 /// the one naming keep their hash), numbers and flags (1/0) as exact hex floats, texts quoted, lists
 /// as hex floats joined by ';'.
-std::string resolution_hash_text(const std::map<std::string, dem::CellValue>& resolution);
+std::string resolution_hash_text(const std::map<std::string, dem::ConfigValue>& resolution);
 
 /// What the DEM records at one stress stage (SI).
 struct StageRecord {

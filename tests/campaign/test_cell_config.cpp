@@ -77,13 +77,13 @@ TEST_CASE("the same settings give the same spec from a dem cell config and from 
       p, dem::find_material(set, "rock"), dem::find_material(set, "proppant"), "ci");
   // The plan's [resolution] as a config: the same key names (TOML dotted keys), the point's axes added.
   std::string text = "materials = \"" + plan.materials.string() + "\"\n";
-  for (const auto& [name, v] : p.resolution) text += name + " = " + dem::cell_value_text(v) + "\n";
-  text += "seed = " + std::to_string(p.seed) + "\ncell.tau = " + dem::cell_value_text(p.tau) +
-          "\nproppant.radius_min_mm = " + dem::cell_value_text(0.5e3 * p.d_min_m) +
-          "\nproppant.radius_max_mm = " + dem::cell_value_text(0.5e3 * p.d_max_m) +
-          "\nproppant.concentration_kg_m2 = " + dem::cell_value_text(p.concentration_kg_m2) +
-          "\nrock.modulus_GPa = " + dem::cell_value_text(p.modulus_Pa * 1e-9) + "\nloading.stress_MPa = [";
-  for (double st : p.stages_Pa) text += dem::cell_value_text(st * 1e-6) + ",";
+  for (const auto& [name, v] : p.resolution) text += name + " = " + dem::config_value_text(v) + "\n";
+  text += "seed = " + std::to_string(p.seed) + "\ncell.tau = " + dem::config_value_text(p.tau) +
+          "\nproppant.radius_min_mm = " + dem::config_value_text(0.5e3 * p.d_min_m) +
+          "\nproppant.radius_max_mm = " + dem::config_value_text(0.5e3 * p.d_max_m) +
+          "\nproppant.concentration_kg_m2 = " + dem::config_value_text(p.concentration_kg_m2) +
+          "\nrock.modulus_GPa = " + dem::config_value_text(p.modulus_Pa * 1e-9) + "\nloading.stress_MPa = [";
+  for (double st : p.stages_Pa) text += dem::config_value_text(st * 1e-6) + ",";
   text += "]\n";
   const dem::ChannelCellSpec from_cell = campaign::parse_cell_config(text, dem_dir + "t.toml");
   CHECK(from_cell.rock_radius == from_plan.rock_radius);

@@ -33,7 +33,7 @@ surrogate::Table all_valid_table(const surrogate::Axes& ax) {
 
 const std::string ci_plan = std::string(CHANFRAC_SOURCE_DIR) + "/data/plans/ci.toml";
 
-std::string error_of(const std::map<std::string, dem::CellValue>& res) {
+std::string error_of(const std::map<std::string, dem::ConfigValue>& res) {
   try {
     check_resolution(res, "p.toml");
   } catch (const std::invalid_argument& e) {

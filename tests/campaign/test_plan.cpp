@@ -235,7 +235,7 @@ TEST_CASE("[conventional] tau: uniform-layer points per (mesh, c, E, tau, seed) 
     CHECK(pts[i].conventional() == conventional);
     CHECK(pts[i].key().starts_with("u") == conventional);
     CHECK((pts[i].resolution.count("cell.layout") == 1) == conventional);
-    CHECK(pts[i].resolution.at("rock.radius_mm") == dem::CellValue(0.5));  // the plan's resolution kept
+    CHECK(pts[i].resolution.at("rock.radius_mm") == dem::ConfigValue(0.5));  // the plan's resolution kept
   }
   CHECK(pts[p.point_count()].key() == "um40-70_c8_E24_t0.75_s1");
   // The channel points are those of the plan without the section: same keys, same spec hashes.

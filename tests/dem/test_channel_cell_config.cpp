@@ -14,7 +14,7 @@ using namespace chanfrac::dem;
 
 namespace {
 
-std::string error_of(std::string_view name, const CellValue& v, CellReader reader = CellReader::dem_cell) {
+std::string error_of(std::string_view name, const ConfigValue& v, CellReader reader = CellReader::dem_cell) {
   ChannelCellConfig c;
   try {
     apply_channel_cell_key(c, name, v, reader);
@@ -34,8 +34,7 @@ TEST_CASE("every key is named once, documented, and its range says what it holds
     CHECK_MESSAGE(!k.doc.empty(), k.name);
     CHECK_MESSAGE(k.set != nullptr, k.name);
     CHECK_MESSAGE((k.scope == CellKeyScope::any || !k.campaign_source.empty()), k.name);
-    const bool numeric =
-        k.kind == CellKeyKind::number || k.kind == CellKeyKind::whole || k.kind == CellKeyKind::numbers;
+    const bool numeric = k.kind == KeyKind::number || k.kind == KeyKind::whole || k.kind == KeyKind::numbers;
     if (numeric) CHECK_MESSAGE(k.range.hi > k.range.lo, k.name);
     // A unit in the name and in the message agree ("_mm" ↔ "mm").
     if (!k.unit.empty() && k.unit != "kg/m2" && k.unit != "m/s") {
@@ -132,7 +131,7 @@ TEST_CASE("data/dem/cell-ci.toml documents every key") {
 namespace {
 
 /// The message of check_channel_cell_keys after the keys (name, value) are applied, "" if none.
-std::string cross_error(const std::vector<std::pair<std::string, CellValue>>& keys) {
+std::string cross_error(const std::vector<std::pair<std::string, ConfigValue>>& keys) {
   ChannelCellConfig c;
   for (const auto& [name, v] : keys) apply_channel_cell_key(c, name, v, CellReader::dem_cell);
   try {
@@ -171,7 +170,7 @@ TEST_CASE("cell.geometry: fixed-radius (default, pillar_radius_mm) or fixed-side
 }
 
 TEST_CASE("rock.model = half-space refuses the bonded plates' keys, naming them") {
-  const CellValue hs = std::string("half-space");
+  const ConfigValue hs = std::string("half-space");
   CHECK(cross_error({{"rock.model", hs}, {"rock.face_grid", 32.0}, {"rock.poisson_ratio", 0.25}}).empty());
   CHECK(cross_error({{"rock.model", hs}, {"rock.radius_mm", 0.5}}) ==
         "rock.radius_mm is a bonded-particles key (rock plates); rock.model = \"half-space\" has no rock "
