@@ -7,9 +7,9 @@ target_include_directories(model PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_include_directories(model PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(model PRIVATE chanfrac_warnings chanfrac_options GSL::gsl)
 
-# text: "did you mean" suggestions (edit distance) and the prose number formatter, for the CLI and for
-# library messages.
-add_library(text STATIC text/suggest.cpp text/number.cpp)
+# text: "did you mean" suggestions (edit distance), the prose number formatter and the UTC timestamp, for
+# the CLI and for library messages and records.
+add_library(text STATIC text/suggest.cpp text/number.cpp text/utc_time.cpp)
 target_include_directories(text PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(text PRIVATE chanfrac_warnings chanfrac_options)
 

@@ -4,4 +4,4 @@
 # per 1-D evaluation would cost ~170 ns (alloc + init + eval) × ~190 evaluations per 5-D query.
 add_library(surrogate STATIC table.cpp table_io.cpp table_read.cpp interpolator.cpp table_info.cpp)
 target_include_directories(surrogate PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(surrogate PRIVATE chanfrac_warnings chanfrac_options chanfrac_hdf5 chanfrac_json)
+target_link_libraries(surrogate PRIVATE chanfrac_warnings chanfrac_options chanfrac_hdf5 chanfrac_json text)

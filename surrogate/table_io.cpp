@@ -4,6 +4,7 @@
 #include "surrogate/table_io.hpp"
 
 #include "surrogate/table_hdf5.hpp"
+#include "text/utc_time.hpp"
 
 #include <H5Cpp.h>
 #include <unistd.h>
@@ -14,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <ctime>
 #include <exception>
 #include <fstream>
 #include <string>
@@ -28,15 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 
 using namespace detail;
-
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 // ---------------------------------------------------------------- writing
 
@@ -192,7 +183,7 @@ void write_contents(H5::H5File& f, const Table& t) {
   const Provenance& p = t.provenance;
   write_string_attr(root, "generator_version", p.generator_version);
   write_string_attr(root, "git_commit", p.git_commit);
-  write_string_attr(root, "created_utc", p.created_utc.empty() ? now_utc() : p.created_utc);
+  write_string_attr(root, "created_utc", p.created_utc.empty() ? text::utc_now() : p.created_utc);
   write_string_attr(root, "plan", p.plan_text);
   write_string_attr(root, "rock_model", p.rock_model);
   write_string_attr(root, "geometry", p.geometry);

@@ -5,7 +5,7 @@ add_library(campaign STATIC point.cpp plan.cpp plan_parse.cpp store.cpp runner.c
                      cell_config.cpp node_state.cpp stage_range.cpp)
 target_include_directories(campaign PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(campaign PUBLIC surrogate model dem_engine Threads::Threads
-                      PRIVATE chanfrac_warnings chanfrac_options chanfrac_version fmt::fmt tomlplusplus::tomlplusplus)
+                      PRIVATE chanfrac_warnings chanfrac_options chanfrac_version text fmt::fmt tomlplusplus::tomlplusplus)
 
 # campaign_mpi: the same campaign across MPI ranks, on top of campaign. MPI is included in exactly one file
 # (mpi_runner.cpp) and linked only by chanfrac-mpi-campaign and the tests' driver, never by chanfrac.

@@ -15,6 +15,7 @@
 #include "campaign/node_state.hpp"
 #include "chanfrac_version.hpp"
 #include "model/mesh.hpp"
+#include "text/utc_time.hpp"
 
 namespace chanfrac::campaign {
 namespace {
@@ -332,7 +333,7 @@ Assembly assemble(const Plan& plan, const Store& store) {
       surrogate::Provenance{.generator_version = fmt::format("chanfrac {} (point model revision {})",
                                                              chanfrac::version, point_model_revision),
                             .git_commit = provenance_commit(builds),
-                            .created_utc = utc_now(),
+                            .created_utc = text::utc_now(),
                             .plan_text = plan.text,
                             .rock_model = plan.rock_model,
                             .geometry = plan.geometry,

@@ -10,16 +10,15 @@
 #include <cstdlib>
 #include <ctime>
 #include <exception>
-#include <iomanip>
 #include <map>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
 
 #include "campaign/store_lock.hpp"
+#include "text/utc_time.hpp"
 
 namespace chanfrac::campaign {
 namespace {
@@ -28,15 +27,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-/// Seconds since the epoch of an ISO 8601 UTC time "YYYY-MM-DDTHH:MM:SSZ" (utc_now()); 0 if unreadable.
-double parse_utc(const std::string& text) {
-  std::tm tm{};
-  std::istringstream in(text);
-  in >> std::get_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
-  if (in.fail()) return 0.0;
-  return static_cast<double>(timegm(&tm));
 }
 
 RunEvent event(RunEvent::Kind kind, std::string key, std::string message = {}, double fraction = 0) {
@@ -356,7 +346,7 @@ CampaignStatus campaign_status(const Plan& plan) {
     std::map<std::string, double> running_for;
     const auto now = static_cast<double>(std::time(nullptr));
     for (const RunningMarker& m : st.running_points) {
-      const double t0 = parse_utc(m.started_utc);
+      const double t0 = text::utc_seconds(m.started_utc);
       if (!m.stale && t0 > 0 && now >= t0) running_for[m.key] = now - t0;
     }
     std::vector<double> elapsed;

@@ -2,6 +2,7 @@
 #include "campaign/store.hpp"
 
 #include "chanfrac_version.hpp"
+#include "text/utc_time.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -13,7 +14,6 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
-#include <ctime>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -262,15 +262,6 @@ StoredPoint parse_point(std::string_view text) {
   return p;
 }
 
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  std::array<char, 32> buf{};
-  std::strftime(buf.data(), buf.size(), "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf.data();
-}
-
 std::string host_name() {
   std::array<char, 256> buf{};
   if (::gethostname(buf.data(), buf.size() - 1) != 0) return "unknown";
@@ -334,7 +325,7 @@ void Store::write_ok(const PointResult& result, const std::string& plan_name) co
                 .plan_name = plan_name,
                 .message = {},
                 .host = host_name(),
-                .finished_utc = utc_now(),
+                .finished_utc = text::utc_now(),
                 .build = chanfrac::git_commit,
                 .result = result};
   write_atomic(point_file(p.key), format_point(p), true);
@@ -348,7 +339,7 @@ void Store::write_failed(const PointSpec& spec, const std::string& plan_name,
                 .plan_name = plan_name,
                 .message = message.empty() ? std::string("unknown error") : message,
                 .host = host_name(),
-                .finished_utc = utc_now(),
+                .finished_utc = text::utc_now(),
                 .build = chanfrac::git_commit,
                 .result = {}};
   write_atomic(point_file(p.key), format_point(p), true);
@@ -380,10 +371,10 @@ Lookup Store::lookup(const PointSpec& spec) const {
 }
 
 void Store::mark_running(const std::string& key) const {
-  write_atomic(
-      marker_file(key),
-      fmt::format("pid {}\nhost {}\nstarted_utc {}\n", static_cast<long>(::getpid()), host_name(), utc_now()),
-      false);
+  write_atomic(marker_file(key),
+               fmt::format("pid {}\nhost {}\nstarted_utc {}\n", static_cast<long>(::getpid()), host_name(),
+                           text::utc_now()),
+               false);
 }
 
 void Store::clear_running(const std::string& key) const {

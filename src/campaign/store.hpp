@@ -121,8 +121,6 @@ class Store {
   std::filesystem::path dir_;
 };
 
-/// Current UTC time, ISO 8601 ("2026-12-12T06:30:00Z").
-std::string utc_now();
 /// This machine's host name.
 std::string host_name();
 

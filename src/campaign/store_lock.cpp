@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "campaign/store.hpp"
+#include "text/utc_time.hpp"
 
 namespace chanfrac::campaign {
 namespace fs = std::filesystem;
@@ -53,8 +54,8 @@ StoreLock::StoreLock(const fs::path& store_dir, bool wait) {
     }
     throw std::system_error(err, std::generic_category(), "cannot lock the store " + f.string());
   }
-  const std::string me =
-      fmt::format("pid {}\nhost {}\nstarted_utc {}\n", static_cast<long>(::getpid()), host_name(), utc_now());
+  const std::string me = fmt::format("pid {}\nhost {}\nstarted_utc {}\n", static_cast<long>(::getpid()),
+                                     host_name(), text::utc_now());
   if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size())) {
     const int err = errno;
     ::close(fd_);

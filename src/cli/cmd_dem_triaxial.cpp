@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <initializer_list>
 #include <memory>
@@ -25,6 +24,7 @@
 #include "dem_engine/scenario_triaxial.hpp"
 #include "dem_output.hpp"
 #include "json/document.hpp"
+#include "text/utc_time.hpp"
 
 namespace chanfrac::cli {
 namespace {
@@ -176,15 +176,6 @@ struct CalibrateOptions {
   int threads = -1;
 };
 
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 void run_dem_calibrate(const CalibrateOptions& o) {
   LoadedTriaxial cfg = read_triaxial_config(o.config);
   if (o.threads >= 0) cfg.spec.threads = o.threads;
@@ -236,7 +227,7 @@ void run_dem_calibrate(const CalibrateOptions& o) {
       "# promise: young_modulus_GPa = {:.6g}\n"
       "# promise: poisson_ratio = {:.6g}\n"
       "# promise: test_config = {}\n",
-      o.config, o.target_gpa, o.tolerance, utc_now(), cfg.material_path, cfg.rock_name, cfg.rock_name,
+      o.config, o.target_gpa, o.tolerance, text::utc_now(), cfg.material_path, cfg.rock_name, cfg.rock_name,
       t.particle_radius * 1e3, t.diameter * 1e3, t.height * 1e3, mpa(t.confining_stress), t.strain_rate,
       100.0 * t.e_window_lo, 100.0 * t.e_window_hi, gpa(res.young_modulus),
       100.0 * (res.young_modulus / cs.target_modulus - 1.0), res.modulus_per_contact_modulus,
