@@ -18,7 +18,7 @@ add_library(chanfrac_json STATIC json/document.cpp)
 target_include_directories(chanfrac_json PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(chanfrac_json PUBLIC nlohmann_json::nlohmann_json PRIVATE chanfrac_warnings chanfrac_options chanfrac_version)
 
-add_library(wells STATIC wells/wells.cpp wells/field_units.cpp)
+add_library(wells STATIC wells/wells.cpp wells/csv.cpp wells/field_units.cpp)
 target_include_directories(wells PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(wells PUBLIC model PRIVATE text chanfrac_warnings chanfrac_options chanfrac_json fmt::fmt)
 

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -18,11 +16,14 @@
 #include "model/units.hpp"
 #include "text/number.hpp"
 #include "text/suggest.hpp"
+#include "wells/csv.hpp"
 #include "wells/field_units.hpp"
 
 namespace chanfrac::wells {
 
 namespace {
+
+using namespace csv;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
@@ -180,69 +181,6 @@ const std::vector<Column>& columns() {
   return with_field_units(cols);
 }
 
-std::string trim(std::string_view s) {
-  std::size_t b = 0;
-  std::size_t e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return std::string(s.substr(b, e - b));
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  return s;
-}
-
-/// Split one CSV line into trimmed cells; double quotes group commas, "" inside quotes is a quote.
-/// Returns false on an unterminated quote.
-bool split_csv(std::string_view line, std::vector<std::string>& cells) {
-  cells.clear();
-  std::string cur;
-  bool quoted = false;
-  bool was_quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted) {
-      if (ch == '"') {
-        if (i + 1 < line.size() && line[i + 1] == '"') {
-          cur += '"';
-          ++i;
-        } else {
-          quoted = false;
-        }
-      } else {
-        cur += ch;
-      }
-    } else if (ch == '"') {
-      quoted = true;
-      was_quoted = true;
-    } else if (ch == ',') {
-      cells.push_back(was_quoted ? cur : trim(cur));
-      cur.clear();
-      was_quoted = false;
-    } else {
-      cur += ch;
-    }
-  }
-  cells.push_back(was_quoted ? cur : trim(cur));
-  return !quoted;
-}
-
-/// Strict number: the whole cell must be a finite decimal number.
-std::optional<double> to_number(const std::string& cell) {
-  double v = 0.0;
-  const char* first = cell.data();
-  const char* last = cell.data() + cell.size();
-  if (first != last && *first == '+') {
-    ++first;
-    if (first != last && (*first == '+' || *first == '-')) return std::nullopt;  // "+-0.2", "++1"
-  }
-  const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ec != std::errc{} || ptr != last || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
 struct RowParser {
   const std::string& name;
   int line;
@@ -344,30 +282,6 @@ void check_row(RowParser& p, const Well& w) {
   }
 }
 
-/// Problems of the file as a whole, before any line is parsed: CR-only line endings (the file would be
-/// one line) and a byte-order mark after the start (concatenated files; it would join an id).
-void check_text(std::string_view text, const std::string& name) {
-  const std::size_t cr = text.find('\r');
-  if (cr != std::string_view::npos && text.find('\n') == std::string_view::npos && cr + 1 < text.size()) {
-    throw std::runtime_error(name +
-                             ": uses CR-only line endings (classic Mac OS); save it with LF or CRLF "
-                             "line endings");
-  }
-  const std::size_t bom = text.find("\xEF\xBB\xBF", 1);
-  if (bom != std::string_view::npos) {
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bom), '\n');
-    throw std::runtime_error(name + ":" + std::to_string(line) +
-                             ": a byte-order mark (U+FEFF) inside the file, not at its start (were two files "
-                             "joined?); remove it");
-  }
-}
-
-/// Why a file has no header line: empty, or only comments and blank lines.
-std::string no_header(std::string_view text, const std::string& name) {
-  if (text.empty()) return name + ": the file is empty (expected a header line naming the columns)";
-  return name + ": no header line (the file holds only comments and blank lines)";
-}
-
 /// A second row with the id of an earlier one is an error (which well would the output mean?).
 void check_duplicate_ids(WellFile& out, const std::string& name) {
   std::map<std::string, int> first;
@@ -387,6 +301,116 @@ void check_duplicate_ids(WellFile& out, const std::string& name) {
   out.wells = std::move(kept);
   std::stable_sort(out.errors.begin(), out.errors.end(),
                    [](const WellError& a, const WellError& b) { return a.line < b.line; });
+}
+
+/// The column of each cell position of the header line; throws naming the line for an unknown column
+/// (with a suggestion), a column given twice, one quantity in two units, or a missing required column.
+std::vector<const Column*> read_header(const std::vector<std::string>& cells, const std::string& name,
+                                       int line_no) {
+  const std::string at = name + ":" + std::to_string(line_no) + ": ";
+  const auto& cols = columns();
+  std::vector<const Column*> header;
+  std::map<std::string, int> seen;
+  for (const auto& cell : cells) {
+    auto it = std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return c.spec.name == cell; });
+    if (it == cols.end()) {
+      std::string known;
+      std::vector<std::string> names;
+      for (const auto& c : cols) known += (known.empty() ? "" : ", ") + names.emplace_back(c.spec.name);
+      throw std::runtime_error(at + "unknown column '" + cell + "'" + text::did_you_mean(cell, names) +
+                               " (known columns: " + known + "; see data/wells/README.md)");
+    }
+    if (seen[cell]++) throw std::runtime_error(at + "column '" + cell + "' appears twice");
+    header.push_back(&*it);
+  }
+  check_units_once(seen, name, line_no);
+  for (const auto& c : cols) {
+    bool is_field = false;
+    const UnitQuantity* q = unit_quantity_of(c.spec.name, is_field);
+    if (is_field) continue;  // a field column stands in for its SI column
+    if (q && seen.count(std::string(q->field_column))) continue;
+    if (c.spec.required && !seen.count(std::string(c.spec.name))) {
+      throw std::runtime_error(at + "missing required column '" + std::string(c.spec.name) + "' (" +
+                               std::string(c.spec.meaning) + ")");
+    }
+  }
+  return header;
+}
+
+/// One non-empty cell of a data row into `w`; its problems become errors of `p`. A numeric cell that
+/// passed checked_number leaves its value as written in `accepted` (for unit_checks).
+void read_cell(RowParser& p, const Column& c, const std::string& cell, Well& w,
+               std::optional<double>& accepted) {
+  const std::string col(c.spec.name);
+  switch (c.kind) {
+    case Kind::id:
+      w.id = cell;
+      break;
+    case Kind::type: {
+      const std::string t = lower(cell);
+      if (t != "channel" && t != "conventional") {
+        p.error(col, cell, "unknown fracturing type (allowed: channel, conventional)");
+      }
+      w.fracturing_type = t;
+      break;
+    }
+    case Kind::mesh: {
+      if (!model::is_proppant_mesh(cell)) {
+        p.error(col, cell, "unknown mesh (allowed: " + model::proppant_mesh_labels() + ")");
+      }
+      w.mesh = cell;
+      break;
+    }
+    case Kind::required_number:
+    case Kind::number: {
+      const auto v = checked_number(p, c, cell);
+      if (!v) break;
+      accepted = v->file_value;
+      if (c.kind == Kind::required_number) {
+        w.*(c.required) = v->si;
+      } else {
+        w.*(c.optional) = v->si;
+      }
+      break;
+    }
+  }
+}
+
+/// A data row (split into `cells`; `closed` = no unterminated quote): its well goes to out.wells, or its
+/// errors, each naming the line, the well and the column, to out.errors.
+void read_row(const std::vector<const Column*>& header, const std::vector<std::string>& cells, bool closed,
+              RowParser p, WellFile& out) {
+  // The id first, so every message of the row can name the well.
+  for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) {
+    if (header[i]->kind == Kind::id) p.id = cells[i];
+  }
+  Well w{};
+  w.line = p.line;
+  if (!closed) {
+    p.error("", "", "unterminated quote");
+  } else if (cells.size() != header.size()) {
+    p.error("", "",
+            "expected " + std::to_string(header.size()) + " cells (one per header column), found " +
+                std::to_string(cells.size()));
+  } else {
+    std::vector<std::optional<double>> accepted(header.size());
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      const Column& c = *header[i];
+      if (!cells[i].empty()) {
+        read_cell(p, c, cells[i], w, accepted[i]);
+      } else if (c.spec.required) {
+        p.error(std::string(c.spec.name), "",
+                "required value is empty (" + std::string(c.spec.meaning) + ")");
+      }
+    }
+    unit_checks(p, w, header, accepted, cells);
+    check_row(p, w);
+  }
+  if (p.errors.empty()) {
+    out.wells.push_back(std::move(w));
+  } else {
+    out.errors.insert(out.errors.end(), p.errors.begin(), p.errors.end());
+  }
 }
 
 }  // namespace
@@ -409,17 +433,11 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
   check_text(text, name);
   WellFile out;
   std::vector<std::string> cells;
-  std::vector<const Column*> header;  // column of each cell position
+  std::vector<const Column*> header;  // column of each cell position; empty until the header line
   bool have_header = false;
-  int line_no = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    std::string_view raw = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
-    pos = (nl == std::string_view::npos) ? text.size() + 1 : nl + 1;
-    ++line_no;
-    if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
-    if (line_no == 1 && raw.size() >= 3 && raw.substr(0, 3) == "\xEF\xBB\xBF") raw.remove_prefix(3);
+  Lines lines{text};
+  for (std::string_view raw; lines.next(raw);) {
+    const int line_no = lines.number;
     if (const std::size_t bad = json::invalid_utf8_at(raw); bad != std::string_view::npos) {
       // Text goes into JSON and messages verbatim: refuse it where it comes in (byte is 1-based).
       const std::string what = "invalid UTF-8 at byte " + std::to_string(bad + 1) + " of the line";
@@ -431,113 +449,14 @@ WellFile parse_wells(std::string_view text, const std::string& name) {
     }
     const std::string trimmed = trim(raw);
     if (trimmed.empty() || trimmed[0] == '#') continue;
-
     const bool closed = split_csv(raw, cells);
-    if (!have_header) {
-      if (!closed) throw std::runtime_error(name + ":" + std::to_string(line_no) + ": unterminated quote");
-      std::map<std::string, int> seen;
-      for (const auto& cell : cells) {
-        const auto& cols = columns();
-        auto it =
-            std::find_if(cols.begin(), cols.end(), [&](const Column& c) { return c.spec.name == cell; });
-        if (it == cols.end()) {
-          std::string known;
-          std::vector<std::string> names;
-          for (const auto& c : cols) known += (known.empty() ? "" : ", ") + names.emplace_back(c.spec.name);
-          throw std::runtime_error(name + ":" + std::to_string(line_no) + ": unknown column '" + cell + "'" +
-                                   text::did_you_mean(cell, names) + " (known columns: " + known +
-                                   "; see data/wells/README.md)");
-        }
-        if (seen[cell]++) {
-          throw std::runtime_error(name + ":" + std::to_string(line_no) + ": column '" + cell +
-                                   "' appears twice");
-        }
-        header.push_back(&*it);
-      }
-      check_units_once(seen, name, line_no);
-      for (const auto& c : columns()) {
-        bool is_field = false;
-        const UnitQuantity* q = unit_quantity_of(c.spec.name, is_field);
-        if (is_field) continue;  // a field column stands in for its SI column
-        if (q && seen.count(std::string(q->field_column))) continue;
-        if (c.spec.required && !seen.count(std::string(c.spec.name))) {
-          throw std::runtime_error(name + ":" + std::to_string(line_no) + ": missing required column '" +
-                                   std::string(c.spec.name) + "' (" + std::string(c.spec.meaning) + ")");
-        }
-      }
-      have_header = true;
+    if (have_header) {
+      read_row(header, cells, closed, RowParser{name, line_no, {}, {}}, out);
       continue;
     }
-
-    RowParser p{name, line_no, {}, {}};
-    // The id first, so every message of the row can name the well.
-    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) {
-      if (header[i]->kind == Kind::id) p.id = cells[i];
-    }
-    if (!closed) {
-      p.error("", "", "unterminated quote");
-      out.errors.insert(out.errors.end(), p.errors.begin(), p.errors.end());
-      continue;
-    }
-    if (cells.size() != header.size()) {
-      p.error("", "",
-              "expected " + std::to_string(header.size()) + " cells (one per header column), found " +
-                  std::to_string(cells.size()));
-      out.errors.insert(out.errors.end(), p.errors.begin(), p.errors.end());
-      continue;
-    }
-    Well w{};
-    w.line = line_no;
-    std::vector<std::optional<double>> accepted(header.size());
-    for (std::size_t i = 0; i < header.size(); ++i) {
-      const Column& c = *header[i];
-      const std::string col(c.spec.name);
-      const std::string& cell = cells[i];
-      if (cell.empty()) {
-        if (c.spec.required)
-          p.error(col, "", "required value is empty (" + std::string(c.spec.meaning) + ")");
-        continue;
-      }
-      switch (c.kind) {
-        case Kind::id:
-          w.id = cell;
-          break;
-        case Kind::type: {
-          const std::string t = lower(cell);
-          if (t != "channel" && t != "conventional") {
-            p.error(col, cell, "unknown fracturing type (allowed: channel, conventional)");
-          }
-          w.fracturing_type = t;
-          break;
-        }
-        case Kind::mesh: {
-          if (!model::is_proppant_mesh(cell)) {
-            p.error(col, cell, "unknown mesh (allowed: " + model::proppant_mesh_labels() + ")");
-          }
-          w.mesh = cell;
-          break;
-        }
-        case Kind::required_number:
-        case Kind::number: {
-          const auto v = checked_number(p, c, cell);
-          if (!v) break;
-          accepted[i] = v->file_value;
-          if (c.kind == Kind::required_number) {
-            w.*(c.required) = v->si;
-          } else {
-            w.*(c.optional) = v->si;
-          }
-          break;
-        }
-      }
-    }
-    unit_checks(p, w, header, accepted, cells);
-    check_row(p, w);
-    if (p.errors.empty()) {
-      out.wells.push_back(std::move(w));
-    } else {
-      out.errors.insert(out.errors.end(), p.errors.begin(), p.errors.end());
-    }
+    if (!closed) throw std::runtime_error(name + ":" + std::to_string(line_no) + ": unterminated quote");
+    header = read_header(cells, name, line_no);
+    have_header = true;
   }
   if (!have_header) throw std::runtime_error(no_header(text, name));
   check_duplicate_ids(out, name);
