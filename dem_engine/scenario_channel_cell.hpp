@@ -108,6 +108,7 @@
 #include <vector>
 
 #include "dem_engine/material.hpp"
+#include "dem_engine/pack_tuning.hpp"
 #include "dem_engine/rock_face.hpp"
 
 namespace chanfrac::dem {
@@ -156,10 +157,10 @@ struct ChannelCellSpec {
   double proppant_r_max = 0.84e-3;  ///< [m]
   double concentration = 8.0;       ///< c, areal mass over the pillar footprint [kg/m²]
   double bond_gap_ratio = 0.1;      ///< bond if gap ≤ ratio × mean proppant radius [-]
-  int pack_growth_stages = 10;      ///< radius expansion stages (PackSpec::growth_stages)
-  double pack_relax_ratio = 1e-3;   ///< PackSpec::relax_ratio [-]
-  std::size_t pack_max_steps_per_stage = 20000;
-  std::size_t pack_max_final_steps = 100000;
+  int pack_growth_stages = PackTuning{}.growth_stages;  ///< radius expansion stages (pack_tuning.hpp)
+  double pack_relax_ratio = PackTuning{}.relax_ratio;   ///< [-]
+  std::size_t pack_max_steps_per_stage = PackTuning{}.max_steps_per_stage;
+  std::size_t pack_max_final_steps = PackTuning{}.max_final_steps;
 
   // ---- rock plates --------------------------------------------------------------------------------
   Material rock{};  ///< paper Table 1 (data/materials/paper.mat [rock])

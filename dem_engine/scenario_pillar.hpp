@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "dem_engine/material.hpp"
+#include "dem_engine/pack_tuning.hpp"
 
 namespace chanfrac::dem {
 
@@ -49,10 +50,10 @@ struct PillarSpec {
   double pillar_height = 6e-3;  ///< h0 [m]
   double concentration = 8.0;   ///< c [kg/m²]
   double bond_gap_ratio = 0.1;  ///< bond if gap ≤ ratio × mean radius [-]
-  int pack_growth_stages = 10;
-  double pack_relax_ratio = 1e-3;
-  std::size_t pack_max_steps_per_stage = 20000;
-  std::size_t pack_max_final_steps = 100000;
+  int pack_growth_stages = PackTuning{}.growth_stages;  ///< pack_tuning.hpp
+  double pack_relax_ratio = PackTuning{}.relax_ratio;
+  std::size_t pack_max_steps_per_stage = PackTuning{}.max_steps_per_stage;
+  std::size_t pack_max_final_steps = PackTuning{}.max_final_steps;
   double platen_friction = 0.5;  ///< [-]
   double strain_rate = 20.0;     ///< ε̇ [1/s]
   double max_stress = 50e6;      ///< stop at this top-platen stress [Pa]

@@ -197,12 +197,7 @@ PackSpec pillar_pack_spec(double radius, double height, double r_min, double r_m
   ps.r_max = r_max;
   ps.target_solid_fraction = solid_fraction;
   ps.material = proppant;
-  ps.growth_stages = tuning.growth_stages;
-  ps.relax_ratio = tuning.relax_ratio;
-  ps.max_steps_per_stage = tuning.max_steps_per_stage;
-  ps.max_final_steps = tuning.max_final_steps;
-  ps.threads = tuning.threads;
-  ps.seed = tuning.seed;
+  static_cast<PackTuning&>(ps) = tuning;
   return ps;
 }
 

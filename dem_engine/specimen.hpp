@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dem_engine/material.hpp"
+#include "dem_engine/pack_tuning.hpp"
 #include "dem_engine/vec3.hpp"
 #include "dem_engine/world.hpp"
 
@@ -118,7 +119,9 @@ enum class PackContainer : std::uint8_t { kCylinder, kBox, kPeriodicSlab };
 /// with converged = false and its max_overlap reported; the caller decides whether to accept it. The pack
 /// returns positions and radii; the real material is restored by adding them to the caller's World with
 /// add_spheres (so friction only acts from then on).
-struct PackSpec {
+/// The stage count, relaxation criterion, step limits, threads and seed are the PackTuning base
+/// (pack_tuning.hpp, with their defaults).
+struct PackSpec : PackTuning {
   PackContainer container = PackContainer::kCylinder;
   CylinderRegion cylinder{};           ///< used when container == kCylinder
   BoxRegion box{};                     ///< used when container == kBox or kPeriodicSlab
@@ -128,23 +131,7 @@ struct PackSpec {
   double target_solid_fraction = 0.5;  ///< φ_target ∈ [0.05, 0.66]
   Material material{};                 ///< real material (its stiffness and density are used; μ set to 0)
   double initial_scale = 0.0;          ///< s₀; 0 = automatic: min(0.6, (0.12/φ_target)^(1/3))
-  int growth_stages = 10;              ///< K ≥ 1
-  double relax_ratio = 1e-3;           ///< unbalanced-force ratio threshold [-]
   double overlap_tolerance = 0.01;     ///< largest accepted overlap / r_mean after relaxation [-]
-  std::size_t max_steps_per_stage = 20000;
-  std::size_t max_final_steps = 100000;
-  int threads = 0;  ///< OpenMP threads of the private World (0 = default)
-  std::uint64_t seed = 1;
-};
-
-/// The knobs of a radius-expansion pack that scenarios pass through from their own specs.
-struct PackTuning {
-  int growth_stages = 10;
-  double relax_ratio = 1e-3;
-  std::size_t max_steps_per_stage = 20000;
-  std::size_t max_final_steps = 100000;
-  int threads = 0;
-  std::uint64_t seed = 1;
 };
 
 /// Pack of a cylindrical proppant pillar: radius expansion in a mould of radius `radius` and height
