@@ -119,6 +119,9 @@ struct Plan {
   std::size_t point_count() const;
   /// Number of conventional reference points = meshes × concentrations × moduli × conventional τ × seeds.
   std::size_t conventional_point_count() const;
+  /// Every point of the plan, expand(plan).size(): the channel-cell and the conventional ones. The count
+  /// `campaign run`, `status` and `list` report.
+  std::size_t total_point_count() const { return point_count() + conventional_point_count(); }
 };
 
 /// Parse and validate plan text; `source` names the file in messages.

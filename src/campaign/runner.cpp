@@ -280,7 +280,7 @@ RunSummary run_local(const Plan& plan, const PointRunner& runner, const RunOptio
   const PoolCounts counts = run_pool(pending.todo, runner, store, plan.name, options.jobs, 0, 1,
                                      options.on_event, std::move(pending.timings));
   RunSummary s;
-  s.total = plan.point_count();
+  s.total = plan.total_point_count();
   s.already_done = pending.already_done;
   s.computed = counts.finished;
   s.failed = counts.failed;

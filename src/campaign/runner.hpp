@@ -50,7 +50,7 @@ struct RunOptions {
 };
 
 struct RunSummary {
-  std::size_t total = 0;                ///< points in the plan
+  std::size_t total = 0;                ///< points in the plan, conventional ones included
   std::size_t already_done = 0;         ///< found finished (ok or failed) in the store and skipped
   std::size_t computed = 0;             ///< finished in this run (all ranks)
   std::size_t failed = 0;               ///< failed in this run (all ranks)

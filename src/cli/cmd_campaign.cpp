@@ -289,7 +289,12 @@ void run_list(const CampaignOptions& o) {
   const cp::Plan plan = load(o);
   (void)cp::channel_cell_runner(plan);  // the checks `campaign run` makes: a plan list accepts, run accepts
   for (const auto& p : cp::expand(plan)) fmt::print("{}\n", p.key());
-  fmt::print(stderr, "{} points, {} stages each\n", plan.point_count(), plan.stages_Pa.size());
+  fmt::print(stderr, "{} points{}, {} stages each\n", plan.total_point_count(),
+             plan.conventional_point_count() > 0
+                 ? fmt::format(" ({} channel-cell, {} conventional)", plan.point_count(),
+                               plan.conventional_point_count())
+                 : std::string{},
+             plan.stages_Pa.size());
 }
 
 /// The plan argument and --store of every campaign command.

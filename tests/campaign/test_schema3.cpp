@@ -147,3 +147,24 @@ TEST_CASE("schema 3: the trimmed table keeps closed nodes (answers, not holes) a
   CHECK(r.per_seed.values[1][to * 2 + 1] == a.table.per_seed.values[1][from * 2 + 1]);
   surrogate::validate_response(r);
 }
+
+// The "N points" of `campaign run` (RunSummary::total) and `campaign status` counted only the channel-cell
+// points of a plan with [conventional] (24 of 40 here) while the run computed all 40.
+TEST_CASE("run and status count the conventional points in the plan's total") {
+  const Plan plan = schema3_plan("schema3-total");
+  REQUIRE(plan.point_count() == 24);
+  REQUIRE(plan.conventional_point_count() == 16);
+  CHECK(plan.total_point_count() == expand(plan).size());
+  const CampaignStatus before = campaign_status(plan);
+  CHECK(before.total == 40);
+  CHECK(before.left == 40);
+  RunOptions o;
+  o.jobs = 2;
+  const RunSummary s = run_local(plan, testing::fake_runner({}), o);
+  CHECK(s.total == 40);
+  CHECK(s.computed == 40);
+  CHECK(s.already_done + s.computed == s.total);
+  const CampaignStatus after = campaign_status(plan);
+  CHECK(after.total == 40);
+  CHECK(after.done == 40);
+}

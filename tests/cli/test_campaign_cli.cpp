@@ -43,6 +43,17 @@ TEST_CASE("campaign list and status of the CI plan on an empty store") {
   CHECK(list.code == 0);
   CHECK(list.text.find("m20-40_c8_E32_t0.5_s1\n") != std::string::npos);
   CHECK(list.text.find("m20-40_c8_E32_t1_s1\n") != std::string::npos);
+  CHECK(list.text.find("2 points, 3 stages each") != std::string::npos);
+  // With [conventional], the count names both kinds and their sum (it named the channel-cell ones only).
+  std::string conv_text = read_file(ci_plan) + "\n[conventional]\ntau = [1.0]\n";
+  conv_text.insert(conv_text.find("\n[meshes."),
+                   "\nmaterials = \"" + std::string(CHANFRAC_SOURCE_DIR) +
+                       "/data/materials/paper.mat\"\n");  // the copy is elsewhere
+  chanfrac::testing::write_file(dir / "conv.toml", conv_text);
+  const Out conv = cli(dir, {"campaign", "list", (dir / "conv.toml").string()});
+  CHECK(conv.code == 0);
+  CHECK(conv.text.find("um20-40_c8_E32_t1_s1\n") != std::string::npos);
+  CHECK(conv.text.find("3 points (2 channel-cell, 1 conventional), 3 stages each") != std::string::npos);
   // A store that does not exist (a typo, or no run yet) is bad input, not "done 0, left 2".
   const Out typo = cli(dir, {"campaign", "status", ci_plan, "--store", (dir / "store").string()});
   CHECK(typo.code == 2);
