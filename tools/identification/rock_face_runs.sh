@@ -3,6 +3,7 @@
 # time, configs derived from the committed cells by key substitution, outputs under $OUT/<case>/
 # (stages.csv, profile.csv, cell.json) and one line per run in $OUT/times.txt (user CPU, wall, rc).
 #   tools/identification/rock_face_runs.sh backing   # bonded production cell, platen/pressure x E 16/40 x seed 1-3
+#   tools/identification/rock_face_runs.sh backing-fine  # pressure backing in 0.25 MPa stages to 5 MPa
 #   tools/identification/rock_face_runs.sh radius    # bonded production cell, rock R 1 ... 0.2 mm (fitted), seed 1
 #   tools/identification/rock_face_runs.sh face      # reading d, v2 settings: face_update_interval, face_relaxation
 # CHANFRAC overrides the binary (default build/ci), OUT the output root (default /tmp/rockface).
@@ -23,9 +24,11 @@ run() {
 }
 
 # bonded production cell with substitutions: seed, E, backing, rock radius
-bonded() {  # name seed E backing radius
+bonded() {  # name seed E backing radius [stress list] [plate layers]
   local cfg=$OUT/$1.toml
+  local stages=${6:-"{ start = 2.5, step = 2.5, max = 60 }"}
   sed -e "s/^seed = 1/seed = $2/" -e "s/^modulus_GPa = 32/modulus_GPa = $3/" \
+      -e "s/^stress_MPa = .*/stress_MPa = $stages/" -e "s/^plate_layers = 3/plate_layers = ${7:-3}/" \
       -e "s/^radius_mm = 0.5 /radius_mm = $5 /" -e "s/^radius_mm = 0.5$/radius_mm = $5/" \
       -e "s#\"../materials/#\"$MAT/#" data/dem/cell-production.toml > "$cfg"
   [ "$4" = pressure ] && sed -i -e 's/^\[rock\]$/[rock]\nbacking = "pressure"/' "$cfg"
@@ -46,6 +49,14 @@ case $1 in
     for s in 1 2 3; do for e in 16 40; do for b in platen pressure; do
       bonded "bk-$b-E$e-s$s" $s $e $b 0.5
     done; done; done ;;
+  backing-fine)  # pressure backing in 0.25 MPa stages up to 5 MPa (the 3-layer plate breaks at 2.75)
+    for s in 1 2 3; do for e in 16 40; do
+      bonded "bkf-pressure-E$e-s$s" $s $e pressure 0.5 "{ start = 0.25, step = 0.25, max = 5 }"
+    done; done ;;
+  backing-thick)  # pressure backing on 17-layer plates (10.0 mm; the 3-layer plate's failure load x (t/2.1 mm)^2 > 50 MPa), seed 1, to 50 MPa
+    for e in 16 40; do
+      bonded "bkt-pressure-E$e-s1" 1 $e pressure 0.5 "{ start = 2.5, step = 2.5, max = 50 }" 17
+    done ;;
   radius)  # the half-space run of the same case (reading a, docs/rock-face.md) first, then the radii
     sed -e "s#\"../materials/#\"$MAT/#" data/dem/cell-half-space.toml > "$OUT/hs-a.toml"
     run hs-a "$OUT/hs-a.toml"
@@ -56,6 +67,6 @@ case $1 in
       for n in 1 50; do faced "d-v2-E$e-n$n" $e face_update_interval $n; done
       for w in 0.02 0.1; do faced "d-v2-E$e-w$w" $e face_relaxation $w; done
     done ;;
-  *) echo "usage: $0 backing|radius|face" >&2; exit 2 ;;
+  *) echo "usage: $0 backing|backing-fine|radius|face" >&2; exit 2 ;;
 esac
 echo "=== $(date -u +%H:%M:%S) done"

@@ -77,11 +77,28 @@ def backing(out):
                   f"| {conv[16]}/{tot[16]}, {conv[40]}/{tot[40]} |")
 
 
+def per_run(out, prefix):
+    """One line per run: the first stage, the last recorded stage, rock bond failures, closure."""
+    print("| run | rock bonds failed at 2.5 MPa (tensile + shear) | w_f / pillar aperture at 2.5 MPa [mm] "
+          "| converged stages | last recorded stage [MPa] | rock bonds failed there |")
+    print("|---|---|---|---|---|---|")
+    for c in sorted(os.listdir(out)):
+        rows = stages(out, c) if c.startswith(prefix) else None
+        if not rows:
+            continue
+        last = max(rows)
+        rf = lambda s: int(val(rows, s, "rock_tensile_failures") + val(rows, s, "rock_shear_failures"))
+        conv = sum(int(r["converged"]) for t, r in rows.items() if t > 0)
+        print(f"| {c} | {rf(2.5)} | {val(rows, 2.5, 'channel_aperture_mm'):.3f} / {val(rows, 2.5, 'pillar_aperture_mm'):.3f} "
+              f"| {conv}/{len(rows) - 1} | {last:g} | {rf(last)} |")
+
+
 def face(out):
     cases = [c for c in sorted(os.listdir(out)) if c.startswith("d-v2-") and os.path.isdir(os.path.join(out, c))
              and os.path.exists(os.path.join(out, c, "stages.csv"))]
-    print("| case | σ [MPa] | φ | w_f [mm] | Δφ vs base | Δw_f vs base | sag [mm] | loading steps | converged |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| case | σ [MPa] | φ | w_f [mm] | Δφ vs base | Δw_f vs base | closure 6 mm − w_f: Δ vs base | sag [mm] (Δ vs base) "
+          "| face residual [mm] | loading steps | converged |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for c in cases:
         rows = stages(out, c)
         base = stages(out, c.rsplit("-", 1)[0] + "-base")
@@ -90,8 +107,10 @@ def face(out):
         for sg in STRESSES:
             p, w = val(rows, sg, "porosity"), val(rows, sg, "channel_aperture_mm")
             pb, wb = val(base, sg, "porosity"), val(base, sg, "channel_aperture_mm")
+            sa, sb = sag(rows, sg), sag(base, sg)
             print(f"| {c} | {sg:g} | {p:.4f} | {w:.4f} | {100 * (p / pb - 1):+.2f} % | {100 * (w / wb - 1):+.2f} % "
-                  f"| {sag(rows, sg):.4f} | {steps} | {conv}/{len(rows) - 1} |")
+                  f"| {100 * ((6 - w) / (6 - wb) - 1):+.1f} % | {sa:.4f} ({100 * (sa / sb - 1):+.1f} %) "
+                  f"| {val(rows, sg, 'face_residual_mm'):.1e} | {steps} | {conv}/{len(rows) - 1} |")
 
 
 def radius(out):
@@ -110,9 +129,20 @@ def radius(out):
             print(f"| {float(r):.3f} | " + " | ".join(f"{p:.4f} | {w:.4f}" for p, w in zip(ps, ws)) +
                   f" | {sag(rows, 50.0):.4f} | {steps} |")
             f.write(f"{float(r):.6f} " + " ".join(f"{x:.5f}" for x in ws + ps) + "\n")
+    hs = stages(out, "hs-a")
+    if hs is not None:
+        ws = [val(hs, s, "channel_aperture_mm") for s in STRESSES]
+        ps = [val(hs, s, "porosity") for s in STRESSES]
+        print("| half-space | " + " | ".join(f"{p:.4f} | {w:.4f}" for p, w in zip(ps, ws)) +
+              f" | {sag(hs, 50.0):.4f} | {sum(int(x['steps']) for x in hs.values())} |")
+        with open(os.path.join(out, "hs.csv"), "w") as f:
+            f.write("# w10 w30 w50 phi10 phi30 phi50\n" + " ".join(f"{x:.5f}" for x in ws + ps) + "\n")
 
 
 if __name__ == "__main__":
     what = sys.argv[1]
     out = sys.argv[2] if len(sys.argv) > 2 else "/tmp/rockface"
+    if what == "runs":
+        per_run(out, sys.argv[3] if len(sys.argv) > 3 else "bk-")
+        sys.exit(0)
     {"backing": backing, "face": face, "radius": radius}[what](out)
