@@ -6,6 +6,7 @@
 #   tools/identification/rock_face_runs.sh backing-fine  # pressure backing in 0.25 MPa stages to 5 MPa
 #   tools/identification/rock_face_runs.sh radius    # bonded production cell, rock R 1 ... 0.2 mm (fitted), seed 1
 #   tools/identification/rock_face_runs.sh face      # reading d, v2 settings: face_update_interval, face_relaxation
+#   tools/identification/rock_face_runs.sh settings  # reading d, v2 settings: threshold, damping, density scaling, stages, travel
 # CHANFRAC overrides the binary (default build/ci), OUT the output root (default /tmp/rockface).
 # A finished case (stages.csv present) is skipped, so a killed study resumes.
 cd "$(dirname "$0")/../.."
@@ -67,6 +68,12 @@ case $1 in
       for n in 1 50; do faced "d-v2-E$e-n$n" $e face_update_interval $n; done
       for w in 0.02 0.1; do faced "d-v2-E$e-w$w" $e face_relaxation $w; done
     done ;;
-  *) echo "usage: $0 backing|backing-fine|radius|face" >&2; exit 2 ;;
+  settings)  # the other settings of DESIGN §5 on the same cell (E 32): threshold, damping, density scaling, stage size, platen travel
+    faced d-v2-E32-unb0.001 32 unbalanced_threshold 1e-3
+    faced d-v2-E32-damp0.2 32 damping 0.2
+    faced d-v2-E32-nods 32 density_scaling false
+    faced d-v2-E32-travelhalf 32 platen_max_travel_per_step 1.85e-4
+    faced d-v2-E32-stages2.5 32 stress_MPa "{ start = 2.5, step = 2.5, max = 60 }" ;;
+  *) echo "usage: $0 backing|backing-fine|backing-thick|radius|face|settings" >&2; exit 2 ;;
 esac
 echo "=== $(date -u +%H:%M:%S) done"

@@ -50,15 +50,15 @@ def significant(a, b):
     return m2 - m1, bound, abs(m2 - m1) > bound
 
 
-def backing(out):
+def backing(out, prefix="bk", backings=("platen", "pressure"), stresses=STRESSES):
     seeds = (1, 2, 3)
-    for b in ("platen", "pressure"):
+    for b in backings:
         print(f"\n## backing = {b}")
         print("| σ [MPa] | w_f E 16 [mm] | w_f E 40 [mm] | E 40 − 16 [mm] (paired per seed) | significant (2√((s1²+s2²)/n)) "
               "| sag E 16 / 40 [mm] | φ E 16 / 40 | rock bond failures E 16 / 40 (mean) | converged stages ≤ σ |")
         print("|---|---|---|---|---|---|---|---|---|")
-        runs = {(e, s): stages(out, f"bk-{b}-E{e}-s{s}") for e in (16, 40) for s in seeds}
-        for sg in STRESSES:
+        runs = {(e, s): stages(out, f"{prefix}-{b}-E{e}-s{s}") for e in (16, 40) for s in seeds}
+        for sg in stresses:
             w = {e: [val(runs[(e, s)], sg, "channel_aperture_mm") for s in seeds] for e in (16, 40)}
             sa = {e: [sag(runs[(e, s)], sg) for s in seeds] for e in (16, 40)}
             ph = {e: [val(runs[(e, s)], sg, "porosity") for s in seeds] for e in (16, 40)}
@@ -91,6 +91,31 @@ def per_run(out, prefix):
         conv = sum(int(r["converged"]) for t, r in rows.items() if t > 0)
         print(f"| {c} | {rf(2.5)} | {val(rows, 2.5, 'channel_aperture_mm'):.3f} / {val(rows, 2.5, 'pillar_aperture_mm'):.3f} "
               f"| {conv}/{len(rows) - 1} | {last:g} | {rf(last)} |")
+
+
+def backing_fine(out):
+    """Pressure backing in small stages: the elastic sag before the plate breaks, per run and E."""
+    print("| run | sag at 0.5 / 1.0 / 1.5 / 2.0 MPa [mm] | sag / σ (mean of 0.5–1.5 MPa) [µm/MPa] "
+          "| first stage with rock bond failures [MPa] (count) | plate caves in at [MPa] (w_f there [mm]) |")
+    print("|---|---|---|---|---|")
+    per_e = {}
+    for c in sorted(os.listdir(out)):
+        rows = stages(out, c) if c.startswith("bkf-") else None
+        if not rows:
+            continue
+        sags = [sag(rows, s) for s in (0.5, 1.0, 1.5, 2.0)]
+        slope = sum(x / s for x, s in zip(sags[:3], (0.5, 1.0, 1.5))) / 3 * 1e3  # before any bond fails
+        per_e.setdefault(c.split("-")[2], []).append(slope)
+        rf = lambda s: val(rows, s, "rock_tensile_failures") + val(rows, s, "rock_shear_failures")
+        first = next((s for s in sorted(rows) if s > 0 and rf(s) > 0), math.nan)
+        cave = next((s for s in sorted(rows) if s > 0 and val(rows, s, "channel_aperture_mm") <
+                     0.5 * val(rows, s, "pillar_aperture_mm")), math.nan)
+        print(f"| {c} | {' / '.join('%.4f' % x for x in sags)} | {slope:.1f} | {first:g} ({rf(first):.0f}) "
+              f"| {cave:g} ({val(rows, cave, 'channel_aperture_mm'):.3f}) |")
+    for e, xs in per_e.items():
+        m, sd, n = mean_sd(xs)
+        print(f"| {e} | | {m:.2f} ± {sd:.2f} (n {n}) | | |")
+    backing(out, "bkf", ("pressure",), (1.0, 2.0))
 
 
 def face(out):
@@ -145,4 +170,4 @@ if __name__ == "__main__":
     if what == "runs":
         per_run(out, sys.argv[3] if len(sys.argv) > 3 else "bk-")
         sys.exit(0)
-    {"backing": backing, "face": face, "radius": radius}[what](out)
+    {"backing": backing, "backing-fine": backing_fine, "face": face, "radius": radius}[what](out)

@@ -4,12 +4,12 @@
 if (!exists("dir")) dir = '/tmp/rockface'
 set terminal pngcairo size 900,600 font ",11"
 set output 'docs/images/rock-radius-series.png'
-set title "Channel aperture w_f: bonded rock plates of radius R (platen-backed) against the elastic half-space (R = 0)\nreading a, 20/40, 8 kg/m^2, E 32 GPa, tau 0.75, seed 1"
+set title "w_f of bonded rock plates of particle radius R against the elastic half-space (at R = 0)\nreading a, 20/40, 8 kg/m^2, E 32 GPa, tau 0.75, seed 1, platen-backed plates"
 set xlabel "rock particle radius R [mm] (half-space: the flat face, plotted at R = 0)"
 set ylabel "w_f [mm]"
 set xrange [-0.05:1.05]
 set yrange [0:5]
-set key outside right
+set key bottom left box opaque
 set grid
 plot dir.'/radius.csv' using 1:2 with linespoints pt 7 lc rgb "#1f77b4" title "bonded, 10 MPa", \
      dir.'/radius.csv' using 1:3 with linespoints pt 7 lc rgb "#ff7f0e" title "bonded, 30 MPa", \
