@@ -4,6 +4,7 @@
 # (stages.csv, profile.csv, cell.json) and one line per run in $OUT/times.txt (user CPU, wall, rc).
 #   tools/identification/rock_face_runs.sh backing   # bonded production cell, platen/pressure x E 16/40 x seed 1-3
 #   tools/identification/rock_face_runs.sh backing-fine  # pressure backing in 0.25 MPa stages to 5 MPa
+#   tools/identification/rock_face_runs.sh backing-thick # pressure backing on 17-layer plates to 50 MPa, seeds 1-3 x E 16/40
 #   tools/identification/rock_face_runs.sh radius    # bonded production cell, rock R 1 ... 0.2 mm (fitted), seed 1
 #   tools/identification/rock_face_runs.sh face      # reading d, v2 settings: face_update_interval, face_relaxation
 #   tools/identification/rock_face_runs.sh settings  # reading d, v2 settings: threshold, damping, density scaling, stages, travel
@@ -54,10 +55,10 @@ case $1 in
     for s in 1 2 3; do for e in 16 40; do
       bonded "bkf-pressure-E$e-s$s" $s $e pressure 0.5 "{ start = 0.25, step = 0.25, max = 5 }"
     done; done ;;
-  backing-thick)  # pressure backing on 17-layer plates (10.0 mm; the 3-layer plate's failure load x (t/2.1 mm)^2 > 50 MPa), seed 1, to 50 MPa
-    for e in 16 40; do
-      bonded "bkt-pressure-E$e-s1" 1 $e pressure 0.5 "{ start = 2.5, step = 2.5, max = 50 }" 17
-    done ;;
+  backing-thick)  # pressure backing on 17-layer plates (10.0 mm; the 3-layer plate's failure load x (t/2.1 mm)^2 > 50 MPa), to 50 MPa
+    for s in 1 2 3; do for e in 16 40; do
+      bonded "bkt-pressure-E$e-s$s" $s $e pressure 0.5 "{ start = 2.5, step = 2.5, max = 50 }" 17
+    done; done ;;
   radius)  # the half-space run of the same case (reading a, docs/rock-face.md) first, then the radii
     sed -e "s#\"../materials/#\"$MAT/#" data/dem/cell-half-space.toml > "$OUT/hs-a.toml"
     run hs-a "$OUT/hs-a.toml"

@@ -3,6 +3,7 @@
 outputs (OUT/<case>/stages.csv).
 
   python3 tools/identification/rock_face_tables.py backing [OUT]   # platen vs pressure, E 16 vs 40, seeds 1-3
+  python3 tools/identification/rock_face_tables.py backing-fine|backing-thick [OUT]   # pressure: 0.25 MPa stages / 17 layers
   python3 tools/identification/rock_face_tables.py face [OUT]      # face settings vs the v2 base
   python3 tools/identification/rock_face_tables.py radius [OUT]    # bonded rock-radius series (+ csv for gnuplot)
 
@@ -170,4 +171,5 @@ if __name__ == "__main__":
     if what == "runs":
         per_run(out, sys.argv[3] if len(sys.argv) > 3 else "bk-")
         sys.exit(0)
-    {"backing": backing, "backing-fine": backing_fine, "face": face, "radius": radius}[what](out)
+    {"backing": backing, "backing-fine": backing_fine,
+     "backing-thick": lambda o: backing(o, "bkt", ("pressure",)), "face": face, "radius": radius}[what](out)
