@@ -90,9 +90,9 @@ struct Plan {
   /// [conventional] tau: the τ whose channel-cell proppant each conventional reference layer holds
   /// (empty: no conventional points), strictly increasing.
   std::vector<double> conventional_tau;
-  std::map<std::string, dem::CellValue> resolution;  ///< flattened names ("rock.radius_mm")
-  bool trim_table = false;                           ///< write output trimmed to the valid axis values
-  std::filesystem::path output_grid;                 ///< with trim_table: also the full plan grid (mask) here
+  std::map<std::string, dem::ConfigValue> resolution;  ///< flattened names ("rock.radius_mm")
+  bool trim_table = false;                             ///< write output trimmed to the valid axis values
+  std::filesystem::path output_grid;  ///< with trim_table: also the full plan grid (mask) here
   /// With trim_table: a pattern holding "{mesh}"; per mesh a fully valid sub-grid that holds it
   /// (per_mesh_file).
   std::string output_per_mesh;
@@ -119,6 +119,9 @@ struct Plan {
   std::size_t point_count() const;
   /// Number of conventional reference points = meshes × concentrations × moduli × conventional τ × seeds.
   std::size_t conventional_point_count() const;
+  /// Every point of the plan, expand(plan).size(): the channel-cell and the conventional ones. The count
+  /// `campaign run`, `status` and `list` report.
+  std::size_t total_point_count() const { return point_count() + conventional_point_count(); }
 };
 
 /// Parse and validate plan text; `source` names the file in messages.
