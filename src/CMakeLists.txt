@@ -24,7 +24,8 @@ target_link_libraries(wells PUBLIC model PRIVATE text chanfrac_warnings chanfrac
 
 add_library(design STATIC design/design.cpp design/nlopt.cpp design/production.cpp design/design_output.cpp
             design/companion_table.cpp design/uncertainty.cpp
-            design/design_text.cpp design/recommend.cpp design/cycles.cpp design/design_well.cpp design/well_production.cpp)
+            design/design_text.cpp design/recommend.cpp design/cycles.cpp design/design_well.cpp design/well_production.cpp
+            design/out_units.cpp)
 target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES}
                       text chanfrac_json fmt::fmt)

@@ -102,8 +102,8 @@ void run_design(const DesignOptions& o) {
   if (o.units != "si" && o.units != "field") {
     throw UserError{fmt::format("--units {} is not one of: si, field", o.units)};
   }
-  if (o.format != "text" && o.format != "json" && o.format != "csv") {
-    throw UserError{fmt::format("--format {} is not one of: text, json, csv", o.format)};
+  if (o.format != "text" && o.format != "json" && o.format != "csv" && o.format != "stages") {
+    throw UserError{fmt::format("--format {} is not one of: text, json, csv, stages", o.format)};
   }
   wells::WellFile file;
   try {
@@ -129,6 +129,7 @@ void run_design(const DesignOptions& o) {
   opts.allow_extrapolation = o.clamp;
   opts.stability = o.stability;
   opts.drainage = o.drainage;
+  opts.units = design::OutUnits{o.units == "field"};
   if (o.replicates > 0) opts.uncertainty = design::UncertaintyOptions{.replicates = o.replicates};
   for (const auto& w : file.wells) {
     try {
@@ -146,16 +147,14 @@ void run_design(const DesignOptions& o) {
   std::sort(rejected.begin(), rejected.end(),
             [](const Rejected& a, const Rejected& b) { return a.line < b.line; });
 
-  const design::DesignRun run{table_file.string(),
-                              o.band_fraction,
-                              done,
-                              rejected,
-                              design::recommendation_rule(o.stability),
-                              design::OutUnits{o.units == "field"}};
+  design::DesignRun run{
+      table_file.string(), o.band_fraction, done, rejected, design::recommendation_rule(o.stability),
+      opts.units};
+  run.table_has_conventional = s->has_conventional();
   if (o.format == "json") {
     fmt::print("{}", design::design_json(run));
-  } else if (o.format == "csv") {
-    fmt::print("{}", design::design_csv(run));
+  } else if (o.format == "csv" || o.format == "stages") {
+    fmt::print("{}", o.format == "csv" ? design::design_csv(run) : design::design_stages_csv(run));
     for (const auto& x : rejected) fmt::print(stderr, "rejected: {}\n", x.message);
   } else {
     const auto& p = s->table().provenance;
@@ -227,12 +226,16 @@ void setup_design(CLI::App& app) {
          "units of the output: si (MPa, GPa, kg/m^2, m, mm) or field (psi, Mpsi, lb/ft^2, ft, in); names "
          "carry the unit, K is always given in um2.cm and mD.ft")
       ->default_val("si");
-  sub->add_option("--format", opt->format, "output format: text, json or csv")->default_val("text");
+  sub->add_option("--format", opt->format,
+                  "output format: text, json, csv (one row per well) or stages (CSV, one row per pulse of "
+                  "each well's pump cycles: minutes, m3 and bbl, kg and lb of proppant)")
+      ->default_val("text");
   sub->footer(
       "Examples:\n"
       "  chanfrac design wells.csv\n"
       "  chanfrac design wells.csv --format json --band-fraction 0.85\n"
       "  chanfrac design - --format csv < wells.csv > designs.csv\n"
+      "  chanfrac design wells.csv --format stages --units field > pump-schedule.csv\n"
       "  CHANFRAC_TABLE=my.h5 chanfrac design wells.csv        (or --table my.h5)\n"
       "Recommended tau: tau* when the pillar there meets every stability threshold above (bond failures,\n"
       "height retention, channel aperture, read from the table); otherwise the smallest tau in\n"

@@ -24,4 +24,13 @@ PumpCycle pump_cycle(const std::string& label, double tau, double period_s, doub
   return c;
 }
 
+std::vector<PumpStage> pump_stages(const std::vector<PumpCycle>& cycles) {
+  std::vector<PumpStage> out;
+  for (const PumpCycle& c : cycles) {
+    out.push_back({c.label, c.tau, "proppant", c.t_p_s, c.slurry_m3, c.proppant_kg});
+    out.push_back({c.label, c.tau, "clean", c.t_f_s, c.clean_m3, 0.0});
+  }
+  return out;
+}
+
 }  // namespace chanfrac::design

@@ -9,6 +9,7 @@
 // pillar holds c π r² of proppant (c, the table's areal concentration over the pillar footprint), so the
 // cycle carries N η c π r² = c Q t_p / w0; the implied slurry loading is c / w0.
 #include <string>
+#include <vector>
 
 namespace chanfrac::design {
 
@@ -24,5 +25,19 @@ struct PumpCycle {
 /// w0 [m] (header). Throws std::invalid_argument unless every input is > 0 and finite.
 PumpCycle pump_cycle(const std::string& label, double tau, double period_s, double rate_m3_per_s,
                      double concentration_kg_m2, double initial_aperture_m);
+
+/// One stage row of the pump schedule: a cycle's proppant-laden pulse or its clean pulse. The one form
+/// every output prints (text, JSON `pump_stages`, `--format stages`, the report's schedule table).
+struct PumpStage {
+  std::string cycle;  ///< the cycle's label ("pumped", "recommended")
+  double tau = 0.0;
+  std::string pulse;  ///< "proppant" (t_p, slurry) or "clean" (t_f, clean fluid)
+  double duration_s = 0.0;
+  double volume_m3 = 0.0;
+  double proppant_kg = 0.0;  ///< 0 for the clean pulse
+};
+
+/// The stage rows of the cycles, in order: each cycle's proppant pulse, then its clean pulse.
+std::vector<PumpStage> pump_stages(const std::vector<PumpCycle>& cycles);
 
 }  // namespace chanfrac::design

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "design/cycles.hpp"
+#include "design/out_units.hpp"
 #include "design/production_types.hpp"
 #include "model/conductivity.hpp"
 #include "model/pulse.hpp"
@@ -72,6 +73,9 @@ struct Options {
   std::optional<UncertaintyOptions> uncertainty;
   StabilityThresholds stability;  ///< of the recommended τ
   DrainageAssumptions drainage;   ///< r_e, r_w of the folds of increase (design_well)
+  /// Units of the numbers inside the prose the design writes (stress basis, warnings, notes, assumptions);
+  /// every number in Result stays SI.
+  OutUnits units{};
 };
 
 /// Conditions of one design (SI); built from a Well or given directly (what-if).

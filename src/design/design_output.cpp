@@ -56,7 +56,7 @@ json production_json(const ProductionEstimate& e, const OutUnits& u) {
           {"conventional", production_point_json(e.conventional_point, u)},
           {"conventional_source", e.conventional.from_table ? "table" : "analytical fallback"},
           {"conventional_note", e.conventional.note},
-          {"conventional_areal_mass_kg_m2", number(e.conventional.areal_mass_kg_m2)},
+          {u.conc_key("conventional_areal_mass"), number(u.conc(e.conventional.areal_mass_kg_m2))},
           {"conventional_porosity", number(e.conventional.porosity)},
           {u.small_key("conventional_thickness"), number(u.small(e.conventional.thickness_m))}};
 }
@@ -145,6 +145,18 @@ json well_json(const wells::Well& w, const Result& r, const OutUnits& u) {
                       {"proppant_lb", number(c.proppant_kg / units::pound)}});
   }
   j["pump_cycles"] = std::move(cycles);
+  json stages = json::array();
+  for (const PumpStage& s : pump_stages(r.cycles)) {
+    stages.push_back({{"cycle", s.cycle},
+                      {"tau", number(s.tau)},
+                      {"pulse", s.pulse},
+                      {"minutes", number(minutes(s.duration_s))},
+                      {"volume_m3", number(s.volume_m3)},
+                      {"volume_bbl", number(s.volume_m3 / units::barrel)},
+                      {"proppant_kg", number(s.proppant_kg)},
+                      {"proppant_lb", number(s.proppant_kg / units::pound)}});
+  }
+  j["pump_stages"] = std::move(stages);
   j["pump_cycle_assumptions"] = r.cycle_assumptions;
   json curve = json::array();
   for (const CurvePoint& p : r.curve) {
@@ -172,18 +184,14 @@ std::string opt_num(const std::optional<double>& v) { return v ? fmt::format("{}
 
 }  // namespace
 
-double OutUnits::stress(double Pa) const { return field ? units::psi_from_Pa(Pa) : units::MPa_from_Pa(Pa); }
-double OutUnits::modulus(double Pa) const { return field ? Pa / units::Mpsi : units::GPa_from_Pa(Pa); }
-double OutUnits::conc(double kg_m2) const { return field ? kg_m2 / units::lb_per_ft2 : kg_m2; }
-double OutUnits::length(double m) const { return field ? m / units::foot : m; }
-double OutUnits::small(double m) const { return field ? m / units::inch : units::mm_from_m(m); }
-
 std::string design_json(const DesignRun& run) {
   json doc = chanfrac::json::document(design_json_schema_version);
   doc["table"] = run.table_file;
   doc["band_fraction"] = number(run.band_fraction);
   doc["units"] = run.units.field ? "field" : "si";
   doc["recommendation_rule"] = run.recommendation_rule;
+  doc["conventional_reference"] = run.table_has_conventional ? "table" : "analytical fallback";
+  doc["conventional_reference_text"] = conventional_reference_text(run);
   json wells = json::array();
   for (const DesignedWell& d : run.designed) wells.push_back(well_json(*d.well, d.result, run.units));
   doc["wells"] = std::move(wells);
@@ -204,6 +212,7 @@ std::string design_csv(const DesignRun& run) {
       "bond_failure_fraction_at_star,bond_failure_fraction_at_recommended,height_retention_at_star,"
       "height_retention_at_recommended,tau_pumped,pumped_in_band,recommended_t_p_min,recommended_t_f_min,"
       "extrapolated,tau_star_lo,tau_star_hi,band_lo_lo,band_lo_hi,band_hi_lo,band_hi_hi,"
+      "F_CD,F_CD_conventional,folds_of_increase,folds_of_increase_conventional,"
       "production_ratio_channel_over_conventional,conventional_source,warnings\n",
       u.conc_key("concentration"), u.stress_key("sigma"), u.modulus_key("E"));
   for (const DesignedWell& d : run.designed) {
@@ -226,13 +235,38 @@ std::string design_csv(const DesignRun& run) {
                        r.pumped_in_band ? (*r.pumped_in_band ? "1" : "0") : "",
                        pp ? fmt::format("{}", minutes(pp->t_p_s)) : "",
                        pp ? fmt::format("{}", minutes(pp->t_f_s)) : "", r.extrapolated ? 1 : 0);
+    const ProductionEstimate* e = r.production ? &*r.production : nullptr;
+    const ProductionPoint* ch = e ? e->reference() : nullptr;
+    const auto num = [](bool have, double v) { return have ? fmt::format("{}", v) : std::string(); };
     out += fmt::format(
-        "{},{},{},{},{},{},{},{},{}\n", iv(&Uncertainty::tau_star, false), iv(&Uncertainty::tau_star, true),
-        iv(&Uncertainty::band_lo, false), iv(&Uncertainty::band_lo, true), iv(&Uncertainty::band_hi, false),
-        iv(&Uncertainty::band_hi, true),
-        r.production ? fmt::format("{}", r.production->ratio) : std::string(),
+        "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", iv(&Uncertainty::tau_star, false),
+        iv(&Uncertainty::tau_star, true), iv(&Uncertainty::band_lo, false), iv(&Uncertainty::band_lo, true),
+        iv(&Uncertainty::band_hi, false), iv(&Uncertainty::band_hi, true), num(ch, ch ? ch->fcd : 0.0),
+        num(e, e ? e->conventional_point.fcd : 0.0), num(ch, ch ? ch->folds : 0.0),
+        num(e, e ? e->conventional_point.folds : 0.0), num(e, e ? e->ratio : 0.0),
         r.production ? (r.production->conventional.from_table ? "table" : "analytical fallback") : "",
         csv_cell(warnings));
+  }
+  return out;
+}
+
+std::string conventional_reference_text(const DesignRun& run) {
+  return run.table_has_conventional ? "the table's conventional reference (a uniform layer of the same "
+                                      "proppant mass computed by the "
+                                      "campaign; conventional_source: table)"
+                                    : "none in this table: the analytical fallback, a uniform layer with the "
+                                      "table's pillar porosity "
+                                      "(conventional_source: analytical fallback; docs/design.md)";
+}
+
+std::string design_stages_csv(const DesignRun& run) {
+  std::string out = "id,cycle,tau,pulse,minutes,volume_m3,volume_bbl,proppant_kg,proppant_lb\n";
+  for (const DesignedWell& d : run.designed) {
+    for (const PumpStage& s : pump_stages(d.result.cycles)) {
+      out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_cell(d.well->id), s.cycle, s.tau, s.pulse,
+                         minutes(s.duration_s), s.volume_m3, s.volume_m3 / units::barrel, s.proppant_kg,
+                         s.proppant_kg / units::pound);
+    }
   }
   return out;
 }

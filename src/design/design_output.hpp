@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "design/design.hpp"
+#include "design/out_units.hpp"
 #include "wells/wells.hpp"
 
 namespace chanfrac::design {
@@ -19,23 +20,6 @@ namespace chanfrac::design {
 ///      pressure, production (F_CD, folds, production_ratio_channel_over_conventional), pump_cycles,
 ///      "units": with --units field the dimensional names carry field units (sigma_psi, E_Mpsi, ...)
 inline constexpr int design_json_schema_version = 2;
-
-/// Units of the output's dimensional fields (`--units`): SI-with-paper-units (MPa, GPa, kg/m², m, mm) or
-/// field (psi, Mpsi, lb/ft², ft, in). Each field's name carries its unit (sigma_MPa or sigma_psi);
-/// conductivity is always given in both µm²·cm and mD·ft; volumes and masses of the pump cycles in both.
-struct OutUnits {
-  bool field = false;
-  std::string stress_key(const std::string& base) const { return base + (field ? "_psi" : "_MPa"); }
-  double stress(double Pa) const;
-  std::string modulus_key(const std::string& base) const { return base + (field ? "_Mpsi" : "_GPa"); }
-  double modulus(double Pa) const;
-  std::string conc_key(const std::string& base) const { return base + (field ? "_lb_ft2" : "_kg_m2"); }
-  double conc(double kg_m2) const;
-  std::string length_key(const std::string& base) const { return base + (field ? "_ft" : "_m"); }
-  double length(double m) const;
-  std::string small_key(const std::string& base) const { return base + (field ? "_in" : "_mm"); }
-  double small(double m) const;
-};
 
 /// A well that got a design.
 struct DesignedWell {
@@ -60,7 +44,18 @@ struct DesignRun {
   std::vector<RejectedWell> rejected;
   std::string recommendation_rule;  ///< recommendation_rule(thresholds) of the run
   OutUnits units{};
+  /// The table holds the conventional reference (/conventional, schema 3): each well's conventional pack
+  /// is read from it (conventional_source "table") unless its query falls outside; else the analytical
+  /// fallback for every well.
+  bool table_has_conventional = false;
 };
+
+/// The run-level sentence on the conventional reference (text header, JSON `conventional_reference`).
+std::string conventional_reference_text(const DesignRun& run);
+
+/// The stage rows of every designed well's pump cycles as CSV (`--format stages`): id, cycle, tau, pulse,
+/// minutes, volume_m3, volume_bbl, proppant_kg, proppant_lb (both units always), header first.
+std::string design_stages_csv(const DesignRun& run);
 
 /// The JSON document of a run (ends with a newline).
 std::string design_json(const DesignRun& run);

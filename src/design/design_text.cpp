@@ -35,6 +35,27 @@ std::string tau_rec_text(const Result& r) {
   return fixed(r.tau_recommended, d);
 }
 
+/// Per well: x_f, F_CD and folds J/J0 of the channel design (at the reference τ) and of the conventional
+/// pack, the production ratio and where the conventional pack came from.
+std::string production_summary(const std::vector<DesignedWell>& done, const OutUnits& u) {
+  std::string out = fmt::format("\n{:<12} {:>6} {:>9} {:>9} {:>11} {:>8} {:>8} {:>8}  {}\n", "production",
+                                "tau", u.field ? "x_f_ft" : "x_f_m", "F_CD", "F_CD_conv", "J/J0", "J/J0_conv",
+                                "ratio", "conventional_source");
+  for (const auto& d : done) {
+    if (!d.result.production) {
+      out += fmt::format("{:<12} none (see the well's notes)\n", d.well->id);
+      continue;
+    }
+    const ProductionEstimate& e = *d.result.production;
+    const ProductionPoint* ch = e.reference();
+    out += fmt::format("{:<12} {:>6.3f} {:>9.0f} {:>9.3g} {:>11.3g} {:>8.3g} {:>8.3g} {:>8.3g}  {}\n",
+                       d.well->id, e.reference_tau, u.length(e.half_length_m), ch ? ch->fcd : std::nan(""),
+                       e.conventional_point.fcd, ch ? ch->folds : std::nan(""), e.conventional_point.folds,
+                       e.ratio, e.conventional.from_table ? "table" : "analytical fallback");
+  }
+  return out;
+}
+
 std::string summary(const std::vector<DesignedWell>& done, const OutUnits& u) {
   std::string out =
       fmt::format("{:<12} {:<12} {:>7} {:>6} {:>6} {:>19} {:>19} {:>19} {:>18} {:>22} {:>7} {:>20}\n", "well",
@@ -59,6 +80,7 @@ std::string summary(const std::vector<DesignedWell>& done, const OutUnits& u) {
         with_interval(units::mD_ft_from_m3(r.K_star_m3), un ? &k_mdft : nullptr, -3), tau_rec_text(r),
         pumped_text(r));
   }
+  out += production_summary(done, u);
   const bool clipped = std::any_of(done.begin(), done.end(), [](const DesignedWell& d) {
     return d.result.band_lo_at_table_edge || d.result.band_hi_at_table_edge;
   });
@@ -67,12 +89,13 @@ std::string summary(const std::vector<DesignedWell>& done, const OutUnits& u) {
 }
 
 std::string stability_rows(const Result& r) {
-  std::string out = fmt::format("   {:<13} {:>7} {:>9} {:>6} {:>14} {:>17}\n", "", "tau", "K_um2.cm", "K/K*",
-                                "bond failures", "height retention");
+  std::string out = fmt::format("   {:<13} {:>7} {:>9} {:>10} {:>6} {:>14} {:>17}\n", "", "tau", "K_um2.cm",
+                                "K_mD.ft", "K/K*", "bond failures", "height retention");
   auto row = [&](const char* name, const CurvePoint& p) {
-    out += fmt::format("   {:<13} {:>7.3f} {:>9.4g} {:>6.3f} {:>13.1f}% {:>16.1f}%{}\n", name, p.tau,
-                       um2cm(p.k.K), p.k.K / r.K_star_m3, 100.0 * p.bond_failure_fraction,
-                       100.0 * p.height_retention, p.extrapolated ? "  (extrapolated)" : "");
+    out += fmt::format("   {:<13} {:>7.3f} {:>9.4g} {:>10.4g} {:>6.3f} {:>13.1f}% {:>16.1f}%{}\n", name,
+                       p.tau, um2cm(p.k.K), units::mD_ft_from_m3(p.k.K), p.k.K / r.K_star_m3,
+                       100.0 * p.bond_failure_fraction, 100.0 * p.height_retention,
+                       p.extrapolated ? "  (extrapolated)" : "");
   };
   row("band lo", r.at_lo);
   row("tau*", r.at_star);
@@ -99,15 +122,17 @@ std::string uncertainty_line(const Result& r) {
 
 std::string cycle_rows(const Result& r) {
   if (r.cycles.empty()) return "";
-  std::string out = fmt::format("   pump cycles ({}):\n", r.cycle_assumptions);
-  out += fmt::format("     {:<12} {:>6} {:<9} {:>7} {:>8} {:>8} {:>12} {:>12}\n", "cycle", "tau", "stage",
+  std::string out = fmt::format("   pump schedule, one cycle per row pair ({}):\n", r.cycle_assumptions);
+  out += fmt::format("     {:<12} {:>6} {:<9} {:>7} {:>8} {:>8} {:>12} {:>12}\n", "cycle", "tau", "pulse",
                      "min", "m3", "bbl", "proppant_kg", "proppant_lb");
-  for (const PumpCycle& c : r.cycles) {
-    out += fmt::format("     {:<12} {:>6.3f} {:<9} {:>7.2f} {:>8.2f} {:>8.1f} {:>12.0f} {:>12.0f}\n", c.label,
-                       c.tau, "proppant", minutes(c.t_p_s), c.slurry_m3, c.slurry_m3 / units::barrel,
-                       c.proppant_kg, c.proppant_kg / units::pound);
-    out += fmt::format("     {:<12} {:>6} {:<9} {:>7.2f} {:>8.2f} {:>8.1f} {:>12} {:>12}\n", "", "", "clean",
-                       minutes(c.t_f_s), c.clean_m3, c.clean_m3 / units::barrel, 0, 0);
+  std::string last;
+  for (const PumpStage& s : pump_stages(r.cycles)) {
+    const bool first = s.cycle != last;
+    last = s.cycle;
+    out += fmt::format("     {:<12} {:>6} {:<9} {:>7.2f} {:>8.2f} {:>8.1f} {:>12.0f} {:>12.0f}\n",
+                       first ? s.cycle : "", first ? fmt::format("{:.3f}", s.tau) : "", s.pulse,
+                       minutes(s.duration_s), s.volume_m3, s.volume_m3 / units::barrel, s.proppant_kg,
+                       s.proppant_kg / units::pound);
   }
   if (r.cycles.size() == 2 && r.at_pumped) {
     const PumpCycle& p = r.cycles[0];
@@ -193,10 +218,9 @@ std::string well_block(const DesignedWell& d, const OutUnits& u) {
   if (r.schedule) {
     const auto& s = *r.schedule;
     out += fmt::format(
-        "   pulse schedule (Eqs. 2-4) at tau = {:.3f}: r = {:.2f} mm, l = {:.2f} mm, t_p = {:.3g} s, "
-        "t_f = {:.3g} s, period {:.3g} s\n",
-        s.tau, units::mm_from_m(s.pillar_radius_m), units::mm_from_m(s.spacing_m), s.t_p_s, s.t_f_s,
-        s.t_tot_s);
+        "   pulse schedule (Eqs. 2-4) at tau = {:.3f}: r = {}, l = {}, t_p = {:.3g} s, t_f = {:.3g} s, "
+        "period {:.3g} s\n",
+        s.tau, u.small_text(s.pillar_radius_m), u.small_text(s.spacing_m), s.t_p_s, s.t_f_s, s.t_tot_s);
   }
   out += production_rows(r, u);
   for (const auto& m : r.warnings) out += fmt::format("   warning: {}\n", m);
@@ -218,6 +242,7 @@ std::string design_text(const DesignRun& run, const std::string& table_line) {
   out += fmt::format("table: {}\n", table_line);
   out += fmt::format("band: K >= {} K(tau*); recommended tau rule: {}\n", run.band_fraction,
                      run.recommendation_rule);
+  out += fmt::format("conventional reference: {}\n", conventional_reference_text(run));
   const auto with_intervals =
       std::find_if(run.designed.begin(), run.designed.end(),
                    [](const DesignedWell& d) { return d.result.uncertainty.has_value(); });

@@ -50,7 +50,8 @@ void pumped_part(const surrogate::Surrogate& s, const wells::Well& w, const Cond
 
 /// Pump cycles (cycles.hpp) at the pumped and the recommended τ over the pumped period (else the
 /// schedule's), when a pump rate is known; assumptions said in notes.
-void cycles_part(const surrogate::Surrogate& s, const wells::Well& w, const Conditions& c, Result& r) {
+void cycles_part(const surrogate::Surrogate& s, const wells::Well& w, const Conditions& c, const Options& o,
+                 Result& r) {
   std::optional<double> Q = w.pump_rate_m3_per_s;
   std::string q_note = "the well's pump rate";
   if (!Q && w.pump_rate_lo_m3_per_s && w.pump_rate_hi_m3_per_s) {
@@ -67,10 +68,10 @@ void cycles_part(const surrogate::Surrogate& s, const wells::Well& w, const Cond
   if (r.tau_pumped)
     r.cycles.push_back(pump_cycle("pumped", *r.tau_pumped, *period, *Q, c.concentration_kg_m2, w0));
   r.cycles.push_back(pump_cycle("recommended", r.tau_recommended, *period, *Q, c.concentration_kg_m2, w0));
-  r.cycle_assumptions = "Q = " + fmt_num(*Q * 60.0, 3) + " m3/min (" + q_note +
-                        "), w0 = " + fmt_num(w0 * 1e3, 3) + " mm (" + w0_note +
-                        "), proppant per cycle c Q t_p / w0 (Eq. 2; slurry loading c/w0 = " +
-                        fmt_num(c.concentration_kg_m2 / w0, 4) + " kg/m3)";
+  const OutUnits& u = o.units;
+  r.cycle_assumptions = "Q = " + u.rate_text(*Q) + " (" + q_note + "), w0 = " + u.small_text(w0) + " (" +
+                        w0_note + "), proppant per cycle c Q t_p / w0 (Eq. 2; slurry loading c/w0 = " +
+                        u.density_text(c.concentration_kg_m2 / w0) + ")";
 }
 
 /// Pulse schedule, Eqs. 2–4: needs Q, N, η, w0 and one of r / t_tot.
@@ -92,25 +93,26 @@ void schedule_part(const wells::Well& w, Result& r) {
   }
 }
 
-/// The stress the table is read at: σ_eff = σ_hmin − p_wf with p_wf given, else σ_hmin (the paper's).
-double closure_stress(const wells::Well& w, std::string& basis) {
+/// The stress the table is read at: σ_eff = σ_hmin − p_wf with p_wf given, else σ_hmin (the paper's). The
+/// basis names it in the chosen units and in the other (a field engineer checks the MPa the table holds).
+double closure_stress(const wells::Well& w, const OutUnits& u, std::string& basis) {
+  const OutUnits other{!u.field};
   if (w.flowing_pressure_Pa) {
     const double s = effective_closure_stress(w.min_horizontal_stress_Pa, *w.flowing_pressure_Pa);
     basis = "effective closure stress sigma_eff = sigma_hmin - p_wf = " +
-            fmt_num(w.min_horizontal_stress_Pa / 1e6) + " - " + fmt_num(*w.flowing_pressure_Pa / 1e6) +
-            " = " + fmt_num(s / 1e6) + " MPa = " + fmt_num(units::psi_from_Pa(s), 4) + " psi";
+            u.stress_text(w.min_horizontal_stress_Pa) + " - " + u.stress_text(*w.flowing_pressure_Pa) +
+            " = " + u.stress_text(s) + " (" + other.stress_text(s) + ")";
     return s;
   }
-  basis = "sigma_hmin = " + fmt_num(w.min_horizontal_stress_Pa / 1e6) +
-          " MPa = " + fmt_num(units::psi_from_Pa(w.min_horizontal_stress_Pa), 4) +
-          " psi (the paper's choice; give bottomhole_flowing_pressure_MPa to read the table at sigma_hmin - "
-          "p_wf)";
+  basis = "sigma_hmin = " + u.stress_text(w.min_horizontal_stress_Pa) + " (" +
+          other.stress_text(w.min_horizontal_stress_Pa) +
+          "; the paper's choice; give bottomhole_flowing_pressure to read the table at sigma_hmin - p_wf)";
   return w.min_horizontal_stress_Pa;
 }
 
 /// Initial pore pressure ρ_eq g z at mid-depth over the well's pressure-coefficient range; warned when
 /// it reaches σ_hmin (closure stress at or below pore pressure: the well's numbers disagree).
-void pore_pressure_part(const wells::Well& w, Result& r) {
+void pore_pressure_part(const wells::Well& w, const OutUnits& u, Result& r) {
   const auto& lo = w.pressure_coefficient_lo_g_cm3;
   const auto& hi = w.pressure_coefficient_hi_g_cm3;
   if (!(w.depth_top_m || w.depth_bottom_m) || !(lo || hi)) return;
@@ -124,17 +126,21 @@ void pore_pressure_part(const wells::Well& w, Result& r) {
   if (r.pore_pressure_Pa->hi >= sh) {
     // Built by appending (GCC 12's -Wrestrict misfires on "literal" + std::string&&).
     std::string m = "implied pore pressure ";
-    m += fmt_num(r.pore_pressure_Pa->lo / 1e6, 3);
+    const char* unit = u.field ? "psi" : "MPa";
+    const int digits = u.field ? 4 : 3;  // psi: 7629, not 7.63e+03
+    m += fmt_num(u.stress(r.pore_pressure_Pa->lo), digits);
     if (p_lo != p_hi) {
       m += '-';
-      m += fmt_num(r.pore_pressure_Pa->hi / 1e6, 3);
+      m += fmt_num(u.stress(r.pore_pressure_Pa->hi), digits);
     }
-    m += " MPa (pressure coefficient x g x mid-depth ";
-    m += fmt_num(z, 4);
-    m += r.pore_pressure_Pa->lo >= sh ? " m) reaches" : " m) may reach";
+    m += ' ';
+    m += unit;
+    m += " (pressure coefficient x g x mid-depth ";
+    m += u.length_text(z, 5);
+    m += r.pore_pressure_Pa->lo >= sh ? ") reaches" : ") may reach";
     m += " sigma_hmin = ";
-    m += fmt_num(sh / 1e6, 3);
-    m += " MPa: a closure stress at or below the pore pressure cannot hold a fracture closed; check "
+    m += u.stress_text(sh, digits);
+    m += ": a closure stress at or below the pore pressure cannot hold a fracture closed; check "
          "min_horizontal_stress and the pressure coefficient";
     r.warnings.push_back(m);
   }
@@ -144,7 +150,7 @@ void pore_pressure_part(const wells::Well& w, Result& r) {
 
 Result design_well(const surrogate::Surrogate& s, const wells::Well& w, const Options& o) {
   std::string basis;
-  const double sigma = closure_stress(w, basis);
+  const double sigma = closure_stress(w, o.units, basis);
   const Conditions c{w.mesh, w.concentration_kg_m2.value_or(default_concentration_kg_m2), w.modulus_Pa,
                      sigma};
   Result r = design(s, c, o);
@@ -152,12 +158,12 @@ Result design_well(const surrogate::Surrogate& s, const wells::Well& w, const Op
   r.flowing_pressure_Pa = w.flowing_pressure_Pa;
   r.stress_basis = basis;
   for (const auto& e : w.unit_echoes) r.notes.push_back("input converted: " + e);
-  pore_pressure_part(w, r);
+  pore_pressure_part(w, o.units, r);
   r.conventional = w.conventional();
   if (!w.concentration_kg_m2) {
     r.default_concentration = true;
-    r.warnings.push_back("no proppant concentration given: using " + fmt_num(default_concentration_kg_m2) +
-                         " kg/m^2 (the paper's base case)");
+    r.warnings.push_back("no proppant concentration given: using " +
+                         o.units.conc_text(default_concentration_kg_m2) + " (the paper's base case)");
   }
   if (w.lambda_reported) {
     const double rel = std::abs(*w.lambda_reported - r.lambda) / r.lambda;
@@ -169,7 +175,7 @@ Result design_well(const surrogate::Surrogate& s, const wells::Well& w, const Op
   }
   if (!r.conventional) pumped_part(s, w, c, o, r);
   schedule_part(w, r);
-  if (!r.conventional) cycles_part(s, w, c, r);
+  if (!r.conventional) cycles_part(s, w, c, o, r);
   std::string why_not;
   r.production = estimate_production(s, w, r, o, o.drainage, why_not);
   if (!r.production) r.notes.push_back(why_not);

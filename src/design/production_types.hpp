@@ -41,6 +41,13 @@ struct ProductionEstimate {
   ConventionalPack conventional;
   ProductionPoint conventional_point;
   double ratio = 0.0;  ///< J_channel(reference τ) / J_conventional
+
+  /// The channel point at the reference τ (the one the ratio uses); nullptr if there is none.
+  const ProductionPoint* reference() const {
+    for (const auto& p : channel)
+      if (p.tau == reference_tau) return &p;
+    return channel.empty() ? nullptr : &channel.front();
+  }
 };
 
 }  // namespace chanfrac::design

@@ -30,7 +30,7 @@ ProductionPoint point(const std::string& label, double tau, double K, double k, 
 
 /// x_f given, or from the proppant volume (header); empty basis when neither is possible.
 std::optional<double> half_length(const surrogate::Surrogate& s, const wells::Well& w, double tau,
-                                  std::string& basis) {
+                                  const OutUnits& u, std::string& basis) {
   if (w.half_length_m) {
     basis = "given";
     return w.half_length_m;
@@ -38,9 +38,9 @@ std::optional<double> half_length(const surrogate::Surrogate& s, const wells::We
   if (!w.proppant_volume_m3 || !w.pay_zone_m) return std::nullopt;
   const double w0 = w.initial_aperture_m.value_or(s.table().provenance.initial_pillar_height_m);
   const double a = tau / (1.0 + tau);
-  basis = "estimated: x_f = V / (2 h w0 a) with V = " + fmt_num(*w.proppant_volume_m3) +
-          " m3 of proppant as pillar volume, fracture height h = pay zone " + fmt_num(*w.pay_zone_m) +
-          " m, w0 = " + fmt_num(w0 * 1e3) + " mm (" +
+  basis = "estimated: x_f = V / (2 h w0 a) with V = " + u.volume_text(*w.proppant_volume_m3) +
+          " of proppant as pillar volume, fracture height h = pay zone " + u.length_text(*w.pay_zone_m, 3) +
+          ", w0 = " + u.small_text(w0) + " (" +
           (w.initial_aperture_m ? "the well's initial aperture" : "the table's pillar height h0") +
           "), a = tau/(1+tau) = " + fmt_num(a) + " at tau " + fmt_num(tau);
   return half_length_from_proppant(*w.proppant_volume_m3, *w.pay_zone_m, w0, a);
@@ -121,7 +121,7 @@ std::optional<ProductionEstimate> estimate_production(const surrogate::Surrogate
   e.permeability_m2 = *w.permeability_m2;
   e.drainage = d;
   e.reference_tau = r.at_pumped ? r.at_pumped->tau : r.tau_recommended;
-  const auto xf = half_length(s, w, e.reference_tau, e.half_length_basis);
+  const auto xf = half_length(s, w, e.reference_tau, o.units, e.half_length_basis);
   if (!xf) {
     why_not =
         "no production estimate: the well gives neither half_length_m nor proppant_volume_m3 and pay_zone_m";

@@ -27,26 +27,34 @@ const surrogate::Surrogate& table() {
 }
 
 /// Two wells in field columns (round field values), and the same wells in SI columns: each value
-/// converted to the SI column's unit and written with 17 digits (round trip exact).
+/// converted to the SI column's unit with the test's own factor (below, from the units' definitions, not
+/// from the code under test) and written with 17 digits (round trip exact). A wrong factor in the reader
+/// therefore changes the field well alone, and the designs part.
 struct Files {
   std::string si, field;
 };
 Files files() {
   const char* fixed =
       "id,type,mesh,permeability_mD,pressure_coefficient_lo_g_cm3,t_p_min,t_f_min,proppant_volume_m3";
+  // Exact definitions: 1 lb = 0.45359237 kg, 1 ft = 0.3048 m, 1 in = 0.0254 m, g_n = 9.80665 m/s²,
+  // 1 bbl = 42 US gal = 42 × 231 in³; psi = lbf/in².
+  const double psi_MPa = 0.45359237 * 9.80665 / (0.0254 * 0.0254) * 1e-6;
+  const double lb_ft2_kg_m2 = 0.45359237 / (0.3048 * 0.3048);
+  const double bbl_m3 = 42.0 * 231.0 * 0.0254 * 0.0254 * 0.0254;
   struct Q {
     const char* column;
-    double a, b;  ///< the two wells' values in the field column's unit
+    double a, b;         ///< the two wells' values in the field column's unit
+    double field_to_si;  ///< the field unit in the SI column's unit
   };
-  const Q qs[] = {{"min_horizontal_stress_MPa", 7540.0, 6020.0},
-                  {"modulus_GPa", 4.93, 4.38},
-                  {"concentration_kg_m2", 1.6, 1.45},
-                  {"depth_top_m", 11852.0, 9678.0},
-                  {"depth_bottom_m", 12509.0, 9846.0},
-                  {"pay_zone_m", 78.4, 101.7},
-                  {"pump_rate_m3_min", 34.6, 39.0},
-                  {"initial_aperture_mm", 0.236, 0.197},
-                  {"bottomhole_flowing_pressure_MPa", 1160.0, 1813.0}};
+  const Q qs[] = {{"min_horizontal_stress_MPa", 7540.0, 6020.0, psi_MPa},
+                  {"modulus_GPa", 4.93, 4.38, psi_MPa * 1e3},
+                  {"concentration_kg_m2", 1.6, 1.45, lb_ft2_kg_m2},
+                  {"depth_top_m", 11852.0, 9678.0, 0.3048},
+                  {"depth_bottom_m", 12509.0, 9846.0, 0.3048},
+                  {"pay_zone_m", 78.4, 101.7, 0.3048},
+                  {"pump_rate_m3_min", 34.6, 39.0, bbl_m3},
+                  {"initial_aperture_mm", 0.236, 0.197, 25.4},
+                  {"bottomhole_flowing_pressure_MPa", 1160.0, 1813.0, psi_MPa}};
   Files f{fixed, fixed};
   std::string a_si = "A,channel,30/50,5.3,1.20,2.04,1.82,52.7", b_si = "B,channel,30/50,15,1.10,2,1.8,36.6";
   std::string a_f = a_si, b_f = b_si;
@@ -58,8 +66,9 @@ Files files() {
     f.field += fmt::format(",{}", u->field_column);
     a_f += fmt::format(",{:g}", q.a);
     b_f += fmt::format(",{:g}", q.b);
-    a_si += fmt::format(",{:.17g}", q.a * u->field_to_si);
-    b_si += fmt::format(",{:.17g}", q.b * u->field_to_si);
+    CHECK(u->field_to_si == doctest::Approx(q.field_to_si).epsilon(1e-13));  // the reader's own factor
+    a_si += fmt::format(",{:.17g}", q.a * q.field_to_si);
+    b_si += fmt::format(",{:.17g}", q.b * q.field_to_si);
   }
   f.si += "\n" + a_si + "\n" + b_si + "\n";
   f.field += "\n" + a_f + "\n" + b_f + "\n";
