@@ -142,6 +142,19 @@ struct Context {
   }
 };
 
+/// The two steps a tornado moves a factor by around `base` on its table axis: "±10 %" (clamped to the
+/// axis' range) and "± one table step" (the nodes either side of the node nearest `base`; at an axis
+/// edge that side stays at the node), each with its note.
+struct FactorStep {
+  std::string label;
+  double lo, hi;
+  std::string note;
+};
+std::vector<FactorStep> factor_steps(const std::vector<double>& axis, double base);
+
+/// Tornado order: largest |value| of a row on top (rows are drawn top to bottom in order).
+void sort_by_effect(std::vector<BarRow>& rows);
+
 /// Runs a figure builder (a reason ⇒ skipped), writes its CSV and images; a table hole (OutOfTable)
 /// skips the figure with the surrogate's message.
 void build(Context& cx, const std::string& id, const std::string& title,
@@ -167,15 +180,18 @@ void figure_16(Context& cx);                                         ///< K(τ) 
 void figure_23(Context& cx);                                         ///< K(τ) for several λ
 void design_wells(Context& cx, std::span<const wells::Well> wells);  ///< Summary::wells (design_well)
 void figure_wells(Context& cx);                                      ///< per-well K(τ) from Summary::wells
-void figure_api_steps(Context& cx);                                  ///< K at the API 2,000-psi steps
-void paper_comparison(Context& cx);                                  ///< Summary::paper
+void figure_wells_tornado(Context& cx);  ///< Summary::well_tornado: τ, mesh, c around each well's τ_rec
+void figure_api_steps(Context& cx);      ///< K at the API 2,000-psi steps
+void paper_comparison(Context& cx);      ///< Summary::paper
 void sensitivity_tornado(Context& cx);
 void sensitivity_sobol(Context& cx);
 void write_html(const std::filesystem::path& file, const surrogate::Surrogate& s, const Summary& sum,
                 const Options& o);
 
 // Sections of the page (html.cpp puts them in order).
-std::string wells_summary_html(const Summary& sum, const Options& o);  ///< wells_summary.cpp
-std::string paper_html(const Summary& sum);                            ///< paper_diff.cpp
+std::string wells_summary_html(const Summary& sum, const Options& o);          ///< wells_summary.cpp
+std::string paper_html(const Summary& sum);                                    ///< paper_diff.cpp
+std::string well_tornado_html(const Summary& sum, const design::OutUnits& u);  ///< tornado_wells.cpp
+std::string pump_schedule_html(const Summary& sum);                            ///< wells_summary.cpp
 
 }  // namespace chanfrac::report::detail

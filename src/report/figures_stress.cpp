@@ -173,86 +173,74 @@ void figures_vs_stress(Context& cx) {
 // ---------------------------------------------------------------------------------------------------
 // Figs. 17–20: aperture and conductivity vs λ = E/σ, by rock modulus (σ varies) and by stress (E varies).
 
-void figures_lambda(Context& cx) {
+namespace {
+
+/// One λ figure: curves of fixed E over the table's stresses (Figs. 17, 18; by_modulus) or of fixed σ over
+/// its moduli (Figs. 19, 20), of the aperture or K.
+void lambda_figure(Context& cx, Quantity q, bool by_modulus) {
   const auto& ax = cx.ax;
   const BaseCase& b = cx.summary.base;
-  const std::string cond = fmt::format("{}, {}, {} (table value nearest the paper's 0.75).", mesh_text(b),
-                                       conc_text(cx.u, b.concentration_kg_m2), tau_text(b.tau));
-  for (const Quantity q : {Quantity::aperture, Quantity::conductivity}) {
-    const bool ap = q == Quantity::aperture;
-    const std::string id =
-        ap ? "fig17_aperture_vs_lambda_by_modulus" : "fig18_conductivity_vs_lambda_by_modulus";
-    const std::string title = fmt::format("Fig. {}: {} vs λ = E/σ by rock modulus", ap ? 17 : 18,
-                                          ap ? "channel aperture" : "fracture conductivity");
-    build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
-      if (ax.modulus_Pa.size() < 2) return needs("rock modulus", ax.modulus_Pa.size());
-      if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      Panel p;
-      p.title = fmt::format("{} vs λ by E", short_name(q));
-      p.x_label = "λ = E/σ [-]";
-      p.y_label = axis_label(q, cx.u);
-      bool bars = false;
-      for (const auto ie : spread(ax.modulus_Pa.size(), max_series)) {
-        Series ser;
-        ser.title = mod_text(cx.u, ax.modulus_Pa[ie]);
-        for (std::size_t k = ax.stress_Pa.size(); k-- > 0;) {  // increasing λ
-          At a = base_at(b);
-          a.E = ax.modulus_Pa[ie];
-          a.sigma = ax.stress_Pa[k];
-          bars = add_quantity(cx, f, ser, p.title, a, a.E / a.sigma, q) || bars;
-        }
-        p.series.push_back(std::move(ser));
+  const bool ap = q == Quantity::aperture;
+  const int number = (by_modulus ? 17 : 19) + (ap ? 0 : 1);
+  const char* what = ap ? "aperture" : "conductivity";
+  const std::string id =
+      fmt::format("fig{}_{}_vs_lambda_by_{}", number, what, by_modulus ? "modulus" : "stress");
+  const std::string title =
+      fmt::format("Fig. {}: {} vs λ = E/σ by {}", number, ap ? "channel aperture" : "fracture conductivity",
+                  by_modulus ? "rock modulus" : "closure stress");
+  build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
+    if (ax.modulus_Pa.size() < 2) return needs("rock modulus", ax.modulus_Pa.size());
+    if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
+    Panel p;
+    p.title = fmt::format("{} vs λ by {}", short_name(q), by_modulus ? "E" : "σ");
+    p.x_label = "λ = E/σ [-]";
+    p.y_label = axis_label(q, cx.u);
+    bool bars = false;
+    const auto& curves = by_modulus ? ax.modulus_Pa : ax.stress_Pa;
+    for (const auto ic : spread(curves.size(), by_modulus ? max_series : 5)) {
+      Series ser;
+      ser.title = by_modulus ? mod_text(cx.u, curves[ic]) : stress_text(cx.u, curves[ic]);
+      // By E: σ from the largest down (increasing λ); by σ: E upwards.
+      const auto& along = by_modulus ? ax.stress_Pa : ax.modulus_Pa;
+      for (std::size_t k = 0; k < along.size(); ++k) {
+        At a = base_at(b);
+        a.E = by_modulus ? curves[ic] : along[k];
+        a.sigma = by_modulus ? along[along.size() - 1 - k] : curves[ic];
+        bars = add_quantity(cx, f, ser, p.title, a, a.E / a.sigma, q) || bars;
       }
-      const std::string log = ap ? "" : log_K_axis(p);
-      f.plot.panels.push_back(std::move(p));
-      f.plot.columns = 1;
-      f.caption = fmt::format(
-          "Read: whether curves of different E collapse onto one λ curve (then λ alone predicts the "
-          "channel). Each curve keeps E fixed and runs over the table's closure stresses "
-          "({}–{} {}), so λ = E/σ rises as σ falls (the paper quotes σ = 41.4 MPa for this figure, which "
-          "cannot vary λ at fixed E). {} {} in {}.{}{}{}",
-          g(cx.u.stress(ax.stress_Pa.front())), g(cx.u.stress(ax.stress_Pa.back())), stress_unit(cx.u), cond,
-          ap ? "Aperture" : "K", ap ? small_unit(cx.u) : K_unit(cx.u), log, bars ? seed_bars_text : "",
-          notes_text(cx, {Axis::mesh, Axis::concentration, Axis::tau}));
-      return std::nullopt;
-    });
-  }
-  for (const Quantity q : {Quantity::aperture, Quantity::conductivity}) {
-    const bool ap = q == Quantity::aperture;
-    const std::string id =
-        ap ? "fig19_aperture_vs_lambda_by_stress" : "fig20_conductivity_vs_lambda_by_stress";
-    const std::string title = fmt::format("Fig. {}: {} vs λ = E/σ by closure stress", ap ? 19 : 20,
-                                          ap ? "channel aperture" : "fracture conductivity");
-    build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
-      if (ax.modulus_Pa.size() < 2) return needs("rock modulus", ax.modulus_Pa.size());
-      if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      Panel p;
-      p.title = fmt::format("{} vs λ by σ", short_name(q));
-      p.x_label = "λ = E/σ [-]";
-      p.y_label = axis_label(q, cx.u);
-      bool bars = false;
-      for (const auto is : spread(ax.stress_Pa.size(), 5)) {
-        Series ser;
-        ser.title = stress_text(cx.u, ax.stress_Pa[is]);
-        for (const double E : ax.modulus_Pa) {
-          At a = base_at(b);
-          a.E = E;
-          a.sigma = ax.stress_Pa[is];
-          bars = add_quantity(cx, f, ser, p.title, a, a.E / a.sigma, q) || bars;
-        }
-        p.series.push_back(std::move(ser));
-      }
-      const std::string log = ap ? "" : log_K_axis(p);
-      f.plot.panels.push_back(std::move(p));
-      f.plot.columns = 1;
-      f.caption = fmt::format(
-          "Read: how much a stiffer rock (larger E at the same σ) helps the channel. Each curve "
-          "keeps σ fixed and runs over the table's rock moduli ({}–{} {}). {} {} in {}.{}{}{}",
-          g(cx.u.modulus(ax.modulus_Pa.front())), g(cx.u.modulus(ax.modulus_Pa.back())),
-          cx.u.field ? "Mpsi" : "GPa", cond, ap ? "Aperture" : "K", ap ? small_unit(cx.u) : K_unit(cx.u), log,
-          bars ? seed_bars_text : "", notes_text(cx, {Axis::mesh, Axis::concentration, Axis::tau}));
-      return std::nullopt;
-    });
+      p.series.push_back(std::move(ser));
+    }
+    const std::string log = ap ? "" : log_K_axis(p);
+    f.plot.panels.push_back(std::move(p));
+    f.plot.columns = 1;
+    const std::string read =
+        by_modulus
+            ? fmt::format(
+                  "Read: whether curves of different E collapse onto one λ curve (then λ alone "
+                  "predicts the channel). Each curve keeps E fixed and runs over the table's closure "
+                  "stresses ({}–{} {}), so λ = E/σ rises as σ falls (the paper quotes σ = 41.4 MPa "
+                  "for this figure, which cannot vary λ at fixed E).",
+                  g(cx.u.stress(ax.stress_Pa.front())), g(cx.u.stress(ax.stress_Pa.back())),
+                  stress_unit(cx.u))
+            : fmt::format(
+                  "Read: how much a stiffer rock (larger E at the same σ) helps the channel. Each curve "
+                  "keeps σ fixed and runs over the table's rock moduli ({}–{} {}).",
+                  g(cx.u.modulus(ax.modulus_Pa.front())), g(cx.u.modulus(ax.modulus_Pa.back())),
+                  cx.u.field ? "Mpsi" : "GPa");
+    f.caption =
+        fmt::format("{} {}, {}, {} (table value nearest the paper's 0.75). {} in {}.{}{}{}", read,
+                    mesh_text(b), conc_text(cx.u, b.concentration_kg_m2), tau_text(b.tau),
+                    ap ? "Aperture" : "K", ap ? small_unit(cx.u) : K_unit(cx.u), log,
+                    bars ? seed_bars_text : "", notes_text(cx, {Axis::mesh, Axis::concentration, Axis::tau}));
+    return std::nullopt;
+  });
+}
+
+}  // namespace
+
+void figures_lambda(Context& cx) {
+  for (const bool by_modulus : {true, false}) {
+    for (const Quantity q : {Quantity::aperture, Quantity::conductivity}) lambda_figure(cx, q, by_modulus);
   }
 }
 

@@ -143,6 +143,7 @@ std::string sobol_html(const Summary& sum, const design::OutUnits& u) {
 std::string toc_html(const Summary& sum) {
   std::string h =
       "<nav><h2>Contents</h2><ol>\n<li><a href=\"#summary\">Design summary per well</a></li>\n"
+      "<li><a href=\"#schedule\">Pump schedule per well</a></li>\n"
       "<li><a href=\"#paper\">Where this model differs from the paper</a></li>\n";
   if (!sum.notes.empty()) h += "<li><a href=\"#notes\">Notes</a></li>\n";
   h += "<li><a href=\"#figures\">Figures</a><ol>\n";
@@ -183,6 +184,9 @@ small{color:#555}figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-siz
       units_text(o.units));
   h += "<h2 id=\"summary\">Design summary per well</h2>\n<div class=\"wide\">" + wells_summary_html(sum, o) +
        "</div>\n";
+  h += "<h3 id=\"schedule\">Pump schedule per well (stage rows: each cycle's proppant and clean "
+       "pulse)</h3>\n" +
+       pump_schedule_html(sum);
   h += toc_html(sum);
   h += "<h2 id=\"paper\">Where this model differs from the paper</h2>\n" + paper_html(sum);
   h += figures_html(sum);

@@ -95,12 +95,15 @@ Summary write_report(const Surrogate& s, std::span<const wells::Well> wells, con
   design::Options dopt;
   dopt.band_fraction = options.band_fraction;
   dopt.allow_extrapolation = options.clamp;
+  dopt.units = options.units;  // the prose of the designs (stress basis, warnings) in the page's units
+  summary.table_has_conventional = s.has_conventional();
   Context cx{s, ax, options, options.units, dir, summary, dopt, notes};
   // The answer first (the page's order): the wells' designs, the comparison with the paper, then the
   // figures.
   design_wells(cx, wells);
   paper_comparison(cx);
   figure_wells(cx);
+  figure_wells_tornado(cx);
   figure_api_steps(cx);
   figures_vs_stress(cx);
   figure_16(cx);

@@ -4,8 +4,9 @@
 // (design::design_well: τ* and band with bootstrap intervals, τ_rec and its reason, K*, effective closure
 // stress, F_CD, folds of increase, channel/conventional ratio, caveats) — then a table of contents, "where
 // this model differs from the paper" (computed from the table at the paper's conditions), the per-well
-// K(τ) panels, conductivity at the API 2,000-psi closure steps, the paper's parametric figures
-// (Figs. 10–20, 23), a tornado chart sorted by effect and Sobol indices, and the table's provenance last.
+// K(τ) panels, a per-well tornado of the factors the engineer controls (τ, mesh, c) sorted by effect,
+// conductivity at the API 2,000-psi closure steps, the paper's parametric figures (Figs. 10–20, 23), a
+// tornado chart around the base point sorted by effect and Sobol indices, and the table's provenance last.
 // Written to a directory the caller gives as
 //   index.html                      one page referencing every figure, with captions and skip reasons
 //   <figure>.png / .svg              drawn by gnuplot (report/plot.hpp)
@@ -98,6 +99,28 @@ struct TornadoRow {
 /// |K*(end) − K*(base)| of its two ends.
 double tornado_effect(const TornadoRow& r);
 
+/// One row of a well's tornado: a factor the engineer controls (τ, mesh, c) moved down and up around the
+/// well's design, the others held; K read at the design's τ_rec (the τ row moves τ itself).
+struct WellTornadoRow {
+  std::string factor;               ///< "τ", "mesh", "c"
+  std::string step;                 ///< "±10 %", "± one table step", "± one table mesh"
+  double low_value, high_value;     ///< the factor's values (SI; mesh: the sieve d_ave [m])
+  std::string low_text, high_text;  ///< the same in display units (mesh: its label)
+  double K_low_m3, K_high_m3;       ///< K at the low and high end (design::evaluate_at)
+  double K_base_m3;                 ///< K of the well's design at τ_rec
+  std::string note;                 ///< clamping to the table's range, an end that stays at the base
+};
+
+/// A well's tornado, rows sorted by well_tornado_effect, largest first.
+struct WellTornado {
+  std::string well;
+  double tau_recommended;
+  std::vector<WellTornadoRow> rows;
+};
+
+/// The row's effect, its sort key: the larger |K(end) − K(base)| of its two ends.
+double well_tornado_effect(const WellTornadoRow& r);
+
 /// Sobol analysis of one output over the table's domain.
 struct SobolReport {
   std::string output;               ///< "K*" or "K at τ = ..."
@@ -133,8 +156,10 @@ struct Summary {
   std::vector<FigureRecord> figures;
   std::vector<SkippedFigure> skipped;
   std::vector<TornadoRow> tornado;
+  std::vector<WellTornado> well_tornado;  ///< per designed well (file order): τ, mesh, c at τ_rec
   std::vector<SobolReport> sobol;
-  std::vector<std::string> notes;  ///< e.g. wells outside the table
+  std::vector<std::string> notes;       ///< e.g. wells outside the table
+  bool table_has_conventional = false;  ///< the table holds the conventional reference (/conventional)
 };
 
 /// Write the whole report into `dir` (created if missing; existing files of the same names are

@@ -51,13 +51,23 @@ double bar_effect(const BarRow& r) {
   return e;
 }
 
-/// Tornado order: largest effect on top (rows are drawn top to bottom in order).
+}  // namespace
+
 void sort_by_effect(std::vector<BarRow>& rows) {
   std::stable_sort(rows.begin(), rows.end(),
                    [](const BarRow& x, const BarRow& y) { return bar_effect(x) > bar_effect(y); });
 }
 
-}  // namespace
+std::vector<FactorStep> factor_steps(const std::vector<double>& axis, double base) {
+  const double lo_edge = axis.front(), hi_edge = axis.back();
+  const std::size_t ib = nearest(axis, base).index;
+  FactorStep pct{"±10 %", std::max(0.9 * base, lo_edge), std::min(1.1 * base, hi_edge), ""};
+  if (pct.lo > 0.9 * base || pct.hi < 1.1 * base) pct.note = "clamped to the table's range";
+  FactorStep node{"± one table step", axis[ib == 0 ? 0 : ib - 1], axis[std::min(ib + 1, axis.size() - 1)],
+                  ""};
+  if (ib == 0 || ib + 1 == axis.size()) node.note = "base at the table edge: one side stays at the base";
+  return {pct, node};
+}
 
 void sensitivity_tornado(Context& cx) {
   const BaseCase& b = cx.summary.base;
@@ -84,26 +94,7 @@ void sensitivity_tornado(Context& cx) {
         skipped += fmt::format(" {} not varied (one table value).", fac.name);
         continue;
       }
-      const double lo_edge = fac.axis.front(), hi_edge = fac.axis.back();
-      const std::size_t ib = nearest(fac.axis, fac.base).index;
-      struct Step {
-        std::string label;
-        double lo, hi;
-        std::string note;
-      };
-      std::vector<Step> steps;
-      {
-        Step s{"±10 %", std::max(0.9 * fac.base, lo_edge), std::min(1.1 * fac.base, hi_edge), ""};
-        if (s.lo > 0.9 * fac.base || s.hi < 1.1 * fac.base) s.note = "clamped to the table's range";
-        steps.push_back(s);
-      }
-      {
-        Step s{"± one table step", fac.axis[ib == 0 ? 0 : ib - 1],
-               fac.axis[std::min(ib + 1, fac.axis.size() - 1)], ""};
-        if (ib == 0 || ib + 1 == fac.axis.size())
-          s.note = "base at the table edge: one side stays at the base";
-        steps.push_back(s);
-      }
+      const std::vector<FactorStep> steps = factor_steps(fac.axis, fac.base);
       for (const auto& st : steps) {
         At lo = base, hi = base;
         fac.set(lo, st.lo);

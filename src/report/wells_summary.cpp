@@ -38,20 +38,13 @@ void design_wells(Context& cx, std::span<const wells::Well> wells) {
 
 namespace {
 
-/// The production point of the channel design at the reference τ (the one the ratio uses).
-const design::ProductionPoint* reference_point(const design::ProductionEstimate& e) {
-  for (const auto& p : e.channel) {
-    if (p.tau == e.reference_tau) return &p;
-  }
-  return e.channel.empty() ? nullptr : &e.channel.front();
-}
-
 /// Short caveat flags of a design (the design's own flags; exit-4 style for a clamped read).
-std::vector<std::string> flags(const design::Result& r) {
+std::vector<std::string> flags(const design::Result& r, const design::OutUnits& u) {
   std::vector<std::string> f;
   if (r.extrapolated) f.push_back("CLAMPED at the table's edge (caveat: exit 4)");
   if (r.band_lo_at_table_edge || r.band_hi_at_table_edge) f.push_back("band clipped at the table's τ edge");
-  if (r.default_concentration) f.push_back("default c = 8 kg/m²");
+  if (r.default_concentration)
+    f.push_back("default " + conc_text(u, design::default_concentration_kg_m2) + " (the paper's)");
   if (r.lambda < design::lambda_screen) f.push_back("λ below the 275 screen");
   if (r.pumped_in_band && !*r.pumped_in_band) f.push_back("pumped τ OUTSIDE the band");
   if (r.uncertainty && !r.uncertainty->spread_available) f.push_back("no seed spread: no intervals");
@@ -66,6 +59,20 @@ std::string interval_cell(double v, const design::Interval* i, int fallback = 3)
   const std::string s = esc(design::with_interval(v, i, fallback));
   const auto at = s.find(" [");
   return at == std::string::npos ? s : s.substr(0, at) + "<br><small>" + s.substr(at + 1) + "</small>";
+}
+
+/// "Largest control: …" of the well's tornado (tornado_wells.cpp), empty without one.
+std::string largest_control(const Summary& sum, const std::string& id) {
+  for (const auto& t : sum.well_tornado) {
+    if (t.well != id || t.rows.empty()) continue;
+    const WellTornadoRow& r = t.rows.front();
+    return fmt::format(
+        " Largest control at τ_rec: <b>{} {}</b> ({} → {}: K {:+.1f} % / {:+.1f} %; "
+        "<a href=\"#wells_tornado\">tornado</a>).",
+        esc(r.factor), esc(r.step), esc(r.low_text), esc(r.high_text),
+        100.0 * (r.K_low_m3 / r.K_base_m3 - 1.0), 100.0 * (r.K_high_m3 / r.K_base_m3 - 1.0));
+  }
+  return {};
 }
 
 std::string well_row_html(const WellRow& w, const design::OutUnits& u) {
@@ -104,7 +111,7 @@ std::string well_row_html(const WellRow& w, const design::OutUnits& u) {
   }
   if (r.production) {
     const design::ProductionEstimate& e = *r.production;
-    const design::ProductionPoint* ch = reference_point(e);
+    const design::ProductionPoint* ch = e.reference();
     h += fmt::format("<td>{}<br>{}</td><td>{}<br>{}</td>", ch ? fmt::format("{:.3g}", ch->fcd) : "–",
                      fmt::format("{:.3g}", e.conventional_point.fcd),
                      ch ? fmt::format("{:.3g}", ch->folds) : "–",
@@ -115,7 +122,7 @@ std::string well_row_html(const WellRow& w, const design::OutUnits& u) {
     h += "<td colspan=\"3\">no production estimate (see notes)</td>";
   }
   std::string fl;
-  for (const auto& f : flags(r)) fl += (fl.empty() ? "" : "<br>") + esc(f);
+  for (const auto& f : flags(r, u)) fl += (fl.empty() ? "" : "<br>") + esc(f);
   h += "<td class=\"flags\">" + (fl.empty() ? std::string("–") : fl) + "</td></tr>\n";
   return h;
 }
@@ -150,22 +157,63 @@ std::string wells_summary_html(const Summary& sum, const Options& o) {
                        100.0 * first->uncertainty->coverage, first->uncertainty->replicates,
                        esc(design::uncertainty_method_text));
     }
+    h += sum.table_has_conventional
+             ? " <b>Conventional reference</b>: the table's (a uniform layer of the same proppant mass "
+               "from the campaign; conventional_source: table)."
+             : " <b>Conventional reference</b>: none in this table, so every well's conventional pack is the "
+               "analytical fallback (a uniform layer with the table's pillar porosity; conventional_source: "
+               "analytical fallback).";
     h +=
         " t_p / t_f: τ_rec split over the well's pumped period t_p + t_f. Production: Cinco-Ley F_CD = "
         "K/(k x_f), folds of increase at pseudo-steady state (DESIGN §10); the field's Shengli channel wells "
         "produced 2.6–2.9× the conventional wells' oil (the paper's Fig. 24, quoted).</p>\n";
   }
-  h += "<details open><summary>Why τ_rec, and each well's caveats</summary><ul class=\"reasons\">\n";
+  h += "<details open><summary>Why τ_rec, the control that matters most, and each well's caveats</summary>"
+       "<ul class=\"reasons\">\n";
   for (const auto& w : sum.wells) {
     if (!w.result) continue;
     const design::Result& r = *w.result;
     h += fmt::format("<li><b>{}</b>: τ_rec {:.3g} — {}. Table read at {}.", esc(w.id), r.tau_recommended,
                      esc(r.recommendation_reason), esc(r.stress_basis));
+    h += largest_control(sum, w.id);
+    if (r.production) {
+      h += fmt::format(" Conventional pack: {}.",
+                       r.production->conventional.from_table
+                           ? "the table's conventional reference (conventional_source: table)"
+                           : "analytical fallback (" + esc(r.production->conventional.note) + ")");
+    }
     for (const auto& m : r.warnings) h += " <span class=\"warn\">Warning: " + esc(m) + "</span>";
     h += "</li>\n";
   }
   h += "</ul></details>\n";
   return h;
+}
+
+std::string pump_schedule_html(const Summary& sum) {
+  std::string rows;
+  for (const auto& w : sum.wells) {
+    if (!w.result || w.result->cycles.empty()) continue;
+    std::string last;
+    for (const design::PumpStage& s : design::pump_stages(w.result->cycles)) {
+      const bool first = s.cycle != last;
+      rows += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2f}</td><td>{:.2f}</td><td>{:.1f}</td>"
+          "<td>{:.0f}</td><td>{:.0f}</td></tr>\n",
+          first && last.empty() ? esc(w.id) : "", first ? esc(s.cycle) : "",
+          first ? fmt::format("{:.3f}", s.tau) : "", esc(s.pulse), s.duration_s / units::minute, s.volume_m3,
+          s.volume_m3 / units::barrel, s.proppant_kg, s.proppant_kg / units::pound);
+      last = s.cycle;
+    }
+    rows += fmt::format("<tr><td colspan=\"9\" class=\"assume\"><small>{}: {}</small></td></tr>\n", esc(w.id),
+                        esc(w.result->cycle_assumptions));
+  }
+  if (rows.empty()) {
+    return "<p>No pump schedule: no well gives its pulse times and a pump rate (<code>t_p_min</code>, "
+           "<code>t_f_min</code>, <code>pump_rate_m3_min</code> or its range).</p>\n";
+  }
+  return "<table class=\"stages\"><tr><th>well</th><th>cycle</th><th>τ</th><th>pulse</th><th>min</th>"
+         "<th>volume [m³]</th><th>volume [bbl]</th><th>proppant [kg]</th><th>proppant [lb]</th></tr>\n" +
+         rows + "</table>\n";
 }
 
 }  // namespace chanfrac::report::detail

@@ -26,6 +26,7 @@ using namespace chanfrac;
 using report_checks::exact_query;
 using report_checks::fresh_dir;
 using report_checks::peaked_response;
+using report_checks::quick_options;
 using report_checks::read_csv;
 using report_checks::report_axes;
 using report_checks::slurp;
@@ -89,21 +90,11 @@ void check_images(const fs::path& dir, const std::string& id) {
 TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
   const surrogate::Surrogate s(testing::make_synthetic_table(report_axes(), peaked_response));
   const auto& ax = s.table().axes;
-  std::vector<wells::Well> wells(2);
-  wells[0].id = "W-in";
-  wells[0].fracturing_type = "channel";
-  wells[0].min_horizontal_stress_Pa = 45e6;
-  wells[0].modulus_Pa = 34e9;
-  wells[0].mesh = "30/50";
-  wells[0].t_p_s = 120.0;
-  wells[0].t_f_s = 108.0;
-  wells[1] = wells[0];
+  std::vector<wells::Well> wells(2, report_checks::channel_well("W-in", std::nullopt));
   wells[1].id = "W-out";
   wells[1].min_horizontal_stress_Pa = 80e6;  // beyond the table's 55 MPa
 
-  report::Options o;
-  o.sobol_samples = 32;
-  o.replicates = 10;
+  report::Options o = quick_options(10, 32);
   const fs::path dir = fresh_dir("full");
   const report::Summary sum = report::write_report(s, wells, dir, o);
 
@@ -120,6 +111,7 @@ TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
                                      "fig20_conductivity_vs_lambda_by_stress",
                                      "fig23_conductivity_vs_tau_by_lambda",
                                      "wells_conductivity_vs_tau",
+                                     "wells_tornado",
                                      "api_conductivity_vs_closure_stress",
                                      "sensitivity_tornado",
                                      "sensitivity_sobol"};
@@ -217,16 +209,8 @@ TEST_CASE("full report on a 3×3×3×6×5 synthetic table with wells") {
 
 TEST_CASE("report figures hold design's K(τ), τ* and band: Fig. 16 and the wells panel at sample points") {
   const surrogate::Surrogate s(testing::make_synthetic_table(report_axes(), peaked_response));
-  std::vector<wells::Well> wells(1);
-  wells[0].id = "W";
-  wells[0].fracturing_type = "channel";
-  wells[0].min_horizontal_stress_Pa = 45e6;
-  wells[0].modulus_Pa = 34e9;
-  wells[0].mesh = "30/50";
-  wells[0].concentration_kg_m2 = 8.0;
-  report::Options o;
-  o.sobol_samples = 8;
-  o.replicates = 0;
+  const std::vector<wells::Well> wells{report_checks::channel_well("W")};
+  report::Options o = quick_options(0);
   const fs::path dir = fresh_dir("design_values");
   report::write_report(s, wells, dir, o);
   // Every K(τ) curve point of Fig. 16 is design::conductivity_m3 there; τ* rows are design::optimum's.
@@ -269,8 +253,7 @@ TEST_CASE("report base case: without 20/40 the nearest mesh is chosen by sieve d
   a.tau = {0.3, 0.8, 1.5};
   a.stress_Pa = {10e6, 40e6};
   const surrogate::Surrogate s(testing::make_synthetic_table(a, testing::plausible_response));
-  report::Options o;
-  o.sobol_samples = 8;
+  report::Options o = quick_options(0);
   const auto sum = report::write_report(s, {}, fresh_dir("nearest_mesh"), o);
   CHECK(sum.base.mesh == "30/50");
   CHECK(sum.base.d_ave_m == doctest::Approx(0.45e-3).epsilon(1e-12));
@@ -285,8 +268,7 @@ TEST_CASE("a table with one mesh and one concentration: figures needing two are 
   a.tau = {0.3, 0.7, 1.2, 2.0};
   a.stress_Pa = {10e6, 30e6, 50e6};
   const surrogate::Surrogate s(testing::make_synthetic_table(a, testing::plausible_response));
-  report::Options o;
-  o.sobol_samples = 16;
+  report::Options o = quick_options(0, 16);
   const fs::path dir = fresh_dir("degenerate");
   const auto sum = report::write_report(s, {}, dir, o);
 

@@ -29,7 +29,9 @@
 namespace fs = std::filesystem;
 using namespace chanfrac;
 using report_checks::exact_query;
+using report_checks::first_ytics;
 using report_checks::fresh_dir;
+using report_checks::quick_options;
 using report_checks::read_csv;
 using report_checks::slurp;
 
@@ -58,24 +60,16 @@ surrogate::Table spread_table() {
 }
 
 std::vector<wells::Well> test_wells() {
-  std::vector<wells::Well> w(3);
-  w[0].id = "W-chan";
-  w[0].fracturing_type = "channel";
-  w[0].min_horizontal_stress_Pa = 45e6;
-  w[0].modulus_Pa = 34e9;
-  w[0].mesh = "30/50";
-  w[0].concentration_kg_m2 = 8.0;
-  w[0].t_p_s = 120.0;
-  w[0].t_f_s = 108.0;
+  std::vector<wells::Well> w{report_checks::channel_well("W-chan")};
   w[0].permeability_m2 = 10.0 * units::millidarcy;
   w[0].half_length_m = 100.0;
-  w[1] = w[0];
+  w.push_back(w[0]);
   w[1].id = "W-conv";
   w[1].fracturing_type = "conventional";
   w[1].min_horizontal_stress_Pa = 30e6;
   w[1].t_p_s.reset();
   w[1].t_f_s.reset();
-  w[2] = w[0];
+  w.push_back(w[0]);
   w[2].id = "W-out";
   w[2].min_horizontal_stress_Pa = 80e6;  // beyond the table's 55 MPa
   return w;
@@ -87,30 +81,12 @@ std::string row_of(const std::string& html, const std::string& id) {
   return html.substr(at, html.find("</tr>", at) - at);
 }
 
-/// The labels of the first `set ytics (...)` of a gnuplot script (a tornado's first panel), in order.
-std::vector<std::string> first_ytics(const std::string& gp) {
-  std::vector<std::string> out;
-  const auto at = gp.find("set ytics (");
-  if (at == std::string::npos) return out;
-  const auto end = gp.find('\n', at);
-  for (auto q = gp.find('\'', at); q != std::string::npos && q < end;) {
-    const auto close = gp.find('\'', q + 1);
-    std::string label = gp.substr(q + 1, close - q - 1);
-    for (std::size_t p; (p = label.find("%%")) != std::string::npos;) label.erase(p, 1);
-    out.push_back(label);
-    q = gp.find('\'', close + 1);
-  }
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("the report opens on every well's design with τ_rec and its interval; tornado sorted; error bars") {
   const surrogate::Surrogate s(spread_table());
   const auto wells = test_wells();
-  report::Options o;
-  o.sobol_samples = 8;
-  o.replicates = 10;
+  report::Options o = quick_options(10);
   const fs::path dir = fresh_dir("design_summary");
   const report::Summary sum = report::write_report(s, wells, dir, o);
   const std::string html = slurp(dir / "index.html");
@@ -241,9 +217,7 @@ TEST_CASE("plot: log axis rule and NaN for values a log axis cannot draw") {
 TEST_CASE("--units field: the page, the axes and the CSV quantities in field units") {
   const surrogate::Surrogate s(spread_table());
   const auto wells = test_wells();
-  report::Options o;
-  o.sobol_samples = 8;
-  o.replicates = 0;
+  report::Options o = quick_options(0);
   o.units = design::OutUnits{true};
   const fs::path dir = fresh_dir("field_units");
   const auto sum = report::write_report(s, std::span(wells).first(1), dir, o);
@@ -265,7 +239,7 @@ TEST_CASE("--units field: the page, the axes and the CSV quantities in field uni
   CHECK(checked == 3 * 5);
   CHECK(slurp(dir / "fig12_porosity_aperture_by_concentration.gp").find("Channel aperture w_f [in]") !=
         std::string::npos);
-  CHECK(sum.figures.size() == 16);
+  CHECK(sum.figures.size() == 17);
 }
 
 TEST_CASE("'where this model differs from the paper': every row computed from the table, and moves with it") {
@@ -325,9 +299,7 @@ TEST_CASE("the report on the shipped default-grid.h5 with the Shengli wells does
   const fs::path src(CHANFRAC_SOURCE_DIR);
   const surrogate::Surrogate s(surrogate::read_table(src / "data/tables/default-grid.h5"));
   const wells::WellFile wf = wells::read_wells(src / "data/wells/shengli-a11.csv");
-  report::Options o;
-  o.sobol_samples = 8;
-  o.replicates = 0;
+  report::Options o = quick_options(0);
   const fs::path dir = fresh_dir("default_grid");
   const report::Summary sum = report::write_report(s, wf.wells, dir, o);
   CHECK(sum.wells.size() == wf.wells.size());
@@ -356,9 +328,7 @@ TEST_CASE("a table with closed nodes (schema 3): open values drawn, closed ones 
   }
   REQUIRE(closed == 27);
   const surrogate::Surrogate s(std::move(t));
-  report::Options o;
-  o.sobol_samples = 8;
-  o.replicates = 0;
+  report::Options o = quick_options(0);
   const fs::path dir = fresh_dir("closed_nodes");
   report::Summary sum;
   REQUIRE_NOTHROW(sum = report::write_report(s, {}, dir, o));
