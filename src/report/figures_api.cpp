@@ -4,6 +4,7 @@
 // table under the figure. K from design::conductivity_m3 (surrogate + model) at the base τ.
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -92,17 +93,16 @@ void figure_api_steps(Context& cx) {
     const std::string log = log_K_axis(ps);
     log_K_axis(pf);
     // The chosen units' panel first.
-    if (cx.u.field) std::swap(ps, pf);
-    f.plot.panels.push_back(std::move(ps));
-    f.plot.panels.push_back(std::move(pf));
+    for (Panel* p : cx.u.field ? std::array{&pf, &ps} : std::array{&ps, &pf})
+      f.plot.panels.push_back(std::move(*p));
     f.caption = fmt::format(
         "Read: the conductivity each mesh keeps at the closure stresses a proppant data sheet lists "
         "(2,000-psi steps, as in API RP 19D / ISO 13503-5 tests), to set beside a vendor's pack "
         "conductivity — this is the channel cell's K (pillars and open channels), not a uniform pack's. "
-        "{}, {}, {} (10 mm pillar); K from the surrogate and Eqs. 5–12 at the steps inside the table's "
+        "{}, {}, {} ({} pillar); K from the surrogate and Eqs. 5–12 at the steps inside the table's "
         "stress range (interpolated between its nodes). 1 µm²·cm = 33.24 mD·ft; 1 psi = 6.895 kPa.{}{}",
-        conc_text(cx.u, b.concentration_kg_m2), mod_text(cx.u, b.modulus_Pa), tau_text(b.tau), log,
-        notes_text(cx, {Axis::concentration, Axis::modulus, Axis::tau}));
+        conc_text(cx.u, b.concentration_kg_m2), mod_text(cx.u, b.modulus_Pa), tau_text(b.tau),
+        cx.u.small_text(10e-3, 2), log, notes_text(cx, {Axis::concentration, Axis::modulus, Axis::tau}));
     return std::nullopt;
   });
 }

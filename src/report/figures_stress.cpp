@@ -56,118 +56,134 @@ std::optional<std::string> vs_stress(Context& cx, FigureData& f, const std::vect
 
 }  // namespace
 
+namespace {
+
+/// One figure of quantities against closure stress: its grouping axis (≥ 2 values needed), curves and
+/// caption parts.
+struct StressFigure {
+  std::string id, title;
+  const char* axis;       ///< the grouping axis, for the skip reason
+  std::size_t axis_size;  ///< its number of table values
+  std::string read;       ///< "Read: …", what to take from the figure
+  std::string curves;     ///< what one curve is and the conditions held
+  std::string units;      ///< the quantities' and stress units
+  const std::vector<Group>* groups;
+  std::vector<Quantity> quantities;
+};
+
+void stress_figure(Context& cx, const StressFigure& sf) {
+  build(cx, sf.id, sf.title, [&](FigureData& f) -> std::optional<std::string> {
+    if (sf.axis_size < 2) return needs(sf.axis, sf.axis_size);
+    if (cx.ax.stress_Pa.size() < 2) return needs("closure stress", cx.ax.stress_Pa.size());
+    f.caption = sf.read + " " + sf.curves + sf.units;
+    return vs_stress(cx, f, *sf.groups, sf.quantities);
+  });
+}
+
+}  // namespace
+
 void figures_vs_stress(Context& cx) {
   const auto& ax = cx.ax;
   const BaseCase& b = cx.summary.base;
   const At base = base_at(b);
+  const design::OutUnits& u = cx.u;
   const std::string fixed_tau =
-      fmt::format("{}, {} (10 mm pillar)", mod_text(cx.u, b.modulus_Pa), tau_text(b.tau));
+      fmt::format("{}, {} ({} pillar)", mod_text(u, b.modulus_Pa), tau_text(b.tau), u.small_text(10e-3, 2));
+  const std::string stress_in = fmt::format("stress in {}.", stress_unit(u));
+  const std::string K_in = fmt::format(" K in {}; ", K_unit(u));
+  const std::string aperture_in = fmt::format(" Aperture in {}; ", small_unit(u));
 
-  // By mesh (Figs. 10, 11).
-  std::vector<Group> by_mesh;
+  std::vector<Group> by_mesh, by_conc, by_tau;
   for (const auto& m : ax.mesh) {
     At a = base;
     a.mesh = m.label;
     a.d_ave_m = m.d_ave_m;
     const double sieve = design::analytic_d_ave_m(cx.s, m.label);
-    by_mesh.push_back({fmt::format("{} (d_ave {} mm)", m.label, g(units::mm_from_m(sieve))), a});
+    by_mesh.push_back({fmt::format("{} (d_ave {})", m.label, u.small_text(sieve)), a});
   }
-  const std::string mesh_cond = fmt::format("{}, {}.", conc_text(cx.u, b.concentration_kg_m2), fixed_tau);
-  for (const bool conductivity : {false, true}) {
-    const std::string id = conductivity ? "fig11_conductivity_by_mesh" : "fig10_porosity_aperture_by_mesh";
-    const std::string title = conductivity
-                                  ? "Fig. 11: fracture conductivity vs closure stress by proppant mesh"
-                                  : "Fig. 10: pillar porosity and channel aperture vs closure stress by mesh";
-    build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
-      if (ax.mesh.size() < 2) return needs("mesh", ax.mesh.size());
-      if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      f.caption = fmt::format(
-          "{} One curve per proppant mesh; {}{}",
-          conductivity
-              ? "Read: how much more conductivity the coarser mesh keeps at each closure stress (the "
-                "paper: K rises with mesh size)."
-              : "Read: porosity and channel opening of each mesh as the fracture closes.",
-          mesh_cond, notes_text(cx, {Axis::concentration, Axis::modulus, Axis::tau}));
-      f.caption += conductivity ? fmt::format(" K = k_0 w_f (Eqs. 6–12) in {}; stress in {}.", K_unit(cx.u),
-                                              stress_unit(cx.u))
-                                : fmt::format(
-                                      " Porosity [-] and channel aperture w_f (midway between pillars) "
-                                      "in {}; stress in {}.",
-                                      small_unit(cx.u), stress_unit(cx.u));
-      return vs_stress(cx, f, by_mesh,
-                       conductivity ? std::vector{Quantity::conductivity}
-                                    : std::vector{Quantity::porosity, Quantity::aperture});
-    });
-  }
-
-  // By concentration (Figs. 12, 13).
-  std::vector<Group> by_conc;
   for (const auto ic : spread(ax.concentration_kg_m2.size(), max_series)) {
     At a = base;
     a.c = ax.concentration_kg_m2[ic];
-    by_conc.push_back({conc_text(cx.u, a.c), a});
+    by_conc.push_back({conc_text(u, a.c), a});
   }
-  const std::string conc_cond = fmt::format("{}, {}.", mesh_text(b), fixed_tau);
-  for (const bool conductivity : {false, true}) {
-    const std::string id =
-        conductivity ? "fig13_conductivity_by_concentration" : "fig12_porosity_aperture_by_concentration";
-    const std::string title =
-        conductivity ? "Fig. 13: fracture conductivity vs closure stress by proppant concentration"
-                     : "Fig. 12: pillar porosity and channel aperture vs closure stress by concentration";
-    build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
-      if (ax.concentration_kg_m2.size() < 2) return needs("concentration", ax.concentration_kg_m2.size());
-      if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      f.caption = fmt::format(
-          "{} One curve per areal proppant concentration (over the pillar footprint); {}{}",
-          conductivity ? "Read: the conductivity gained per unit of concentration and the fast drop at low "
-                         "stress (the paper: 52–54 % from 5 to 10 MPa; see the comparison section)."
-                       : "Read: the denser initial pack of a higher concentration and how the aperture gap "
-                         "between concentrations closes with stress.",
-          conc_cond, notes_text(cx, {Axis::mesh, Axis::modulus, Axis::tau}));
-      f.caption += conductivity
-                       ? fmt::format(" K in {}; stress in {}.", K_unit(cx.u), stress_unit(cx.u))
-                       : fmt::format(" Aperture in {}; stress in {}.", small_unit(cx.u), stress_unit(cx.u));
-      return vs_stress(cx, f, by_conc,
-                       conductivity ? std::vector{Quantity::conductivity}
-                                    : std::vector{Quantity::porosity, Quantity::aperture});
-    });
-  }
-
-  // By τ (Figs. 14, 15).
-  std::vector<Group> by_tau;
   for (const auto it : spread(ax.tau.size(), max_series)) {
     At a = base;
     a.tau = ax.tau[it];
     by_tau.push_back({tau_text(a.tau), a});
   }
-  const std::string tau_cond = fmt::format(
-      "{}, {}, {}.", mesh_text(b), conc_text(cx.u, b.concentration_kg_m2), mod_text(cx.u, b.modulus_Pa));
-  for (const bool aperture : {false, true}) {
-    const std::string id = aperture ? "fig15_aperture_by_tau" : "fig14_porosity_failures_by_tau";
-    const std::string title = aperture ? "Fig. 15: channel aperture vs closure stress by time ratio τ"
-                                       : "Fig. 14: pillar porosity and cumulative bond failures vs closure "
-                                         "stress by time ratio τ";
-    build(cx, id, title, [&](FigureData& f) -> std::optional<std::string> {
-      if (ax.tau.size() < 2) return needs("τ", ax.tau.size());
-      if (ax.stress_Pa.size() < 2) return needs("closure stress", ax.stress_Pa.size());
-      f.caption = fmt::format(
-          "{} One curve per table τ (pillar radius 5 mm, cell side from Eq. 5); {}{}",
-          aperture
-              ? "Read: a larger τ (wider pillars) keeps more of the fracture open."
-              : "Read: whether porosity turns up at high stress (pillar breakdown in the paper) and how bond "
-                "failures fall as τ grows.",
-          tau_cond, notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus}));
-      f.caption += aperture
-                       ? fmt::format(" Aperture in {}; stress in {}.", small_unit(cx.u), stress_unit(cx.u))
-                       : fmt::format(
-                             " Bond failures are tensile + shear parallel-bond breaks in the "
-                             "pillar; stress in {}.",
-                             stress_unit(cx.u));
-      return vs_stress(
-          cx, f, by_tau,
-          aperture ? std::vector{Quantity::aperture} : std::vector{Quantity::porosity, Quantity::failures});
-    });
-  }
+  const std::string mesh_curves =
+      fmt::format("One curve per proppant mesh; {}, {}.{}", conc_text(u, b.concentration_kg_m2), fixed_tau,
+                  notes_text(cx, {Axis::concentration, Axis::modulus, Axis::tau}));
+  const std::string conc_curves =
+      fmt::format("One curve per areal proppant concentration (over the pillar footprint); {}, {}.{}",
+                  mesh_text(b), fixed_tau, notes_text(cx, {Axis::mesh, Axis::modulus, Axis::tau}));
+  const std::string tau_curves = fmt::format(
+      "One curve per table τ (pillar radius {}, cell side from Eq. 5); {}, {}, {}.{}", u.small_text(5e-3, 2),
+      mesh_text(b), conc_text(u, b.concentration_kg_m2), mod_text(u, b.modulus_Pa),
+      notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus}));
+  using Q = Quantity;
+  const std::vector<StressFigure> figures{
+      {"fig10_porosity_aperture_by_mesh",
+       "Fig. 10: pillar porosity and channel aperture vs closure stress by mesh",
+       "mesh",
+       ax.mesh.size(),
+       "Read: porosity and channel opening of each mesh as the fracture closes.",
+       mesh_curves,
+       fmt::format(" Porosity [-] and channel aperture w_f (midway between pillars) in {}; ", small_unit(u)) +
+           stress_in,
+       &by_mesh,
+       {Q::porosity, Q::aperture}},
+      {"fig11_conductivity_by_mesh",
+       "Fig. 11: fracture conductivity vs closure stress by proppant mesh",
+       "mesh",
+       ax.mesh.size(),
+       "Read: how much more conductivity the coarser mesh keeps at each closure stress (the paper: K rises "
+       "with mesh size).",
+       mesh_curves,
+       fmt::format(" K = k_0 w_f (Eqs. 6–12) in {}; ", K_unit(u)) + stress_in,
+       &by_mesh,
+       {Q::conductivity}},
+      {"fig12_porosity_aperture_by_concentration",
+       "Fig. 12: pillar porosity and channel aperture vs closure stress by concentration",
+       "concentration",
+       ax.concentration_kg_m2.size(),
+       "Read: the denser initial pack of a higher concentration and how the aperture gap between "
+       "concentrations closes with stress.",
+       conc_curves,
+       aperture_in + stress_in,
+       &by_conc,
+       {Q::porosity, Q::aperture}},
+      {"fig13_conductivity_by_concentration",
+       "Fig. 13: fracture conductivity vs closure stress by proppant concentration",
+       "concentration",
+       ax.concentration_kg_m2.size(),
+       "Read: the conductivity gained per unit of concentration and the fast drop at low stress (the paper: "
+       "52–54 % from 5 to 10 MPa; see the comparison section).",
+       conc_curves,
+       K_in + stress_in,
+       &by_conc,
+       {Q::conductivity}},
+      {"fig14_porosity_failures_by_tau",
+       "Fig. 14: pillar porosity and cumulative bond failures vs closure stress by time ratio τ",
+       "τ",
+       ax.tau.size(),
+       "Read: whether porosity turns up at high stress (pillar breakdown in the paper) and how bond failures "
+       "fall as τ grows.",
+       tau_curves,
+       " Bond failures are tensile + shear parallel-bond breaks in the pillar; " + stress_in,
+       &by_tau,
+       {Q::porosity, Q::failures}},
+      {"fig15_aperture_by_tau",
+       "Fig. 15: channel aperture vs closure stress by time ratio τ",
+       "τ",
+       ax.tau.size(),
+       "Read: a larger τ (wider pillars) keeps more of the fracture open.",
+       tau_curves,
+       aperture_in + stress_in,
+       &by_tau,
+       {Q::aperture}},
+  };
+  for (const auto& sf : figures) stress_figure(cx, sf);
 }
 
 // ---------------------------------------------------------------------------------------------------

@@ -45,19 +45,26 @@ std::string table_and_base_html(const Surrogate& s, const Summary& sum, const de
                           g(units::mm_from_m(ax.mesh[i].d_ave_m)));
   }
   h += fmt::format("<li>mesh: {}</li>\n", esc(meshes));
+  // The table's own units (SI with the paper's), and with --units field the axes again in field units.
   h += fmt::format("<li>concentration [kg/m²]: {}</li>\n", axis_values(ax.concentration_kg_m2, 1.0));
   h += fmt::format("<li>rock modulus E [GPa]: {}</li>\n", axis_values(ax.modulus_Pa, 1e-9));
   h += fmt::format("<li>time ratio τ [-]: {}</li>\n", axis_values(ax.tau, 1.0));
-  h += fmt::format("<li>closure stress σ [MPa]: {}</li>\n</ul>\n", axis_values(ax.stress_Pa, 1e-6));
+  h += fmt::format("<li>closure stress σ [MPa]: {}</li>\n", axis_values(ax.stress_Pa, 1e-6));
+  if (u.field) {
+    h += fmt::format("<li>in field units: concentration [lb/ft²] {}; E [Mpsi] {}; σ [psi] {}</li>\n",
+                     axis_values(ax.concentration_kg_m2, u.conc(1.0)),
+                     axis_values(ax.modulus_Pa, u.modulus(1.0)), axis_values(ax.stress_Pa, u.stress(1.0)));
+  }
+  h += "</ul>\n";
   const auto& b = sum.base;
   h += "<h2>Base case</h2>\n<p>";
-  h +=
-      esc(fmt::format("{} mesh (d_ave {} mm), {}, {}, {}, {}. The paper fixes 20/40 mesh, 8 kg/m², "
-                      "E = 32 GPa and (for Figs. 17–18) σ = 41.4 MPa; it does not state τ for its stress and "
-                      "λ figures, so the base τ is the table value nearest its optimum τ = 0.75, with the "
-                      "channel cell's 10 mm pillar.",
-                      b.mesh, g(b.d_ave_m * 1e3), conc_text(u, b.concentration_kg_m2),
-                      mod_text(u, b.modulus_Pa), tau_text(b.tau), stress_text(u, b.stress_Pa)));
+  h += esc(fmt::format(
+      "{} mesh (d_ave {}), {}, {}, {}, {}. The paper fixes 20/40 mesh, {}, {} and (for "
+      "Figs. 17–18) {}; it does not state τ for its stress and λ figures, so the base τ is the "
+      "table value nearest its optimum τ = 0.75, with the channel cell's {} pillar.",
+      b.mesh, u.small_text(b.d_ave_m), conc_text(u, b.concentration_kg_m2), mod_text(u, b.modulus_Pa),
+      tau_text(b.tau), stress_text(u, b.stress_Pa), conc_text(u, paper_concentration),
+      mod_text(u, paper_modulus_Pa), stress_text(u, paper_stress_Pa), u.small_text(10e-3, 2)));
   for (const auto& n : b.notes) {
     h += ' ';
     h += esc(n);
@@ -85,30 +92,27 @@ std::string figures_html(const Summary& sum) {
   return h;
 }
 
-std::string tornado_html(const Summary& sum) {
+std::string tornado_html(const Summary& sum, const design::OutUnits& u) {
   std::string h;
   if (!sum.tornado.empty()) {
-    h += "<h2 id=\"tornado-values\">Tornado values (sorted by the change of K*, largest first)</h2>\n"
-         "<table><tr><th>factor</th><th>step</th><th>low</th><th>high</th>"
-         "<th>K* low [µm²·cm]</th><th>K* high [µm²·cm]</th><th>τ* low</th><th>τ* "
-         "high</th><th>note</th></tr>\n";
+    h += fmt::format(
+        "<h2 id=\"tornado-values\">Tornado values around the base point (sorted by the change of K*, largest "
+        "first)</h2>\n<table><tr><th>factor</th><th>step</th><th>low</th><th>high</th><th>K* low [{0}]</th>"
+        "<th>K* high [{0}]</th><th>τ* low</th><th>τ* high</th><th>note</th></tr>\n",
+        K_unit(u));
     for (const auto& r : sum.tornado) {
-      double scale = 1.0;
-      std::string unit;
-      if (r.factor == "σ")
-        scale = 1e-6, unit = " MPa";
-      else if (r.factor == "E")
-        scale = 1e-9, unit = " GPa";
-      else if (r.factor == "d_ave")
-        scale = 1e3, unit = " mm";
-      else
-        unit = " kg/m²";
+      const auto value = [&](double v) {
+        if (r.factor == "σ") return u.stress_text(v);
+        if (r.factor == "E") return u.modulus_text(v);
+        if (r.factor == "d_ave") return u.small_text(v);
+        return g(u.conc(v)) + (u.field ? " lb/ft²" : " kg/m²");
+      };
       h += fmt::format(
-          "<tr><td>{}</td><td>{}</td><td>{}{}</td><td>{}{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+          "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
           "<td>{}</td></tr>\n",
-          esc(r.factor), esc(r.step), g(r.low_value * scale), esc(unit), g(r.high_value * scale), esc(unit),
-          g(units::um2_cm_from_m3(r.K_star_low_m3)), g(units::um2_cm_from_m3(r.K_star_high_m3)),
-          g(r.tau_star_low), g(r.tau_star_high), esc(r.note));
+          esc(r.factor), esc(r.step), esc(value(r.low_value)), esc(value(r.high_value)),
+          g(K_shown(u, r.K_star_low_m3)), g(K_shown(u, r.K_star_high_m3)), g(r.tau_star_low),
+          g(r.tau_star_high), esc(r.note));
     }
     h += "</table>\n";
   }
@@ -190,7 +194,7 @@ small{color:#555}figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-siz
   h += toc_html(sum);
   h += "<h2 id=\"paper\">Where this model differs from the paper</h2>\n" + paper_html(sum);
   h += figures_html(sum);
-  h += tornado_html(sum);
+  h += tornado_html(sum, o.units);
   h += sobol_html(sum, o.units);
   h += "<h2 id=\"skipped\">Skipped figures</h2>\n";
   if (sum.skipped.empty()) {

@@ -25,7 +25,7 @@ using namespace detail;
 
 namespace {
 
-BaseCase choose_base(const Surrogate& s, AxisNotes& notes) {
+BaseCase choose_base(const Surrogate& s, const design::OutUnits& u, AxisNotes& notes) {
   const surrogate::Axes& ax = s.table().axes;
   BaseCase b;
   std::size_t im = 0;
@@ -39,28 +39,29 @@ BaseCase choose_base(const Surrogate& s, AxisNotes& notes) {
     for (std::size_t i = 1; i < ax.mesh.size(); ++i) {
       if (std::abs(sieve(ax.mesh[i]) - want) < std::abs(sieve(ax.mesh[im]) - want)) im = i;
     }
-    b.notes.push_back(fmt::format("No 20/40 mesh in the table: {} (d_ave {} mm) used.", ax.mesh[im].label,
-                                  g(units::mm_from_m(sieve(ax.mesh[im])))));
+    b.notes.push_back(fmt::format("No 20/40 mesh in the table: {} (d_ave {}) used.", ax.mesh[im].label,
+                                  u.small_text(sieve(ax.mesh[im]))));
     notes[static_cast<std::size_t>(Axis::mesh)] = b.notes.back();
   }
   b.mesh = ax.mesh[im].label;
   b.d_ave_m = design::analytic_d_ave_m(s, b.mesh);
   b.mesh_coordinate_m = ax.mesh[im].d_ave_m;
-  const auto pick = [&b, &notes](Axis which, const std::vector<double>& axis, double want, double scale,
-                                 const char* what, const char* unit) {
+  // Each value in the display units ("c = 1.639 lb/ft²"), through the captions' own formatters.
+  const auto pick = [&b, &notes](Axis which, const std::vector<double>& axis, double want, auto text) {
     const Pick p = nearest(axis, want);
     if (!p.exact) {
-      b.notes.push_back(fmt::format("{} {}{} requested, table value {}{} used.", what, g(want * scale), unit,
-                                    g(p.value * scale), unit));
+      b.notes.push_back(fmt::format("{} requested, table value {} used.", text(want), text(p.value)));
       notes[static_cast<std::size_t>(which)] = b.notes.back();
     }
     return p.value;
   };
-  b.concentration_kg_m2 =
-      pick(Axis::concentration, ax.concentration_kg_m2, paper_concentration, 1.0, "c =", " kg/m²");
-  b.modulus_Pa = pick(Axis::modulus, ax.modulus_Pa, paper_modulus_Pa, 1e-9, "E =", " GPa");
-  b.tau = pick(Axis::tau, ax.tau, paper_tau, 1.0, "τ =", "");
-  b.stress_Pa = pick(Axis::stress, ax.stress_Pa, paper_stress_Pa, 1e-6, "σ =", " MPa");
+  b.concentration_kg_m2 = pick(Axis::concentration, ax.concentration_kg_m2, paper_concentration,
+                               [&u](double v) { return conc_text(u, v); });
+  b.modulus_Pa =
+      pick(Axis::modulus, ax.modulus_Pa, paper_modulus_Pa, [&u](double v) { return mod_text(u, v); });
+  b.tau = pick(Axis::tau, ax.tau, paper_tau, [](double v) { return tau_text(v); });
+  b.stress_Pa =
+      pick(Axis::stress, ax.stress_Pa, paper_stress_Pa, [&u](double v) { return stress_text(u, v); });
   return b;
 }
 
@@ -91,7 +92,7 @@ Summary write_report(const Surrogate& s, std::span<const wells::Well> wells, con
   Summary summary;
   const auto& ax = s.table().axes;
   AxisNotes notes;
-  summary.base = choose_base(s, notes);
+  summary.base = choose_base(s, options.units, notes);
   design::Options dopt;
   dopt.band_fraction = options.band_fraction;
   dopt.allow_extrapolation = options.clamp;

@@ -133,12 +133,12 @@ void sensitivity_tornado(Context& cx) {
     f.caption = fmt::format(
         "Read: the top bar is the factor that moves the answer most; a factor near zero can be left at a "
         "rough estimate. Rows are sorted by their largest change, each panel by its own quantity. "
-        "Base point: d_ave = {} mm ({}), {}, {}, {}: K* = {} {} at τ* = {}. Each factor is moved "
+        "Base point: d_ave = {} ({}), {}, {}, {}: K* = {} {} at τ* = {}. Each factor is moved "
         "down and up by 10 % (clamped to the table's range) and by one table step, the others held; bars "
         "are the change of K* and τ* in % of the base value; K* = max over the table's τ range of K(τ), "
         "τ* its argmax (design::optimum, the design's own search). The mesh is moved through d_ave, "
         "interpolated between the table's meshes.{}{}",
-        g(units::mm_from_m(b.d_ave_m)), b.mesh, conc_text(cx.u, b.concentration_kg_m2),
+        cx.u.small_text(b.d_ave_m), b.mesh, conc_text(cx.u, b.concentration_kg_m2),
         mod_text(cx.u, b.modulus_Pa), stress_text(cx.u, b.stress_Pa), g(K_shown(cx.u, o0.K_star_m3)),
         K_unit(cx.u), g(o0.tau_star), skipped,
         notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus, Axis::stress}));
