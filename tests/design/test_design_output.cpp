@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,6 +20,7 @@
 #include "model/units.hpp"
 #include "support/synthetic_table.hpp"
 #include "surrogate/table_io.hpp"
+#include "text/number.hpp"
 
 using namespace chanfrac;
 namespace fs = std::filesystem;
@@ -193,6 +195,13 @@ TEST_CASE("--units field: no SI number left in the design's prose, every field n
   CHECK(r.production->half_length_basis.find(" bbl ") != std::string::npos);
   CHECK(r.production->half_length_basis.find(" ft,") != std::string::npos);
   CHECK(si.result.production->half_length_basis.find(" m3 ") != std::string::npos);
+  // The numbers are converted, not only the unit names: the pore pressure in psi, the depth in ft.
+  REQUIRE(r.pore_pressure_Pa);
+  const std::string pore = text::significant(units::psi_from_Pa(r.pore_pressure_Pa->lo), 4) +
+                           " psi (pressure coefficient x g x mid-depth " +
+                           text::significant(3650.0 / units::foot, 5) + " ft)";
+  CHECK(std::any_of(r.warnings.begin(), r.warnings.end(),
+                    [&pore](const std::string& m) { return m.find(pore) != std::string::npos; }));
   design::DesignRun run{"t.h5", 0.9, {field}, {}, "rule"};
   run.units = design::OutUnits{true};
   // Text: every line but the stress basis (which echoes the table's MPa in parentheses) is SI-free.
