@@ -38,7 +38,7 @@ std::string tau_rec_text(const Result& r) {
 /// Per well: x_f, F_CD and folds J/J0 of the channel design (at the reference τ) and of the conventional
 /// pack, the production ratio and where the conventional pack came from.
 std::string production_summary(const std::vector<DesignedWell>& done, const OutUnits& u) {
-  std::string out = fmt::format("\n{:<12} {:>6} {:>9} {:>9} {:>11} {:>8} {:>8} {:>8}  {}\n", "production",
+  std::string out = fmt::format("\n{:<12} {:>6} {:>9} {:>9} {:>11} {:>8} {:>9} {:>8}  {}\n", "production",
                                 "tau", u.field ? "x_f_ft" : "x_f_m", "F_CD", "F_CD_conv", "J/J0", "J/J0_conv",
                                 "ratio", "conventional_source");
   for (const auto& d : done) {
@@ -48,7 +48,7 @@ std::string production_summary(const std::vector<DesignedWell>& done, const OutU
     }
     const ProductionEstimate& e = *d.result.production;
     const ProductionPoint* ch = e.reference();
-    out += fmt::format("{:<12} {:>6.3f} {:>9.0f} {:>9.3g} {:>11.3g} {:>8.3g} {:>8.3g} {:>8.3g}  {}\n",
+    out += fmt::format("{:<12} {:>6.3f} {:>9.0f} {:>9.3g} {:>11.3g} {:>8.3g} {:>9.3g} {:>8.3g}  {}\n",
                        d.well->id, e.reference_tau, u.length(e.half_length_m), ch ? ch->fcd : std::nan(""),
                        e.conventional_point.fcd, ch ? ch->folds : std::nan(""), e.conventional_point.folds,
                        e.ratio, e.conventional.from_table ? "table" : "analytical fallback");

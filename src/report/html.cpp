@@ -178,7 +178,8 @@ table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;paddin
 table.summary td:first-child,table.paper td,table.paper th{text-align:left}table.summary{font-size:0.9em}table.summary td{white-space:nowrap}
 td.flags{text-align:left;color:#8a4b00;font-size:0.9em;white-space:normal!important;min-width:11em}
 small{color:#555}figure{margin:2em 0}figcaption{font-size:0.95em}.files{font-size:0.9em}.warn{color:#8a4b00}
-.wide{overflow-x:auto}nav ol{columns:2;font-size:0.92em}.rule,.reasons{font-size:0.92em}</style></head><body>
+.wide{overflow-x:auto}nav ol{columns:2;font-size:0.92em}.rule,.reasons{font-size:0.92em}
+table.stages{max-width:70em;font-size:0.92em}table.stages td.assume{text-align:left;white-space:normal}</style></head><body>
 <h1>Channel-fracturing design report</h1>
 )";
   h += fmt::format(
