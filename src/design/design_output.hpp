@@ -18,7 +18,9 @@ namespace chanfrac::design {
 ///   2  2026-12-17: issue 18 - tau_recommended by the stability rule (recommendation_reason), intervals
 ///      (tau_star_interval, band_lo_interval, band_hi_interval, K_star_interval_*), stress basis and pore
 ///      pressure, production (F_CD, folds, production_ratio_channel_over_conventional), pump_cycles,
-///      "units": with --units field the dimensional names carry field units (sigma_psi, E_Mpsi, ...)
+///      "units": with --units field the dimensional names carry field units (sigma_psi, E_Mpsi, ...);
+///      added later in version 2 (no field changed meaning): pump_stages, conventional_reference(_text),
+///      and conventional_areal_mass follows --units like the other dimensional names
 inline constexpr int design_json_schema_version = 2;
 
 /// A well that got a design.

@@ -1,7 +1,8 @@
 #pragma once
-// Helpers for the report tests (the one home of their setup): the synthetic axes and response, the test
-// wells and the quick report options, output folders, read files, check PNG and SVG structure, parse the
-// figure CSVs and their conditions and the gnuplot scripts' bar labels.
+// Helpers for the report tests (with report_setup.hpp, the one home of their setup): the synthetic axes and
+// response, output folders, read files, check PNG and SVG structure, parse the figure CSVs and their
+// conditions and the gnuplot scripts' bar labels. Free of the libraries' headers beyond the surrogate, so
+// the CLI tests (tests/cli) can use it without linking the report library.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -13,10 +14,8 @@
 #include <system_error>
 #include <vector>
 
-#include "report/report.hpp"
 #include "support/synthetic_table.hpp"
 #include "surrogate/interpolator.hpp"
-#include "wells/wells.hpp"
 
 namespace report_checks {
 
@@ -48,30 +47,6 @@ inline double peaked_response(chanfrac::surrogate::Field f, const chanfrac::surr
   const double pillar = chanfrac::testing::plausible_response(Field::pillar_aperture, m, c, E, tau, sigma);
   const double sag = 0.2 * (sigma / 50e6) / ((E / 32e9) * (0.1 + tau));
   return pillar * (1.0 - std::min(sag, 0.9));
-}
-
-/// The report tests' channel well: σ_hmin 45 MPa, E 34 GPa, 30/50 mesh, pumped t_p/t_f = 120 s / 108 s,
-/// c given unless `concentration` is empty.
-inline chanfrac::wells::Well channel_well(const std::string& id, std::optional<double> concentration = 8.0) {
-  chanfrac::wells::Well w{};
-  w.id = id;
-  w.fracturing_type = "channel";
-  w.min_horizontal_stress_Pa = 45e6;
-  w.modulus_Pa = 34e9;
-  w.mesh = "30/50";
-  w.concentration_kg_m2 = concentration;
-  w.t_p_s = 120.0;
-  w.t_f_s = 108.0;
-  return w;
-}
-
-/// Report options of the tests: `sobol` Sobol rows (the minimum 8 by default) and `replicates` bootstrap
-/// replicates (0: no intervals), to keep each report a few seconds.
-inline chanfrac::report::Options quick_options(int replicates = 0, std::size_t sobol = 8) {
-  chanfrac::report::Options o;
-  o.sobol_samples = sobol;
-  o.replicates = replicates;
-  return o;
 }
 
 /// The labels of the first `set ytics (...)` of a gnuplot script (a bar chart's first panel), in order.

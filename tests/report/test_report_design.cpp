@@ -21,6 +21,7 @@
 #include "report/plot.hpp"
 #include "report/report.hpp"
 #include "report_checks.hpp"
+#include "report_setup.hpp"
 #include "support/synthetic_table.hpp"
 #include "surrogate/interpolator.hpp"
 #include "surrogate/table_io.hpp"

@@ -16,6 +16,7 @@
 #include "model/units.hpp"
 #include "report/report.hpp"
 #include "report_checks.hpp"
+#include "report_setup.hpp"
 #include "support/synthetic_table.hpp"
 #include "surrogate/interpolator.hpp"
 #include "text/number.hpp"
