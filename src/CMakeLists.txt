@@ -7,9 +7,9 @@ target_include_directories(model PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_include_directories(model PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(model PRIVATE chanfrac_warnings chanfrac_options GSL::gsl)
 
-# text: "did you mean" suggestions (edit distance) and the prose number formatter, for the CLI and for
-# library messages.
-add_library(text STATIC text/suggest.cpp text/number.cpp)
+# text: "did you mean" suggestions (edit distance), the prose number formatter and the UTC timestamp, for
+# the CLI and for library messages and records.
+add_library(text STATIC text/suggest.cpp text/number.cpp text/utc_time.cpp)
 target_include_directories(text PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(text PRIVATE chanfrac_warnings chanfrac_options)
 
@@ -18,13 +18,14 @@ add_library(chanfrac_json STATIC json/document.cpp)
 target_include_directories(chanfrac_json PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(chanfrac_json PUBLIC nlohmann_json::nlohmann_json PRIVATE chanfrac_warnings chanfrac_options chanfrac_version)
 
-add_library(wells STATIC wells/wells.cpp wells/field_units.cpp)
+add_library(wells STATIC wells/wells.cpp wells/csv.cpp wells/field_units.cpp)
 target_include_directories(wells PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(wells PUBLIC model PRIVATE text chanfrac_warnings chanfrac_options chanfrac_json fmt::fmt)
 
 add_library(design STATIC design/design.cpp design/nlopt.cpp design/production.cpp design/design_output.cpp
             design/companion_table.cpp design/uncertainty.cpp
-            design/design_text.cpp design/recommend.cpp design/cycles.cpp design/design_well.cpp design/well_production.cpp)
+            design/design_text.cpp design/recommend.cpp design/cycles.cpp design/design_well.cpp design/well_production.cpp
+            design/out_units.cpp)
 target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES}
                       text chanfrac_json fmt::fmt)

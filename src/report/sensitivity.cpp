@@ -51,13 +51,23 @@ double bar_effect(const BarRow& r) {
   return e;
 }
 
-/// Tornado order: largest effect on top (rows are drawn top to bottom in order).
+}  // namespace
+
 void sort_by_effect(std::vector<BarRow>& rows) {
   std::stable_sort(rows.begin(), rows.end(),
                    [](const BarRow& x, const BarRow& y) { return bar_effect(x) > bar_effect(y); });
 }
 
-}  // namespace
+std::vector<FactorStep> factor_steps(const std::vector<double>& axis, double base) {
+  const double lo_edge = axis.front(), hi_edge = axis.back();
+  const std::size_t ib = nearest(axis, base).index;
+  FactorStep pct{"±10 %", std::max(0.9 * base, lo_edge), std::min(1.1 * base, hi_edge), ""};
+  if (pct.lo > 0.9 * base || pct.hi < 1.1 * base) pct.note = "clamped to the table's range";
+  FactorStep node{"± one table step", axis[ib == 0 ? 0 : ib - 1], axis[std::min(ib + 1, axis.size() - 1)],
+                  ""};
+  if (ib == 0 || ib + 1 == axis.size()) node.note = "base at the table edge: one side stays at the base";
+  return {pct, node};
+}
 
 void sensitivity_tornado(Context& cx) {
   const BaseCase& b = cx.summary.base;
@@ -84,26 +94,7 @@ void sensitivity_tornado(Context& cx) {
         skipped += fmt::format(" {} not varied (one table value).", fac.name);
         continue;
       }
-      const double lo_edge = fac.axis.front(), hi_edge = fac.axis.back();
-      const std::size_t ib = nearest(fac.axis, fac.base).index;
-      struct Step {
-        std::string label;
-        double lo, hi;
-        std::string note;
-      };
-      std::vector<Step> steps;
-      {
-        Step s{"±10 %", std::max(0.9 * fac.base, lo_edge), std::min(1.1 * fac.base, hi_edge), ""};
-        if (s.lo > 0.9 * fac.base || s.hi < 1.1 * fac.base) s.note = "clamped to the table's range";
-        steps.push_back(s);
-      }
-      {
-        Step s{"± one table step", fac.axis[ib == 0 ? 0 : ib - 1],
-               fac.axis[std::min(ib + 1, fac.axis.size() - 1)], ""};
-        if (ib == 0 || ib + 1 == fac.axis.size())
-          s.note = "base at the table edge: one side stays at the base";
-        steps.push_back(s);
-      }
+      const std::vector<FactorStep> steps = factor_steps(fac.axis, fac.base);
       for (const auto& st : steps) {
         At lo = base, hi = base;
         fac.set(lo, st.lo);
@@ -142,12 +133,12 @@ void sensitivity_tornado(Context& cx) {
     f.caption = fmt::format(
         "Read: the top bar is the factor that moves the answer most; a factor near zero can be left at a "
         "rough estimate. Rows are sorted by their largest change, each panel by its own quantity. "
-        "Base point: d_ave = {} mm ({}), {}, {}, {}: K* = {} {} at τ* = {}. Each factor is moved "
+        "Base point: d_ave = {} ({}), {}, {}, {}: K* = {} {} at τ* = {}. Each factor is moved "
         "down and up by 10 % (clamped to the table's range) and by one table step, the others held; bars "
         "are the change of K* and τ* in % of the base value; K* = max over the table's τ range of K(τ), "
         "τ* its argmax (design::optimum, the design's own search). The mesh is moved through d_ave, "
         "interpolated between the table's meshes.{}{}",
-        g(units::mm_from_m(b.d_ave_m)), b.mesh, conc_text(cx.u, b.concentration_kg_m2),
+        cx.u.small_text(b.d_ave_m), b.mesh, conc_text(cx.u, b.concentration_kg_m2),
         mod_text(cx.u, b.modulus_Pa), stress_text(cx.u, b.stress_Pa), g(K_shown(cx.u, o0.K_star_m3)),
         K_unit(cx.u), g(o0.tau_star), skipped,
         notes_text(cx, {Axis::mesh, Axis::concentration, Axis::modulus, Axis::stress}));
