@@ -80,6 +80,34 @@ void stress_figure(Context& cx, const StressFigure& sf) {
   });
 }
 
+/// The curves of Figs. 10–15: one per table mesh, per concentration and per τ (up to max_series each).
+struct StressGroups {
+  std::vector<Group> mesh, conc, tau;
+};
+
+StressGroups stress_groups(const Context& cx, const At& base) {
+  const auto& ax = cx.ax;
+  StressGroups gr;
+  for (const auto& m : ax.mesh) {
+    At a = base;
+    a.mesh = m.label;
+    a.d_ave_m = m.d_ave_m;
+    const double sieve = design::analytic_d_ave_m(cx.s, m.label);
+    gr.mesh.push_back({fmt::format("{} (d_ave {})", m.label, cx.u.small_text(sieve)), a});
+  }
+  for (const auto ic : spread(ax.concentration_kg_m2.size(), max_series)) {
+    At a = base;
+    a.c = ax.concentration_kg_m2[ic];
+    gr.conc.push_back({conc_text(cx.u, a.c), a});
+  }
+  for (const auto it : spread(ax.tau.size(), max_series)) {
+    At a = base;
+    a.tau = ax.tau[it];
+    gr.tau.push_back({tau_text(a.tau), a});
+  }
+  return gr;
+}
+
 }  // namespace
 
 void figures_vs_stress(Context& cx) {
@@ -93,24 +121,7 @@ void figures_vs_stress(Context& cx) {
   const std::string K_in = fmt::format(" K in {}; ", K_unit(u));
   const std::string aperture_in = fmt::format(" Aperture in {}; ", small_unit(u));
 
-  std::vector<Group> by_mesh, by_conc, by_tau;
-  for (const auto& m : ax.mesh) {
-    At a = base;
-    a.mesh = m.label;
-    a.d_ave_m = m.d_ave_m;
-    const double sieve = design::analytic_d_ave_m(cx.s, m.label);
-    by_mesh.push_back({fmt::format("{} (d_ave {})", m.label, u.small_text(sieve)), a});
-  }
-  for (const auto ic : spread(ax.concentration_kg_m2.size(), max_series)) {
-    At a = base;
-    a.c = ax.concentration_kg_m2[ic];
-    by_conc.push_back({conc_text(u, a.c), a});
-  }
-  for (const auto it : spread(ax.tau.size(), max_series)) {
-    At a = base;
-    a.tau = ax.tau[it];
-    by_tau.push_back({tau_text(a.tau), a});
-  }
+  const StressGroups gr = stress_groups(cx, base);
   const std::string mesh_curves =
       fmt::format("One curve per proppant mesh; {}, {}.{}", conc_text(u, b.concentration_kg_m2), fixed_tau,
                   notes_text(cx, {Axis::concentration, Axis::modulus, Axis::tau}));
@@ -131,7 +142,7 @@ void figures_vs_stress(Context& cx) {
        mesh_curves,
        fmt::format(" Porosity [-] and channel aperture w_f (midway between pillars) in {}; ", small_unit(u)) +
            stress_in,
-       &by_mesh,
+       &gr.mesh,
        {Q::porosity, Q::aperture}},
       {"fig11_conductivity_by_mesh",
        "Fig. 11: fracture conductivity vs closure stress by proppant mesh",
@@ -141,7 +152,7 @@ void figures_vs_stress(Context& cx) {
        "with mesh size).",
        mesh_curves,
        fmt::format(" K = k_0 w_f (Eqs. 6–12) in {}; ", K_unit(u)) + stress_in,
-       &by_mesh,
+       &gr.mesh,
        {Q::conductivity}},
       {"fig12_porosity_aperture_by_concentration",
        "Fig. 12: pillar porosity and channel aperture vs closure stress by concentration",
@@ -151,7 +162,7 @@ void figures_vs_stress(Context& cx) {
        "concentrations closes with stress.",
        conc_curves,
        aperture_in + stress_in,
-       &by_conc,
+       &gr.conc,
        {Q::porosity, Q::aperture}},
       {"fig13_conductivity_by_concentration",
        "Fig. 13: fracture conductivity vs closure stress by proppant concentration",
@@ -161,7 +172,7 @@ void figures_vs_stress(Context& cx) {
        "52–54 % from 5 to 10 MPa; see the comparison section).",
        conc_curves,
        K_in + stress_in,
-       &by_conc,
+       &gr.conc,
        {Q::conductivity}},
       {"fig14_porosity_failures_by_tau",
        "Fig. 14: pillar porosity and cumulative bond failures vs closure stress by time ratio τ",
@@ -171,7 +182,7 @@ void figures_vs_stress(Context& cx) {
        "fall as τ grows.",
        tau_curves,
        " Bond failures are tensile + shear parallel-bond breaks in the pillar; " + stress_in,
-       &by_tau,
+       &gr.tau,
        {Q::porosity, Q::failures}},
       {"fig15_aperture_by_tau",
        "Fig. 15: channel aperture vs closure stress by time ratio τ",
@@ -180,7 +191,7 @@ void figures_vs_stress(Context& cx) {
        "Read: a larger τ (wider pillars) keeps more of the fracture open.",
        tau_curves,
        aperture_in + stress_in,
-       &by_tau,
+       &gr.tau,
        {Q::aperture}},
   };
   for (const auto& sf : figures) stress_figure(cx, sf);
