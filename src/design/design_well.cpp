@@ -136,7 +136,7 @@ void pore_pressure_part(const wells::Well& w, const OutUnits& u, Result& r) {
     m += ' ';
     m += unit;
     m += " (pressure coefficient x g x mid-depth ";
-    m += u.length_text(z, 5);
+    m += u.length_text(z, u.field ? 5 : 4);  // 3713 m, 12180 ft
     m += r.pore_pressure_Pa->lo >= sh ? ") reaches" : ") may reach";
     m += " sigma_hmin = ";
     m += u.stress_text(sh, digits);
