@@ -63,6 +63,7 @@ struct HalfSpace::Impl {
   double e_star = 0.0;
   std::size_t n = 0, nc = 0;         ///< grid, complex columns n/2 + 1
   std::vector<double> kernel;        ///< K at (k_y ∈ [0, n), k_x ∈ [0, n/2]), index k_y nc + k_x
+  std::vector<double> kernel_norm;   ///< K / n² (FFTW's c2r is unnormalised), the factor solve applies
   double* real = nullptr;            ///< n × n FFTW buffer
   fftw_complex* spectrum = nullptr;  ///< n × nc FFTW buffer
   fftw_plan forward = nullptr, backward = nullptr;
@@ -133,6 +134,11 @@ HalfSpace::HalfSpace(const HalfSpaceSpec& spec) : impl_(std::make_unique<Impl>()
         m.kernel[static_cast<std::size_t>(n - ky) * m.nc + static_cast<std::size_t>(kx)] = k;
     }
   }
+  // FFTW's c2r is unnormalised: divide by n² once, with the kernel (the same product K · (1/n²) that
+  // solve_in_place would otherwise form for every mode at every update).
+  const double norm = 1.0 / static_cast<double>(m.n * m.n);
+  m.kernel_norm.resize(m.kernel.size());
+  for (std::size_t k = 0; k < m.kernel.size(); ++k) m.kernel_norm[k] = m.kernel[k] * norm;
   const std::lock_guard<std::mutex> lock(planner_mutex());
   m.real = fftw_alloc_real(m.n * m.n);
   m.spectrum = fftw_alloc_complex(m.n * m.nc);
@@ -163,21 +169,26 @@ double HalfSpace::kernel(long kx, long ky) const {
   return impl_->kernel[static_cast<std::size_t>(ky) * impl_->nc + static_cast<std::size_t>(kx)];
 }
 
+std::span<double> HalfSpace::buffer() const { return {impl_->real, impl_->n * impl_->n}; }
+
+void HalfSpace::solve_in_place() const {
+  Impl& m = *impl_;
+  fftw_execute(m.forward);
+  const double* const kn = m.kernel_norm.data();
+  for (std::size_t k = 0; k < m.n * m.nc; ++k) {
+    m.spectrum[k][0] *= kn[k];
+    m.spectrum[k][1] *= kn[k];
+  }
+  fftw_execute(m.backward);
+}
+
 void HalfSpace::displacement(std::span<const double> pressure, std::span<double> u) const {
   Impl& m = *impl_;
   const std::size_t nn = m.n * m.n;
   if (pressure.size() != nn) bad("pressure size", static_cast<double>(pressure.size()), "grid^2");
   if (u.size() != nn) bad("displacement size", static_cast<double>(u.size()), "grid^2");
   for (std::size_t j = 0; j < nn; ++j) m.real[j] = pressure[j];
-  fftw_execute(m.forward);
-  // FFTW's c2r is unnormalised: divide by n² once, with the kernel.
-  const double norm = 1.0 / static_cast<double>(nn);
-  for (std::size_t k = 0; k < m.n * m.nc; ++k) {
-    const double f = m.kernel[k] * norm;
-    m.spectrum[k][0] *= f;
-    m.spectrum[k][1] *= f;
-  }
-  fftw_execute(m.backward);
+  solve_in_place();
   for (std::size_t j = 0; j < nn; ++j) u[j] = m.real[j];
 }
 

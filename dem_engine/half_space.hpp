@@ -83,6 +83,13 @@ class HalfSpace {
   /// both spans have n² entries. Throws std::invalid_argument on a size mismatch.
   void displacement(std::span<const double> pressure, std::span<double> u) const;
 
+  /// The same operator in place on the operator's own n² buffer (no copies in and out, for the face
+  /// update of every few steps): write the pressures into buffer(), call solve_in_place(), read the
+  /// displacements from buffer(). displacement() is this with the two copies; the results are the same
+  /// bits. The buffer belongs to the operator (one caller at a time).
+  [[nodiscard]] std::span<double> buffer() const;
+  void solve_in_place() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

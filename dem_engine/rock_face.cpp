@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -51,7 +52,6 @@ RockFace::RockFace(const RockFaceSpec& spec)
   u_.assign(n_ * n_, 0.0);
   p_.assign(n_ * n_, 0.0);
   force_sum_.assign(n_ * n_, 0.0);
-  target_.assign(n_ * n_, 0.0);
 }
 
 RockFace::Stencil RockFace::stencil(double x, double y) const {
@@ -127,20 +127,33 @@ void RockFace::contact(const World& world, std::size_t i, std::size_t slot, Vec3
 
 void RockFace::update() {
   if (accumulated_steps_ == 0) return;
+  // One pass in, one out (the face update runs every few steps): the pressure goes straight into the
+  // operator's buffer (and p_, for pressure()) while the sums are cleared; the relaxation, its residual
+  // and the extremes of u are one pass over the displacements left in the buffer.
   const double scale = 1.0 / (static_cast<double>(accumulated_steps_) * h_ * h_);
-  for (std::size_t k = 0; k < p_.size(); ++k) p_[k] = force_sum_[k] * scale;
-  half_space_.displacement(p_, target_);
-  const double w = spec_.rock.relaxation;
-  residual_ = 0.0;
-  for (std::size_t k = 0; k < u_.size(); ++k) {
-    const double d = target_[k] - u_[k];
-    residual_ = std::max(residual_, std::abs(d));
-    u_[k] += w * d;
+  const std::span<double> buf = half_space_.buffer();
+  const std::size_t nn = u_.size();
+  for (std::size_t k = 0; k < nn; ++k) {
+    const double pk = force_sum_[k] * scale;
+    p_[k] = pk;
+    buf[k] = pk;
+    force_sum_[k] = 0.0;
   }
-  const auto [lo, hi] = std::minmax_element(u_.begin(), u_.end());
-  u_min_ = *lo;
-  u_max_ = *hi;
-  std::fill(force_sum_.begin(), force_sum_.end(), 0.0);
+  half_space_.solve_in_place();
+  const double w = spec_.rock.relaxation;
+  double residual = 0.0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t k = 0; k < nn; ++k) {
+    const double d = buf[k] - u_[k];
+    residual = std::max(residual, std::abs(d));
+    const double u = u_[k] + w * d;
+    u_[k] = u;
+    if (u < lo) lo = u;  // the first smallest and the last largest, as std::minmax_element
+    if (!(u < hi)) hi = u;
+  }
+  residual_ = residual;
+  u_min_ = lo;
+  u_max_ = hi;
   accumulated_steps_ = 0;
 }
 

@@ -115,7 +115,7 @@ class RockFace {
   double h_ = 0.0;
   double mean_ = 0.0;
   double velocity_ = 0.0;
-  std::vector<double> u_, p_, force_sum_, target_;
+  std::vector<double> u_, p_, force_sum_;
   std::size_t accumulated_steps_ = 0;
   double residual_ = 0.0;
   double u_min_ = 0.0, u_max_ = 0.0;  ///< extremes of u_, kept by update()
