@@ -1,6 +1,8 @@
 #pragma once
-// Helpers for the report tests: the synthetic axes and response, output folders, read files, check PNG and
-// SVG structure, parse the figure CSVs and their conditions.
+// Helpers for the report tests (with report_setup.hpp, the one home of their setup): the synthetic axes and
+// response, output folders, read files, check PNG and SVG structure, parse the figure CSVs and their
+// conditions and the gnuplot scripts' bar labels. Free of the libraries' headers beyond the surrogate, so
+// the CLI tests (tests/cli) can use it without linking the report library.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -45,6 +47,22 @@ inline double peaked_response(chanfrac::surrogate::Field f, const chanfrac::surr
   const double pillar = chanfrac::testing::plausible_response(Field::pillar_aperture, m, c, E, tau, sigma);
   const double sag = 0.2 * (sigma / 50e6) / ((E / 32e9) * (0.1 + tau));
   return pillar * (1.0 - std::min(sag, 0.9));
+}
+
+/// The labels of the first `set ytics (...)` of a gnuplot script (a bar chart's first panel), in order.
+inline std::vector<std::string> first_ytics(const std::string& gp) {
+  std::vector<std::string> out;
+  const auto at = gp.find("set ytics (");
+  if (at == std::string::npos) return out;
+  const auto end = gp.find('\n', at);
+  for (auto q = gp.find('\'', at); q != std::string::npos && q < end;) {
+    const auto close = gp.find('\'', q + 1);
+    std::string label = gp.substr(q + 1, close - q - 1);
+    for (std::size_t p; (p = label.find("%%")) != std::string::npos;) label.erase(p, 1);
+    out.push_back(label);
+    q = gp.find('\'', close + 1);
+  }
+  return out;
 }
 
 inline std::string slurp(const std::filesystem::path& p) {
