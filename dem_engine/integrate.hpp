@@ -5,11 +5,28 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "dem_engine/world_impl.hpp"
 
 namespace chanfrac::dem::kernel {
 
-inline double sgn(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+/// sgn(v) ∈ {+1.0, −1.0, +0.0} (+0.0 also for ±0 and NaN), branch-free: the damping term's sign may change
+/// every step, so a branch would mispredict. With SSE2 (every x86-64) two compare masks select ±1
+/// (fewer instructions than the int difference converted to a double, and the leapfrog calls sgn six
+/// times per particle-step); the values, and so every product with them, are the same bits.
+[[gnu::always_inline]] inline double sgn(double v) {
+#if defined(__SSE2__)
+  const __m128d x = _mm_set_sd(v), zero = _mm_setzero_pd();
+  const __m128d pos = _mm_and_pd(_mm_cmplt_sd(zero, x), _mm_set_sd(1.0));
+  const __m128d neg = _mm_and_pd(_mm_cmplt_sd(x, zero), _mm_set_sd(-1.0));
+  return _mm_cvtsd_f64(_mm_or_pd(pos, neg));
+#else
+  return static_cast<double>((v > 0.0) - (v < 0.0));
+#endif
+}
 
 /// Raw pointers to the particle arrays (ParticleState's vectors) for the per-particle loops.
 struct ParticlePtrs {

@@ -6,10 +6,12 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include "dem_engine/contact_law.hpp"
+#include "dem_engine/integrate.hpp"
 #include "dem_engine/pair_geometry.hpp"
 #include "dem_engine/pair_kernels.hpp"
 
@@ -119,3 +121,13 @@ TEST_CASE("four pairs in lanes give bitwise the scalar kernel's forces and histo
   CHECK(apart > 100);
 }
 #endif
+
+TEST_CASE("kernel::sgn: +1, -1 and +0 as the int difference gave them, bit for bit (local damping)") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  for (const double v : {1.0, -1.0, 3.5, -7e10, 1e-300, -1e-300, tiny, -tiny, inf, -inf}) {
+    CHECK(same_bits(kernel::sgn(v), v > 0.0 ? 1.0 : -1.0));
+  }
+  for (const double v : {0.0, -0.0, nan, -nan}) CHECK(same_bits(kernel::sgn(v), 0.0));  // +0.0, not -0.0
+}
