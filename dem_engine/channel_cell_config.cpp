@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace chanfrac::dem {
 namespace {
@@ -60,63 +62,41 @@ Setter to_half_space(T HalfSpaceRock::*field) {
   };
 }
 
-/// rock.model: "bonded-particles" or "half-space".
+/// A text key naming one of a few choices (`rock.model = "half-space"`): the spec field takes the named
+/// value; any other text is refused with the key, the value and the allowed names.
+template <class E>
+Setter choice(const char* key, const char* what, E Spec::*field,
+              std::vector<std::pair<std::string, E>> names) {
+  return [key, what, field, names = std::move(names)](Config& c, const ConfigValue& v) {
+    const std::string& s = std::get<std::string>(v);
+    std::string allowed;
+    for (const auto& [name, value] : names) {
+      if (name == s) {
+        c.spec.*field = value;
+        return;
+      }
+      allowed += (allowed.empty() ? "" : ", ") + name;
+    }
+    throw std::invalid_argument(std::string(key) + " = \"" + s + "\" is not " + what +
+                                " (allowed: " + allowed + ")");
+  };
+}
+
 Setter rock_model() {
-  return [](Config& c, const ConfigValue& v) {
-    const std::string& m = std::get<std::string>(v);
-    if (m == "bonded-particles") {
-      c.spec.rock_model = RockModel::kBondedParticles;
-    } else if (m == "half-space") {
-      c.spec.rock_model = RockModel::kHalfSpace;
-    } else {
-      throw std::invalid_argument("rock.model = \"" + m +
-                                  "\" is not a rock model (allowed: bonded-particles, half-space)");
-    }
-  };
+  return choice("rock.model", "a rock model", &Spec::rock_model,
+                {{"bonded-particles", RockModel::kBondedParticles}, {"half-space", RockModel::kHalfSpace}});
 }
-
-/// cell.geometry: "fixed-radius" or "fixed-side".
 Setter cell_geometry() {
-  return [](Config& c, const ConfigValue& v) {
-    const std::string& g = std::get<std::string>(v);
-    if (g == "fixed-radius") {
-      c.spec.geometry = CellGeometry::kFixedRadius;
-    } else if (g == "fixed-side") {
-      c.spec.geometry = CellGeometry::kFixedSide;
-    } else {
-      throw std::invalid_argument("cell.geometry = \"" + g +
-                                  "\" is not a tau geometry (allowed: fixed-radius, fixed-side)");
-    }
-  };
+  return choice("cell.geometry", "a tau geometry", &Spec::geometry,
+                {{"fixed-radius", CellGeometry::kFixedRadius}, {"fixed-side", CellGeometry::kFixedSide}});
 }
-
-/// rock.backing: "platen" or "pressure".
 Setter plate_backing() {
-  return [](Config& c, const ConfigValue& v) {
-    const std::string& b = std::get<std::string>(v);
-    if (b == "platen") {
-      c.spec.backing = PlateBacking::kPlaten;
-    } else if (b == "pressure") {
-      c.spec.backing = PlateBacking::kPressure;
-    } else {
-      throw std::invalid_argument("rock.backing = \"" + b +
-                                  "\" is not a backing (allowed: platen, pressure)");
-    }
-  };
+  return choice("rock.backing", "a backing", &Spec::backing,
+                {{"platen", PlateBacking::kPlaten}, {"pressure", PlateBacking::kPressure}});
 }
-
-/// cell.layout: "pillar" or "uniform".
 Setter cell_layout() {
-  return [](Config& c, const ConfigValue& v) {
-    const std::string& g = std::get<std::string>(v);
-    if (g == "pillar") {
-      c.spec.layout = CellLayout::kPillar;
-    } else if (g == "uniform") {
-      c.spec.layout = CellLayout::kUniform;
-    } else {
-      throw std::invalid_argument("cell.layout = \"" + g + "\" is not a layout (allowed: pillar, uniform)");
-    }
-  };
+  return choice("cell.layout", "a layout", &Spec::layout,
+                {{"pillar", CellLayout::kPillar}, {"uniform", CellLayout::kUniform}});
 }
 
 /// rock.face_grid: an even number of nodes per side.
