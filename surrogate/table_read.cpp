@@ -16,6 +16,7 @@
 
 #include "surrogate/table_hdf5.hpp"
 #include "surrogate/table_io.hpp"
+#include "surrogate/table_io_vlen.hpp"
 
 namespace chanfrac::surrogate {
 
@@ -48,6 +49,21 @@ class Reader {
     throw TableError(file_.string() + ": " + where_ + (where_.empty() ? "" : ": ") + what);
   }
   void at(std::string where) { where_ = std::move(where); }
+
+  /// Runs `read` with variable-length strings bounded by `max_bytes` before HDF5 allocates them
+  /// (table_io_vlen.hpp); a string over the bound is refused with its stored length and the bound.
+  template <class Read>
+  void bounded(std::size_t max_bytes, const std::string& what, Read read) {
+    const VlenStringLimit limit(max_bytes);
+    try {
+      read();
+    } catch (const H5::Exception&) {
+      if (limit.claimed() == 0) throw;
+      fail(what + " " + std::to_string(limit.element()) + " claims a stored length of " +
+           std::to_string(limit.claimed()) + " bytes, at most " + std::to_string(max_bytes) +
+           " are allowed (the file is corrupt)");
+    }
+  }
   void require_checksums(bool on) { checksums_ = on; }
 
   std::string string_attr(const H5::H5Object& obj, const char* name) {
@@ -61,7 +77,7 @@ class Reader {
       fail(std::string("attribute '") + name + "' declares " + std::to_string(type.getSize()) +
            " bytes, at most " + std::to_string(max_string_bytes) + " are allowed");
     std::string v;
-    a.read(type, v);
+    bounded(max_string_bytes, std::string("attribute '") + name + "': string", [&] { a.read(type, v); });
     // Fixed-length strings keep their padding; drop trailing NULs.
     while (!v.empty() && v.back() == '\0') v.pop_back();
     return v;
@@ -127,7 +143,7 @@ class Reader {
     if (ftype.isVariableStr()) {
       std::vector<char*> ptrs(n, nullptr);
       const H5::StrType mtype = vlen_string();
-      ds.read(ptrs.data(), mtype);
+      bounded(max_label_bytes, "variable-length label", [&] { ds.read(ptrs.data(), mtype); });
       for (std::size_t i = 0; i < n; ++i)
         out[i] = ptrs[i] ? std::string(ptrs[i], strnlen(ptrs[i], max_label_bytes)) : "";
       H5::DataSet::vlenReclaim(ptrs.data(), mtype, ds.getSpace());

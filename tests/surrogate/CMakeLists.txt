@@ -5,3 +5,4 @@ chanfrac_add_test(test_surrogate_table_io SOURCES test_table_io.cpp LIBS surroga
 chanfrac_add_test(test_surrogate_interpolator SOURCES test_interpolator.cpp LIBS surrogate GSL::gsl)
 chanfrac_add_test(test_surrogate_table_info SOURCES test_table_info.cpp LIBS surrogate nlohmann_json::nlohmann_json)
 chanfrac_add_test(test_surrogate_table_provenance SOURCES test_table_provenance.cpp LIBS surrogate chanfrac_hdf5)
+chanfrac_add_test(test_surrogate_table_io_vlen SOURCES test_table_io_vlen.cpp LIBS surrogate chanfrac_hdf5)
