@@ -3,16 +3,27 @@
 // indicators, pumped τ against the band, pulse times, warnings; then the wells that were rejected.
 // Exit codes: 0 all wells designed; 1 some wells rejected; 2 bad input (no well designed, bad options,
 // missing or unreadable table, bad header).
+// --format json, csv and stages are written well by well as each is designed (a 100k-well run never
+// holds its document: json::StreamWriter lays it out as design_json does); a write that fails stops the
+// run with exit 3, and a run that stops early exits non-zero, so a truncated document is never a
+// success. Text is written at the end (its summary needs every well). Progress goes to standard error
+// when it is a terminal, or with --progress (one line every 10 s into a file or pipe).
 #include <fmt/core.h>
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "campaign/table_check.hpp"
@@ -24,6 +35,7 @@
 #include "design/design_text.hpp"
 #include "design/recommend.hpp"
 #include "exit_codes.hpp"
+#include "json/document.hpp"
 #include "model/mesh.hpp"
 #include "model/units.hpp"
 #include "surrogate/interpolator.hpp"
@@ -51,6 +63,8 @@ struct DesignOptions {
   design::StabilityThresholds stability;
   design::DrainageAssumptions drainage;
   std::string units = "si";
+  bool progress = false;     ///< --progress: report progress even when stderr is not a terminal
+  bool no_progress = false;  ///< --no-progress: never
 };
 
 using Rejected = design::RejectedWell;
@@ -73,8 +87,96 @@ std::string read_stdin() {
   return text;
 }
 
-// ---------------------------------------------------------------------------------------------------
-void run_design(const DesignOptions& o) {
+/// Writes `text` to standard output; a failed write (disk full, closed pipe) stops the run (exit 3).
+void write_stdout(std::string_view text) {
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::ferror(stdout) != 0)
+    throw std::system_error(errno != 0 ? errno : EIO, std::generic_category(),
+                            "cannot write standard output");
+}
+
+/// Progress on standard error: "design: 1200 of 100000 wells, 3 rejected, 45 s, about 3700 s left". On a
+/// terminal one line redrawn at most 4 times a second; into a file or pipe (--progress) a line every 10 s.
+class Progress {
+ public:
+  Progress(bool on, bool tty, std::size_t total) : on_(on), tty_(tty), total_(total) {}
+
+  void update(std::size_t done, std::size_t rejected, bool last) {
+    if (!on_) return;
+    const auto now = clock::now();
+    if (!last && now - shown_ < (tty_ ? std::chrono::milliseconds(250) : std::chrono::milliseconds(10000)))
+      return;
+    shown_ = now;
+    const double s = std::chrono::duration<double>(now - start_).count();
+    const std::string left =
+        done > 0 && done < total_
+            ? fmt::format(", about {:.0f} s left",
+                          s / static_cast<double>(done) * static_cast<double>(total_ - done))
+            : "";
+    fmt::print(stderr, "{}design: {} of {} wells, {} rejected, {:.0f} s{}{}", tty_ ? "\r" : "", done, total_,
+               rejected, s, left, tty_ ? (last ? "\033[K\n" : "\033[K") : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  bool on_, tty_;
+  std::size_t total_;
+  clock::time_point start_ = clock::now(), shown_{};
+};
+
+/// Where each designed well goes: json, csv and stages are written at once (the document is never held
+/// whole); text keeps the wells for design_text, which needs all of them first.
+class DesignSink {
+ public:
+  DesignSink(std::string format, design::DesignRun& run, std::string table_text)
+      : format_(std::move(format)), run_(run), table_text_(std::move(table_text)) {
+    if (format_ == "json") {
+      json_.emplace(stdout, design::design_json_header(run_));
+      json_->begin_array("wells");
+    } else if (format_ == "csv") {
+      write_stdout(design::design_csv_header(run_.units));
+    } else if (format_ == "stages") {
+      write_stdout(design::design_stages_csv_header());
+    }
+  }
+
+  void add(Designed d) {
+    if (json_) {
+      json_->element(design::design_json_well(d, run_.units));
+    } else if (format_ == "csv") {
+      write_stdout(design::design_csv_row(d, run_.units));
+    } else if (format_ == "stages") {
+      write_stdout(design::design_stages_csv_rows(d));
+    } else {
+      run_.designed.push_back(std::move(d));
+    }
+  }
+
+  /// The rest of the output, once every well is done (`rejected` in line order).
+  void finish(const std::vector<Rejected>& rejected) {
+    if (json_) {
+      json_->end_array();
+      json_->begin_array("rejected");
+      for (const Rejected& x : rejected) json_->element(design::design_json_rejected(x));
+      json_->end_array();
+      json_->finish();
+    } else if (format_ == "csv" || format_ == "stages") {
+      for (const auto& x : rejected) fmt::print(stderr, "rejected: {}\n", x.message);
+    } else {
+      run_.rejected = rejected;
+      write_stdout(design::design_text(run_, table_text_));
+    }
+  }
+
+ private:
+  std::string format_;
+  design::DesignRun& run_;
+  std::string table_text_;
+  std::optional<json::StreamWriter> json_;
+};
+
+void check_options(const DesignOptions& o) {
   if (!(o.band_fraction > 0.0 && o.band_fraction < 1.0)) {
     throw UserError{fmt::format("--band-fraction {} is outside the allowed range (0, 1)", o.band_fraction)};
   }
@@ -105,6 +207,65 @@ void run_design(const DesignOptions& o) {
   if (o.format != "text" && o.format != "json" && o.format != "csv" && o.format != "stages") {
     throw UserError{fmt::format("--format {} is not one of: text, json, csv, stages", o.format)};
   }
+}
+
+design::Options design_options(const DesignOptions& o) {
+  design::Options opts;
+  opts.band_fraction = o.band_fraction;
+  opts.allow_extrapolation = o.clamp;
+  opts.stability = o.stability;
+  opts.drainage = o.drainage;
+  opts.units = design::OutUnits{o.units == "field"};
+  if (o.replicates > 0) opts.uncertainty = design::UncertaintyOptions{.replicates = o.replicates};
+  return opts;
+}
+
+/// The inputs of the design loop.
+struct Inputs {
+  const wells::WellFile& file;
+  std::string source;  ///< the well file in messages
+  fs::path table_file;
+  const surrogate::Surrogate& surrogate;
+  design::Options options;
+};
+
+struct Tally {
+  std::size_t designed = 0;
+  std::size_t clamped = 0;
+};
+
+/// Designs every well into `sink` as it comes, the failures into `rejected`; progress on stderr.
+Tally design_wells(const Inputs& in, Progress& progress, DesignSink& sink, std::vector<Rejected>& rejected) {
+  Tally n;
+  std::size_t processed = 0;
+  for (const auto& w : in.file.wells) {
+    std::optional<Designed> d;
+    try {
+      d.emplace(Designed{&w, design::design_well(in.surrogate, w, in.options)});
+    } catch (const surrogate::OutOfTable& e) {
+      rejected.push_back(
+          {w.line, w.id,
+           fmt::format("{}:{}: well '{}': outside the response table: {} ({})", in.source, w.line, w.id,
+                       e.what(), per_mesh_hint(in.table_file, in.surrogate.table(), w.mesh)),
+           "", ""});
+    } catch (const std::exception& e) {
+      rejected.push_back(
+          {w.line, w.id, fmt::format("{}:{}: well '{}': {}", in.source, w.line, w.id, e.what()), "", ""});
+    }
+    if (d) {
+      ++n.designed;
+      n.clamped += d->result.extrapolated ? 1 : 0;
+      sink.add(std::move(*d));  // outside the try: a failed write is not a rejected well
+    }
+    progress.update(++processed, rejected.size(), false);
+  }
+  progress.update(processed, rejected.size(), true);
+  return n;
+}
+
+// ---------------------------------------------------------------------------------------------------
+void run_design(const DesignOptions& o) {
+  check_options(o);
   wells::WellFile file;
   try {
     file = o.wells == "-" ? wells::parse_wells(read_stdin(), "<stdin>") : wells::read_wells(o.wells);
@@ -121,54 +282,29 @@ void run_design(const DesignOptions& o) {
                                 make_table_hint)};
   }
 
+  const Inputs in{file, source, table_file, *s, design_options(o)};
+  design::DesignRun run{
+      table_file.string(), o.band_fraction, {}, {}, design::recommendation_rule(o.stability),
+      in.options.units};
+  run.table_has_conventional = s->has_conventional();
+  const auto& p = s->table().provenance;
+  DesignSink sink(o.format, run,
+                  fmt::format("{} (generator {}, commit {}, created {})", table_file.string(),
+                              p.generator_version, p.git_commit, p.created_utc));
   std::vector<Rejected> rejected;
   for (const auto& e : file.errors) rejected.push_back({e.line, e.id, e.message, e.column, e.value});
-  std::vector<Designed> done;
-  design::Options opts;
-  opts.band_fraction = o.band_fraction;
-  opts.allow_extrapolation = o.clamp;
-  opts.stability = o.stability;
-  opts.drainage = o.drainage;
-  opts.units = design::OutUnits{o.units == "field"};
-  if (o.replicates > 0) opts.uncertainty = design::UncertaintyOptions{.replicates = o.replicates};
-  for (const auto& w : file.wells) {
-    try {
-      done.push_back({&w, design::design_well(*s, w, opts)});
-    } catch (const surrogate::OutOfTable& e) {
-      rejected.push_back({w.line, w.id,
-                          fmt::format("{}:{}: well '{}': outside the response table: {} ({})", source, w.line,
-                                      w.id, e.what(), per_mesh_hint(table_file, s->table(), w.mesh)),
-                          "", ""});
-    } catch (const std::exception& e) {
-      rejected.push_back(
-          {w.line, w.id, fmt::format("{}:{}: well '{}': {}", source, w.line, w.id, e.what()), "", ""});
-    }
-  }
+  const bool tty = ::isatty(STDERR_FILENO) == 1;
+  Progress progress(!o.no_progress && (o.progress || tty), tty, file.wells.size());
+  const Tally n = design_wells(in, progress, sink, rejected);
+  const std::size_t designed = n.designed, clamped = n.clamped;
   std::sort(rejected.begin(), rejected.end(),
             [](const Rejected& a, const Rejected& b) { return a.line < b.line; });
-
-  design::DesignRun run{
-      table_file.string(), o.band_fraction, done, rejected, design::recommendation_rule(o.stability),
-      opts.units};
-  run.table_has_conventional = s->has_conventional();
-  if (o.format == "json") {
-    fmt::print("{}", design::design_json(run));
-  } else if (o.format == "csv" || o.format == "stages") {
-    fmt::print("{}", o.format == "csv" ? design::design_csv(run) : design::design_stages_csv(run));
-    for (const auto& x : rejected) fmt::print(stderr, "rejected: {}\n", x.message);
-  } else {
-    const auto& p = s->table().provenance;
-    fmt::print("{}", design::design_text(
-                         run, fmt::format("{} (generator {}, commit {}, created {})", table_file.string(),
-                                          p.generator_version, p.git_commit, p.created_utc)));
-  }
-  const auto clamped =
-      std::count_if(done.begin(), done.end(), [](const Designed& d) { return d.result.extrapolated; });
+  sink.finish(rejected);
   if (rejected.empty() && clamped > 0) {
     throw UserError{
         fmt::format("{} of {} wells answered with caveats: read at the table's edge (--clamp); every "
                     "affected number is marked (extrapolated)",
-                    clamped, done.size()),
+                    clamped, designed),
         exit_caveats};
   }
   if (!rejected.empty()) {
@@ -178,8 +314,8 @@ void run_design(const DesignOptions& o) {
       if (lines.empty() || lines.back() != x.line) lines.push_back(x.line);
     }
     throw UserError{
-        fmt::format("{} of {} wells rejected (listed above)", lines.size(), lines.size() + done.size()),
-        done.empty() ? 2 : 1};
+        fmt::format("{} of {} wells rejected (listed above)", lines.size(), lines.size() + designed),
+        designed == 0 ? 2 : 1};
   }
 }
 
@@ -230,6 +366,10 @@ void setup_design(CLI::App& app) {
                   "output format: text, json, csv (one row per well) or stages (CSV, one row per pulse of "
                   "each well's pump cycles: minutes, m3 and bbl, kg and lb of proppant)")
       ->default_val("text");
+  sub->add_flag("--progress", opt->progress,
+                "report progress on standard error (wells done, rejected, time left) even when it is not a "
+                "terminal: a line every 10 s; on a terminal progress is on by default");
+  sub->add_flag("--no-progress", opt->no_progress, "no progress report, not even on a terminal");
   sub->footer(
       "Examples:\n"
       "  chanfrac design wells.csv\n"

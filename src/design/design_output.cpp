@@ -184,7 +184,7 @@ std::string opt_num(const std::optional<double>& v) { return v ? fmt::format("{}
 
 }  // namespace
 
-std::string design_json(const DesignRun& run) {
+json design_json_header(const DesignRun& run) {
   json doc = chanfrac::json::document(design_json_schema_version);
   doc["table"] = run.table_file;
   doc["band_fraction"] = number(run.band_fraction);
@@ -192,21 +192,28 @@ std::string design_json(const DesignRun& run) {
   doc["recommendation_rule"] = run.recommendation_rule;
   doc["conventional_reference"] = run.table_has_conventional ? "table" : "analytical fallback";
   doc["conventional_reference_text"] = conventional_reference_text(run);
+  return doc;
+}
+
+json design_json_well(const DesignedWell& d, const OutUnits& u) { return well_json(*d.well, d.result, u); }
+
+json design_json_rejected(const RejectedWell& x) {
+  return {{"line", x.line}, {"id", x.id}, {"column", x.column}, {"value", x.value}, {"message", x.message}};
+}
+
+std::string design_json(const DesignRun& run) {
+  json doc = design_json_header(run);
   json wells = json::array();
-  for (const DesignedWell& d : run.designed) wells.push_back(well_json(*d.well, d.result, run.units));
+  for (const DesignedWell& d : run.designed) wells.push_back(design_json_well(d, run.units));
   doc["wells"] = std::move(wells);
   json rejected = json::array();
-  for (const RejectedWell& x : run.rejected) {
-    rejected.push_back(
-        {{"line", x.line}, {"id", x.id}, {"column", x.column}, {"value", x.value}, {"message", x.message}});
-  }
+  for (const RejectedWell& x : run.rejected) rejected.push_back(design_json_rejected(x));
   doc["rejected"] = std::move(rejected);
   return chanfrac::json::dump(doc);
 }
 
-std::string design_csv(const DesignRun& run) {
-  const OutUnits& u = run.units;
-  std::string out = fmt::format(
+std::string design_csv_header(const OutUnits& u) {
+  return fmt::format(
       "id,type,line,mesh,{},concentration_default,{},{},lambda,tau_star,"
       "K_star_um2_cm,K_star_mD_ft,band_lo,band_hi,band_lo_clipped,band_hi_clipped,tau_recommended,"
       "bond_failure_fraction_at_star,bond_failure_fraction_at_recommended,height_retention_at_star,"
@@ -215,38 +222,45 @@ std::string design_csv(const DesignRun& run) {
       "F_CD,F_CD_conventional,folds_of_increase,folds_of_increase_conventional,"
       "production_ratio_channel_over_conventional,conventional_source,warnings\n",
       u.conc_key("concentration"), u.stress_key("sigma"), u.modulus_key("E"));
-  for (const DesignedWell& d : run.designed) {
-    const Result& r = d.result;
-    std::string warnings;
-    for (const auto& m : r.warnings) warnings += (warnings.empty() ? "" : " | ") + m;
-    const auto& pp = r.at_pumped_period;
-    const auto& un = r.uncertainty;
-    auto iv = [&un](const Interval Uncertainty::*f, bool hi) {
-      return un ? fmt::format("{}", hi ? ((*un).*f).hi : ((*un).*f).lo) : std::string();
-    };
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
-                       csv_cell(d.well->id), d.well->fracturing_type, d.well->line, r.conditions.mesh,
-                       u.conc(r.conditions.concentration_kg_m2), r.default_concentration ? 1 : 0,
-                       u.stress(r.conditions.stress_Pa), u.modulus(r.conditions.modulus_Pa), r.lambda,
-                       r.tau_star, um2cm(r.K_star_m3), mdft(r.K_star_m3), r.band_lo, r.band_hi,
-                       r.band_lo_at_table_edge ? 1 : 0, r.band_hi_at_table_edge ? 1 : 0, r.tau_recommended,
-                       r.at_star.bond_failure_fraction, r.at_recommended.bond_failure_fraction,
-                       r.at_star.height_retention, r.at_recommended.height_retention, opt_num(r.tau_pumped),
-                       r.pumped_in_band ? (*r.pumped_in_band ? "1" : "0") : "",
-                       pp ? fmt::format("{}", minutes(pp->t_p_s)) : "",
-                       pp ? fmt::format("{}", minutes(pp->t_f_s)) : "", r.extrapolated ? 1 : 0);
-    const ProductionEstimate* e = r.production ? &*r.production : nullptr;
-    const ProductionPoint* ch = e ? e->reference() : nullptr;
-    const auto num = [](bool have, double v) { return have ? fmt::format("{}", v) : std::string(); };
-    out += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", iv(&Uncertainty::tau_star, false),
-        iv(&Uncertainty::tau_star, true), iv(&Uncertainty::band_lo, false), iv(&Uncertainty::band_lo, true),
-        iv(&Uncertainty::band_hi, false), iv(&Uncertainty::band_hi, true), num(ch, ch ? ch->fcd : 0.0),
-        num(e, e ? e->conventional_point.fcd : 0.0), num(ch, ch ? ch->folds : 0.0),
-        num(e, e ? e->conventional_point.folds : 0.0), num(e, e ? e->ratio : 0.0),
-        r.production ? (r.production->conventional.from_table ? "table" : "analytical fallback") : "",
-        csv_cell(warnings));
-  }
+}
+
+std::string design_csv_row(const DesignedWell& d, const OutUnits& u) {
+  const Result& r = d.result;
+  std::string warnings;
+  for (const auto& m : r.warnings) warnings += (warnings.empty() ? "" : " | ") + m;
+  const auto& pp = r.at_pumped_period;
+  const auto& un = r.uncertainty;
+  auto iv = [&un](const Interval Uncertainty::*f, bool hi) {
+    return un ? fmt::format("{}", hi ? ((*un).*f).hi : ((*un).*f).lo) : std::string();
+  };
+  std::string out = fmt::format(
+      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},", csv_cell(d.well->id),
+      d.well->fracturing_type, d.well->line, r.conditions.mesh, u.conc(r.conditions.concentration_kg_m2),
+      r.default_concentration ? 1 : 0, u.stress(r.conditions.stress_Pa), u.modulus(r.conditions.modulus_Pa),
+      r.lambda, r.tau_star, um2cm(r.K_star_m3), mdft(r.K_star_m3), r.band_lo, r.band_hi,
+      r.band_lo_at_table_edge ? 1 : 0, r.band_hi_at_table_edge ? 1 : 0, r.tau_recommended,
+      r.at_star.bond_failure_fraction, r.at_recommended.bond_failure_fraction, r.at_star.height_retention,
+      r.at_recommended.height_retention, opt_num(r.tau_pumped),
+      r.pumped_in_band ? (*r.pumped_in_band ? "1" : "0") : "",
+      pp ? fmt::format("{}", minutes(pp->t_p_s)) : "", pp ? fmt::format("{}", minutes(pp->t_f_s)) : "",
+      r.extrapolated ? 1 : 0);
+  const ProductionEstimate* e = r.production ? &*r.production : nullptr;
+  const ProductionPoint* ch = e ? e->reference() : nullptr;
+  const auto num = [](bool have, double v) { return have ? fmt::format("{}", v) : std::string(); };
+  out += fmt::format(
+      "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", iv(&Uncertainty::tau_star, false),
+      iv(&Uncertainty::tau_star, true), iv(&Uncertainty::band_lo, false), iv(&Uncertainty::band_lo, true),
+      iv(&Uncertainty::band_hi, false), iv(&Uncertainty::band_hi, true), num(ch, ch ? ch->fcd : 0.0),
+      num(e, e ? e->conventional_point.fcd : 0.0), num(ch, ch ? ch->folds : 0.0),
+      num(e, e ? e->conventional_point.folds : 0.0), num(e, e ? e->ratio : 0.0),
+      r.production ? (r.production->conventional.from_table ? "table" : "analytical fallback") : "",
+      csv_cell(warnings));
+  return out;
+}
+
+std::string design_csv(const DesignRun& run) {
+  std::string out = design_csv_header(run.units);
+  for (const DesignedWell& d : run.designed) out += design_csv_row(d, run.units);
   return out;
 }
 
@@ -259,15 +273,23 @@ std::string conventional_reference_text(const DesignRun& run) {
                                       "(conventional_source: analytical fallback; docs/design.md)";
 }
 
-std::string design_stages_csv(const DesignRun& run) {
-  std::string out = "id,cycle,tau,pulse,minutes,volume_m3,volume_bbl,proppant_kg,proppant_lb\n";
-  for (const DesignedWell& d : run.designed) {
-    for (const PumpStage& s : pump_stages(d.result.cycles)) {
-      out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_cell(d.well->id), s.cycle, s.tau, s.pulse,
-                         minutes(s.duration_s), s.volume_m3, s.volume_m3 / units::barrel, s.proppant_kg,
-                         s.proppant_kg / units::pound);
-    }
+std::string design_stages_csv_header() {
+  return "id,cycle,tau,pulse,minutes,volume_m3,volume_bbl,proppant_kg,proppant_lb\n";
+}
+
+std::string design_stages_csv_rows(const DesignedWell& d) {
+  std::string out;
+  for (const PumpStage& s : pump_stages(d.result.cycles)) {
+    out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_cell(d.well->id), s.cycle, s.tau, s.pulse,
+                       minutes(s.duration_s), s.volume_m3, s.volume_m3 / units::barrel, s.proppant_kg,
+                       s.proppant_kg / units::pound);
   }
+  return out;
+}
+
+std::string design_stages_csv(const DesignRun& run) {
+  std::string out = design_stages_csv_header();
+  for (const DesignedWell& d : run.designed) out += design_stages_csv_rows(d);
   return out;
 }
 

@@ -3,8 +3,8 @@
 // all wells of a well file, the designed ones and the rejected rows. JSON follows json/document.hpp
 // (schema_version design_json_schema_version, chanfrac version, shortest round-trip numbers, valid
 // UTF-8); CSV has one row per designed well, header first. Field names carry their units.
+#include <nlohmann/json_fwd.hpp>
 #include <string>
-
 #include <vector>
 
 #include "design/design.hpp"
@@ -64,5 +64,17 @@ std::string design_json(const DesignRun& run);
 
 /// The CSV table of the designed wells (header line first; rejected rows are not in it).
 std::string design_csv(const DesignRun& run);
+
+// The pieces of the three forms above, for writing a run well by well as each is designed (`chanfrac
+// design` streams them; json::StreamWriter lays them out as design_json does): the document's members
+// before "wells" (run.designed and run.rejected unused), one element of "wells", one of "rejected"; the
+// CSV header line and one well's row(s), each line ending with a newline.
+nlohmann::ordered_json design_json_header(const DesignRun& run);
+nlohmann::ordered_json design_json_well(const DesignedWell& d, const OutUnits& u);
+nlohmann::ordered_json design_json_rejected(const RejectedWell& x);
+std::string design_csv_header(const OutUnits& u);
+std::string design_csv_row(const DesignedWell& d, const OutUnits& u);
+std::string design_stages_csv_header();
+std::string design_stages_csv_rows(const DesignedWell& d);
 
 }  // namespace chanfrac::design

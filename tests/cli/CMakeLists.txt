@@ -34,3 +34,7 @@ add_test(NAME test_cli_conventions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_conventions.sh $<TARGET_FILE:chanfrac>
                  $<TARGET_FILE:bench_dem> $<TARGET_FILE:bench_design> ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_cli_conventions PROPERTIES LABELS "cli")
+
+# design streams json/csv/stages well by well (issue 19 item 9): identical to the whole documents; /dev/full.
+chanfrac_add_test(test_design_stream_cli SOURCES test_design_stream_cli.cpp
+                  LIBS design surrogate wells nlohmann_json::nlohmann_json CLI)

@@ -2,10 +2,13 @@
 // replacement that keeps every output parseable.
 #include <doctest/doctest.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <system_error>
 
 #include "chanfrac_version.hpp"
 #include "json/document.hpp"
@@ -57,4 +60,81 @@ TEST_CASE("text that is not UTF-8 still gives a parseable document (U+FFFD)") {
   const std::string text = json::dump(doc);
   const nlohmann::json back = nlohmann::json::parse(text);
   CHECK(back.at("label") == "well \xEF\xBF\xBD\xEF\xBF\xBD");
+}
+
+namespace {
+
+/// What a StreamWriter wrote to a temporary file.
+template <class Write>
+std::string streamed(Write write) {
+  std::FILE* f = std::tmpfile();
+  REQUIRE(f != nullptr);
+  write(f);
+  std::rewind(f);
+  std::string text;
+  char buf[4096];
+  for (std::size_t got = 0; (got = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, got);
+  std::fclose(f);
+  return text;
+}
+
+nlohmann::ordered_json element(int i) {
+  return {{"id", "well " + std::to_string(i) + (i == 2 ? "\xFF" : "")},
+          {"numbers", {json::number(0.1 * i), json::number(std::nan(""))}},
+          {"nested", {{"empty", nlohmann::ordered_json::array()}, {"obj", nlohmann::ordered_json::object()}}},
+          {"text", "line\nbreak \"quoted\""}};
+}
+
+}  // namespace
+
+TEST_CASE("a streamed document is byte for byte the dump of the whole document") {
+  nlohmann::ordered_json header = json::document(3);
+  header["table"] = "t.h5";
+  nlohmann::ordered_json whole = header;
+  whole["wells"] = nlohmann::ordered_json::array();
+  for (int i = 0; i < 4; ++i) whole["wells"].push_back(element(i));
+  whole["rejected"] = nlohmann::ordered_json::array();
+  const std::string text = streamed([&](std::FILE* f) {
+    json::StreamWriter w(f, header);
+    w.begin_array("wells");
+    for (int i = 0; i < 4; ++i) w.element(element(i));
+    w.end_array();
+    w.begin_array("rejected");
+    w.end_array();
+    w.finish();
+  });
+  CHECK(text == json::dump(whole));
+  CHECK(nlohmann::json::parse(text).at("wells").size() == 4);
+
+  // An empty header and a single element.
+  const nlohmann::ordered_json one = {{"a", nlohmann::ordered_json::array({element(1)})}};
+  CHECK(streamed([&](std::FILE* f) {
+          json::StreamWriter w(f, nlohmann::ordered_json::object());
+          w.begin_array("a");
+          w.element(element(1));
+          w.end_array();
+          w.finish();
+        }) == json::dump(one));
+}
+
+TEST_CASE("a streamed document that cannot be written throws, never reports success") {
+  std::FILE* full = std::fopen("/dev/full", "w");
+  if (full == nullptr) {
+    MESSAGE("/dev/full is not writable here: skipped");
+    return;
+  }
+  bool threw = false;
+  try {
+    json::StreamWriter w(full, json::document(1), "the test stream");
+    w.begin_array("wells");
+    for (int i = 0; i < 1000; ++i) w.element(element(i));  // more than stdio's buffer
+    w.end_array();
+    w.finish();
+  } catch (const std::system_error& e) {
+    threw = true;
+    CHECK(std::string(e.what()).find("cannot write the test stream") != std::string::npos);
+    CHECK(e.code().value() == ENOSPC);
+  }
+  CHECK(threw);
+  std::fclose(full);
 }
