@@ -10,6 +10,7 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -54,15 +55,25 @@ class Reader {
   /// (table_io_vlen.hpp); a string over the bound is refused with its stored length and the bound.
   template <class Read>
   void bounded(std::size_t max_bytes, const std::string& what, Read read) {
-    const VlenStringLimit limit(max_bytes);
+    const VlenStringLimit limit(max_bytes, heap_ ? &*heap_ : nullptr);
     try {
       read();
     } catch (const H5::Exception&) {
-      if (limit.claimed() == 0) throw;
+      if (limit.claimed() == 0 && limit.problem().empty()) throw;
+      if (!limit.problem().empty())
+        fail(what + " " + std::to_string(limit.element()) + ": " + limit.problem() +
+             " (the file is corrupt)");
       fail(what + " " + std::to_string(limit.element()) + " claims a stored length of " +
            std::to_string(limit.claimed()) + " bytes, at most " + std::to_string(max_bytes) +
            " are allowed (the file is corrupt)");
     }
+  }
+  /// The open file's global heap, for the strings' heap-object check (VlenStringLimit).
+  void heap_of(const H5::H5File& f) {
+    const H5::FileCreatPropList pl = f.getCreatePlist();
+    std::size_t sizeof_addr = 0, sizeof_size = 0;
+    pl.getSizes(sizeof_addr, sizeof_size);
+    heap_ = HeapFile{file_, pl.getUserblock(), static_cast<unsigned>(sizeof_size)};
   }
   void require_checksums(bool on) { checksums_ = on; }
 
@@ -188,6 +199,7 @@ class Reader {
 
  private:
   fs::path file_;
+  std::optional<HeapFile> heap_;
   std::string where_;
   bool checksums_ = false;
 };
@@ -437,6 +449,7 @@ Table read_table(const fs::path& file) {
   try {
     if (!H5::H5File::isHdf5(file.string())) r.fail("not an HDF5 file");
     const H5::H5File f(file.string(), H5F_ACC_RDONLY);
+    r.heap_of(f);
     t = read_contents(r, f);
   } catch (const H5::Exception& e) {
     const std::string why = hdf5_detail(e);

@@ -88,6 +88,30 @@ int patch_stored_length(const fs::path& file, std::uint32_t len, std::uint32_t c
   return patched;
 }
 
+/// Sets the recorded size of every global-heap object of `len` bytes to `size` (objects: 2-byte index,
+/// 2-byte reference count, 4 reserved, 8-byte size, data padded to 8). Returns how many.
+int patch_heap_object_size(const fs::path& file, std::uint64_t len, std::uint64_t size) {
+  std::vector<char> b(fs::file_size(file));
+  std::ifstream(file, std::ios::binary).read(b.data(), static_cast<std::streamsize>(b.size()));
+  int patched = 0;
+  for (std::size_t g = 0; g + 16 <= b.size(); ++g) {
+    if (std::memcmp(&b[g], "GCOL", 4) != 0) continue;
+    const std::uint64_t end = g + le(b, g + 8, 8);
+    for (std::uint64_t p = g + 16; p + 16 <= end && p + 16 <= b.size();) {
+      const std::uint64_t idx = le(b, p, 2), n = le(b, p + 8, 8);
+      if (idx == 0) break;
+      if (n == len) {
+        for (int i = 0; i < 8; ++i)
+          b[p + 8 + static_cast<std::size_t>(i)] = static_cast<char>(size >> (8 * i));
+        ++patched;
+      }
+      p += 16 + ((n + 7) & ~std::uint64_t{7});
+    }
+  }
+  std::ofstream(file, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+  return patched;
+}
+
 long peak_rss_kB() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -151,4 +175,30 @@ TEST_CASE("a string attribute whose stored length is over the limit is refused b
   CHECK(msg.find("claims a stored length of 2147483660 bytes, at most 1048576 are allowed") !=
         std::string::npos);
   CHECK(peak_rss_kB() - before < 64 * 1024);
+}
+
+TEST_CASE(
+    "a label whose heap object is larger than its stored length, or beyond its collection, is refused") {
+  // HDF5 1.10.8 copies the heap object's recorded size into a buffer sized by the stored length: the fuzz
+  // finding repro-vlen-heap-object-size.h5 overran it (a segmentation fault in the ci build).
+  H5::Exception::dontPrint();
+  const fs::path dir = scratch("heap");
+  const fs::path p = vlen_label_table(dir);
+  SUBCASE("one byte more than the stored length (HDF5 alone would accept the file)") {
+    REQUIRE(patch_heap_object_size(p, 5, 6) == 2);
+    const std::string msg = refusal(p);
+    INFO(msg);
+    CHECK(msg.find(p.string()) != std::string::npos);
+    CHECK(msg.find("/axes/mesh_label: variable-length label 0: its global heap object") != std::string::npos);
+    CHECK(msg.find("records 6 bytes for a string of 5") != std::string::npos);
+  }
+  SUBCASE("beyond the collection (the objects after it are then missing, as HDF5 reads the collection)") {
+    REQUIRE(patch_heap_object_size(p, 5, std::uint64_t{1} << 40) == 2);
+    const std::string msg = refusal(p);
+    INFO(msg);
+    CHECK(msg.find("/axes/mesh_label: variable-length label 0: its global heap object (collection at") !=
+          std::string::npos);
+    const bool beyond = msg.find("records 1099511627776 bytes, beyond its collection") != std::string::npos;
+    CHECK((beyond || msg.find("does not exist") != std::string::npos));
+  }
 }
