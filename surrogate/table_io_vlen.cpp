@@ -63,6 +63,7 @@ std::string heap_problem(const HeapFile& h, std::uint64_t addr, std::uint64_t id
       obj_end = n > size ? size + 1 : p + obj_hdr + n;  // past the end when it does not fit
     }
     const std::uint64_t need = i > 0 ? obj_hdr + ((n + 7) & ~std::uint64_t{7}) : n;
+    if (need == 0) return where + ": its collection has an empty free-space object (it cannot be walked)";
     if (n > size || need > size - p) break;
     p += need;
   }

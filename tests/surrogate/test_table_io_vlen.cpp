@@ -89,8 +89,9 @@ int patch_stored_length(const fs::path& file, std::uint32_t len, std::uint32_t c
 }
 
 /// Sets the recorded size of every global-heap object of `len` bytes to `size` (objects: 2-byte index,
-/// 2-byte reference count, 4 reserved, 8-byte size, data padded to 8). Returns how many.
-int patch_heap_object_size(const fs::path& file, std::uint64_t len, std::uint64_t size) {
+/// 2-byte reference count, 4 reserved, 8-byte size, data padded to 8), and its index to `index` unless
+/// that is negative. Returns how many.
+int patch_heap_object_size(const fs::path& file, std::uint64_t len, std::uint64_t size, int index = -1) {
   std::vector<char> b(fs::file_size(file));
   std::ifstream(file, std::ios::binary).read(b.data(), static_cast<std::streamsize>(b.size()));
   int patched = 0;
@@ -103,6 +104,10 @@ int patch_heap_object_size(const fs::path& file, std::uint64_t len, std::uint64_
       if (n == len) {
         for (int i = 0; i < 8; ++i)
           b[p + 8 + static_cast<std::size_t>(i)] = static_cast<char>(size >> (8 * i));
+        if (index >= 0) {
+          b[p] = static_cast<char>(index);
+          b[p + 1] = 0;
+        }
         ++patched;
       }
       p += 16 + ((n + 7) & ~std::uint64_t{7});
@@ -191,6 +196,12 @@ TEST_CASE(
     CHECK(msg.find(p.string()) != std::string::npos);
     CHECK(msg.find("/axes/mesh_label: variable-length label 0: its global heap object") != std::string::npos);
     CHECK(msg.find("records 6 bytes for a string of 5") != std::string::npos);
+  }
+  SUBCASE("an empty free-space object (index 0, size 0): the walk would never end") {
+    REQUIRE(patch_heap_object_size(p, 5, 0, 0) >= 1);
+    const std::string msg = refusal(p);
+    INFO(msg);
+    CHECK(msg.find("an empty free-space object") != std::string::npos);
   }
   SUBCASE("beyond the collection (the objects after it are then missing, as HDF5 reads the collection)") {
     REQUIRE(patch_heap_object_size(p, 5, std::uint64_t{1} << 40) == 2);
