@@ -374,6 +374,7 @@ void World::Impl::rebuild() {
   wall_ref.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) wall_ref[w] = walls[w].point;
   need_rebuild = false;
+  drift2 = 0.0;
   ++rebuilds;
 }
 

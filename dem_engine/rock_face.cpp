@@ -161,14 +161,57 @@ FractureFaces::FractureFaces(const RockFaceSpec& bottom, const RockFaceSpec& top
                              std::vector<std::size_t> grains)
     : bottom_(bottom), top_(top), grains_(std::move(grains)), near_face_(grains_.size(), 0) {}
 
+bool FractureFaces::reach_valid(const World& world, double bottom_hi, double top_lo) const {
+  if (reach_.world != &world || reach_.world_builds != world.neighbour_rebuilds()) return false;
+  // A grain left out had z − R ≥ bottom_hi + extent (or z + R ≤ top_lo − extent) at the World's last
+  // neighbour build and is at most drift_bound() from there. NaN (a blown-up state) rebuilds.
+  const double moved = world.drift_bound() + std::max(0.0, bottom_hi - reach_.bottom_hi) +
+                       std::max(0.0, reach_.top_lo - top_lo);
+  return moved <= reach_.extent - 1e-3 * reach_.margin;  // 0.1 % of the margin for the roundings
+}
+
+void FractureFaces::build_reach(World& world, double bottom_hi, double top_lo) {
+  ParticleState& p = world.particles();
+  if (reach_.world == nullptr || reach_margin_ > 0.0) {
+    double rmax = 0.0;
+    for (std::size_t i : grains_) rmax = std::max(rmax, p.radius[i]);
+    reach_.margin = reach_margin_ > 0.0 ? reach_margin_ : 0.3 * rmax;
+  }
+  // From the World's drift reference (its positions at the last neighbour build), with the margin plus
+  // the drift so far: the list then holds until the drift grows by another margin (less the faces' motion)
+  // or the World takes a new reference. With a rebuild pending the reference is stale: the current
+  // positions (a list for this call: drift_bound() is infinite until the World has a new reference).
+  const double drift = world.drift_bound();
+  const bool pending = !(drift < std::numeric_limits<double>::infinity());
+  const double m = reach_.margin + (pending ? 0.0 : drift);
+  reach_.grains.clear();
+  for (std::size_t k = 0; k < grains_.size(); ++k) {
+    const std::size_t i = grains_[k];
+    const double z = pending ? p.z[i] : world.reference_z(i);
+    if (z - p.radius[i] < bottom_hi + m || z + p.radius[i] > top_lo - m) {
+      reach_.grains.push_back(static_cast<std::uint32_t>(k));
+    } else {  // no face load until it is back in the list (apply() sets only the list's grains)
+      p.set_applied_force(i, {});
+      p.set_applied_torque(i, {});
+    }
+  }
+  reach_.extent = m;
+  reach_.bottom_hi = bottom_hi;
+  reach_.top_lo = top_lo;
+  reach_.world_builds = world.neighbour_rebuilds();  // pending: the next step rebuilds, so does the list
+  reach_.world = &world;
+  ++reach_.rebuilds;
+}
+
 void FractureFaces::apply(World& world) {
   ParticleState& p = world.particles();
   bottom_.begin(grains_.size());
   top_.begin(grains_.size());
   // Grains whose lowest point is above the bottom face's highest point (or whose highest is below the
-  // top face's lowest) cannot touch it.
+  // top face's lowest) cannot touch it; the near-face list holds every grain that may pass that test.
   const double bottom_hi = bottom_.max_height(), top_lo = top_.min_height();
-  for (std::size_t k = 0; k < grains_.size(); ++k) {
+  if (!reach_valid(world, bottom_hi, top_lo)) build_reach(world, bottom_hi, top_lo);
+  for (const std::uint32_t k : reach_.grains) {
     const std::size_t i = grains_[k];
     Vec3 f{}, t{};
     if (p.z[i] - p.radius[i] < bottom_hi) bottom_.contact(world, i, k, f, t);

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "dem_engine/half_space.hpp"
@@ -141,8 +142,23 @@ class FractureFaces {
   [[nodiscard]] const RockFace& top() const { return top_; }
 
   /// Before World::step(): sets every grain's applied force and torque to the faces' contact loads and
-  /// updates the faces every update_interval calls.
+  /// updates the faces every update_interval calls. Only the grains of the near-face list are visited
+  /// (see reach_size()); the others carry no face load, and their applied loads stay zero.
   void apply(World& world);
+  /// The near-face list: the grains whose centre was within `reach_margin()` + d of touching range (z − R
+  /// below the bottom face's highest point, or z + R above the top face's lowest) at the World's last
+  /// neighbour build (World::reference_z), d = World::drift_bound() when the list was built; in grain
+  /// order. It is rebuilt when it may miss a grain: when World::drift_bound() plus how far the two face
+  /// extremes moved towards the grains since the list's build reaches margin + d, or when the World has
+  /// a new drift reference. One FractureFaces serves one World; particles moved by hand must be followed
+  /// by World::invalidate_neighbours(), as for the World itself.
+  [[nodiscard]] const std::vector<std::uint32_t>& reach() const { return reach_.grains; }  ///< into grains
+  [[nodiscard]] std::size_t reach_size() const { return reach_.grains.size(); }
+  [[nodiscard]] std::size_t reach_rebuilds() const { return reach_.rebuilds; }
+  [[nodiscard]] double reach_margin() const { return reach_.margin; }
+  /// Margin of the near-face list [m]; 0 (the default) = 0.3 × the largest grain radius at the first
+  /// apply() (the World's default skin). Takes effect at the list's next build.
+  void set_reach_margin(double margin) { reach_margin_ = margin; }
   /// After World::step(): moves the mean planes by their velocities over Δt.
   void advance(double dt);
   /// Density scaling with the face contacts: World::apply_density_scaling(target_dt, keep_larger) on the
@@ -158,6 +174,18 @@ class FractureFaces {
   std::vector<double> base_scale_;  ///< the World's own density factor of each grain
   std::vector<char> near_face_;
   std::size_t calls_ = 0;
+  double reach_margin_ = 0.0;
+  struct Reach {
+    std::vector<std::uint32_t> grains;     ///< indices into grains_, ascending
+    double margin = 0.0;                   ///< [m]
+    double extent = 0.0;                   ///< margin + World::drift_bound() at the build [m]
+    double bottom_hi = 0.0, top_lo = 0.0;  ///< face extremes at the build [m]
+    std::size_t world_builds = 0;          ///< World::neighbour_rebuilds() at the build
+    const World* world = nullptr;          ///< nullptr: not built
+    std::size_t rebuilds = 0;
+  } reach_;
+  [[nodiscard]] bool reach_valid(const World& world, double bottom_hi, double top_lo) const;
+  void build_reach(World& world, double bottom_hi, double top_lo);
 };
 
 /// Face-based apertures of a channel cell (the cell centre at x = y = 0, channel lines x, y = ±l/2).

@@ -279,6 +279,7 @@ void World::Impl::step_once() {
     const Vec3 moved = walls[w].point - wall_ref[w];
     if (dot(moved, moved) > half_skin2) need_rebuild = true;
   }
+  drift2 = maxd2;
   if (maxd2 > half_skin2) need_rebuild = true;
   if (threads() > 1) {
     time_step_threads(std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());

@@ -394,5 +394,9 @@ std::size_t World::run(std::size_t steps, const ProgressCallback& progress, std:
 double World::time() const { return impl_->time; }
 std::uint64_t World::step_count() const { return impl_->steps; }
 std::size_t World::neighbour_rebuilds() const { return impl_->rebuilds; }
+double World::drift_bound() const {
+  return impl_->need_rebuild ? std::numeric_limits<double>::infinity() : std::sqrt(impl_->drift2);
+}
+double World::reference_z(std::size_t i) const { return impl_->rz.at(i); }
 
 }  // namespace chanfrac::dem

@@ -209,6 +209,14 @@ class World {
   [[nodiscard]] Vec3 angular_momentum() const;  ///< Σ (x × m v + I ω) about the origin
   [[nodiscard]] double kinetic_energy() const;  ///< ½ Σ (m v² + I ω²) [J]
   [[nodiscard]] std::size_t neighbour_rebuilds() const;
+  /// Largest distance a particle has moved since the last neighbour build (the drift of the list's skin/2
+  /// test, for the positions after the last step or build) [m]; +inf while a rebuild is pending (particles
+  /// moved by hand, radii or inertia changed, or a drift beyond skin/2), which the next step (or
+  /// stiffness estimate) does and neighbour_rebuilds() then counts. So between two builds no particle is
+  /// farther than drift_bound() from its reference_z() (FractureFaces keeps its near-face list by that).
+  [[nodiscard]] double drift_bound() const;
+  /// z of particle i at the last neighbour build (the reference of drift_bound()) [m].
+  [[nodiscard]] double reference_z(std::size_t i) const;
   /// Minimum-image vector b − a for the box [m].
   [[nodiscard]] Vec3 separation(std::size_t a, std::size_t b) const;
 

@@ -73,6 +73,7 @@ struct World::Impl {
   std::size_t rebuilds = 0;
   bool need_rebuild = true;
   double skin_used = 0.0;
+  double drift2 = 0.0;  ///< largest squared drift from (rx, ry, rz) after the last step (0 after a build)
 
   // Neighbour list (sorted by (i, j)), outputs and per-particle incidence lists (CSR).
   std::vector<PairSlot> pairs;

@@ -2,7 +2,10 @@
 // pressed on a face (approach = F/k_grain + u under it; face force = load), friction, face apertures.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -165,4 +168,172 @@ TEST_CASE("VTK: the faces as two closed quad meshes with u, pressure and face id
     CHECK(text.find(std::string("SCALARS ") + f) != std::string::npos);
   // The last point of the bottom face closes the cell at (+l/2, +l/2, 0).
   CHECK(text.find("\n0.004 0.004 0\n") != std::string::npos);
+}
+
+namespace {
+
+/// The face coupling as FractureFaces::apply ran before the near-face list: every grain tested, in grain
+/// order (the oracle the list must reproduce bit for bit).
+void apply_full_scan(FractureFaces& faces, World& world, const std::vector<std::size_t>& grains,
+                     std::size_t& calls) {
+  ParticleState& p = world.particles();
+  faces.bottom().begin(grains.size());
+  faces.top().begin(grains.size());
+  const double bottom_hi = faces.bottom().max_height(), top_lo = faces.top().min_height();
+  for (std::size_t k = 0; k < grains.size(); ++k) {
+    const std::size_t i = grains[k];
+    Vec3 f{}, t{};
+    if (p.z[i] - p.radius[i] < bottom_hi) faces.bottom().contact(world, i, k, f, t);
+    if (p.z[i] + p.radius[i] > top_lo) faces.top().contact(world, i, k, f, t);
+    p.set_applied_force(i, f);
+    p.set_applied_torque(i, t);
+  }
+  if (++calls % faces.bottom().spec().rock.update_interval == 0) {
+    faces.bottom().update();
+    faces.top().update();
+  }
+}
+
+bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+struct ReachRun {
+  std::size_t grains = 0, mismatches = 0, missed = 0, rebuilds = 0, world_rebuilds = 0;
+  std::size_t max_reach = 0, bottom_contacts = 0, top_contacts = 0, left_loaded = 0;
+};
+
+/// How the grains and faces move in a run_reach.
+struct ReachCase {
+  const char* name;
+  double gravity = 0.0;  ///< [m/s²], downwards
+  double damping = 0.7;  ///< local damping α
+  double rain = 0.0;     ///< initial speed of the grains [m/s]: down in even columns, up in odd ones
+  double bottom_velocity = 0.0, top_velocity = 0.0;  ///< of the mean planes, +z [m/s]
+  double margin = 0.0;                               ///< FractureFaces::set_reach_margin
+  bool outside_builds = true;  ///< neighbour builds outside a step every 250 steps (as between stages)
+};
+
+/// Three layers of 8 × 8 grains between the faces at staggered heights (so that they reach the faces one
+/// after another), moving as `c` says; the same World and faces run with apply() and with the full scan.
+/// Counts the steps whose states differ in any bit, the grains the full scan would test against a face
+/// that the list did not hold, and the grains outside the list that still carry a face load.
+ReachRun run_reach(const ReachCase& c, std::size_t steps) {
+  const double h0 = 4e-3;
+  WorldSettings ws;
+  ws.box.lo = {-0.5 * kSide, -0.5 * kSide, -kSide};
+  ws.box.hi = {0.5 * kSide, 0.5 * kSide, h0 + kSide};
+  ws.box.periodic = {true, true, false};
+  ws.threads = 1;
+  ws.local_damping = c.damping;
+  ws.neighbour.skin = 0.2e-3;  // rebuilds rarely: the list's own drift test has to hold between them
+  World a(ws, {grain_material()});
+  std::vector<std::size_t> grains;
+  for (int iz = 0; iz < 3; ++iz) {
+    for (int iy = 0; iy < 8; ++iy) {
+      for (int ix = 0; ix < 8; ++ix) {
+        const int col = ix + 8 * iy;
+        const double stagger = 0.9e-3 * static_cast<double>((col * 37) % 64) / 64.0;
+        const double r = 0.2e-3 + 0.02e-3 * static_cast<double>((ix + 2 * iy + iz) % 4);
+        const std::size_t i =
+            a.add_particle({-0.5 * kSide + (ix + 0.5) * 1e-3, -0.5 * kSide + (iy + 0.5) * 1e-3,
+                            0.35e-3 + 1.2e-3 * iz + stagger},
+                           r, 0);
+        a.particles().set_velocity(i, {0.0, 0.0, (col % 2 == 0 ? -1.0 : 1.0) * c.rain});
+        a.particles().set_applied_force(i, {0.0, 0.0, 1e-3});  // cleared by the first apply()
+        a.particles().set_applied_torque(i, {1e-9, 0.0, 0.0});
+        grains.push_back(i);
+      }
+    }
+  }
+  a.set_gravity({0.0, 0.0, -c.gravity});
+  const double m = a.particles().mass[0];
+  a.set_timestep(0.2 * std::sqrt(m / particle_normal_stiffness(grain_material(), 0.2e-3)));
+  World b = a.clone();
+  FractureFaces fa(face_spec(true, 0.0), face_spec(false, h0), grains);
+  FractureFaces fb(face_spec(true, 0.0), face_spec(false, h0), grains);
+  fa.set_reach_margin(c.margin);
+  for (FractureFaces* f : {&fa, &fb}) {
+    f->bottom().set_velocity(c.bottom_velocity);
+    f->top().set_velocity(c.top_velocity);
+  }
+  ReachRun r;
+  r.grains = grains.size();
+  std::size_t calls = 0;
+  std::vector<char> in(grains.size());
+  for (std::size_t s = 0; s < steps; ++s) {
+    // Neighbour builds outside a step (as between two stages): a new drift reference.
+    if (c.outside_builds && s % 250 == 100) {
+      for (World* w : {&a, &b}) {
+        w->invalidate_neighbours();
+        (void)w->critical_timestep();
+      }
+    }
+    fa.apply(a);
+    apply_full_scan(fb, b, grains, calls);
+    const ParticleState &p = a.particles(), &q = b.particles();
+    const double bottom_hi = fa.bottom().max_height(), top_lo = fa.top().min_height();
+    std::fill(in.begin(), in.end(), 0);
+    for (std::uint32_t k : fa.reach()) in[k] = 1;
+    for (std::size_t k = 0; k < grains.size(); ++k) {
+      const std::size_t i = grains[k];
+      if (in[k] != 0) continue;
+      if (p.z[i] - p.radius[i] < bottom_hi || p.z[i] + p.radius[i] > top_lo) ++r.missed;
+      if (p.ext_fz[i] != 0.0 || p.ext_tx[i] != 0.0) ++r.left_loaded;
+    }
+    r.max_reach = std::max(r.max_reach, fa.reach_size());
+    r.bottom_contacts += fa.bottom().totals().contacts;
+    r.top_contacts += fa.top().totals().contacts;
+    a.step();
+    b.step();
+    fa.advance(a.settings().timestep);
+    fb.advance(b.settings().timestep);
+    bool equal = same(fa.top().mean_height(), fb.top().mean_height());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      equal = equal && same(p.z[i], q.z[i]) && same(p.x[i], q.x[i]) && same(p.vz[i], q.vz[i]) &&
+              same(p.wx[i], q.wx[i]) && same(p.ext_fz[i], q.ext_fz[i]) && same(p.ext_tx[i], q.ext_tx[i]);
+    }
+    for (std::size_t k = 0; k < fa.bottom().displacement().size(); ++k) {
+      equal = equal && same(fa.bottom().displacement()[k], fb.bottom().displacement()[k]) &&
+              same(fa.top().displacement()[k], fb.top().displacement()[k]);
+    }
+    if (!equal) ++r.mismatches;
+  }
+  r.rebuilds = fa.reach_rebuilds();
+  r.world_rebuilds = a.neighbour_rebuilds();
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("near-face list: the same grains, forces and faces as the full scan, bit for bit") {
+  // Grains settling under gravity onto a face that rises (drift, face motion, face updates moving the
+  // extremes); grains flying at both faces and bouncing off (each column at its own time) while the faces
+  // close; resting grains reached by one moving face (face motion alone); small margins (many list
+  // rebuilds) and the default one; neighbour builds outside a step (not with one moving face, so that
+  // nothing but its motion rebuilds the list before the first contact); applied loads set before the
+  // first apply() on every grain.
+  const std::size_t steps = 3000;
+  std::vector<ReachCase> cases;
+  cases.push_back({.name = "settling", .gravity = 5000.0, .bottom_velocity = 0.2, .margin = 0.02e-3});
+  cases.push_back(
+      {.name = "rain", .rain = 1.0, .bottom_velocity = 0.3, .top_velocity = -0.3, .margin = 0.02e-3});
+  cases.push_back(
+      {.name = "rising bottom face", .bottom_velocity = 1.0, .margin = 0.02e-3, .outside_builds = false});
+  cases.push_back(
+      {.name = "closing top face", .top_velocity = -1.0, .margin = 0.02e-3, .outside_builds = false});
+  cases.push_back({.name = "rain, default margin", .rain = 1.0, .top_velocity = -0.5});
+  cases.push_back({.name = "settling, default margin", .gravity = 5000.0, .top_velocity = -0.8});
+  for (const ReachCase& c : cases) {
+    const ReachRun r = run_reach(c, steps);
+    const std::string name = c.name;
+    CAPTURE(name);
+    CHECK(r.missed == 0);
+    CHECK(r.left_loaded == 0);
+    CHECK(r.mismatches == 0);
+    CHECK(r.bottom_contacts + r.top_contacts > 1000);  // the faces carry grains
+    CHECK(r.max_reach < r.grains);                     // the list leaves grains out ...
+    CHECK(r.rebuilds > 1);                             // ... and follows them
+    CHECK(r.rebuilds < steps / 3);                     // while it is reused for most steps
+    MESSAGE(name, ": list rebuilds ", r.rebuilds, ", World rebuilds ", r.world_rebuilds, ", list size up to ",
+            r.max_reach, " of ", r.grains, ", face contacts ", r.bottom_contacts, " / ", r.top_contacts);
+  }
 }
