@@ -28,6 +28,43 @@ namespace chanfrac::dem::kernel {
 #endif
 }
 
+/// One component's damped velocity update, v + (f − α |f| sgn(v)) m: the scalar formula of the leapfrog.
+[[gnu::always_inline]] inline double damp_one(double v, double f, double alpha, double m) {
+  return v + (f - alpha * std::abs(f) * sgn(v)) * m;
+}
+
+#if defined(__SSE2__)
+/// damp_one() for two components at once (lane 0 and lane 1): the same IEEE operations in the same order in
+/// each lane (|f| by clearing the sign bit, as std::abs; sgn by the same two compare masks), so each lane is
+/// bitwise damp_one() of its own inputs, in half the instructions (the leapfrog damps six components).
+[[gnu::always_inline]] inline __m128d damped2(__m128d v, __m128d f, __m128d alpha, __m128d m) {
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d sg = _mm_or_pd(_mm_and_pd(_mm_cmplt_pd(zero, v), _mm_set1_pd(1.0)),
+                               _mm_and_pd(_mm_cmplt_pd(v, zero), _mm_set1_pd(-1.0)));
+  const __m128d absf = _mm_andnot_pd(_mm_set1_pd(-0.0), f);
+  return _mm_add_pd(v, _mm_mul_pd(_mm_sub_pd(f, _mm_mul_pd(_mm_mul_pd(alpha, absf), sg)), m));
+}
+#endif
+
+/// The six damped components of one particle (translation with m = Δt/m̃, rotation with Δt/Ĩ), in place.
+[[gnu::always_inline]] inline void damp_all(double (&v)[6], const double (&f)[6], double alpha, double im,
+                                            double ii) {
+#if defined(__SSE2__)
+  const __m128d a = _mm_set1_pd(alpha);
+  const __m128d r0 = damped2(_mm_set_pd(v[1], v[0]), _mm_set_pd(f[1], f[0]), a, _mm_set1_pd(im));
+  const __m128d r1 = damped2(_mm_set_pd(v[3], v[2]), _mm_set_pd(f[3], f[2]), a, _mm_set_pd(ii, im));
+  const __m128d r2 = damped2(_mm_set_pd(v[5], v[4]), _mm_set_pd(f[5], f[4]), a, _mm_set1_pd(ii));
+  v[0] = _mm_cvtsd_f64(r0);
+  v[1] = _mm_cvtsd_f64(_mm_unpackhi_pd(r0, r0));
+  v[2] = _mm_cvtsd_f64(r1);
+  v[3] = _mm_cvtsd_f64(_mm_unpackhi_pd(r1, r1));
+  v[4] = _mm_cvtsd_f64(r2);
+  v[5] = _mm_cvtsd_f64(_mm_unpackhi_pd(r2, r2));
+#else
+  for (int k = 0; k < 6; ++k) v[k] = damp_one(v[k], f[k], alpha, k < 3 ? im : ii);
+#endif
+}
+
 /// Raw pointers to the particle arrays (ParticleState's vectors) for the per-particle loops.
 struct ParticlePtrs {
   double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *fx, *fy, *fz, *tx, *ty, *tz;
@@ -62,13 +99,15 @@ struct ParticlePtrs {
     const double im = dt / (P.mass[i] * P.density_scale[i]);
     const double ii = dt / (P.inertia[i] * P.density_scale[i]);
     double wx = P.wx[i], wy = P.wy[i], wz = P.wz[i];
-    if (damped) {
-      vx += (f0 - alpha * std::abs(f0) * sgn(vx)) * im;
-      vy += (f1 - alpha * std::abs(f1) * sgn(vy)) * im;
-      vz += (f2 - alpha * std::abs(f2) * sgn(vz)) * im;
-      wx += (t0 - alpha * std::abs(t0) * sgn(wx)) * ii;
-      wy += (t1 - alpha * std::abs(t1) * sgn(wy)) * ii;
-      wz += (t2 - alpha * std::abs(t2) * sgn(wz)) * ii;
+    if (damped) {  // vx += (f0 − α |f0| sgn(vx)) Δt/m̃, ... (damp_one(), two components at a time)
+      double v[6] = {vx, vy, vz, wx, wy, wz};
+      damp_all(v, {f0, f1, f2, t0, t1, t2}, alpha, im, ii);
+      vx = v[0];
+      vy = v[1];
+      vz = v[2];
+      wx = v[3];
+      wy = v[4];
+      wz = v[5];
     } else {  // α = 0: the damping term is exactly zero
       vx += f0 * im;
       vy += f1 * im;

@@ -135,3 +135,38 @@ TEST_CASE("kernel::sgn: +1, -1 and +0 as the int difference gave them, bit for b
   }
   for (const double v : {0.0, -0.0, nan, -nan}) CHECK(same_bits(kernel::sgn(v), 0.0));  // +0.0, not -0.0
 }
+
+TEST_CASE("kernel::damp_all: the six damped components two at a time, bit for bit the scalar update") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const std::vector<double> vals = {1.0, -1.0, 3.5e-3, -7e10, 1e-300, -tiny, 0.0, -0.0, inf, -inf, nan, 2.5};
+  const double im = 1.25e-3, ii = 7.5e4;  // distinct: a component damped with the other's factor shows
+  std::size_t checked = 0, exact = 0;
+  for (const double alpha : {0.7, 0.0, 1.0}) {
+    for (std::size_t s = 0; s < vals.size() * vals.size(); ++s) {
+      // Each component gets its own (v, f) from the classes above, shifted per component.
+      double v[6], f[6], want[6];
+      for (int k = 0; k < 6; ++k) {
+        v[k] = vals[(s + 5 * static_cast<std::size_t>(k)) % vals.size()];
+        f[k] = vals[(s / vals.size() + 7 * static_cast<std::size_t>(k)) % vals.size()];
+        want[k] = v[k] + (f[k] - alpha * std::abs(f[k]) * kernel::sgn(v[k])) * (k < 3 ? im : ii);
+      }
+      kernel::damp_all(v, f, alpha, im, ii);
+      for (int k = 0; k < 6; ++k) {
+        CAPTURE(k);
+        // A NaN stays a NaN; its sign bit is left open by IEEE 754 and depends on the operand order the
+        // compiler picks for a commutative operation (the scalar formula compiled twice can differ there).
+        if (std::isnan(want[k])) {
+          CHECK(std::isnan(v[k]));
+        } else {
+          CHECK(same_bits(v[k], want[k]));
+          ++exact;
+        }
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked == 3 * 144 * 6);
+  CHECK(exact > checked / 2);  // most results are numbers, compared bit for bit
+}
