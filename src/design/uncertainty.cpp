@@ -54,11 +54,24 @@ bool has_seed_values(const Table& t) {
   return false;
 }
 
+/// A replicate's starting copy: the node values only. The per-seed values of the main grid and of the
+/// conventional reference go together (a conventional grid keeps nodes × seeds values only while the main
+/// grid says how many seeds there are; the surrogate's check rejects one without the other).
+Table node_values_only(const Table& base) {
+  Table t = base;
+  t.per_seed = {};
+  if (t.conventional) {
+    t.conventional->seed_porosity.clear();
+    t.conventional->seed_thickness.clear();
+    t.conventional->seed_state.clear();
+  }
+  return t;
+}
+
 /// One replicate by seed resampling: at every valid node the open seeds (finite per-seed φ) drawn with
 /// replacement; φ and w_f the means of the same draws.
 Table resample_seeds(const Table& base, std::mt19937_64& rng) {
-  Table t = base;
-  t.per_seed = {};  // the replicate's surrogate needs only the node values
+  Table t = node_values_only(base);  // the replicate's surrogate needs only the node values
   const std::size_t ns = base.per_seed.count();
   const auto& phi = base.per_seed.values[static_cast<int>(Field::porosity)];
   const auto& w = base.per_seed.values[static_cast<int>(Field::channel_aperture)];
@@ -85,8 +98,7 @@ Table resample_seeds(const Table& base, std::mt19937_64& rng) {
 
 /// One replicate: φ and w_f redrawn at every valid node from N(mean, s/√n).
 Table replicate(const Table& base, std::mt19937_64& rng) {
-  Table t = base;
-  t.per_seed = {};
+  Table t = node_values_only(base);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (const Field f : {Field::porosity, Field::channel_aperture}) {
     auto& v = t.values[static_cast<int>(f)];

@@ -243,3 +243,46 @@ TEST_CASE("intervals resample the stored seeds when the table has them (not the 
   CHECK(p.method == std::string(design::uncertainty_method_text));
   CHECK(p.K_star_m3.width() > 0.0);
 }
+
+TEST_CASE(
+    "intervals on a schema-3 table with per-seed values in both grids (as `campaign assemble` writes)") {
+  // The replicates keep the node values only; the conventional grid's per-seed values must go with the
+  // main grid's (the v2 partial table failed every well with "conventional per-seed porosity has ...
+  // entries, axes need 0"). The conventional reference does not enter τ*, the band or K*: the intervals
+  // equal those of the same table without it.
+  const design::Conditions c{
+      .mesh = "30/50", .concentration_kg_m2 = 6.0, .modulus_Pa = 28e9, .stress_Pa = 25e6};
+  design::Options o;
+  o.samples = 16;
+  const design::UncertaintyOptions u{.replicates = 20, .seed = 7, .coverage = 0.9};
+  surrogate::Table t = with_conventional(with_seeds(0.05));
+  surrogate::ConventionalGrid& g = *t.conventional;
+  const std::size_t m = g.axes.size();
+  g.seed_porosity.resize(2 * m);
+  g.seed_thickness.resize(2 * m);
+  g.seed_state.resize(2 * m);
+  for (std::size_t k = 0; k < m; ++k)
+    for (std::size_t s = 0; s < 2; ++s) {
+      g.seed_porosity[2 * k + s] = g.porosity[k];
+      g.seed_thickness[2 * k + s] = g.thickness[k];
+      g.seed_state[2 * k + s] =
+          static_cast<unsigned char>(g.valid[k] ? surrogate::SeedCode::open : surrogate::SeedCode::closed);
+    }
+  const surrogate::Surrogate with(t);
+  REQUIRE(with.has_conventional());
+  const design::Uncertainty a = design::seed_uncertainty(with, c, o, u);
+  const design::Uncertainty b = design::seed_uncertainty(surrogate::Surrogate(with_seeds(0.05)), c, o, u);
+  CHECK(a.method == std::string(design::uncertainty_seed_method_text));
+  CHECK(a.K_star_m3.lo == b.K_star_m3.lo);
+  CHECK(a.K_star_m3.hi == b.K_star_m3.hi);
+  CHECK(a.tau_star.lo == b.tau_star.lo);
+  CHECK(a.tau_star.hi == b.tau_star.hi);
+  // A table whose seeds give no spread (one open seed per node) takes the parametric bootstrap: the same
+  // copy rule.
+  surrogate::Table one = t;
+  auto& phi = one.per_seed.values[static_cast<int>(Field::porosity)];
+  for (std::size_t i = 0; i < phi.size(); i += 2) phi[i] = std::numeric_limits<double>::quiet_NaN();
+  const design::Uncertainty p = design::seed_uncertainty(surrogate::Surrogate(one), c, o, u);
+  CHECK(p.method == std::string(design::uncertainty_method_text));
+  CHECK(p.K_star_m3.width() > 0.0);
+}
