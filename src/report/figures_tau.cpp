@@ -258,6 +258,7 @@ void figure_wells(Context& cx) {
     if (cx.ax.tau.size() < 2) return needs("τ", cx.ax.tau.size());
     bool intervals = false;
     double coverage = 0.0;
+    std::string method;  // the bootstrap that ran (design/uncertainty.hpp): per-seed or parametric
     std::string left_out;
     for (const auto& w : cx.summary.wells) {
       if (!w.result) {
@@ -265,7 +266,11 @@ void figure_wells(Context& cx) {
         continue;
       }
       Panel p = well_panel(cx, f, w, *w.result);
-      if (p.series.size() > 1) intervals = true, coverage = w.result->uncertainty->coverage;
+      if (p.series.size() > 1) {
+        intervals = true;
+        coverage = w.result->uncertainty->coverage;
+        method = w.result->uncertainty->method;
+      }
       f.plot.panels.push_back(std::move(p));
     }
     if (f.plot.panels.empty()) return "no well has a design:" + left_out;
@@ -278,7 +283,7 @@ void figure_wells(Context& cx) {
         g(cx.o.band_fraction),
         intervals ? fmt::format(" Error bars: the {:.0f} % bootstrap intervals of τ*, K* and the band edges "
                                 "over the table's seed spread ({}).",
-                                100.0 * coverage, design::uncertainty_method_text)
+                                100.0 * coverage, method)
                   : " No intervals (none requested, or the table has one seed per node).",
         K_unit(cx.u), "", left_out.empty() ? "" : " Wells without a panel:" + left_out);
     return std::nullopt;

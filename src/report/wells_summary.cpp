@@ -155,7 +155,7 @@ std::string wells_summary_html(const Summary& sum, const Options& o) {
     if (first->uncertainty) {
       h += fmt::format(" <b>Intervals</b>: {:.0f} % of {} replicates, {}; digits no finer than the interval.",
                        100.0 * first->uncertainty->coverage, first->uncertainty->replicates,
-                       esc(design::uncertainty_method_text));
+                       esc(first->uncertainty->method));  // the one that ran (per-seed or parametric)
     }
     h += sum.table_has_conventional
              ? " <b>Conventional reference</b>: the table's (a uniform layer of the same proppant mass "

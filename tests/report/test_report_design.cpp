@@ -340,3 +340,37 @@ TEST_CASE("a table with closed nodes (schema 3): open values drawn, closed ones 
   for (const auto& sk : sum.skipped) CHECK(!sk.reason.empty());
   CHECK(fs::exists(dir / "index.html"));
 }
+
+TEST_CASE(
+    "the intervals' method on the page and in the caption is the one that ran (per-seed or parametric)") {
+  // The v2 partial table (schema 3, per-seed values) was described as the parametric bootstrap.
+  surrogate::Table t = spread_table();
+  const std::size_t n = t.axes.size();
+  t.per_seed.seeds = {1, 2};
+  for (auto& v : t.per_seed.values) v.assign(2 * n, 0.0);
+  t.per_seed.state.assign(2 * n, static_cast<unsigned char>(surrogate::SeedCode::open));
+  for (std::size_t f = 0; f < surrogate::field_count; ++f)
+    for (std::size_t k = 0; k < n; ++k) {
+      t.per_seed.values[f][2 * k] = t.values[f][k] - t.spread[f][k] / std::sqrt(2.0);
+      t.per_seed.values[f][2 * k + 1] = t.values[f][k] + t.spread[f][k] / std::sqrt(2.0);
+    }
+  const std::vector<wells::Well> wells{report_checks::channel_well("W-seeds")};
+  const auto page = [&wells](surrogate::Table table, const char* name) {
+    const surrogate::Surrogate s(std::move(table));
+    const fs::path dir = fresh_dir(name);
+    const report::Summary sum = report::write_report(s, wells, dir, quick_options(10));
+    REQUIRE(sum.wells.size() == 1);
+    REQUIRE(sum.wells[0].result);
+    REQUIRE(sum.wells[0].result->uncertainty);
+    return slurp(dir / "index.html");
+  };
+  const std::string seeds = report::detail::esc(design::uncertainty_seed_method_text);
+  const std::string parametric = report::detail::esc(design::uncertainty_method_text);
+  const std::string with_seeds = page(t, "method_seeds");
+  CHECK(with_seeds.find(seeds) != std::string::npos);
+  CHECK(with_seeds.find(parametric) == std::string::npos);
+  t.per_seed = {};
+  const std::string without = page(t, "method_parametric");
+  CHECK(without.find(parametric) != std::string::npos);
+  CHECK(without.find(seeds) == std::string::npos);
+}
