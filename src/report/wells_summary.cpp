@@ -78,7 +78,7 @@ std::string largest_control(const Summary& sum, const std::string& id) {
 std::string well_row_html(const WellRow& w, const design::OutUnits& u) {
   if (!w.result) {
     return fmt::format(
-        "<tr class=\"nodesign\"><td>{}<br><small>{}</small></td><td colspan=\"13\">no design: {}</td></tr>\n",
+        "<tr class=\"nodesign\"><td>{}<br><small>{}</small></td><td colspan=\"12\">no design: {}</td></tr>\n",
         esc(w.id), esc(w.type), esc(w.error));
   }
   const design::Result& r = *w.result;
@@ -104,20 +104,26 @@ std::string well_row_html(const WellRow& w, const design::OutUnits& u) {
   const auto K = [&](double m3, bool field) {
     return field ? units::mD_ft_from_m3(m3) : units::um2_cm_from_m3(m3);
   };
+  // K* in both units in one cell, and the production ratio next to it: the page's answers stay inside a
+  // 1400-px window (the summary scrolls sideways beyond that).
+  h += "<td>";
   for (const bool field : {false, true}) {
     design::Interval ki{};
     if (un) ki = {K(un->K_star_m3.lo, field), K(un->K_star_m3.hi, field)};
-    h += "<td>" + interval_cell(K(r.K_star_m3, field), un ? &ki : nullptr, 0) + "</td>";
+    h += field ? "<br><small>" + esc(design::with_interval(K(r.K_star_m3, field), un ? &ki : nullptr, 0)) +
+                     " mD·ft</small>"
+               : interval_cell(K(r.K_star_m3, field), un ? &ki : nullptr, 0);
   }
+  h += "</td>";
   if (r.production) {
     const design::ProductionEstimate& e = *r.production;
     const design::ProductionPoint* ch = e.reference();
+    h += fmt::format("<td><b>{:.3g}</b><br><small>conventional_source:<br>{}</small></td>", e.ratio,
+                     e.conventional.from_table ? "table" : "analytical fallback");
     h += fmt::format("<td>{}<br>{}</td><td>{}<br>{}</td>", ch ? fmt::format("{:.3g}", ch->fcd) : "–",
                      fmt::format("{:.3g}", e.conventional_point.fcd),
                      ch ? fmt::format("{:.3g}", ch->folds) : "–",
                      fmt::format("{:.3g}", e.conventional_point.folds));
-    h += fmt::format("<td><b>{:.3g}</b><br><small>conventional_source:<br>{}</small></td>", e.ratio,
-                     e.conventional.from_table ? "table" : "analytical fallback");
   } else {
     h += "<td colspan=\"3\">no production estimate (see notes)</td>";
   }
@@ -139,8 +145,9 @@ std::string wells_summary_html(const Summary& sum, const Options& o) {
       "<table class=\"summary\"><tr><th>well<br>type</th><th>closure<br>stress read</th><th>pumped "
       "τ</th>"
       "<th>τ* [interval]</th><th colspan=\"2\">band, K ≥ {} K*<br>lo – hi [intervals]</th><th>τ_rec</th>"
-      "<th>t_p / t_f<br>at τ_rec [min]</th><th>K* [µm²·cm]</th><th>K* [mD·ft]</th><th>F_CD<br>channel<br>"
-      "conventional</th><th>folds J/J0<br>channel<br>conventional</th><th>production ratio<br>channel / "
+      "<th>t_p / t_f<br>at τ_rec [min]</th><th>K* [µm²·cm]<br><small>[mD·ft]</small></th><th>production "
+      "ratio<br>channel / conventional</th><th>F_CD<br>channel<br>conventional</th><th>folds "
+      "J/J0<br>channel<br>"
       "conventional</th><th>caveats</th></tr>\n",
       g(o.band_fraction));
   for (const auto& w : sum.wells) h += well_row_html(w, u);

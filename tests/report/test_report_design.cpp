@@ -116,11 +116,23 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
     const int digits = std::max(design::decimals_for_width(r.uncertainty->tau_star.width(), 3), 0);
     CHECK(row.find(fmt::format("<b>{:.{}f}</b>", r.tau_recommended, digits)) != std::string::npos);
     CHECK(row.find("conventional_source") != std::string::npos);
+    // K* in both units in one cell, the production ratio right after it (before F_CD and the folds), so
+    // the per-well answers fit a 1400-px window.
+    const design::Interval kf{units::mD_ft_from_m3(r.uncertainty->K_star_m3.lo),
+                              units::mD_ft_from_m3(r.uncertainty->K_star_m3.hi)};
+    const std::string field_K = "<br><small>" +
+                                design::with_interval(units::mD_ft_from_m3(r.K_star_m3), &kf, 0) +
+                                " mD·ft</small></td>";
+    REQUIRE(r.production);
+    const std::string ratio = fmt::format("<td><b>{:.3g}</b>", r.production->ratio);
+    REQUIRE(row.find(field_K) != std::string::npos);
+    CHECK(row.find(field_K) + field_K.size() == row.find(ratio));
     CHECK(html.find(report::detail::esc(r.recommendation_reason)) != std::string::npos);
   }
   CHECK(!sum.wells[2].result);
   CHECK(sum.wells[2].error.find("outside the response table") != std::string::npos);
   CHECK(html.find("no design: outside the response table") != std::string::npos);
+  CHECK(html.find("<th>K* [µm²·cm]<br><small>[mD·ft]</small></th><th>production ratio") != std::string::npos);
 
   // The answer first, then the contents and the comparison; the provenance last.
   const auto pos = [&html](const char* what) { return html.find(what); };
