@@ -15,7 +15,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 packages=(build-essential cmake ninja-build pkg-config git
   libnlopt-cxx-dev libeigen3-dev libgsl-dev libhdf5-dev libcli11-dev libfmt-dev doctest-dev
   libtomlplusplus-dev libfftw3-dev nlohmann-json3-dev libopenmpi-dev openmpi-bin gnuplot-nox clang-format clang-tidy
-  help2man man-db)   # the man page at build time; `man -l` in tests/cli/test_install.sh
+  help2man man-db   # the man page at build time; `man -l` in tests/cli/test_install.sh
+  jq)   # tools/compare_tables.sh and its test
 if ((slurm)); then packages+=(slurm-wlm munge); fi
 # The fuzz preset (tests/fuzz, libFuzzer) needs clang with its runtime and OpenMP; no other preset does.
 if [ "$preset" = fuzz ]; then packages+=(clang libclang-rt-14-dev libomp-dev); fi
