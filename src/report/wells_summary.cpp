@@ -118,7 +118,10 @@ std::string well_row_html(const WellRow& w, const design::OutUnits& u) {
   if (r.production) {
     const design::ProductionEstimate& e = *r.production;
     const design::ProductionPoint* ch = e.reference();
-    h += fmt::format("<td><b>{:.3g}</b><br><small>conventional_source:<br>{}</small></td>", e.ratio,
+    // The conductivity ratio at the same reference τ (the production's), beside the production ratio.
+    const double k_ratio = ch && e.conventional_point.K_m3 > 0.0 ? ch->K_m3 / e.conventional_point.K_m3 : 0.0;
+    h += fmt::format("<td><b>{:.3g}</b><br><small>K ratio {}<br>conventional_source:<br>{}</small></td>",
+                     e.ratio, k_ratio > 0.0 ? fmt::format("{:.3g}", k_ratio) : std::string("–"),
                      e.conventional.from_table ? "table" : "analytical fallback");
     h += fmt::format("<td>{}<br>{}</td><td>{}<br>{}</td>", ch ? fmt::format("{:.3g}", ch->fcd) : "–",
                      fmt::format("{:.3g}", e.conventional_point.fcd),
@@ -146,7 +149,8 @@ std::string wells_summary_html(const Summary& sum, const Options& o) {
       "τ</th>"
       "<th>τ* [interval]</th><th colspan=\"2\">band, K ≥ {} K*<br>lo – hi [intervals]</th><th>τ_rec</th>"
       "<th>t_p / t_f<br>at τ_rec [min]</th><th>K* [µm²·cm]<br><small>[mD·ft]</small></th><th>production "
-      "ratio<br>channel / conventional</th><th>F_CD<br>channel<br>conventional</th><th>folds "
+      "ratio J/J0<br>(K ratio)<br>channel / "
+      "conventional</th><th>F_CD<br>channel<br>conventional</th><th>folds "
       "J/J0<br>channel<br>"
       "conventional</th><th>caveats</th></tr>\n",
       g(o.band_fraction));

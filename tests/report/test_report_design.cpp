@@ -124,7 +124,11 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
                                 design::with_interval(units::mD_ft_from_m3(r.K_star_m3), &kf, 0) +
                                 " mD·ft</small></td>";
     REQUIRE(r.production);
-    const std::string ratio = fmt::format("<td><b>{:.3g}</b>", r.production->ratio);
+    const design::ProductionPoint* ch = r.production->reference();
+    REQUIRE(ch);
+    const std::string ratio =
+        fmt::format("<td><b>{:.3g}</b><br><small>K ratio {:.3g}<br>", r.production->ratio,
+                    ch->K_m3 / r.production->conventional_point.K_m3);
     REQUIRE(row.find(field_K) != std::string::npos);
     CHECK(row.find(field_K) + field_K.size() == row.find(ratio));
     CHECK(html.find(report::detail::esc(r.recommendation_reason)) != std::string::npos);
@@ -132,7 +136,8 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
   CHECK(!sum.wells[2].result);
   CHECK(sum.wells[2].error.find("outside the response table") != std::string::npos);
   CHECK(html.find("no design: outside the response table") != std::string::npos);
-  CHECK(html.find("<th>K* [µm²·cm]<br><small>[mD·ft]</small></th><th>production ratio") != std::string::npos);
+  CHECK(html.find("<th>K* [µm²·cm]<br><small>[mD·ft]</small></th><th>production ratio J/J0<br>(K ratio)") !=
+        std::string::npos);
 
   // The answer first, then the contents and the comparison; the provenance last.
   const auto pos = [&html](const char* what) { return html.find(what); };
