@@ -146,7 +146,8 @@ def compare(runs, base, cands, binary, d_ave_m, stages=33):
     nodes_tally = {x: collections.Counter() for x in cands}
     for case in cases:
         b = load_case(runs, case, base)
-        if b is None:
+        if b is None or len(b[0]) < 2:
+            print(f"## {case}: {base} incomplete")
             continue
         bnodes = node_states([p[0] for p in b[0]], stages, d_ave_m)
         print(f"## {case}: {base} {len(b[0])} seeds, loading steps {st.mean(b[2]):.0f}"
