@@ -4,7 +4,7 @@
 
     python3 tools/compare_settings.py steps STORE [GLOB]
         where a store's loading steps go: stages capped unconverged, slow converged ones, bond failures
-    python3 tools/compare_settings.py compare RUNS BASE X [X...] [--chanfrac BIN] [--d-ave-mm D]
+    python3 tools/compare_settings.py compare RUNS BASE X [X...] [--chanfrac BIN] [--d-ave-mm D] [--stages N]
         RUNS/<case>-s<seed>/<variant>/*.point (one point per directory, as build/cost/run_stream.sh of
         the study writes them; a case is everything before "-s<seed>"): per case and candidate X, node
         states, z of w_f, pillar aperture, phi, tensile failures and K at stages open in both, CPU s
@@ -139,7 +139,7 @@ def load_case(runs, case, variant):
     return pts, cpu, steps
 
 
-def compare(runs, base, cands, binary, d_ave_m, stages=33):
+def compare(runs, base, cands, binary, d_ave_m, stages):
     runs = pathlib.Path(runs)
     cases = sorted({d.name.rsplit("-s", 1)[0] for d in runs.iterdir() if d.is_dir()})
     tally = {x: collections.defaultdict(list) for x in cands}
@@ -213,7 +213,7 @@ def main():
         steps_report(args[1], args[2] if len(args) == 3 else "*")
         return
     if args[:1] == ["compare"] and len(args) >= 4:
-        binary, d_ave = "build/ci/src/cli/chanfrac", 0.63
+        binary, d_ave, stages = "build/ci/src/cli/chanfrac", 0.63, 33
         rest = []
         it = iter(args[1:])
         for a in it:
@@ -221,9 +221,11 @@ def main():
                 binary = next(it)
             elif a == "--d-ave-mm":
                 d_ave = float(next(it))
+            elif a == "--stages":
+                stages = int(next(it))
             else:
                 rest.append(a)
-        compare(rest[0], rest[1], rest[2:], binary, d_ave * 1e-3)
+        compare(rest[0], rest[1], rest[2:], binary, d_ave * 1e-3, stages)
         return
     sys.exit(__doc__)
 
