@@ -116,11 +116,28 @@ TEST_CASE("the report opens on every well's design with τ_rec and its interval;
     const int digits = std::max(design::decimals_for_width(r.uncertainty->tau_star.width(), 3), 0);
     CHECK(row.find(fmt::format("<b>{:.{}f}</b>", r.tau_recommended, digits)) != std::string::npos);
     CHECK(row.find("conventional_source") != std::string::npos);
+    // K* in both units in one cell, the production ratio right after it (before F_CD and the folds), so
+    // the per-well answers fit a 1400-px window.
+    const design::Interval kf{units::mD_ft_from_m3(r.uncertainty->K_star_m3.lo),
+                              units::mD_ft_from_m3(r.uncertainty->K_star_m3.hi)};
+    const std::string field_K = "<br><small>" +
+                                design::with_interval(units::mD_ft_from_m3(r.K_star_m3), &kf, 0) +
+                                " mD·ft</small></td>";
+    REQUIRE(r.production);
+    const design::ProductionPoint* ch = r.production->reference();
+    REQUIRE(ch);
+    const std::string ratio =
+        fmt::format("<td><b>{:.3g}</b><br><small>K ratio {:.3g}<br>", r.production->ratio,
+                    ch->K_m3 / r.production->conventional_point.K_m3);
+    REQUIRE(row.find(field_K) != std::string::npos);
+    CHECK(row.find(field_K) + field_K.size() == row.find(ratio));
     CHECK(html.find(report::detail::esc(r.recommendation_reason)) != std::string::npos);
   }
   CHECK(!sum.wells[2].result);
   CHECK(sum.wells[2].error.find("outside the response table") != std::string::npos);
   CHECK(html.find("no design: outside the response table") != std::string::npos);
+  CHECK(html.find("<th>K* [µm²·cm]<br><small>[mD·ft]</small></th><th>production ratio J/J0<br>(K ratio)") !=
+        std::string::npos);
 
   // The answer first, then the contents and the comparison; the provenance last.
   const auto pos = [&html](const char* what) { return html.find(what); };
@@ -339,4 +356,38 @@ TEST_CASE("a table with closed nodes (schema 3): open values drawn, closed ones 
   CHECK(named >= 1);  // Fig. 14 by τ reaches the closed τ = 0.2 at 55 MPa
   for (const auto& sk : sum.skipped) CHECK(!sk.reason.empty());
   CHECK(fs::exists(dir / "index.html"));
+}
+
+TEST_CASE(
+    "the intervals' method on the page and in the caption is the one that ran (per-seed or parametric)") {
+  // The v2 partial table (schema 3, per-seed values) was described as the parametric bootstrap.
+  surrogate::Table t = spread_table();
+  const std::size_t n = t.axes.size();
+  t.per_seed.seeds = {1, 2};
+  for (auto& v : t.per_seed.values) v.assign(2 * n, 0.0);
+  t.per_seed.state.assign(2 * n, static_cast<unsigned char>(surrogate::SeedCode::open));
+  for (std::size_t f = 0; f < surrogate::field_count; ++f)
+    for (std::size_t k = 0; k < n; ++k) {
+      t.per_seed.values[f][2 * k] = t.values[f][k] - t.spread[f][k] / std::sqrt(2.0);
+      t.per_seed.values[f][2 * k + 1] = t.values[f][k] + t.spread[f][k] / std::sqrt(2.0);
+    }
+  const std::vector<wells::Well> wells{report_checks::channel_well("W-seeds")};
+  const auto page = [&wells](surrogate::Table table, const char* name) {
+    const surrogate::Surrogate s(std::move(table));
+    const fs::path dir = fresh_dir(name);
+    const report::Summary sum = report::write_report(s, wells, dir, quick_options(10));
+    REQUIRE(sum.wells.size() == 1);
+    REQUIRE(sum.wells[0].result);
+    REQUIRE(sum.wells[0].result->uncertainty);
+    return slurp(dir / "index.html");
+  };
+  const std::string seeds = report::detail::esc(design::uncertainty_seed_method_text);
+  const std::string parametric = report::detail::esc(design::uncertainty_method_text);
+  const std::string with_seeds = page(t, "method_seeds");
+  CHECK(with_seeds.find(seeds) != std::string::npos);
+  CHECK(with_seeds.find(parametric) == std::string::npos);
+  t.per_seed = {};
+  const std::string without = page(t, "method_parametric");
+  CHECK(without.find(parametric) != std::string::npos);
+  CHECK(without.find(seeds) == std::string::npos);
 }
