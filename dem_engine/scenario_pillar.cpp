@@ -57,7 +57,28 @@ void validate(const PillarSpec& s) {
   if (s.threads < 0) bad("threads", s.threads, ">= 0");
 }
 
+PackResult build_pillar_pack(const PillarSpec& spec) {
+  validate(spec);
+  const Material& m = spec.pack_proppant ? *spec.pack_proppant : spec.proppant;
+  if (spec.pack_proppant) validate(m);
+  return pack_by_radius_expansion(
+      pillar_pack_spec(spec.pillar_radius, spec.pillar_height, spec.r_min, spec.r_max,
+                       spec.concentration / (spec.proppant.density * spec.pillar_height), m,
+                       {spec.pack_growth_stages, spec.pack_relax_ratio, spec.pack_max_steps_per_stage,
+                        spec.pack_max_final_steps, spec.threads, spec.seed}));
+}
+
 PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress) {
+  const auto t0 = Clock::now();
+  const PackResult pack = build_pillar_pack(spec);
+  PillarResult res = run_pillar(spec, pack, progress);
+  const double pack_seconds = std::chrono::duration<double>(Clock::now() - t0).count() - res.wall_seconds;
+  res.setup_seconds += pack_seconds;
+  res.wall_seconds += pack_seconds;
+  return res;
+}
+
+PillarResult run_pillar(const PillarSpec& spec, const PackResult& pack, const PillarCallback& progress) {
   const auto t0 = Clock::now();
   validate(spec);
   PillarResult res;
@@ -65,11 +86,7 @@ PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress) 
   const double r = spec.pillar_radius;
   res.target_solid_fraction = spec.concentration / (spec.proppant.density * h0);
 
-  // ---- pack and bonds -------------------------------------------------------------------------------
-  const PackResult pack = pack_by_radius_expansion(
-      pillar_pack_spec(r, h0, spec.r_min, spec.r_max, res.target_solid_fraction, spec.proppant,
-                       {spec.pack_growth_stages, spec.pack_relax_ratio, spec.pack_max_steps_per_stage,
-                        spec.pack_max_final_steps, spec.threads, spec.seed}));
+  // ---- bonds on the pack ----------------------------------------------------------------------------
   res.pack_solid_fraction = pack.solid_fraction;
   res.pack_converged = pack.converged;
   res.pack_max_overlap = pack.max_overlap / pack.mean_radius;

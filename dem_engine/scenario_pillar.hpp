@@ -32,10 +32,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "dem_engine/material.hpp"
 #include "dem_engine/pack_tuning.hpp"
+#include "dem_engine/specimen.hpp"
 
 namespace chanfrac::dem {
 
@@ -43,13 +45,17 @@ class World;
 
 /// Inputs of one pillar compression. SI.
 struct PillarSpec {
-  Material proppant{};          ///< paper Table 2 (data/materials/paper.mat [proppant])
-  double r_min = 0.42e-3;       ///< [m] (20/40: 0.42–0.84 mm radius)
-  double r_max = 0.84e-3;       ///< [m]
-  double pillar_radius = 5e-3;  ///< r [m] (paper: 10 mm diameter)
-  double pillar_height = 6e-3;  ///< h0 [m]
-  double concentration = 8.0;   ///< c [kg/m²]
-  double bond_gap_ratio = 0.1;  ///< bond if gap ≤ ratio × mean radius [-]
+  Material proppant{};  ///< paper Table 2 (data/materials/paper.mat [proppant])
+  /// The material the radius-expansion pack is built with (default: `proppant`). The pack's positions
+  /// depend on the grain stiffness (the expansion is dynamic), so a calibration that varies the proppant's
+  /// moduli builds every iterate's pillar on the pack of one material (dem calibrate-proppant: its start).
+  std::optional<Material> pack_proppant;
+  double r_min = 0.42e-3;                               ///< [m] (20/40: 0.42–0.84 mm radius)
+  double r_max = 0.84e-3;                               ///< [m]
+  double pillar_radius = 5e-3;                          ///< r [m] (paper: 10 mm diameter)
+  double pillar_height = 6e-3;                          ///< h0 [m]
+  double concentration = 8.0;                           ///< c [kg/m²]
+  double bond_gap_ratio = 0.1;                          ///< bond if gap ≤ ratio × mean radius [-]
   int pack_growth_stages = PackTuning{}.growth_stages;  ///< pack_tuning.hpp
   double pack_relax_ratio = PackTuning{}.relax_ratio;
   std::size_t pack_max_steps_per_stage = PackTuning{}.max_steps_per_stage;
@@ -124,7 +130,14 @@ using PillarCallback = std::function<void(const PillarProgress&)>;
 /// Throws std::invalid_argument naming the field, its value and the allowed range.
 void validate(const PillarSpec& spec);
 
-/// Builds, loads and measures the pillar (see the file comment).
+/// The pillar's radius-expansion pack (mould r × h0, solid fraction c/(ρ_s h0), material
+/// spec.pack_proppant or spec.proppant). Validates the spec.
+PackResult build_pillar_pack(const PillarSpec& spec);
+
+/// Bonds, loads and measures the pillar on a pack from build_pillar_pack (see the file comment).
+PillarResult run_pillar(const PillarSpec& spec, const PackResult& pack, const PillarCallback& progress = {});
+
+/// Builds the pack, loads and measures the pillar: run_pillar(spec, build_pillar_pack(spec), progress).
 PillarResult run_pillar(const PillarSpec& spec, const PillarCallback& progress = {});
 
 }  // namespace chanfrac::dem

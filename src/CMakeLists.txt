@@ -30,6 +30,12 @@ target_include_directories(design PUBLIC ${CHANFRAC_SRC_INCLUDE})
 target_link_libraries(design PUBLIC model surrogate wells PRIVATE chanfrac_warnings chanfrac_options ${NLOPT_LIBRARIES}
                       text chanfrac_json fmt::fmt)
 
+# calibration: fits of DEM micro-parameters to a user's lab curve (dem calibrate-proppant); the curve CSV
+# uses the well reader's text layer, the fit design's NLopt wrapper.
+add_library(calibration STATIC calibration/pillar_curve.cpp calibration/calibrate_proppant.cpp)
+target_include_directories(calibration PUBLIC ${CHANFRAC_SRC_INCLUDE})
+target_link_libraries(calibration PUBLIC dem_engine PRIVATE design wells chanfrac_warnings chanfrac_options fmt::fmt)
+
 add_subdirectory(campaign)
 add_subdirectory(report)
 add_subdirectory(cli)

@@ -6,9 +6,10 @@
 
 namespace chanfrac::cli {
 void setup_dem(CLI::App& app) {
-  auto* dem = app.add_subcommand("dem",
-                                 "Run one DEM scenario from a config file (channel cell, rock "
-                                 "calibration, pillar compression); CSV/JSON out, VTK on request");
+  auto* dem = app.add_subcommand(
+      "dem",
+      "Run one DEM scenario from a config file (channel cell, rock "
+      "calibration, pillar compression, proppant calibration); CSV/JSON out, VTK on request");
   dem->require_subcommand(1);
   dem->footer(
       "Examples:\n  chanfrac dem cell data/dem/cell-ci.toml --out /tmp/cell\n  chanfrac dem pillar "
@@ -16,5 +17,7 @@ void setup_dem(CLI::App& app) {
   setup_dem_cell(*dem);
   setup_dem_triaxial(*dem);
   setup_dem_pillar(*dem);
+  setup_dem_calibrate_proppant(*dem);
+  setup_dem_profile_figure(*dem);
 }
 }  // namespace chanfrac::cli

@@ -18,41 +18,35 @@
 #include <vector>
 
 #include "campaign/cell_config.hpp"
+#include "cmd_dem_pillar.hpp"
 #include "commands.hpp"
 #include "dem_engine/material_file.hpp"
 #include "dem_engine/scenario_pillar.hpp"
 #include "dem_engine/vtk.hpp"
 #include "dem_output.hpp"
+#include "dem_profile.hpp"
 #include "json/document.hpp"
 #include "model/mesh.hpp"
 
 namespace chanfrac::cli {
-namespace {
 
-struct PillarOptions {
-  std::string config;
-  std::string out;
-  std::string mesh;
-  std::string grain_size;  ///< empty: the config's proppant.grain_size, else paper-radius
-  double concentration = 0.0;
-  int threads = -1;
-  double rate_factor = 1.0;
-  bool quiet = false;
-  bool vtk = false;
-};
-
-/// The config's spec with the command line's overrides (--mesh, --grain-size, --concentration,
-/// --rate-factor, --threads): radii from the mesh catalogue under the grain-size reading, then explicit
-/// proppant radii over them.
-dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
+LoadedPillar read_pillar_config(const std::string& path, const PillarOverrides& o) {
   dem::PillarConfig config;
   try {
     config = campaign::load_pillar_config(path);
   } catch (const std::invalid_argument& e) {
     throw UserError{e.what()};
   }
-  dem::PillarSpec s = config.spec;
-  s.proppant = dem::find_material(dem::load_materials(config.materials), config.proppant_material);
+  LoadedPillar out;
+  out.material_path = config.materials;
+  out.proppant_name = config.proppant_material;
+  out.materials = dem::load_materials(config.materials);
+  dem::PillarSpec& s = out.spec;
+  s = config.spec;
+  s.proppant = dem::find_material(out.materials, config.proppant_material);
+  if (!o.pack_materials.empty()) {
+    s.pack_proppant = dem::find_material(dem::load_materials(o.pack_materials), config.proppant_material);
+  }
   const std::string mesh = o.mesh.empty() ? config.mesh : o.mesh;
   const std::string grain = o.grain_size.empty() ? config.grain_size : o.grain_size;
   if (!mesh.empty()) {  // DEM grain sizes from the catalogue under the reading (model/mesh.hpp)
@@ -82,25 +76,36 @@ dem::PillarSpec read_config(const std::string& path, const PillarOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw UserError{fmt::format("{}: {}", path, e.what())};
   }
-  return s;
+  return out;
 }
 
+namespace {
+
+struct PillarOptions : PillarOverrides {
+  std::string config;
+  std::string out;
+  bool quiet = false;
+  bool vtk = false;
+  bool profile_csv = false;  ///< grains and failed bonds per porosity state (dem_profile.hpp)
+};
+
 void run_dem_pillar(const PillarOptions& o) {
-  const dem::PillarSpec s = read_config(o.config, o);
+  const dem::PillarSpec s = read_pillar_config(o.config, o).spec;
   fmt::print(
       "pillar: r = {:.4g} mm, h0 = {:.4g} mm, radii {:.4g}-{:.4g} mm, c = {} kg/m2 (solid fraction {:.3f}), "
       "seed {}\n",
       mm(s.pillar_radius), mm(s.pillar_height), mm(s.r_min), mm(s.r_max), s.concentration,
       s.concentration / (s.proppant.density * s.pillar_height), s.seed);
   std::fflush(stdout);
-  if (o.vtk && o.out.empty()) throw UserError{"--vtk needs --out DIR (the snapshots are written there)"};
-  if (o.vtk) std::filesystem::create_directories(o.out);
+  if ((o.vtk || o.profile_csv) && o.out.empty())
+    throw UserError{"--vtk and --profile-csv need --out DIR (the snapshots are written there)"};
+  if (o.vtk || o.profile_csv) std::filesystem::create_directories(o.out);
   std::size_t snapshot = 0;
   const auto progress = [&](const dem::PillarProgress& p) {
     if (p.state == nullptr) return;
-    if (o.vtk) {
-      write_vtk_snapshot(*p.world, o.out, snapshot++);
-    }
+    if (o.profile_csv) write_profile_csv(*p.world, o.out, snapshot);
+    if (o.vtk) write_vtk_snapshot(*p.world, o.out, snapshot);
+    ++snapshot;
     if (o.quiet) return;
     const auto& st = *p.state;
     fmt::print(
@@ -200,9 +205,16 @@ void setup_dem_pillar(CLI::App& dem) {
       ->check(CLI::Range(1e-6, 1e6));
   sub->add_option("--threads", opt->threads, "OpenMP threads (overrides the config)")
       ->check(CLI::Range(0, 256));
+  sub->add_option("--pack-materials", opt->pack_materials,
+                  "Build the pack with this material file's proppant (the pack of dem calibrate-proppant, "
+                  "which packs with its start material), load with the config's")
+      ->check(CLI::ExistingFile);
   sub->add_flag("--quiet", opt->quiet, "Only the summary");
   sub->add_flag("--vtk", opt->vtk,
                 "Also write particle/bond VTK snapshots at every porosity state into --out");
+  sub->add_flag(
+      "--profile-csv", opt->profile_csv,
+      "Also write grains_NNN.csv and failed_bonds_NNN.csv at every porosity state (dem profile-figure)");
   sub->footer("Example:\n  chanfrac dem pillar data/dem/pillar-ci.toml --out /tmp/pillar");
   sub->callback([opt]() { run_dem_pillar(*opt); });
 }

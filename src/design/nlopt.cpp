@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace chanfrac::design::nlopt {
 
@@ -64,7 +65,58 @@ Maximum run(const Handle& opt, Call& call, double x0) {
   return {x, fx};
 }
 
+struct CallN {
+  const std::function<double(const std::vector<double>&)>* f;
+  nlopt_opt opt;
+  std::exception_ptr error;
+  std::vector<double> x;
+  int evaluations = 0;
+};
+
+double trampoline_n(unsigned n, const double* x, double* grad, void* data) {
+  auto* call = static_cast<CallN*>(data);
+  (void)grad;  // derivative-free algorithms only
+  try {
+    call->x.assign(x, x + n);
+    ++call->evaluations;
+    return (*call->f)(call->x);
+  } catch (...) {
+    call->error = std::current_exception();
+    nlopt_force_stop(call->opt);
+    return 0.0;
+  }
+}
+
 }  // namespace
+
+MinimumN minimise_bounded(const std::function<double(const std::vector<double>&)>& f,
+                          const std::vector<double>& lo, const std::vector<double>& hi,
+                          const std::vector<double>& x0, double xtol_abs, int maxeval) {
+  const std::size_t n = lo.size();
+  if (n == 0 || hi.size() != n || x0.size() != n)
+    throw std::invalid_argument("minimise_bounded: lo, hi and x0 need the same length >= 1");
+  std::vector<double> step(n);
+  std::vector<double> x(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(hi[i] > lo[i])) throw std::invalid_argument("minimise_bounded: every hi must exceed its lo");
+    step[i] = 0.25 * (hi[i] - lo[i]);
+    x[i] = std::clamp(x0[i], lo[i], hi[i]);
+  }
+  Handle opt(nlopt_create(NLOPT_LN_BOBYQA, static_cast<unsigned>(n)));
+  if (!opt) throw std::runtime_error("NLopt: cannot create an LN_BOBYQA optimiser");
+  CallN call{&f, opt.get(), nullptr, {}, 0};
+  check(nlopt_set_lower_bounds(opt.get(), lo.data()), "set_lower_bounds");
+  check(nlopt_set_upper_bounds(opt.get(), hi.data()), "set_upper_bounds");
+  check(nlopt_set_xtol_abs1(opt.get(), xtol_abs), "set_xtol_abs");
+  check(nlopt_set_maxeval(opt.get(), maxeval), "set_maxeval");
+  check(nlopt_set_initial_step(opt.get(), step.data()), "set_initial_step");
+  check(nlopt_set_min_objective(opt.get(), trampoline_n, &call), "set_min_objective");
+  double fx = 0.0;
+  const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &fx);
+  if (call.error) std::rethrow_exception(call.error);
+  check(r, "optimize");
+  return {x, fx, call.evaluations};
+}
 
 Maximum maximise_local(const std::function<double(double)>& f, double lo, double hi, double x0) {
   const Handle opt = make(NLOPT_LN_BOBYQA, "LN_BOBYQA", lo, hi);

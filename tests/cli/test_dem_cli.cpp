@@ -1,4 +1,5 @@
-// Smoke tests of every `chanfrac dem` subcommand (cell, triaxial, pillar, calibrate-rock) on tiny configs
+// Smoke tests of every `chanfrac dem` subcommand (cell, triaxial, pillar, calibrate-rock, calibrate-proppant,
+// profile-figure) on tiny configs
 // written here (seconds each; physics is tested in tests/dem): exit 0, the documented output files, a
 // sane number in them, and a bad config exits 2 naming the key.
 #include <doctest/doctest.h>
@@ -178,4 +179,51 @@ TEST_CASE("dem pillar: a tiny pillar is squeezed and writes pillar.json, curve.c
   INFO(bad.output);
   CHECK(bad.code == 2);
   CHECK(bad.output.find("proppant.mesh") != std::string::npos);
+}
+
+namespace {
+const std::string tiny_pillar_for_fit =
+    "seed = 1\nthreads = 1\n[pillar]\nradius_mm = 2.5\nheight_mm = 3.0\n"
+    "[proppant]\nmesh = \"20/40\"\nconcentration_kg_m2 = 4\nbond_gap_ratio = 0.1\n"
+    "[loading]\nmax_stress_MPa = 2\nmax_strain = 0.5\nstrain_rate_per_s = 50\nsample_interval = 100\n"
+    "porosity_every_MPa = 1\n[pack]\ngrowth_stages = 3\nrelax_ratio = 1e-2\n";
+}  // namespace
+
+TEST_CASE("dem pillar --profile-csv and dem profile-figure: grains and failed bonds per state, one PNG") {
+  const Run r = dem("pillar " + config("prof.toml", tiny_pillar_for_fit) + " --quiet --profile-csv --out " +
+                    dir("prof"));
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  CHECK(slurp(work_dir() / "prof" / "grains_000.csv").rfind("x_mm,y_mm,z_mm,radius_mm,material\n", 0) == 0);
+  CHECK(lines(work_dir() / "prof" / "grains_001.csv") > 5);
+  CHECK(slurp(work_dir() / "prof" / "failed_bonds_001.csv").rfind("x_mm,y_mm,z_mm,mode,failure_step\n", 0) ==
+        0);
+  const Run fig =
+      dem("profile-figure --panel 'tiny pillar' " + dir("prof") + " 001 --out " + dir("fig") + " --stem p");
+  INFO(fig.output);
+  CHECK(fig.code == 0);
+  CHECK(fs::file_size(work_dir() / "fig" / "p.png") > 1000);
+  const Run bad = dem("profile-figure --panel 'x' " + dir("prof") + " 099 --out " + dir("fig"));
+  CHECK(bad.code == 2);
+  CHECK(bad.output.find("grains_099.csv") != std::string::npos);
+}
+
+TEST_CASE(
+    "dem calibrate-proppant: fits a DEM curve, writes the material with provenance; bad curves exit 2") {
+  const std::string cfg = config("fit.toml", tiny_pillar_for_fit);
+  REQUIRE(dem("pillar " + cfg + " --quiet --out " + dir("fitlab")).code == 0);
+  const fs::path mat = work_dir() / "fit.mat";
+  const Run r = dem("calibrate-proppant " + cfg + " --curve " + quoted(work_dir() / "fitlab" / "curve.csv") +
+                    " --max-evaluations 4 --material-out " + quoted(mat) + " --out " + dir("fit"));
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  CHECK(slurp(mat).find("# Calibrated by `chanfrac dem calibrate-proppant") != std::string::npos);
+  const nlohmann::json j = read_json(work_dir() / "fit" / "calibration.json");
+  CHECK(j.at("schema_version") == 1);
+  CHECK(j.at("iterates").size() >= 2);
+  CHECK(lines(work_dir() / "fit" / "best_curve.csv") > 2);
+  std::ofstream(work_dir() / "bad.csv") << "strain,load_kN\n0,0\n0.1,1\n0.2,2\n";
+  const Run bad = dem("calibrate-proppant " + cfg + " --curve " + quoted(work_dir() / "bad.csv"));
+  CHECK(bad.code == 2);
+  CHECK(bad.output.find("bad.csv:1: no stress column") != std::string::npos);
 }
