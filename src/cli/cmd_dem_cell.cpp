@@ -26,6 +26,7 @@
 #include "dem_engine/scenario_channel_cell.hpp"
 #include "dem_engine/vtk.hpp"
 #include "dem_output.hpp"
+#include "dem_profile.hpp"
 #include "json/document.hpp"
 
 namespace chanfrac::cli {
@@ -35,7 +36,8 @@ struct DemCellOptions {
   std::string config;
   std::string out;
   bool vtk = false;
-  int threads = -1;  ///< -1 = from the config
+  bool profile_csv = false;  ///< grains and failed bonds per stage (dem_profile.hpp)
+  int threads = -1;          ///< -1 = from the config
   double max_memory_GB = dem::ResourceLimits{}.max_memory_bytes / (1ULL << 30);
 };
 
@@ -140,8 +142,8 @@ void run_dem_cell(const DemCellOptions& o) {
   if (!o.out.empty()) {
     dir = o.out;
     std::filesystem::create_directories(dir);
-  } else if (o.vtk) {
-    throw UserError{"--vtk needs --out DIR (the snapshots are written there)"};
+  } else if (o.vtk || o.profile_csv) {
+    throw UserError{"--vtk and --profile-csv need --out DIR (the snapshots are written there)"};
   }
   const dem::NominalCell nominal = dem::channel_cell_nominal(spec);
   fmt::print("channel cell: tau {} (nominal), r = {} mm, l = {} mm ({}), h0 = {} mm, seed {}\n", spec.tau,
@@ -158,6 +160,7 @@ void run_dem_cell(const DemCellOptions& o) {
                  "unbal", "steps", "conv", "sec");
     }
     print_stage(*p.done_stage);
+    if (o.profile_csv) write_profile_csv(*p.world, dir, snapshot);
     if (o.vtk) {
       write_vtk_snapshot(*p.world, dir, snapshot);
       if (p.faces != nullptr) {
@@ -211,6 +214,9 @@ void setup_dem_cell(CLI::App& dem) {
       ->check(CLI::ExistingFile);
   sub->add_option("--out", opt->out, "Directory for stages.csv, profile.csv, cell.json (and VTK)");
   sub->add_flag("--vtk", opt->vtk, "Also write particle/bond VTK snapshots per stage into --out");
+  sub->add_flag(
+      "--profile-csv", opt->profile_csv,
+      "Also write grains_NNN.csv and failed_bonds_NNN.csv per stage into --out (dem profile-figure)");
   sub->add_option("--threads", opt->threads,
                   "OpenMP threads (overrides the config; results do not depend on it)")
       ->check(CLI::Range(0, 256));

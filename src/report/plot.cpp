@@ -207,14 +207,15 @@ void write_panel(std::string& out, const Panel& p, std::size_t ip) {
     const auto& s = p.series[is];
     const char* style = !s.line ? "points" : s.points ? "linespoints" : "lines";
     const char* symbols = !s.line ? " pt 7 ps 1.2" : s.points ? " pt 7 ps 0.6" : "";
+    const std::string lc = s.colour.empty() ? std::to_string(is + 1) : "rgb " + quote(s.colour);
     out += fmt::format("{}{} using 1:2 with {} lw 2 lc {}{}{} title {}", is ? ", \\\n     " : "",
-                       block_name(ip, is), style, is + 1, symbols, s.dashed ? " dt 2" : "", quote(s.title));
+                       block_name(ip, is), style, lc, symbols, s.dashed ? " dt 2" : "", quote(s.title));
     if (s.has_x_errors() || s.has_y_errors()) {
       const char* bars = s.has_x_errors() && s.has_y_errors() ? "1:2:3:4:5:6 with xyerrorbars"
                          : s.has_x_errors()                   ? "1:2:3:4 with xerrorbars"
                                                               : "1:2:5:6 with yerrorbars";
       out += fmt::format(", \\\n     {} using {} lw 1.2 lc {} pt 7 ps 0.3 notitle", block_name(ip, is), bars,
-                         is + 1);
+                         lc);
     }
   }
   out += "\n";

@@ -19,6 +19,7 @@ struct Series {
   bool points = true;   ///< draw point symbols
   bool dashed = false;  ///< dashed line (used to single out a reference line, e.g. λ = 275)
   bool line = true;     ///< false: symbols only (e.g. the τ* of each curve)
+  std::string colour;   ///< "#rrggbb" (e.g. the paper's pink and blue bond failures); empty: by series index
   /// Error bars (each empty, or of the length of x): y_lo/y_hi vertical, x_lo/x_hi horizontal, drawn in
   /// the series' colour without a legend entry (e.g. the seed spread of a node, an interval on τ*).
   std::vector<double> y_lo, y_hi, x_lo, x_hi;
