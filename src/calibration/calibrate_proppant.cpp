@@ -90,15 +90,26 @@ void validate(const ProppantFitSpec& s) {
 
 namespace {
 
+/// The first n lab points.
+PillarCurve prefix(const PillarCurve& lab, std::size_t n) {
+  PillarCurve part;
+  part.strain.assign(lab.strain.begin(), lab.strain.begin() + static_cast<std::ptrdiff_t>(n));
+  part.stress.assign(lab.stress.begin(), lab.stress.begin() + static_cast<std::ptrdiff_t>(n));
+  return part;
+}
+
 /// The lab points before the curve first passes half its peak stress: the pre-failure part that fixes M.
 PillarCurve rising_part(const PillarCurve& lab) {
   const double top = *std::max_element(lab.stress.begin(), lab.stress.end());
-  PillarCurve part;
-  for (std::size_t i = 0; i < lab.strain.size() && lab.stress[i] <= 0.5 * top; ++i) {
-    part.strain.push_back(lab.strain[i]);
-    part.stress.push_back(lab.stress[i]);
-  }
-  return part;
+  std::size_t n = 0;
+  while (n < lab.strain.size() && lab.stress[n] <= 0.5 * top) ++n;
+  return prefix(lab, std::max<std::size_t>(n, 2));
+}
+
+/// The lab points up to and including its peak stress: the rising curve with its failures.
+PillarCurve up_to_peak(const PillarCurve& lab) {
+  const auto peak = std::max_element(lab.stress.begin(), lab.stress.end());
+  return prefix(lab, static_cast<std::size_t>(peak - lab.stress.begin()) + 1);
 }
 
 }  // namespace
@@ -117,6 +128,8 @@ ProppantFit calibrate_proppant(const ProppantFitSpec& spec, const ProppantFitCal
   fit.pack_particles = pack.spheres.radii.size();
   fit.pack_solid_fraction = pack.solid_fraction;
   const auto run = [&](double modulus, double strength, const PillarCurve& against, int stage) {
+    test.max_strain =
+        std::min(0.94, against.strain.back() * (1.0 + 1e-9));  // no step beyond what is compared
     ProppantFitIterate it;
     it.stage = stage;
     it.modulus = modulus;
@@ -136,10 +149,11 @@ ProppantFit calibrate_proppant(const ProppantFitSpec& spec, const ProppantFitCal
       {std::log(spec.modulus_lo / m0)}, {std::log(spec.modulus_hi / m0)}, {0.0}, spec.xtol,
       spec.max_evaluations);
   const double modulus = m0 * std::exp(m_fit.x[0]);
-  // Stage 2: S on the whole curve (its running maximum, curve_misfit) at that M.
+  // Stage 2: S on the curve up to its peak (its running maximum, curve_misfit) at that M.
+  const PillarCurve to_peak = up_to_peak(spec.lab);
   const double s0 = start.bond_tensile_strength;
   design::nlopt::minimise_bounded(
-      [&](const std::vector<double>& x) { return run(modulus, s0 * std::exp(x[0]), spec.lab, 2); },
+      [&](const std::vector<double>& x) { return run(modulus, s0 * std::exp(x[0]), to_peak, 2); },
       {std::log(spec.strength_lo / s0)}, {std::log(spec.strength_hi / s0)}, {0.0}, spec.xtol,
       spec.max_evaluations);
   fit.best = fit.iterates.size() - 1;

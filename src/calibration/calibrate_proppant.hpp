@@ -14,15 +14,17 @@
 // with the largest bond stress reached as its lower bound.
 //
 // Method: every iterate runs the pillar (dem_engine/scenario_pillar.hpp) on one pack, built once with the
-// start material (the pack's positions depend on the stiffness it is expanded with), to the curve's last
-// strain. The misfit compares the running maxima of the two curves at the lab's strains (curve_misfit): a
-// pillar of a few hundred grains softens by discrete collapses whose order changes chaotically with the
-// parameters, so point-by-point post-peak stresses make the misfit a landscape of 1 %-wide pits; the
-// running maximum keeps the rising curve and the peak, which the parameters set. Two 1-D NLopt LN_BOBYQA
-// fits (derivative-free, bounded, in ln of the parameter): stage 1 fits M to the lab points before the
-// curve first passes half its peak, with S at its upper bound (bonds intact where the bounds allow);
-// stage 2 fits S to the whole curve at that M. A joint 2-D fit of the same misfit was tried first and
-// stopped in a side pit 24 % from the true M (docs/model-identification.md §9).
+// start material (the pack's positions depend on the stiffness it is expanded with), to the last lab
+// strain the stage compares. The misfit compares the running maxima of the two curves at the lab's
+// strains (curve_misfit). Two 1-D NLopt LN_BOBYQA fits (derivative-free, bounded, in ln of the
+// parameter): stage 1 fits M to the lab points before the curve first passes half its peak, with S at
+// its upper bound (bonds intact where the bounds allow); stage 2 fits S at that M to the curve up to its
+// peak (the whole curve if it never turns down). Why not the whole curve: a pillar of a few hundred
+// grains softens by discrete collapses whose order and size change chaotically with the parameters (a
+// 0.07 % change of S moves the misfit of the whole curve between 0.011 and 0.033), so the post-peak
+// points make the misfit a landscape of pits that a local method stops in; before the peak the curve
+// follows the parameters. A joint 2-D fit of the raw curve was tried first and stopped 24 % from the
+// true M (docs/model-identification.md §9).
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -50,7 +52,8 @@ double stress_at(const std::vector<dem::PillarSample>& curve, double strain);
 double curve_misfit(const PillarCurve& lab, const std::vector<dem::PillarSample>& curve);
 
 struct ProppantFitSpec {
-  dem::PillarSpec test;     ///< the pillar; test.proppant holds the start values (its max_strain is replaced)
+  dem::PillarSpec test;     ///< the pillar; test.proppant holds the start values (max_strain, max_stress and
+                            ///< porosity_stresses are replaced)
   PillarCurve lab;          ///< the curve to fit
   double modulus_lo = 0.0;  ///< bounds of M [Pa]
   double modulus_hi = 0.0;
@@ -61,7 +64,7 @@ struct ProppantFitSpec {
 };
 
 struct ProppantFitIterate {
-  int stage = 1;          ///< 1: M on the rising part; 2: S on the whole curve
+  int stage = 1;          ///< 1: M on the rising part; 2: S on the curve up to its peak
   double modulus = 0.0;   ///< M [Pa]
   double strength = 0.0;  ///< S [Pa]
   double misfit = 0.0;

@@ -81,7 +81,7 @@ std::string provenance(const CalibrateProppantOptions& o, const LoadedPillar& cf
       "grains,\n"
       "# to strain {:.5g}; bounds M [{:.4g}, {:.4g}] GPa, S [{:.4g}, {:.4g}] MPa; {} DEM runs.\n"
       "# Result: grain modulus {:.5g} GPa, {}; misfit {:.4g} (RMS of the running-maximum stress\n"
-      "# difference over the curve's peak).\n"
+      "# difference up to the curve's peak, over the peak stress).\n"
       "# promise: curve = {}\n"
       "# promise: misfit = {:.6g}\n",
       o.config, o.curve, text::utc_now(), cfg.material_path, cfg.proppant_name, cfg.proppant_name,
