@@ -191,8 +191,8 @@ void setup_dem_calibrate_proppant(CLI::App& dem) {
                   "Material file to write (default calibrated-proppant.mat)");
   sub->add_option("--out", opt->out, "Directory for calibration.json (every run) and best_curve.csv");
   sub->footer(
-      "Example (a curve the DEM made on the same pack with M 100 GPa, S 40 MPa; docs/model-identification.md "
-      "§9):\n  chanfrac dem pillar data/dem/pillar-calibrate-truth.toml "
+      "Example: a curve the DEM made on the same pack with M 100 GPa, S 40 MPa (docs/model-identification.md "
+      "§9)\n  chanfrac dem pillar data/dem/pillar-calibrate-truth.toml "
       "--pack-materials data/materials/reading-d-bond50.mat --out /tmp/lab\n"
       "  chanfrac dem calibrate-proppant --curve /tmp/lab/curve.csv --material-out /tmp/fit.mat");
   sub->callback([opt]() { run_calibrate_proppant(*opt); });

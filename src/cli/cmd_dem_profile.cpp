@@ -153,7 +153,8 @@ void setup_dem_profile_figure(CLI::App& dem) {
   sub->add_option("--material", opt->material, "Material of the grains drawn (default proppant)");
   sub->add_option("--gnuplot", opt->gnuplot, "gnuplot executable (default gnuplot)");
   sub->footer(
-      "Example (paper Fig. 22):\n  chanfrac dem cell CONFIG --profile-csv --out /tmp/c50\n"
+      "Example: paper Fig. 22 (tools/identification/fig22.sh)\n  chanfrac dem cell CONFIG --profile-csv "
+      "--out /tmp/c50\n"
       "  chanfrac dem profile-figure --panel '50 MPa bonds' /tmp/c50 011 --out docs/images --stem fig22");
   sub->callback([opt]() { run_profile_figure(*opt); });
 }
