@@ -10,12 +10,14 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "surrogate/table_hdf5.hpp"
 #include "surrogate/table_io.hpp"
+#include "surrogate/table_io_vlen.hpp"
 
 namespace chanfrac::surrogate {
 
@@ -48,6 +50,31 @@ class Reader {
     throw TableError(file_.string() + ": " + where_ + (where_.empty() ? "" : ": ") + what);
   }
   void at(std::string where) { where_ = std::move(where); }
+
+  /// Runs `read` with variable-length strings bounded by `max_bytes` before HDF5 allocates them
+  /// (table_io_vlen.hpp); a string over the bound is refused with its stored length and the bound.
+  template <class Read>
+  void bounded(std::size_t max_bytes, const std::string& what, Read read) {
+    const VlenStringLimit limit(max_bytes, heap_ ? &*heap_ : nullptr);
+    try {
+      read();
+    } catch (const H5::Exception&) {
+      if (limit.claimed() == 0 && limit.problem().empty()) throw;
+      if (!limit.problem().empty())
+        fail(what + " " + std::to_string(limit.element()) + ": " + limit.problem() +
+             " (the file is corrupt)");
+      fail(what + " " + std::to_string(limit.element()) + " claims a stored length of " +
+           std::to_string(limit.claimed()) + " bytes, at most " + std::to_string(max_bytes) +
+           " are allowed (the file is corrupt)");
+    }
+  }
+  /// The open file's global heap, for the strings' heap-object check (VlenStringLimit).
+  void heap_of(const H5::H5File& f) {
+    const H5::FileCreatPropList pl = f.getCreatePlist();
+    std::size_t sizeof_addr = 0, sizeof_size = 0;
+    pl.getSizes(sizeof_addr, sizeof_size);
+    heap_ = HeapFile{file_, pl.getUserblock(), static_cast<unsigned>(sizeof_size)};
+  }
   void require_checksums(bool on) { checksums_ = on; }
 
   std::string string_attr(const H5::H5Object& obj, const char* name) {
@@ -61,7 +88,7 @@ class Reader {
       fail(std::string("attribute '") + name + "' declares " + std::to_string(type.getSize()) +
            " bytes, at most " + std::to_string(max_string_bytes) + " are allowed");
     std::string v;
-    a.read(type, v);
+    bounded(max_string_bytes, std::string("attribute '") + name + "': string", [&] { a.read(type, v); });
     // Fixed-length strings keep their padding; drop trailing NULs.
     while (!v.empty() && v.back() == '\0') v.pop_back();
     return v;
@@ -127,7 +154,7 @@ class Reader {
     if (ftype.isVariableStr()) {
       std::vector<char*> ptrs(n, nullptr);
       const H5::StrType mtype = vlen_string();
-      ds.read(ptrs.data(), mtype);
+      bounded(max_label_bytes, "variable-length label", [&] { ds.read(ptrs.data(), mtype); });
       for (std::size_t i = 0; i < n; ++i)
         out[i] = ptrs[i] ? std::string(ptrs[i], strnlen(ptrs[i], max_label_bytes)) : "";
       H5::DataSet::vlenReclaim(ptrs.data(), mtype, ds.getSpace());
@@ -172,6 +199,7 @@ class Reader {
 
  private:
   fs::path file_;
+  std::optional<HeapFile> heap_;
   std::string where_;
   bool checksums_ = false;
 };
@@ -421,6 +449,7 @@ Table read_table(const fs::path& file) {
   try {
     if (!H5::H5File::isHdf5(file.string())) r.fail("not an HDF5 file");
     const H5::H5File f(file.string(), H5F_ACC_RDONLY);
+    r.heap_of(f);
     t = read_contents(r, f);
   } catch (const H5::Exception& e) {
     const std::string why = hdf5_detail(e);
