@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "support/scratch_dir.hpp"
 #include "support/synthetic_table.hpp"
 #include "surrogate/table_info.hpp"
 #include "surrogate/table_io.hpp"
@@ -51,12 +52,7 @@ double json_number(const std::string& json, const std::string& key, std::size_t 
   return std::strtod(json.c_str() + at + tag.size(), nullptr);
 }
 
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / ("chanfrac_test_table_cli_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return chanfrac::testing::scratch_dir("table_cli"); }
 
 /// small_axes() with the 20/40, τ = 3 row unfinished and 1–3 seeds per node.
 Table sample() {

@@ -14,6 +14,7 @@
 #include <system_error>
 #include <vector>
 
+#include "support/scratch_dir.hpp"
 #include "support/synthetic_table.hpp"
 #include "surrogate/table_io.hpp"
 
@@ -22,14 +23,7 @@ using namespace chanfrac::surrogate;
 
 namespace {
 
-/// A fresh, empty scratch folder per test case.
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("chanfrac_test_table_io_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return chanfrac::testing::scratch_dir("table_io", name); }
 
 /// A table with every kind of content: invalid nodes, spreads, varied seeds, multi-line provenance.
 Table sample_table() {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "support/scratch_dir.hpp"
 #include "support/synthetic_table.hpp"
 #include "surrogate/table_io.hpp"
 
@@ -23,13 +24,7 @@ using namespace chanfrac::surrogate;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("chanfrac_test_table_io_vlen_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return chanfrac::testing::scratch_dir("table_io_vlen", name); }
 
 void set_schema_1(H5::Group& root) {
   if (root.attrExists("schema_version")) root.removeAttr("schema_version");
