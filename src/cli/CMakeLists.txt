@@ -1,7 +1,7 @@
 # cli: the only place that includes CLI11 and prints. One subcommand per file, compiled once into
 # chanfrac_cli; main.cpp is the entry point of both executables, program_*.cpp say which commands each has.
 add_library(chanfrac_cli STATIC cmd_conductivity.cpp cmd_table.cpp cmd_design.cpp cmd_campaign.cpp cmd_report.cpp
-            cmd_wells.cpp cmd_dem.cpp cmd_dem_cell.cpp cmd_dem_triaxial.cpp cmd_dem_pillar.cpp cmd_dem_calibrate_proppant.cpp cmd_dem_profile.cpp cmd_completion.cpp cli_tree.cpp
+            cmd_wells.cpp cmd_dem.cpp cmd_dem_cell.cpp cmd_dem_triaxial.cpp cmd_dem_pillar.cpp cmd_dem_calibrate_proppant.cpp cmd_dem_profile.cpp cmd_dem_stages_figure.cpp cmd_completion.cpp cli_tree.cpp
             mpi_handover.cpp table_path.cpp)
 target_include_directories(chanfrac_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The table lookup (table_path.hpp) finds an install's share/chanfrac relative to its bin/.

@@ -19,5 +19,6 @@ void setup_dem(CLI::App& app) {
   setup_dem_pillar(*dem);
   setup_dem_calibrate_proppant(*dem);
   setup_dem_profile_figure(*dem);
+  setup_dem_stages_figure(*dem);
 }
 }  // namespace chanfrac::cli

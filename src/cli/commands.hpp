@@ -28,6 +28,8 @@ void setup_dem_triaxial(CLI::App& dem);
 void setup_dem_pillar(CLI::App& dem);
 void setup_dem_calibrate_proppant(CLI::App& dem);
 void setup_dem_profile_figure(CLI::App& dem);
+/// `chanfrac dem stages-figure` (file cmd_dem_stages_figure.cpp).
+void setup_dem_stages_figure(CLI::App& dem);
 
 /// Thrown by a command for a user error: main prints the message and exits with `code`.
 struct UserError {

@@ -1,5 +1,5 @@
 // Smoke tests of every `chanfrac dem` subcommand (cell, triaxial, pillar, calibrate-rock, calibrate-proppant,
-// profile-figure) on tiny configs
+// profile-figure, stages-figure) on tiny configs
 // written here (seconds each; physics is tested in tests/dem): exit 0, the documented output files, a
 // sane number in them, and a bad config exits 2 naming the key.
 #include <doctest/doctest.h>
@@ -226,4 +226,50 @@ TEST_CASE(
   const Run bad = dem("calibrate-proppant " + cfg + " --curve " + quoted(work_dir() / "bad.csv"));
   CHECK(bad.code == 2);
   CHECK(bad.output.find("bad.csv:1: no stress column") != std::string::npos);
+}
+
+TEST_CASE(
+    "dem stages-figure: one PNG from stored points; K at a stage is `chanfrac conductivity`'s; bad keys exit "
+    "2") {
+  // A one-seed store: a committed identification point (reading d, base case, seed 1).
+  const fs::path store = work_dir() / "stages-store";
+  fs::create_directories(store);
+  const fs::path src = fs::path(CHANFRAC_SOURCE_DIR) / "data/campaign/ident/d/m20-40_c8_E32_t0.75_s1.point";
+  fs::copy_file(src, store / src.filename(), fs::copy_options::overwrite_existing);
+  const Run r = dem("stages-figure --curve 'c 8' " + quoted(store) + " m20-40_c8_E32_t0.75 --out " +
+                    dir("stages") + " --stem s");
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  CHECK(r.output.find("c 8: 1 seed(s)") != std::string::npos);
+  CHECK(fs::file_size(work_dir() / "stages" / "s.png") > 1000);
+  // The first stage row of the point: stress porosity channel_aperture_m ...
+  std::istringstream point(slurp(src));
+  std::string line;
+  while (std::getline(point, line) && line.rfind("columns ", 0) != 0) {
+  }
+  double stress = 0, phi = 0, w = 0;
+  REQUIRE(std::getline(point, line));
+  std::istringstream(line) >> stress >> phi >> w;
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << CHANFRAC_EXE << " conductivity --porosity " << phi << " --aperture-mm " << w * 1e3
+      << " --mesh 20/40 --tau 0.75 --format json > " << quoted(work_dir() / "k.json");
+  REQUIRE(std::system(cmd.str().c_str()) == 0);
+  const double k = read_json(work_dir() / "k.json").at("K_um2_cm").get<double>();
+  // The K panel is the third: its first datablock line is "σ K K_lo ..." of the first stage.
+  const std::string gp = slurp(work_dir() / "stages" / "s.gp");
+  const std::size_t at = gp.find("$p2s0 << EOD\n");
+  REQUIRE(at != std::string::npos);
+  double sigma = 0, k_fig = 0;
+  std::istringstream(gp.substr(at + 13)) >> sigma >> k_fig;
+  CHECK(sigma == doctest::Approx(stress * 1e-6));
+  CHECK(k_fig == doctest::Approx(k).epsilon(1e-10));
+  const Run bad =
+      dem("stages-figure --curve x " + quoted(store) + " m20-40_c8_E32_t0.75_s1 --out " + dir("stages"));
+  CHECK(bad.code == 2);
+  CHECK(bad.output.find("m20-40_c8_E32_t0.75_s1") != std::string::npos);
+  const Run none =
+      dem("stages-figure --curve x " + quoted(store) + " m20-40_c6_E32_t0.75 --out " + dir("stages"));
+  CHECK(none.code == 2);
+  CHECK(none.output.find("no finished point") != std::string::npos);
 }

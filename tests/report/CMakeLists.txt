@@ -8,3 +8,4 @@ chanfrac_add_test(test_report_wells SOURCES test_report_wells.cpp LIBS report de
 add_test(NAME test_compare_tables
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_compare_tables.sh $<TARGET_FILE:chanfrac> ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_compare_tables PROPERTIES LABELS "cli;report")
+chanfrac_add_test(test_report_stages SOURCES test_figures_stages.cpp LIBS report)
