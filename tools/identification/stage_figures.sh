@@ -68,5 +68,8 @@ done
 if [ -d $S/c-sieve ]; then
   draw ident-c-sieve-conc "reading c, sieve-diameter grains: concentration series (20/40, E 32 GPa, tau 0.75)" \
     "6 kg/m2" $S/c-sieve m20-40_c6_E32_t0.75 "8 kg/m2" $S/c-sieve $base "10 kg/m2" $S/c-sieve m20-40_c10_E32_t0.75
+  tau_curves $S/c-sieve
+  draw ident-c-sieve-tau "reading c, sieve-diameter grains: time-ratio series at fixed r = 5 mm (20/40, 8 kg/m2, E 32 GPa)" \
+    "${targs[@]}"
 fi
 ls -l docs/images/ident-*.png
