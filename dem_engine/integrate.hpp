@@ -131,4 +131,71 @@ struct ParticlePtrs {
   return ddx * ddx + ddy * ddy + ddz * ddz;
 }
 
+/// integrate_one() for particles i and i + 1 at once, one per SSE2 lane: the same IEEE operations in the
+/// same order in each lane (damped2 for the damping), so every stored number and both drifts are bitwise
+/// those of integrate_one(i) and integrate_one(i + 1); the SoA arrays are read and written two particles per
+/// instruction (about half the instructions of two calls). A pair with a fixed or driven particle runs as
+/// two integrate_one() calls. d0, d1: the squared drifts of i and i + 1.
+[[gnu::always_inline]] inline void integrate_two(const ParticlePtrs P, const Acc* ac, const Wall* walls,
+                                                 double dt, double alpha, bool damped, std::size_t i,
+                                                 double& d0, double& d1) {
+#if defined(__SSE2__)
+  if (((P.flags[i] | P.flags[i + 1]) & (kFlagFixed | kFlagDriven)) == 0) {
+    const Acc& a = ac[i];
+    const Acc& b = ac[i + 1];
+    const __m128d f0 = _mm_set_pd(b.f[0], a.f[0]), f1 = _mm_set_pd(b.f[1], a.f[1]),
+                  f2 = _mm_set_pd(b.f[2], a.f[2]), t0 = _mm_set_pd(b.t[0], a.t[0]),
+                  t1 = _mm_set_pd(b.t[1], a.t[1]), t2 = _mm_set_pd(b.t[2], a.t[2]);
+    _mm_storeu_pd(P.fx + i, f0);
+    _mm_storeu_pd(P.fy + i, f1);
+    _mm_storeu_pd(P.fz + i, f2);
+    _mm_storeu_pd(P.tx + i, t0);
+    _mm_storeu_pd(P.ty + i, t1);
+    _mm_storeu_pd(P.tz + i, t2);
+    const __m128d h = _mm_set1_pd(dt), ds = _mm_loadu_pd(P.density_scale + i);
+    const __m128d im = _mm_div_pd(h, _mm_mul_pd(_mm_loadu_pd(P.mass + i), ds));
+    const __m128d ii = _mm_div_pd(h, _mm_mul_pd(_mm_loadu_pd(P.inertia + i), ds));
+    __m128d vx = _mm_loadu_pd(P.vx + i), vy = _mm_loadu_pd(P.vy + i), vz = _mm_loadu_pd(P.vz + i);
+    __m128d wx = _mm_loadu_pd(P.wx + i), wy = _mm_loadu_pd(P.wy + i), wz = _mm_loadu_pd(P.wz + i);
+    if (damped) {
+      const __m128d al = _mm_set1_pd(alpha);
+      vx = damped2(vx, f0, al, im);
+      vy = damped2(vy, f1, al, im);
+      vz = damped2(vz, f2, al, im);
+      wx = damped2(wx, t0, al, ii);
+      wy = damped2(wy, t1, al, ii);
+      wz = damped2(wz, t2, al, ii);
+    } else {
+      vx = _mm_add_pd(vx, _mm_mul_pd(f0, im));
+      vy = _mm_add_pd(vy, _mm_mul_pd(f1, im));
+      vz = _mm_add_pd(vz, _mm_mul_pd(f2, im));
+      wx = _mm_add_pd(wx, _mm_mul_pd(t0, ii));
+      wy = _mm_add_pd(wy, _mm_mul_pd(t1, ii));
+      wz = _mm_add_pd(wz, _mm_mul_pd(t2, ii));
+    }
+    _mm_storeu_pd(P.wx + i, wx);
+    _mm_storeu_pd(P.wy + i, wy);
+    _mm_storeu_pd(P.wz + i, wz);
+    _mm_storeu_pd(P.vx + i, vx);
+    _mm_storeu_pd(P.vy + i, vy);
+    _mm_storeu_pd(P.vz + i, vz);
+    const __m128d x = _mm_add_pd(_mm_loadu_pd(P.x + i), _mm_mul_pd(vx, h));
+    const __m128d y = _mm_add_pd(_mm_loadu_pd(P.y + i), _mm_mul_pd(vy, h));
+    const __m128d z = _mm_add_pd(_mm_loadu_pd(P.z + i), _mm_mul_pd(vz, h));
+    _mm_storeu_pd(P.x + i, x);
+    _mm_storeu_pd(P.y + i, y);
+    _mm_storeu_pd(P.z + i, z);
+    const __m128d ddx = _mm_sub_pd(x, _mm_loadu_pd(P.rx + i)), ddy = _mm_sub_pd(y, _mm_loadu_pd(P.ry + i)),
+                  ddz = _mm_sub_pd(z, _mm_loadu_pd(P.rz + i));
+    const __m128d d2 =
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(ddx, ddx), _mm_mul_pd(ddy, ddy)), _mm_mul_pd(ddz, ddz));
+    d0 = _mm_cvtsd_f64(d2);
+    d1 = _mm_cvtsd_f64(_mm_unpackhi_pd(d2, d2));
+    return;
+  }
+#endif
+  d0 = integrate_one(P, ac, walls, dt, alpha, damped, i);
+  d1 = integrate_one(P, ac, walls, dt, alpha, damped, i + 1);
+}
+
 }  // namespace chanfrac::dem::kernel

@@ -7,7 +7,7 @@
 //     (blocks and particle chunks are assigned to threads dynamically, so a thread without a core stalls
 //     the others by one block or chunk at most);
 //  3. wall contacts and servo (serial, fixed order; walls.cpp);
-//  4. leapfrog update with local damping (parallel; integrate.hpp).
+//  4. leapfrog update with local damping, two particles at a time (parallel; integrate.hpp).
 // The thread count of a step is step_threads(): threads() or one, whichever ran faster in the last trial.
 #include <omp.h>
 
@@ -137,6 +137,7 @@ void World::Impl::step_once() {
   if (need_rebuild) rebuild();
   const auto t_start = std::chrono::steady_clock::now();
   const std::size_t n = p.size();
+  const std::size_t nq = (n + 1) / 2;  // particle pairs of the leapfrog loop
   const int nt = step_threads();
   const std::uint32_t* const pb = pair_bond.data();
   const std::uint32_t* const lb = loose_bonds.data();
@@ -194,6 +195,24 @@ void World::Impl::step_once() {
       }
       ac[i] = a;
     };
+    // The leapfrog of particles 2q and 2q + 1 (integrate_two; the last alone if n is odd), each gathered
+    // first if `with_gather`; the drifts enter the maximum in particle order.
+    const auto integrate_q = [&](std::size_t q, bool with_gather) {
+      const std::size_t i = 2 * q;
+      if (i + 1 < n) {
+        if (with_gather) {
+          gather(i);
+          gather(i + 1);
+        }
+        double d0, d1;
+        integrate_two(Pl, ac, wl, dt, alpha, damped, i, d0, d1);
+        maxd2 = std::max(maxd2, d0);
+        maxd2 = std::max(maxd2, d1);
+      } else {
+        if (with_gather) gather(i);
+        maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
+      }
+    };
 #pragma omp for schedule(dynamic, kChunk)
     for (std::size_t i = 0; i < n; ++i) {
       kn[i] = KinRec{Pl.x[i],  Pl.y[i], Pl.z[i],  Pl.radius[i], Pl.vx[i], Pl.vy[i],
@@ -232,15 +251,11 @@ void World::Impl::step_once() {
         wall_forces();
         update_walls();
       }
-#pragma omp for schedule(dynamic, kChunk)
-      for (std::size_t i = 0; i < n; ++i)
-        maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
+#pragma omp for schedule(dynamic, kChunk / 2)
+      for (std::size_t q = 0; q < nq; ++q) integrate_q(q, false);
     } else {
-#pragma omp for schedule(dynamic, kChunk)
-      for (std::size_t i = 0; i < n; ++i) {
-        gather(i);
-        maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
-      }
+#pragma omp for schedule(dynamic, kChunk / 2)
+      for (std::size_t q = 0; q < nq; ++q) integrate_q(q, true);
     }
   }
 

@@ -170,3 +170,77 @@ TEST_CASE("kernel::damp_all: the six damped components two at a time, bit for bi
   CHECK(checked == 3 * 144 * 6);
   CHECK(exact > checked / 2);  // most results are numbers, compared bit for bit
 }
+
+TEST_CASE("kernel::integrate_two: two particles per lane, bit for bit two integrate_one calls") {
+  // 2 x 48 particles with the damping classes of the test above in their forces and velocities, some fixed
+  // or driven (those pairs take the scalar path), damped and undamped; every array and both drifts compared.
+  const double inf = std::numeric_limits<double>::infinity();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const std::vector<double> vals = {1.0, -1.0, 3.5e-3, -7e10, 1e-300, -tiny,
+                                    0.0, -0.0, inf,    -inf,  2.5,    -4e-7};
+  constexpr std::size_t kN = 48;
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.5, 2.0);
+  struct State {
+    std::vector<double> a[30];
+    std::vector<std::uint8_t> flags;
+    std::vector<std::int32_t> driver;
+    kernel::ParticlePtrs ptrs() {
+      auto d = [&](int k) { return a[k].data(); };
+      return {d(0),  d(1),  d(2),  d(3),  d(4),  d(5),  d(6),  d(7),  d(8),         d(9),
+              d(10), d(11), d(12), d(13), d(14), d(15), d(16), d(17), d(18),        d(19),
+              d(20), d(21), d(22), d(23), d(24), d(25), d(26), d(27), flags.data(), driver.data()};
+    }
+  };
+  State s0;
+  for (auto& v : s0.a) v.resize(kN);
+  s0.flags.assign(kN, kFlagNone);
+  s0.driver.assign(kN, -1);
+  std::vector<Acc> ac(kN);
+  for (std::size_t i = 0; i < kN; ++i) {
+    for (int k = 0; k < 30; ++k) s0.a[k][i] = u(rng);
+    for (int k = 22; k < 25; ++k) s0.a[k][i] = pos(rng) * (k == 24 ? 1.0 : 1e-6);  // mass, inertia, scale
+    for (int k = 0; k < 3; ++k) {
+      s0.a[3 + k][i] = vals[(i + 3 * static_cast<std::size_t>(k)) % vals.size()];      // v
+      s0.a[6 + k][i] = vals[(i + 5 + 7 * static_cast<std::size_t>(k)) % vals.size()];  // w
+      ac[i].f[k] = vals[(i / 2 + 11 * static_cast<std::size_t>(k)) % vals.size()] * 1e-3;
+      ac[i].t[k] = vals[(i / 3 + 5 * static_cast<std::size_t>(k)) % vals.size()] * 1e-9;
+    }
+    if (i % 13 == 5) s0.flags[i] = kFlagFixed;
+    if (i % 17 == 8) s0.flags[i] = kFlagTracked;  // no effect on dynamics: the lane path
+    if (i % 19 == 10) {
+      s0.flags[i] = kFlagDriven;
+      s0.driver[i] = 0;
+    }
+  }
+  Wall walls[1];
+  walls[0].velocity = {1e-3, -2e-3, 3e-3};
+  std::size_t exact = 0, nan = 0;
+  for (const double alpha : {0.7, 0.0}) {
+    State one = s0, two = s0;
+    const double dt = 3.7e-7;
+    double d1[kN], d2[kN];
+    for (std::size_t i = 0; i < kN; ++i)
+      d1[i] = kernel::integrate_one(one.ptrs(), ac.data(), walls, dt, alpha, alpha != 0.0, i);
+    for (std::size_t i = 0; i < kN; i += 2) {
+      kernel::integrate_two(two.ptrs(), ac.data(), walls, dt, alpha, alpha != 0.0, i, d2[i], d2[i + 1]);
+    }
+    for (std::size_t i = 0; i < kN; ++i) {
+      CAPTURE(i);
+      CAPTURE(alpha);
+      const auto same = [&](double a, double b) {
+        // A NaN (inf - inf of the test classes) stays a NaN; its sign bit is not fixed (see above).
+        if (std::isnan(a)) {
+          CHECK(std::isnan(b));
+          ++nan;
+        } else {
+          CHECK(same_bits(a, b));
+          ++exact;
+        }
+      };
+      same(d1[i], d2[i]);
+      for (int k = 0; k < 30; ++k) same(one.a[k][i], two.a[k][i]);
+    }
+  }
+  CHECK(exact > 20 * nan);
+}

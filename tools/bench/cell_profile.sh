@@ -6,13 +6,15 @@
 #
 # Usage: tools/bench/cell_profile.sh CHANFRAC [STEPS]      (default 2000; run from anywhere)
 # Prints the total and the inclusive cost of each phase's functions per step, then the largest
-# self costs (callgrind_annotate names).
+# self costs (callgrind_annotate names). KEEP=DIR keeps both callgrind outputs there (DIR/cg.run, DIR/cg.setup),
+# e.g. for a line-level profile of a -g build of the same flags: callgrind_annotate --auto=yes DIR/cg.run
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 chanfrac=$(realpath "$1")
 steps=${2:-2000}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+keep=${KEEP:-}
 for v in run:$steps setup:1; do
   n=${v%%:*} s=${v##*:}
   sed -e 's/^stress_MPa = .*/stress_MPa = [2.5, 5]/' \
@@ -23,6 +25,7 @@ for v in run:$steps setup:1; do
   valgrind --tool=callgrind --callgrind-out-file="$work/cg.$n" "$chanfrac" campaign run "$work/$n.toml" \
     --jobs 1 >"$work/$n.log" 2>&1
 done
+if [ -n "$keep" ]; then mkdir -p "$keep" && cp "$work/cg.run" "$work/cg.setup" "$keep/"; fi
 python3 - "$work/cg.run" "$work/cg.setup" $((2 * (steps - 1))) <<'PY'
 import re, subprocess, sys
 def load(f, incl):
