@@ -3,6 +3,7 @@
 // the laws of contact_law.hpp and parallel_bond.hpp; they hold no physics of their own.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -82,9 +83,14 @@ template <bool kHertz>
   }
 }
 
-/// Not touching: the shear history is reset (only written when set, to keep the line clean).
+/// Not touching: the shear history is reset (only written when set, to keep the line clean). "Set" is
+/// h.x != 0 || h.y != 0 || h.z != 0, tested on the bit patterns: a double compares unequal to 0 exactly when
+/// a bit other than the sign bit is set (±0 are equal to 0, a NaN is not), so one test of the three ORed
+/// patterns shifted past the sign bit replaces three compares and branches (it runs for every pair that does
+/// not touch).
 [[gnu::always_inline]] inline void reset_history(PairSlot& s) {
-  if (s.h.x != 0.0 || s.h.y != 0.0 || s.h.z != 0.0) s.h = {};
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  if (((bits(s.h.x) | bits(s.h.y) | bits(s.h.z)) << 1U) != 0) s.h = {};
 }
 
 /// Contact of one neighbour pair without a bond. Returns false if the pair does not touch.

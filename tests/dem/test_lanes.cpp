@@ -244,3 +244,28 @@ TEST_CASE("kernel::integrate_two: two particles per lane, bit for bit two integr
   }
   CHECK(exact > 20 * nan);
 }
+
+TEST_CASE("kernel::reset_history: cleared exactly when a component compares unequal to zero") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const std::vector<double> vals = {0.0, -0.0, tiny, -tiny, 1e-300, -2.5, inf, -inf, nan, -nan};
+  std::size_t cleared = 0, kept = 0;
+  for (const double x : vals) {
+    for (const double y : vals) {
+      for (const double z : vals) {
+        PairSlot s;
+        s.h = {x, y, z};
+        kernel::reset_history(s);
+        const bool set = x != 0.0 || y != 0.0 || z != 0.0;  // the scalar test it replaces
+        const double wx = set ? 0.0 : x, wy = set ? 0.0 : y, wz = set ? 0.0 : z;
+        CHECK(same_bits(s.h.x, wx));  // a kept -0.0 stays -0.0, a cleared one is +0.0
+        CHECK(same_bits(s.h.y, wy));
+        CHECK(same_bits(s.h.z, wz));
+        ++(set ? cleared : kept);
+      }
+    }
+  }
+  CHECK(kept == 8);  // the eight combinations of +0 and -0
+  CHECK(cleared == 1000 - 8);
+}
