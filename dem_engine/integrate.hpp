@@ -74,6 +74,50 @@ struct ParticlePtrs {
   const std::int32_t* driver;
 };
 
+/// Start of a step for particle i: its kinematics packed into kn[i] (the pair loops' AoS copy) and its
+/// accumulator set to the external load plus gravity m g.
+[[gnu::always_inline]] inline void pack_one(const ParticlePtrs P, KinRec* kn, Acc* ac, const Vec3& g,
+                                            std::size_t i) {
+  kn[i] = KinRec{P.x[i],  P.y[i], P.z[i],  P.radius[i], P.vx[i], P.vy[i],
+                 P.vz[i], 0.0,    P.wx[i], P.wy[i],     P.wz[i], 0.0};
+  const double mi = P.mass[i];
+  ac[i] = Acc{{P.ext_fx[i] + mi * g.x, P.ext_fy[i] + mi * g.y, P.ext_fz[i] + mi * g.z},
+              {P.ext_tx[i], P.ext_ty[i], P.ext_tz[i]}};
+}
+
+/// pack_one() for particles i and i + 1: two particles' values read per SSE2 load from the SoA arrays and
+/// transposed into the two records (m g per lane, the same products and sums), so kn and ac get the same
+/// bits.
+[[gnu::always_inline]] inline void pack_two(const ParticlePtrs P, KinRec* kn, Acc* ac, const Vec3& g,
+                                            std::size_t i) {
+#if defined(__SSE2__)
+  // Pairs (u, v) of fields adjacent in a record: (u_i, v_i) to record i, (u_{i+1}, v_{i+1}) to record i + 1.
+  const auto put = [](double* a, double* b, __m128d u, __m128d v) {
+    _mm_storeu_pd(a, _mm_unpacklo_pd(u, v));
+    _mm_storeu_pd(b, _mm_unpackhi_pd(u, v));
+  };
+  const auto ld = [i](const double* p) { return _mm_loadu_pd(p + i); };
+  KinRec& ka = kn[i];
+  KinRec& kb = kn[i + 1];
+  put(&ka.x, &kb.x, ld(P.x), ld(P.y));
+  put(&ka.z, &kb.z, ld(P.z), ld(P.radius));
+  put(&ka.vx, &kb.vx, ld(P.vx), ld(P.vy));
+  put(&ka.vz, &kb.vz, ld(P.vz), _mm_setzero_pd());
+  put(&ka.wx, &kb.wx, ld(P.wx), ld(P.wy));
+  put(&ka.wz, &kb.wz, ld(P.wz), _mm_setzero_pd());
+  const __m128d m = ld(P.mass);
+  const __m128d fx = _mm_add_pd(ld(P.ext_fx), _mm_mul_pd(m, _mm_set1_pd(g.x)));
+  const __m128d fy = _mm_add_pd(ld(P.ext_fy), _mm_mul_pd(m, _mm_set1_pd(g.y)));
+  const __m128d fz = _mm_add_pd(ld(P.ext_fz), _mm_mul_pd(m, _mm_set1_pd(g.z)));
+  put(&ac[i].f[0], &ac[i + 1].f[0], fx, fy);
+  put(&ac[i].f[2], &ac[i + 1].f[2], fz, ld(P.ext_tx));
+  put(&ac[i].t[1], &ac[i + 1].t[1], ld(P.ext_ty), ld(P.ext_tz));
+#else
+  pack_one(P, kn, ac, g, i);
+  pack_one(P, kn, ac, g, i + 1);
+#endif
+}
+
 /// Leapfrog update of particle i from its summed force/torque; returns its squared drift since the last
 /// neighbour build. P is taken by value so that the compiler keeps the array bases in registers.
 [[gnu::always_inline]] inline double integrate_one(const ParticlePtrs P, const Acc* ac, const Wall* walls,

@@ -1,5 +1,6 @@
 // One explicit time step.
-//  1. pack the kinematics into an AoS copy and initialise the per-particle accumulators (parallel);
+//  1. pack the kinematics into an AoS copy and initialise the per-particle accumulators, two particles at a
+//     time (parallel; integrate.hpp);
 //  2. contact + bond kernels per pair (pair_kernels.hpp), block by block (WorldSettings::parallel_blocks):
 //     pairs inside a block add straight into the accumulators, pairs across blocks and loose bonds write
 //     per-pair slots that each particle gathers afterwards in index order; the summation order is fixed
@@ -196,8 +197,9 @@ void World::Impl::step_once() {
       ac[i] = a;
     };
     // The leapfrog of particles 2q and 2q + 1 (integrate_two; the last alone if n is odd), each gathered
-    // first if `with_gather`; the drifts enter the maximum in particle order.
-    const auto integrate_q = [&](std::size_t q, bool with_gather) {
+    // first if `with_gather`; the drifts enter the maximum in particle order. Inlined (a call would copy
+    // the 30 array bases of Pl for integrate_two at every pair of particles).
+    const auto integrate_q = [&] [[gnu::always_inline]] (std::size_t q, bool with_gather) {
       const std::size_t i = 2 * q;
       if (i + 1 < n) {
         if (with_gather) {
@@ -213,13 +215,13 @@ void World::Impl::step_once() {
         maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
       }
     };
-#pragma omp for schedule(dynamic, kChunk)
-    for (std::size_t i = 0; i < n; ++i) {
-      kn[i] = KinRec{Pl.x[i],  Pl.y[i], Pl.z[i],  Pl.radius[i], Pl.vx[i], Pl.vy[i],
-                     Pl.vz[i], 0.0,     Pl.wx[i], Pl.wy[i],     Pl.wz[i], 0.0};
-      const double mi = Pl.mass[i];
-      ac[i] = Acc{{Pl.ext_fx[i] + mi * g.x, Pl.ext_fy[i] + mi * g.y, Pl.ext_fz[i] + mi * g.z},
-                  {Pl.ext_tx[i], Pl.ext_ty[i], Pl.ext_tz[i]}};
+#pragma omp for schedule(dynamic, kChunk / 2)
+    for (std::size_t q = 0; q < nq; ++q) {
+      if (2 * q + 1 < n) {
+        pack_two(Pl, kn, ac, g, 2 * q);
+      } else {
+        pack_one(Pl, kn, ac, g, 2 * q);
+      }
     }
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];

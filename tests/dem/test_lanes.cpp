@@ -269,3 +269,35 @@ TEST_CASE("kernel::reset_history: cleared exactly when a component compares uneq
   CHECK(kept == 8);  // the eight combinations of +0 and -0
   CHECK(cleared == 1000 - 8);
 }
+
+TEST_CASE("kernel::pack_two: two particles' records bit for bit those of two pack_one calls") {
+  constexpr std::size_t kN = 10;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> a[30];
+  for (auto& v : a) {
+    v.resize(kN);
+    for (auto& x : v) x = u(rng);
+  }
+  a[15][3] = -0.0;  // ext_fx: -0 + m g_x with g_x = 0 is +0
+  std::vector<std::uint8_t> flags(kN, kFlagNone);
+  std::vector<std::int32_t> driver(kN, -1);
+  auto d = [&](int k) { return a[k].data(); };
+  const kernel::ParticlePtrs P{d(0),  d(1),  d(2),  d(3),  d(4),         d(5),         d(6),  d(7),
+                               d(8),  d(9),  d(10), d(11), d(12),        d(13),        d(14), d(15),
+                               d(16), d(17), d(18), d(19), d(20),        d(21),        d(22), d(23),
+                               d(24), d(25), d(26), d(27), flags.data(), driver.data()};
+  for (const Vec3 g : {Vec3{0.0, 0.0, -9.81}, Vec3{1.5, -2.5, 0.0}}) {
+    std::vector<KinRec> k1(kN), k2(kN);
+    std::vector<Acc> c1(kN), c2(kN);
+    std::memset(static_cast<void*>(k2.data()), 0xff, kN * sizeof(KinRec));  // the pads must be written
+    for (std::size_t i = 0; i < kN; ++i) kernel::pack_one(P, k1.data(), c1.data(), g, i);
+    for (std::size_t i = 0; i < kN; i += 2) kernel::pack_two(P, k2.data(), c2.data(), g, i);
+    CHECK(std::memcmp(k1.data(), k2.data(), kN * sizeof(KinRec)) == 0);
+    CHECK(std::memcmp(c1.data(), c2.data(), kN * sizeof(Acc)) == 0);
+    CHECK(same_bits(k1[4].vx, a[3][4]));  // the fields are where the pair loops read them
+    CHECK(same_bits(k1[4].r, a[21][4]));
+    CHECK(same_bits(c1[5].f[1], a[16][5] + a[22][5] * g.y));
+    CHECK(same_bits(c1[5].t[2], a[20][5]));
+  }
+}

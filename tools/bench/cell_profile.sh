@@ -8,6 +8,7 @@
 # Prints the total and the inclusive cost of each phase's functions per step, then the largest
 # self costs (callgrind_annotate names). KEEP=DIR keeps both callgrind outputs there (DIR/cg.run, DIR/cg.setup),
 # e.g. for a line-level profile of a -g build of the same flags: callgrind_annotate --auto=yes DIR/cg.run
+# (the phase table wants a build without -g: with debug info callgrind splits a function's cost by source file).
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 chanfrac=$(realpath "$1")
@@ -29,7 +30,7 @@ if [ -n "$keep" ]; then mkdir -p "$keep" && cp "$work/cg.run" "$work/cg.setup" "
 python3 - "$work/cg.run" "$work/cg.setup" $((2 * (steps - 1))) <<'PY'
 import re, subprocess, sys
 def load(f, incl):
-    out = subprocess.run(["callgrind_annotate", "--threshold=100", f"--inclusive={'yes' if incl else 'no'}", f],
+    out = subprocess.run(["callgrind_annotate", "--auto=no", "--threshold=100", f"--inclusive={'yes' if incl else 'no'}", f],
                          capture_output=True, text=True, check=True).stdout
     d = {}
     for line in out.splitlines():
