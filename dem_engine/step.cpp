@@ -106,6 +106,29 @@ inline void run_block(bool bonds, bool hertz, const KinRec* kn, const Vec3* sh, 
   }
 }
 
+/// The leapfrog of particles 2q and 2q + 1 (integrate_two; the last alone if n is odd), each gathered first
+/// if kGather; their drifts enter the maximum m in particle order. Always inlined: as a called lambda it
+/// copied the 30 array bases of P for integrate_two at every pair of particles.
+template <bool kGather, class Gather>
+[[gnu::always_inline]] inline void integrate_q(const ParticlePtrs& P, const Acc* ac, const Wall* wl,
+                                               double dt, double alpha, bool damped, std::size_t q,
+                                               std::size_t n, const Gather& gather, double& m) {
+  const std::size_t i = 2 * q;
+  if (i + 1 < n) {
+    if constexpr (kGather) {
+      gather(i);
+      gather(i + 1);
+    }
+    double d0, d1;
+    integrate_two(P, ac, wl, dt, alpha, damped, i, d0, d1);
+    m = std::max(m, d0);
+    m = std::max(m, d1);
+  } else {
+    if constexpr (kGather) gather(i);
+    m = std::max(m, integrate_one(P, ac, wl, dt, alpha, damped, i));
+  }
+}
+
 }  // namespace
 
 int World::Impl::threads() const { return settings.threads > 0 ? settings.threads : omp_get_max_threads(); }
@@ -184,36 +207,21 @@ void World::Impl::step_once() {
     // so the compiler would reload the bases after every store).
     const ParticlePtrs Pl = P;
     const Wall* const wl = walls.data();
+    // The gather's incidence lists by raw pointer as well (members would be reloaded through `this`).
+    const std::uint32_t *const cs = cross_start.data(), *const ci = cross_inc.data(),
+                               *const ls = loose_start.data(), *const li = loose_inc.data();
+    const BondFailureMode* const bst = bp.state;
     const auto gather = [&](std::size_t i) {
       Acc a = ac[i];
-      for (std::uint32_t q = cross_start[i], e = cross_start[i + 1]; q < e; ++q) {
-        const std::uint32_t inc = cross_inc[q];
+      for (std::uint32_t q = cs[i], e = cs[i + 1]; q < e; ++q) {
+        const std::uint32_t inc = ci[q];
         if (tc[inc >> 1U]) add_out(a, po[inc >> 1U], (inc & 1U) != 0);
       }
-      for (std::uint32_t q = loose_start[i], e = loose_start[i + 1]; q < e; ++q) {
-        const std::uint32_t inc = loose_inc[q];
-        if (bp.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
+      for (std::uint32_t q = ls[i], e = ls[i + 1]; q < e; ++q) {
+        const std::uint32_t inc = li[q];
+        if (bst[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
       }
       ac[i] = a;
-    };
-    // The leapfrog of particles 2q and 2q + 1 (integrate_two; the last alone if n is odd), each gathered
-    // first if `with_gather`; the drifts enter the maximum in particle order. Inlined (a call would copy
-    // the 30 array bases of Pl for integrate_two at every pair of particles).
-    const auto integrate_q = [&] [[gnu::always_inline]] (std::size_t q, bool with_gather) {
-      const std::size_t i = 2 * q;
-      if (i + 1 < n) {
-        if (with_gather) {
-          gather(i);
-          gather(i + 1);
-        }
-        double d0, d1;
-        integrate_two(Pl, ac, wl, dt, alpha, damped, i, d0, d1);
-        maxd2 = std::max(maxd2, d0);
-        maxd2 = std::max(maxd2, d1);
-      } else {
-        if (with_gather) gather(i);
-        maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
-      }
     };
 #pragma omp for schedule(dynamic, kChunk / 2)
     for (std::size_t q = 0; q < nq; ++q) {
@@ -254,10 +262,12 @@ void World::Impl::step_once() {
         update_walls();
       }
 #pragma omp for schedule(dynamic, kChunk / 2)
-      for (std::size_t q = 0; q < nq; ++q) integrate_q(q, false);
+      for (std::size_t q = 0; q < nq; ++q)
+        integrate_q<false>(Pl, ac, wl, dt, alpha, damped, q, n, gather, maxd2);
     } else {
 #pragma omp for schedule(dynamic, kChunk / 2)
-      for (std::size_t q = 0; q < nq; ++q) integrate_q(q, true);
+      for (std::size_t q = 0; q < nq; ++q)
+        integrate_q<true>(Pl, ac, wl, dt, alpha, damped, q, n, gather, maxd2);
     }
   }
 
