@@ -1,5 +1,6 @@
 // One explicit time step.
-//  1. pack the kinematics into an AoS copy and initialise the per-particle accumulators (parallel);
+//  1. pack the kinematics into an AoS copy and initialise the per-particle accumulators, two particles at a
+//     time (parallel; integrate.hpp);
 //  2. contact + bond kernels per pair (pair_kernels.hpp), block by block (WorldSettings::parallel_blocks):
 //     pairs inside a block add straight into the accumulators, pairs across blocks and loose bonds write
 //     per-pair slots that each particle gathers afterwards in index order; the summation order is fixed
@@ -7,7 +8,7 @@
 //     (blocks and particle chunks are assigned to threads dynamically, so a thread without a core stalls
 //     the others by one block or chunk at most);
 //  3. wall contacts and servo (serial, fixed order; walls.cpp);
-//  4. leapfrog update with local damping (parallel; integrate.hpp).
+//  4. leapfrog update with local damping, two particles at a time (parallel; integrate.hpp).
 // The thread count of a step is step_threads(): threads() or one, whichever ran faster in the last trial.
 #include <omp.h>
 
@@ -105,6 +106,29 @@ inline void run_block(bool bonds, bool hertz, const KinRec* kn, const Vec3* sh, 
   }
 }
 
+/// The leapfrog of particles 2q and 2q + 1 (integrate_two; the last alone if n is odd), each gathered first
+/// if kGather; their drifts enter the maximum m in particle order. Always inlined: as a called lambda it
+/// copied the 30 array bases of P for integrate_two at every pair of particles.
+template <bool kGather, class Gather>
+[[gnu::always_inline]] inline void integrate_q(const ParticlePtrs& P, const Acc* ac, const Wall* wl,
+                                               double dt, double alpha, bool damped, std::size_t q,
+                                               std::size_t n, const Gather& gather, double& m) {
+  const std::size_t i = 2 * q;
+  if (i + 1 < n) {
+    if constexpr (kGather) {
+      gather(i);
+      gather(i + 1);
+    }
+    double d0, d1;
+    integrate_two(P, ac, wl, dt, alpha, damped, i, d0, d1);
+    m = std::max(m, d0);
+    m = std::max(m, d1);
+  } else {
+    if constexpr (kGather) gather(i);
+    m = std::max(m, integrate_one(P, ac, wl, dt, alpha, damped, i));
+  }
+}
+
 }  // namespace
 
 int World::Impl::threads() const { return settings.threads > 0 ? settings.threads : omp_get_max_threads(); }
@@ -137,6 +161,7 @@ void World::Impl::step_once() {
   if (need_rebuild) rebuild();
   const auto t_start = std::chrono::steady_clock::now();
   const std::size_t n = p.size();
+  const std::size_t nq = (n + 1) / 2;  // particle pairs of the leapfrog loop
   const int nt = step_threads();
   const std::uint32_t* const pb = pair_bond.data();
   const std::uint32_t* const lb = loose_bonds.data();
@@ -182,25 +207,29 @@ void World::Impl::step_once() {
     // so the compiler would reload the bases after every store).
     const ParticlePtrs Pl = P;
     const Wall* const wl = walls.data();
+    // The gather's incidence lists by raw pointer as well (members would be reloaded through `this`).
+    const std::uint32_t *const cs = cross_start.data(), *const ci = cross_inc.data(),
+                               *const ls = loose_start.data(), *const li = loose_inc.data();
+    const BondFailureMode* const bst = bp.state;
     const auto gather = [&](std::size_t i) {
       Acc a = ac[i];
-      for (std::uint32_t q = cross_start[i], e = cross_start[i + 1]; q < e; ++q) {
-        const std::uint32_t inc = cross_inc[q];
+      for (std::uint32_t q = cs[i], e = cs[i + 1]; q < e; ++q) {
+        const std::uint32_t inc = ci[q];
         if (tc[inc >> 1U]) add_out(a, po[inc >> 1U], (inc & 1U) != 0);
       }
-      for (std::uint32_t q = loose_start[i], e = loose_start[i + 1]; q < e; ++q) {
-        const std::uint32_t inc = loose_inc[q];
-        if (bp.state[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
+      for (std::uint32_t q = ls[i], e = ls[i + 1]; q < e; ++q) {
+        const std::uint32_t inc = li[q];
+        if (bst[inc >> 1U] == BondFailureMode::kIntact) add_out(a, bo[inc >> 1U], (inc & 1U) != 0);
       }
       ac[i] = a;
     };
-#pragma omp for schedule(dynamic, kChunk)
-    for (std::size_t i = 0; i < n; ++i) {
-      kn[i] = KinRec{Pl.x[i],  Pl.y[i], Pl.z[i],  Pl.radius[i], Pl.vx[i], Pl.vy[i],
-                     Pl.vz[i], 0.0,     Pl.wx[i], Pl.wy[i],     Pl.wz[i], 0.0};
-      const double mi = Pl.mass[i];
-      ac[i] = Acc{{Pl.ext_fx[i] + mi * g.x, Pl.ext_fy[i] + mi * g.y, Pl.ext_fz[i] + mi * g.z},
-                  {Pl.ext_tx[i], Pl.ext_ty[i], Pl.ext_tz[i]}};
+#pragma omp for schedule(dynamic, kChunk / 2)
+    for (std::size_t q = 0; q < nq; ++q) {
+      if (2 * q + 1 < n) {
+        pack_two(Pl, kn, ac, g, 2 * q);
+      } else {
+        pack_one(Pl, kn, ac, g, 2 * q);
+      }
     }
 
     auto& failed = thread_failed[static_cast<std::size_t>(omp_get_thread_num())];
@@ -232,15 +261,13 @@ void World::Impl::step_once() {
         wall_forces();
         update_walls();
       }
-#pragma omp for schedule(dynamic, kChunk)
-      for (std::size_t i = 0; i < n; ++i)
-        maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
+#pragma omp for schedule(dynamic, kChunk / 2)
+      for (std::size_t q = 0; q < nq; ++q)
+        integrate_q<false>(Pl, ac, wl, dt, alpha, damped, q, n, gather, maxd2);
     } else {
-#pragma omp for schedule(dynamic, kChunk)
-      for (std::size_t i = 0; i < n; ++i) {
-        gather(i);
-        maxd2 = std::max(maxd2, integrate_one(Pl, ac, wl, dt, alpha, damped, i));
-      }
+#pragma omp for schedule(dynamic, kChunk / 2)
+      for (std::size_t q = 0; q < nq; ++q)
+        integrate_q<true>(Pl, ac, wl, dt, alpha, damped, q, n, gather, maxd2);
     }
   }
 
