@@ -108,7 +108,14 @@ PointResult point_result(const dem::ChannelCellResult& r) {
   return out;
 }
 
-PointRunner channel_cell_runner(const Plan& plan) {
+namespace {
+
+struct PlanMaterials {
+  dem::Material rock, proppant;
+};
+
+/// The plan's resolution checked and its material file read (rock, proppant), errors naming the plan.
+PlanMaterials plan_materials(const Plan& plan) {
   check_resolution(plan.resolution, plan.source);
   std::vector<dem::Material> set;
   try {
@@ -117,8 +124,30 @@ PointRunner channel_cell_runner(const Plan& plan) {
     throw std::invalid_argument(
         fmt::format("{}: materials = \"{}\": {}", plan.source, plan.materials.string(), e.what()));
   }
-  const dem::Material rock = dem::find_material(set, "rock");
-  const dem::Material proppant = dem::find_material(set, "proppant");
+  return {dem::find_material(set, "rock"), dem::find_material(set, "proppant")};
+}
+
+}  // namespace
+
+ParticleCount particle_count_proxy(const Plan& plan) {
+  const PlanMaterials m = plan_materials(plan);
+  return [m, source = plan.source](const PointSpec& point) {
+    return dem::estimate_channel_cell(channel_cell_spec(point, m.rock, m.proppant, source)).particles();
+  };
+}
+
+CostModel plan_cost_model(const Plan& plan, std::string* why_not) {
+  try {
+    return CostModel(particle_count_proxy(plan));
+  } catch (const std::exception& e) {
+    if (why_not != nullptr) *why_not = e.what();
+    return {};
+  }
+}
+
+PointRunner channel_cell_runner(const Plan& plan) {
+  const PlanMaterials m = plan_materials(plan);
+  const dem::Material rock = m.rock, proppant = m.proppant;
   const std::string source = plan.source;
   check_point_resources(plan, rock, proppant);
   return [rock, proppant, source](const PointSpec& point, const Progress& progress) -> PointResult {

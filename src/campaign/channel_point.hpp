@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign/cost.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/point.hpp"
 #include "dem_engine/channel_cell_config.hpp"
@@ -39,6 +40,17 @@ dem::ChannelCellSpec channel_cell_spec(const PointSpec& point, const dem::Materi
 
 /// Map a scenario result onto the campaign's PointResult (spec left empty; the runner fills it).
 PointResult point_result(const dem::ChannelCellResult& r);
+
+/// The particle count of a point's channel cell, the cost model's proxy for points of a mesh (or c, τ)
+/// with no stored timing (cost.hpp): dem::estimate_channel_cell's particles (the pillar's proppant grains,
+/// c × pillar area / mean grain mass, plus rock spheres where the rock is made of them; a conventional
+/// layer has the channel cell's proppant mass). Reads the plan's material file; throws
+/// std::invalid_argument naming the plan where channel_cell_runner would.
+ParticleCount particle_count_proxy(const Plan& plan);
+
+/// The cost model of a plan's points (cost.hpp) with particle_count_proxy as its particle count, or
+/// without one when the plan cannot give it (its materials or resolution; `why_not`, if given, says why).
+CostModel plan_cost_model(const Plan& plan, std::string* why_not = nullptr);
 
 /// The runner `chanfrac campaign run` uses: checks the plan's resolution keys and loads its material
 /// file once (both throw std::invalid_argument naming the plan file). Thread-safe: each call builds

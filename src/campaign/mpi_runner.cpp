@@ -15,6 +15,7 @@
 #include <string>
 #include <system_error>
 
+#include "campaign/channel_point.hpp"
 #include "campaign/store_lock.hpp"
 
 namespace chanfrac::campaign::mpi {
@@ -124,7 +125,7 @@ RunSummary run_campaign_mpi(const Plan& plan, const PointRunner& runner, const R
     check(MPI_Bcast(stored_wall.data(), static_cast<int>(all.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD),
           "MPI_Bcast");
   }
-  CostModel timings;
+  CostModel timings = plan_cost_model(plan);
   for (std::size_t i = 0; i < all.size(); ++i) timings.add(all[i], stored_wall[i]);
 
   std::vector<PointSpec> mine;

@@ -17,6 +17,7 @@
 #include <system_error>
 #include <thread>
 
+#include "campaign/channel_point.hpp"
 #include "campaign/store_lock.hpp"
 #include "text/utc_time.hpp"
 
@@ -223,6 +224,7 @@ PoolCounts run_pool(const std::vector<PointSpec>& points, const PointRunner& run
 
 Pending pending_points(const Plan& plan, const Store& store, bool retry_failed) {
   Pending out;
+  out.timings = plan_cost_model(plan);
   for (PointSpec& spec : expand(plan)) {
     const Lookup l = store.lookup(spec);
     out.stored_wall.push_back(0.0);
@@ -302,13 +304,72 @@ int launch_world_size() {
   return static_cast<int>(std::max(1L, std::min(n, 1L << 30)));
 }
 
+namespace {
+
+/// The time left of `st` from `timings` (cost.hpp) for the points `left`.
+void estimate_time_left(CampaignStatus& st, const CostModel& timings,
+                        const std::vector<const PointSpec*>& left) {
+  st.timed = timings.samples();
+  if (st.timed > 0) {
+    // A point running on a live process has already spent the time since its marker was written.
+    std::map<std::string, double> running_for;
+    const auto now = static_cast<double>(std::time(nullptr));
+    for (const RunningMarker& m : st.running_points) {
+      const double t0 = text::utc_seconds(m.started_utc);
+      if (!m.stale && t0 > 0 && now >= t0) running_for[m.key] = now - t0;
+    }
+    std::vector<double> elapsed;
+    for (const PointSpec* p : left) {
+      const auto r = running_for.find(p->key());
+      elapsed.push_back(r != running_for.end() ? r->second : 0.0);
+    }
+    st.seconds_left_one_worker = estimate_seconds_left(timings, left, elapsed, 1);
+    std::map<std::pair<std::string, double>, CampaignStatus::LeftGroup> groups;
+    for (std::size_t i = 0; i < left.size(); ++i) {
+      const PointSpec* p = left[i];
+      const double t = std::max(timings.predict(*p) - elapsed[i], 0.0);
+      st.longest_left = std::max(st.longest_left, t);
+      auto& g = groups[{p->mesh, p->tau}];
+      g.mesh = p->mesh;
+      g.tau = p->tau;
+      g.points += 1;
+      g.seconds += t;
+    }
+    for (auto& [k, g] : groups) st.left_groups.push_back(g);
+    std::stable_sort(st.left_groups.begin(), st.left_groups.end(),
+                     [](const auto& a, const auto& b) { return a.seconds > b.seconds; });
+  }
+}
+
+/// How the points left of each mesh are estimated (CampaignStatus::meshes).
+void mesh_estimates(CampaignStatus& st, const CostModel& timings, const std::vector<PointSpec>& all,
+                    const std::vector<const PointSpec*>& left) {
+  std::map<std::string, std::size_t> index, points;
+  for (const PointSpec& p : all) {
+    if (index.emplace(p.mesh, st.meshes.size()).second)
+      st.meshes.push_back({.mesh = p.mesh, .timed = timings.mesh_timed(p.mesh)});
+    auto& m = st.meshes[index[p.mesh]];
+    if (timings.has_particle_count()) m.particles += timings.particles(p);
+    points[p.mesh] += 1;
+  }
+  st.conventional_timed = timings.conventional_timed();
+  for (auto& m : st.meshes) m.particles /= static_cast<double>(points[m.mesh]);
+  for (const PointSpec* p : left) {
+    st.meshes[index[p->mesh]].left += 1;
+    st.meshes[index[p->mesh]].seconds += std::max(timings.predict(*p), 0.0);
+    st.conventional_left = st.conventional_left || p->conventional();
+  }
+}
+
+}  // namespace
+
 CampaignStatus campaign_status(const Plan& plan) {
   const Store store(plan.store);
   CampaignStatus st;
   std::set<std::string> unfinished;
   const std::vector<PointSpec> all = expand(plan);
   std::vector<const PointSpec*> left;
-  CostModel timings;
+  CostModel timings = plan_cost_model(plan, &st.no_particle_count);
   for (const PointSpec& spec : all) {
     ++st.total;
     const Lookup l = store.lookup(spec);
@@ -340,37 +401,8 @@ CampaignStatus campaign_status(const Plan& plan) {
       st.running_points.push_back(std::move(m));
     }
   }
-  st.timed = timings.samples();
-  if (st.timed > 0) {
-    // A point running on a live process has already spent the time since its marker was written.
-    std::map<std::string, double> running_for;
-    const auto now = static_cast<double>(std::time(nullptr));
-    for (const RunningMarker& m : st.running_points) {
-      const double t0 = text::utc_seconds(m.started_utc);
-      if (!m.stale && t0 > 0 && now >= t0) running_for[m.key] = now - t0;
-    }
-    std::vector<double> elapsed;
-    for (const PointSpec* p : left) {
-      const auto r = running_for.find(p->key());
-      elapsed.push_back(r != running_for.end() ? r->second : 0.0);
-    }
-    st.seconds_left_one_worker = estimate_seconds_left(timings, left, elapsed, 1);
-    std::map<std::pair<std::string, double>, CampaignStatus::LeftGroup> groups;
-    for (std::size_t i = 0; i < left.size(); ++i) {
-      const PointSpec* p = left[i];
-      const double t = std::max(timings.predict(*p) - elapsed[i], 0.0);
-      st.longest_left = std::max(st.longest_left, t);
-      auto& g = groups[{p->mesh, p->tau}];
-      g.mesh = p->mesh;
-      g.tau = p->tau;
-      g.points += 1;
-      g.seconds += t;
-    }
-    for (auto& [k, g] : groups) st.left_groups.push_back(g);
-    std::stable_sort(st.left_groups.begin(), st.left_groups.end(),
-                     [](const auto& a, const auto& b) { return a.seconds > b.seconds; });
-  }
-
+  estimate_time_left(st, timings, left);
+  mesh_estimates(st, timings, all, left);
   return st;
 }
 

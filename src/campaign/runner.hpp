@@ -125,6 +125,18 @@ struct CampaignStatus {
     double seconds = 0;  ///< predicted, summed (one worker)
   };
   std::vector<LeftGroup> left_groups;  ///< the points left by (mesh, τ), costliest first
+  /// How the points left of each mesh are estimated (cost.hpp): from the mesh's own stored timings, or,
+  /// for a mesh with none, scaled from the stored meshes by particle count.
+  struct MeshEstimate {
+    std::string mesh;
+    std::size_t left = 0;
+    bool timed = false;    ///< some point of the mesh is stored with a timing
+    double particles = 0;  ///< mean particle count of the plan's points of the mesh; 0 without a count
+    double seconds = 0;    ///< predicted seconds of its points left, summed (one worker; running ones in full)
+  };
+  std::vector<MeshEstimate> meshes;                            ///< per mesh of the plan, in the plan's order
+  bool conventional_left = false, conventional_timed = false;  ///< uniform-layer points left / timed
+  std::string no_particle_count;  ///< why the estimate has no particle count (empty when it has one)
 };
 CampaignStatus campaign_status(const Plan& plan);
 

@@ -1,5 +1,6 @@
 // `chanfrac campaign run|status|assemble|list PLAN.toml`: the offline table generator (DESIGN.md §8).
 #include <fmt/core.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -241,6 +242,35 @@ void require_store(const CampaignOptions& o, const cp::Plan& plan) {
       o.store.empty() ? fmt::format("; run `chanfrac campaign run {}` first", o.plan) : std::string{})};
 }
 
+/// Which meshes the time left comes from and which are extrapolated, and how (cost.hpp).
+void print_mesh_estimates(const cp::CampaignStatus& st) {
+  std::vector<std::string> own, scaled;
+  const auto particles = [](const cp::CampaignStatus::MeshEstimate& m) {
+    return fmt::format(
+        " ({}{} point(s) left, ~{} each)",
+        m.particles > 0 ? fmt::format("~{:.0f} particles a point, ", m.particles) : std::string{}, m.left,
+        duration(m.seconds / static_cast<double>(m.left)));
+  };
+  for (const auto& m : st.meshes) {
+    if (m.left == 0) continue;
+    (m.timed ? own : scaled).push_back(m.mesh + particles(m));
+  }
+  if (!own.empty()) fmt::print("  from their own stored points: {}\n", fmt::join(own, ", "));
+  if (!scaled.empty()) {
+    fmt::print(
+        "  no stored point, extrapolated: {}; {}\n", fmt::join(scaled, ", "),
+        st.no_particle_count.empty()
+            ? "cost taken proportional to the particle count (dem_engine/resource_estimate.hpp) at "
+              "the stored meshes' cost per particle"
+            : fmt::format("at the stored meshes' mean cost (no particle count: {})", st.no_particle_count));
+  }
+  if (st.conventional_left && !st.conventional_timed) {
+    fmt::print(
+        "  conventional points: none stored, estimated as the channel-cell points of the same mesh, c and "
+        "tau (the same proppant mass)\n");
+  }
+}
+
 void run_status(const CampaignOptions& o) {
   const cp::Plan plan = load(o);
   require_store(o, plan);
@@ -257,7 +287,8 @@ void run_status(const CampaignOptions& o) {
   }
   for (const auto& t : st.torn) fmt::print("  unreadable (will be recomputed): {}\n", t);
   if (st.left > 0 && st.seconds_left_one_worker >= 0) {
-    // cost.hpp: per-(mesh, τ) medians of the stored timings, log-additive fit for the cells not yet timed.
+    // cost.hpp: per-(mesh, c, τ, layout) medians of the stored timings, a log-additive fit for the cells
+    // not yet timed, scaled by particle count for the levels (meshes, ...) never timed.
     const auto with = [&st](unsigned w) { return duration(st.seconds_left(w)); };
     const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
     fmt::print(
@@ -270,6 +301,7 @@ void run_status(const CampaignOptions& o) {
                  100.0 * g.seconds / st.seconds_left_one_worker, g.points, g.mesh, g.tau,
                  duration(g.seconds / static_cast<double>(g.points)));
     }
+    print_mesh_estimates(st);
   }
 }
 

@@ -11,6 +11,7 @@ if(CHANFRAC_WITH_MPI)
 endif()
 
 chanfrac_add_test(test_campaign SOURCES test_plan.cpp test_store.cpp test_runner.cpp test_resume.cpp test_channel_point.cpp test_cost.cpp
+                  test_cost_particles.cpp
                   test_store_lock.cpp test_table_check.cpp test_resources.cpp test_cell_config.cpp
                   test_node_state.cpp test_stage_range.cpp test_schema3.cpp
                   LIBS campaign campaign_fake model surrogate)
