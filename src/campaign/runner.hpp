@@ -132,7 +132,7 @@ struct CampaignStatus {
     std::size_t left = 0;
     bool timed = false;    ///< some point of the mesh is stored with a timing
     double particles = 0;  ///< mean particle count of the plan's points of the mesh; 0 without a count
-    double seconds = 0;    ///< predicted seconds of its points left, summed (one worker; running ones in full)
+    double seconds = 0;  ///< predicted seconds of its points left, summed (one worker; running ones in full)
   };
   std::vector<MeshEstimate> meshes;                            ///< per mesh of the plan, in the plan's order
   bool conventional_left = false, conventional_timed = false;  ///< uniform-layer points left / timed
