@@ -129,6 +129,10 @@ TEST_CASE("campaign status estimates the time left from the stored timings") {
   CHECK(st.text.find("done 1, running 0, failed 0, left 1") != std::string::npos);
   CHECK(st.text.find("time left, estimated from the timings of 1 stored point(s)") != std::string::npos);
   CHECK(st.text.find("100.0 % of it: 1 point(s) 20/40 tau 1") != std::string::npos);
+  // Where the estimate comes from: the mesh's own point, with its particle count (cost.hpp).
+  CHECK(st.text.find("from their own stored points: 20/40 (~") != std::string::npos);
+  CHECK(st.text.find("particles a point, 1 point(s) left") != std::string::npos);
+  CHECK(st.text.find("extrapolated") == std::string::npos);
 }
 
 TEST_CASE("campaign assemble names the points with a stage outside the conductivity model") {
