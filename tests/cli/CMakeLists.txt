@@ -34,6 +34,7 @@ add_test(NAME test_cli_conventions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_conventions.sh $<TARGET_FILE:chanfrac>
                  $<TARGET_FILE:bench_dem> $<TARGET_FILE:bench_design> ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_cli_conventions PROPERTIES LABELS "cli")
+chanfrac_whole_stack_test(test_cli_conventions)  # its MPI hand-over case starts chanfrac-mpi-campaign (MPI_Init)
 
 # design streams json/csv/stages well by well (issue 19 item 9): identical to the whole documents; /dev/full.
 chanfrac_add_test(test_design_stream_cli SOURCES test_design_stream_cli.cpp
